@@ -1,0 +1,37 @@
+# holorecon_core: data, import, synthetic rooms, the stage framework and the
+# stages. No GL and no UI library. PCL and CGAL are private: their headers are
+# included only by the .cpp files that need them.
+add_library(holorecon_core STATIC
+  geometry.cpp
+  params.cpp
+  pipeline.cpp
+  plane_fit.cpp
+  voxel_grid.cpp
+  report.cpp
+  import/import.cpp
+  import/obj_reader.cpp
+  import/room_reader.cpp
+  import/pcl_reader.cpp
+  io/atomic_file.cpp
+  io/ply_writer.cpp
+  synth/synth_room.cpp
+  synth/synth_io.cpp
+  stages/import_stage.cpp
+  stages/clean_stage.cpp
+  stages/sample_stage.cpp
+  stages/align_stage.cpp
+  stages/downsample_stage.cpp
+  stages/outline_stage.cpp
+  stages/floor_stage.cpp
+  stages/plane_ransac.cpp
+  stages/walls_stage.cpp
+  stages/wall_detection_pcl.cpp
+  stages/wall_detection_cgal.cpp
+)
+target_include_directories(holorecon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(holorecon_core PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
+target_include_directories(holorecon_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS})

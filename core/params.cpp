@@ -1,0 +1,127 @@
+#include "params.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "error.h"
+
+namespace holo {
+
+std::string ParamDecl::format(double value) const {
+  if (is_choice()) {
+    const size_t i = static_cast<size_t>(value);
+    return i < choices.size() ? choices[i] : "?";
+  }
+  char buf[64];
+  if (integer)
+    std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(value));
+  else
+    std::snprintf(buf, sizeof buf, "%g", value);
+  return buf;
+}
+
+std::string ParamDecl::describe_range() const {
+  if (is_choice()) {
+    std::string s;
+    for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
+    return s + " (default " + format(def) + ")";
+  }
+  return format(def) + (unit.empty() ? "" : " " + unit) + " [" + format(min) + " .. " +
+         format(max) + "]";
+}
+
+ParamDecl real_param(std::string id, std::string label, std::string unit, double min, double max,
+                     double def, std::string help) {
+  ParamDecl d;
+  d.id = std::move(id);
+  d.label = std::move(label);
+  d.unit = std::move(unit);
+  d.min = min;
+  d.max = max;
+  d.def = def;
+  d.help = std::move(help);
+  return d;
+}
+
+ParamDecl int_param(std::string id, std::string label, double min, double max, double def,
+                    std::string help) {
+  ParamDecl d = real_param(std::move(id), std::move(label), "", min, max, def, std::move(help));
+  d.integer = true;
+  return d;
+}
+
+ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices,
+                       int def, std::string help) {
+  ParamDecl d = real_param(std::move(id), std::move(label), "", 0, double(choices.size() - 1), def,
+                           std::move(help));
+  d.choices = std::move(choices);
+  d.integer = true;
+  return d;
+}
+
+ParamSet::ParamSet(std::vector<ParamDecl> decls) : decls_(std::move(decls)) {
+  for (size_t i = 0; i < decls_.size(); ++i) {
+    if (!index_.emplace(decls_[i].id, i).second)
+      throw Error("parameter '" + decls_[i].id + "' declared twice");
+    values_.push_back(decls_[i].def);
+  }
+}
+
+const ParamDecl& ParamSet::decl(const std::string& id) const {
+  auto it = index_.find(id);
+  if (it == index_.end()) throw Error("unknown parameter '" + id + "' (see holorecon --help)");
+  return decls_[it->second];
+}
+
+double ParamSet::get(const std::string& id) const {
+  decl(id);
+  return values_[index_.at(id)];
+}
+
+const std::string& ParamSet::get_choice(const std::string& id) const {
+  const ParamDecl& d = decl(id);
+  return d.choices.at(static_cast<size_t>(get(id)));
+}
+
+void ParamSet::set(const std::string& id, double value) {
+  const ParamDecl& d = decl(id);
+  if (!std::isfinite(value)) throw Error("parameter '" + id + "': value is not a finite number");
+  if (d.is_choice()) {
+    if (value < 0 || value >= double(d.choices.size()) || value != std::floor(value))
+      throw Error("parameter '" + id + "': expected one of " + d.describe_range());
+  } else if (value < d.min || value > d.max) {
+    throw Error("parameter '" + id + "': " + d.format(value) + " is outside [" + d.format(d.min) +
+                " .. " + d.format(d.max) + "]");
+  }
+  if (d.integer && value != std::floor(value))
+    throw Error("parameter '" + id + "': expected a whole number");
+  values_[index_.at(id)] = value;
+}
+
+void ParamSet::set_from_string(const std::string& id, const std::string& text) {
+  const ParamDecl& d = decl(id);
+  for (size_t i = 0; i < d.choices.size(); ++i)
+    if (d.choices[i] == text) return set(id, double(i));
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw Error("parameter '" + id + "': '" + text + "' is not " +
+                (d.is_choice() ? "one of " + d.describe_range() : std::string("a number")));
+  set(id, v);
+}
+
+void ParamSet::reset(const std::string& id) { set(id, decl(id).def); }
+
+std::map<std::string, double> ParamSet::changed() const {
+  std::map<std::string, double> out;
+  for (size_t i = 0; i < decls_.size(); ++i)
+    if (values_[i] != decls_[i].def) out[decls_[i].id] = values_[i];
+  return out;
+}
+
+}  // namespace holo

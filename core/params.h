@@ -1,0 +1,63 @@
+// Parameter declarations. Each stage declares its parameters once; the same
+// declarations drive the command line, the params JSON file and the GUI sliders.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace holo {
+
+struct ParamDecl {
+  std::string id;     // "<stage>.<name>", e.g. "walls.distance"
+  std::string label;  // short human name for sliders
+  std::string unit;   // "m", "deg", "pts/m2", "" ...
+  double min = 0, max = 1, def = 0;
+  std::string help;  // one line
+  std::vector<std::string> choices;  // non-empty: an enumeration, the value is the index
+  bool integer = false;
+
+  std::string stage() const { return id.substr(0, id.find('.')); }
+  bool is_choice() const { return !choices.empty(); }
+  // "0.03 m [0.005 .. 0.2]" or "pcl | cgal"
+  std::string describe_range() const;
+  std::string format(double value) const;
+};
+
+// Declaration helpers, so stage files read as a table.
+ParamDecl real_param(std::string id, std::string label, std::string unit, double min, double max,
+                     double def, std::string help);
+ParamDecl int_param(std::string id, std::string label, double min, double max, double def,
+                    std::string help);
+ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices,
+                       int def, std::string help);
+
+// Current values for a set of declarations, validated on every change.
+class ParamSet {
+ public:
+  explicit ParamSet(std::vector<ParamDecl> decls);
+
+  const std::vector<ParamDecl>& decls() const { return decls_; }
+  const ParamDecl& decl(const std::string& id) const;
+  bool has(const std::string& id) const { return index_.count(id) != 0; }
+
+  double get(const std::string& id) const;
+  int get_int(const std::string& id) const { return static_cast<int>(get(id)); }
+  const std::string& get_choice(const std::string& id) const;
+
+  // Throws holo::Error naming the parameter when the value is out of range.
+  void set(const std::string& id, double value);
+  // Accepts numbers and, for choices, the choice name.
+  void set_from_string(const std::string& id, const std::string& text);
+  void reset(const std::string& id);
+
+  // Values that differ from the defaults.
+  std::map<std::string, double> changed() const;
+
+ private:
+  std::vector<ParamDecl> decls_;
+  std::map<std::string, size_t> index_;
+  std::vector<double> values_;
+};
+
+}  // namespace holo

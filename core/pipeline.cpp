@@ -1,0 +1,101 @@
+#include "pipeline.h"
+
+#include <chrono>
+
+#include "error.h"
+#include "stages/stage.h"
+
+namespace holo {
+
+Plane PipelineData::to_scan(const Plane& p) const {
+  // A rotation keeps distances to the origin: only the normal turns.
+  Plane out;
+  out.normal = to_aligned.transpose() * p.normal;
+  out.d = p.d;
+  return out;
+}
+
+const std::vector<StageDef>& Pipeline::stages() {
+  static const std::vector<StageDef> defs = {import_stage(), clean_stage(),      sample_stage(),
+                                             align_stage(),  downsample_stage(), outline_stage(),
+                                             floor_stage(),  walls_stage()};
+  return defs;
+}
+
+std::vector<ParamDecl> Pipeline::all_params() {
+  std::vector<ParamDecl> all;
+  for (const auto& s : stages()) all.insert(all.end(), s.params.begin(), s.params.end());
+  return all;
+}
+
+int Pipeline::stage_index(const std::string& id) {
+  const auto& s = stages();
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i].id == id) return int(i);
+  std::string names;
+  for (const auto& st : s) names += (names.empty() ? "" : ", ") + st.id;
+  throw Error("unknown stage '" + id + "' (stages: " + names + ")");
+}
+
+Pipeline::Pipeline() : params_(all_params()), times_ms_(stages().size(), 0.0) {}
+Pipeline::~Pipeline() = default;
+
+void Pipeline::set_scan_path(const std::string& path) {
+  data_.scan_path = path;
+  scan_in_memory_ = false;
+  invalidate_from(0);
+}
+
+void Pipeline::set_scan(Scan scan) {
+  data_.scan_path.clear();
+  data_.scan = std::move(scan);
+  scan_in_memory_ = true;
+  invalidate_from(0);
+}
+
+void Pipeline::set_param(const std::string& id, double value) {
+  const double old = params_.get(id);
+  params_.set(id, value);
+  if (old != value) invalidate_from(stage_index(params_.decl(id).stage()));
+}
+
+void Pipeline::set_param(const std::string& id, const std::string& text) {
+  const double old = params_.get(id);
+  params_.set_from_string(id, text);
+  if (old != params_.get(id)) invalidate_from(stage_index(params_.decl(id).stage()));
+}
+
+void Pipeline::set_excluded(std::set<std::string> ids) {
+  if (ids == excluded_) return;
+  excluded_ = std::move(ids);
+  // Exclusions are read by the stages that build on the segments (the shell);
+  // the detection stages themselves only mark them, so nothing is recomputed.
+}
+
+void Pipeline::invalidate_from(int stage) {
+  if (stage < valid_) valid_ = stage;
+}
+
+void Pipeline::run_until(int last, const Progress& progress, const std::atomic<bool>* cancel) {
+  const auto& defs = stages();
+  if (last >= int(defs.size())) last = int(defs.size()) - 1;
+  for (int i = valid_; i <= last; ++i) {
+    const StageDef& s = defs[size_t(i)];
+    StageContext ctx{params_, excluded_, nullptr, cancel, s.id};
+    if (progress) ctx.progress = [&progress, i](double f) { progress(i, f); };
+    const auto t0 = std::chrono::steady_clock::now();
+    ctx.step(0.0);
+    data_.warnings.erase(s.id);
+    if (i == 0 && scan_in_memory_) {
+      // Handed over in memory: nothing to read.
+    } else {
+      s.run(data_, ctx);
+    }
+    times_ms_[size_t(i)] =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    valid_ = i + 1;
+    ctx.step(1.0);
+  }
+}
+
+}  // namespace holo

@@ -1,0 +1,237 @@
+// clean: weld duplicated seam vertices, drop degenerate triangles, remove small
+// disconnected pieces, isolated floating pieces and statistical outliers.
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+
+#include "stage.h"
+#include "voxel_grid.h"
+
+namespace holo {
+namespace {
+
+// Vertices in the same cell of size `tol` become one. Exact seam duplicates
+// (the HoloLens case) always share a cell; near-duplicates straddling a cell
+// border are missed, which only leaves a harmless extra vertex.
+Mesh weld(const Mesh& in, float tol, CleanStats& st) {
+  Mesh out;
+  out.group_names = in.group_names;
+  std::vector<uint32_t> remap;
+  size_t count = 0;
+  if (tol > 0) {
+    remap = voxel_assignment(in.vertices, tol, &count);
+  } else {
+    remap.resize(in.vertices.size());
+    std::iota(remap.begin(), remap.end(), 0);
+    count = in.vertices.size();
+  }
+  out.vertices.assign(count, Vec3::Zero());
+  std::vector<bool> set(count, false);
+  for (size_t i = 0; i < in.vertices.size(); ++i)
+    if (!set[remap[i]]) {
+      out.vertices[remap[i]] = in.vertices[i];
+      set[remap[i]] = true;
+    }
+  out.triangles.reserve(in.triangles.size());
+  out.triangle_group.reserve(in.triangles.size());
+  for (size_t t = 0; t < in.triangles.size(); ++t) {
+    Tri f{remap[in.triangles[t][0]], remap[in.triangles[t][1]], remap[in.triangles[t][2]]};
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
+      ++st.degenerate_triangles;
+      continue;
+    }
+    out.triangles.push_back(f);
+    out.triangle_group.push_back(in.triangle_group[t]);
+    if (out.face_cross(out.triangles.size() - 1).squaredNorm() == 0.0f) {
+      out.triangles.pop_back();
+      out.triangle_group.pop_back();
+      ++st.degenerate_triangles;
+    }
+  }
+  return out;
+}
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
+};
+
+// Keeps the triangles for which keep[t] is true and drops unused vertices.
+Mesh filter_triangles(const Mesh& in, const std::vector<char>& keep) {
+  Mesh out;
+  out.group_names = in.group_names;
+  std::vector<uint32_t> remap(in.vertices.size(), UINT32_MAX);
+  for (size_t t = 0; t < in.triangles.size(); ++t) {
+    if (!keep[t]) continue;
+    Tri f;
+    for (int k = 0; k < 3; ++k) {
+      uint32_t& r = remap[in.triangles[t][k]];
+      if (r == UINT32_MAX) {
+        r = uint32_t(out.vertices.size());
+        out.vertices.push_back(in.vertices[in.triangles[t][k]]);
+      }
+      f[k] = r;
+    }
+    out.triangles.push_back(f);
+    out.triangle_group.push_back(in.triangle_group[t]);
+  }
+  return out;
+}
+
+void remove_pieces(Mesh& m, double min_area, double isolation, double max_isolated_area,
+                   CleanStats& st) {
+  UnionFind uf(m.vertices.size());
+  for (const Tri& f : m.triangles) {
+    uf.unite(f[0], f[1]);
+    uf.unite(f[1], f[2]);
+  }
+  std::vector<uint32_t> comp_of_vertex(m.vertices.size());
+  std::unordered_map<uint32_t, uint32_t> comp_id;
+  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+    const uint32_t r = uf.find(v);
+    auto it = comp_id.emplace(r, uint32_t(comp_id.size())).first;
+    comp_of_vertex[v] = it->second;
+  }
+  const size_t nc = comp_id.size();
+  std::vector<double> area(nc, 0.0);
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    area[comp_of_vertex[m.triangles[t][0]]] += 0.5 * m.face_cross(t).norm();
+
+  std::vector<char> drop(nc, 0);
+  for (size_t c = 0; c < nc; ++c)
+    if (area[c] < min_area) {
+      drop[c] = 1;
+      ++st.small_pieces;
+    }
+
+  if (isolation > 0) {
+    // A piece is isolated when no voxel within one voxel of its own holds
+    // another piece: floating fragments, the typical HoloLens hallucination.
+    const float inv = float(1.0 / isolation);
+    std::unordered_map<uint64_t, int64_t> owner;  // voxel -> piece, or -1 for several
+    owner.reserve(m.vertices.size() / 4);
+    for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+      const uint32_t c = comp_of_vertex[v];
+      if (drop[c]) continue;
+      auto [it, fresh] = owner.emplace(voxel_key(m.vertices[v], inv), c);
+      if (!fresh && it->second != int64_t(c)) it->second = -1;
+    }
+    std::vector<char> seen_other(nc, 0);
+    for (const auto& [key, c] : owner) {
+      if (c < 0 || area[size_t(c)] >= max_isolated_area || seen_other[size_t(c)]) continue;
+      for (int dx = -1; dx <= 1 && !seen_other[size_t(c)]; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            auto it = owner.find(voxel_neighbour(key, dx, dy, dz));
+            if (it != owner.end() && it->second != c) seen_other[size_t(c)] = 1;
+          }
+    }
+    for (const auto& [key, c] : owner)
+      if (c >= 0 && area[size_t(c)] < max_isolated_area && !seen_other[size_t(c)] &&
+          !drop[size_t(c)]) {
+        drop[size_t(c)] = 2;
+        ++st.isolated_pieces;
+      }
+  }
+
+  std::vector<char> keep(m.triangles.size(), 1);
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const char d = drop[comp_of_vertex[m.triangles[t][0]]];
+    if (d == 1) ++st.small_piece_triangles;
+    if (d == 2) ++st.isolated_piece_triangles;
+    keep[t] = d == 0;
+  }
+  m = filter_triangles(m, keep);
+}
+
+// PCL's statistical outlier removal on voxel centroids (not on every vertex:
+// HoloLens vertex density varies 10x, and the voxels bound the cost). A
+// triangle goes when all three of its vertices lie in outlier voxels.
+void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st) {
+  size_t nvox = 0;
+  const std::vector<uint32_t> vox = voxel_assignment(m.vertices, voxel, &nvox);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->resize(nvox);
+  std::vector<uint32_t> n(nvox, 0);
+  for (auto& p : *cloud) p.x = p.y = p.z = 0;
+  for (size_t v = 0; v < m.vertices.size(); ++v) {
+    auto& p = (*cloud)[vox[v]];
+    p.x += m.vertices[v].x();
+    p.y += m.vertices[v].y();
+    p.z += m.vertices[v].z();
+    ++n[vox[v]];
+  }
+  for (size_t i = 0; i < nvox; ++i) {
+    auto& p = (*cloud)[i];
+    p.x /= float(n[i]);
+    p.y /= float(n[i]);
+    p.z /= float(n[i]);
+  }
+  if (nvox <= size_t(k) + 1) return;
+  pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor(true);
+  sor.setInputCloud(cloud);
+  sor.setMeanK(k);
+  sor.setStddevMulThresh(std_mul);
+  pcl::Indices kept;
+  sor.filter(kept);
+  std::vector<char> outlier(nvox, 1);
+  for (int i : kept) outlier[size_t(i)] = 0;
+  std::vector<char> keep(m.triangles.size(), 1);
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const Tri& f = m.triangles[t];
+    if (outlier[vox[f[0]]] && outlier[vox[f[1]]] && outlier[vox[f[2]]]) {
+      keep[t] = 0;
+      ++st.outlier_triangles;
+    }
+  }
+  if (st.outlier_triangles) m = filter_triangles(m, keep);
+}
+
+void run_clean(PipelineData& d, const StageContext& ctx) {
+  d.clean = {};
+  CleanStats& st = d.clean;
+  if (d.scan.is_point_cloud()) {
+    d.mesh = {};
+    return;  // nothing to weld; the sample stage takes the points as they are
+  }
+  st.triangles_in = d.scan.mesh.triangle_count();
+  st.vertices_in = d.scan.mesh.vertex_count();
+  d.mesh = weld(d.scan.mesh, float(ctx.p("weld")), st);
+  st.vertices_out = d.mesh.vertex_count();
+  ctx.step(0.3);
+  remove_pieces(d.mesh, ctx.p("min_piece_area"), ctx.p("isolation"), ctx.p("max_isolated_area"),
+                st);
+  ctx.step(0.6);
+  if (ctx.p("sor_k") > 0 && !d.mesh.empty())
+    remove_outliers(d.mesh, ctx.params.get_int("clean.sor_k"), ctx.p("sor_std"),
+                    float(ctx.p("sor_voxel")), st);
+  st.triangles_out = d.mesh.triangle_count();
+  if (d.mesh.empty()) ctx.fail("nothing left after cleaning: every piece was removed");
+}
+
+}  // namespace
+
+StageDef clean_stage() {
+  return {"clean",
+          "Clean",
+          {
+              real_param("clean.weld", "Weld tolerance", "m", 0, 0.01, 0.0005, "vertices closer than this are merged (HoloLens duplicates chunk seams)"),
+              real_param("clean.min_piece_area", "Min piece area", "m2", 0, 5, 0.01, "connected pieces with less surface than this are removed"),
+              real_param("clean.isolation", "Isolation distance", "m", 0, 2, 0.2, "a small piece with nothing else within this distance is a hallucination (0: off)"),
+              real_param("clean.max_isolated_area", "Max isolated area", "m2", 0, 20, 1.0, "pieces larger than this are never removed as isolated"),
+              int_param("clean.sor_k", "Outlier neighbours", 0, 64, 8, "neighbours for the statistical outlier filter (0: off)"),
+              real_param("clean.sor_std", "Outlier std-dev factor", "", 0.5, 20, 4.0, "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),
+              real_param("clean.sor_voxel", "Outlier voxel", "m", 0.01, 0.5, 0.05, "voxel size the outlier filter works on"),
+          },
+          run_clean};
+}
+
+}  // namespace holo

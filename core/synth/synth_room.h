@@ -1,0 +1,70 @@
+// Synthetic HoloLens-like room scans with known ground truth, for tests,
+// benchmarks and the README's default run. Deterministic for a given seed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+
+namespace holo {
+
+struct SynthOptions {
+  std::string layout = "rect";  // rect | l-shape | angled | pillars
+  uint32_t seed = 1;
+  double triangle_size = 0.07;  // m, edge of the grid the surfaces are cut into
+  size_t target_triangles = 0;  // if > 0, triangle_size is chosen to get about this many
+  double noise = 0.003;         // m, Gaussian noise along each surface normal
+  double bias = 0.015;          // m, amplitude of each surface's low-frequency warp (1-2 cm)
+  double max_tilt_deg = 1.5;    // gravity tilt applied to the whole scan
+  double chunk_size = 2.0;      // m, side of the cubes the scan is cut into (one group each)
+  bool furniture = true;
+  bool holes = true;
+  bool hallucinations = true;
+};
+
+struct GtWall {
+  std::string id;
+  Plane plane;    // scan frame, normal into the room
+  Vec3d a, b;     // segment ends on the floor, scan frame
+  double length = 0;
+};
+
+struct GtObject {
+  std::string id;
+  std::string kind;      // pillar | furniture
+  std::string what;      // table, desk, cabinet, pillar
+  std::string decision;  // keep | discard
+  Vec3d centroid, bbox_min, bbox_max;  // scan frame, box axis-aligned in the scan frame
+};
+
+struct GroundTruth {
+  std::string layout;
+  uint32_t seed = 0;
+  Vec3d up;  // scan frame
+  Plane floor, ceiling;  // scan frame, normals into the room
+  std::vector<GtWall> walls;
+  std::vector<GtObject> objects;
+  std::vector<Vec3d> hallucinations;  // centres of floating fragments, scan frame
+  double floor_area = 0, ceiling_height = 0, volume = 0, wall_area = 0;
+  // Room frame (floor at y = 0, footprint in x/z) to scan frame: p_scan = R (p_room - head).
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Vec3d head = Vec3d::Zero();
+  std::vector<Eigen::Vector2d> footprint;  // room frame (x, z)
+};
+
+struct SynthRoom {
+  Mesh mesh;
+  GroundTruth truth;
+};
+
+SynthRoom synth_room(const SynthOptions& options);
+std::vector<std::string> synth_layouts();
+
+// Ground truth as JSON text (the room.gt.json written beside a synthetic scan).
+std::string ground_truth_json(const GroundTruth& gt);
+
+// Writes a mesh as OBJ in the Device Portal style (one `o` per group, `f a//a`).
+std::string mesh_to_obj(const Mesh& mesh);
+
+}  // namespace holo

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package holorecon needs, only what is missing.
+# Safe to run twice: packages already installed are skipped, and apt-get is
+# not called at all when nothing is missing.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config clang-format
+  libpcl-dev libvtk9-dev libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libglpk-dev libboost-dev
+  libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev
+  libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
