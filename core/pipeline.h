@@ -41,7 +41,7 @@ class Pipeline {
   // Cancelled leaves the earlier stages' outputs in place.
   void run_until(int last, const Progress& progress = nullptr,
                  const std::atomic<bool>* cancel = nullptr);
-  void run_all(const Progress& progress = nullptr) { run_until(int(stages().size()) - 1, progress); }
+  void run_all(const Progress& progress = nullptr);
 
   int valid_count() const { return valid_; }  // stages [0, valid_) are up to date
   bool done(int stage) const { return stage < valid_; }

@@ -1,1 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Real scans live beside the project in ../shared/data; tests that read them
+# skip cleanly when it is absent.
+get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+
+add_library(holorecon_testing STATIC testing/test_support.cpp)
+target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(holorecon_testing PUBLIC holorecon_core GTest::gtest)
+target_compile_definitions(holorecon_testing PUBLIC
+  HOLORECON_SHARED_DIR="${HOLORECON_SHARED_DIR}"
+  HOLORECON_BINARY="$<TARGET_FILE:holorecon>")
+target_compile_options(holorecon_testing PRIVATE ${HOLORECON_WARNINGS})
+
+function(holorecon_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE holorecon_testing GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_options(${name} PRIVATE ${HOLORECON_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+holorecon_test(test_import)
+holorecon_test(test_params)
+holorecon_test(test_pipeline)
+holorecon_test(test_synth)
+holorecon_test(test_stages)
+holorecon_test(test_real_scans)
+holorecon_test(test_cli)
+add_dependencies(test_cli holorecon)
+
+add_subdirectory(bench)

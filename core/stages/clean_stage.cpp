@@ -113,31 +113,62 @@ void remove_pieces(Mesh& m, double min_area, double isolation, double max_isolat
     }
 
   if (isolation > 0) {
-    // A piece is isolated when no voxel within one voxel of its own holds
-    // another piece: floating fragments, the typical HoloLens hallucination.
+    // Hallucinations float: a small piece is kept only if it is connected to
+    // a large piece through a chain of pieces that come within `isolation` of
+    // each other (a table leg touches the floor, clutter touches the table).
+    // Floating fragments, alone or in clusters, are not.
     const float inv = float(1.0 / isolation);
-    std::unordered_map<uint64_t, int64_t> owner;  // voxel -> piece, or -1 for several
-    owner.reserve(m.vertices.size() / 4);
+    std::unordered_map<uint64_t, std::vector<uint32_t>> pieces_in;  // voxel -> pieces
+    pieces_in.reserve(m.vertices.size() / 8);
     for (uint32_t v = 0; v < m.vertices.size(); ++v) {
       const uint32_t c = comp_of_vertex[v];
       if (drop[c]) continue;
-      auto [it, fresh] = owner.emplace(voxel_key(m.vertices[v], inv), c);
-      if (!fresh && it->second != int64_t(c)) it->second = -1;
+      auto& list = pieces_in[voxel_key(m.vertices[v], inv)];
+      if (std::find(list.begin(), list.end(), c) == list.end()) list.push_back(c);
     }
-    std::vector<char> seen_other(nc, 0);
-    for (const auto& [key, c] : owner) {
-      if (c < 0 || area[size_t(c)] >= max_isolated_area || seen_other[size_t(c)]) continue;
-      for (int dx = -1; dx <= 1 && !seen_other[size_t(c)]; ++dx)
+    std::vector<std::vector<uint32_t>> near(nc);
+    for (const auto& [key, list] : pieces_in) {
+      bool small = false;
+      for (uint32_t c : list) small |= area[c] < max_isolated_area;
+      if (!small) continue;
+      for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz) {
-            auto it = owner.find(voxel_neighbour(key, dx, dy, dz));
-            if (it != owner.end() && it->second != c) seen_other[size_t(c)] = 1;
+            auto it = pieces_in.find(voxel_neighbour(key, dx, dy, dz));
+            if (it == pieces_in.end()) continue;
+            for (uint32_t a : list)
+              for (uint32_t b : it->second)
+                if (a != b && area[a] < max_isolated_area) near[a].push_back(b);
           }
     }
-    for (const auto& [key, c] : owner)
-      if (c >= 0 && area[size_t(c)] < max_isolated_area && !seen_other[size_t(c)] &&
-          !drop[size_t(c)]) {
-        drop[size_t(c)] = 2;
+    std::vector<char> anchored(nc, 0);
+    std::vector<uint32_t> queue;
+    for (uint32_t c = 0; c < nc; ++c)
+      if (!drop[c] && area[c] >= max_isolated_area) {
+        anchored[c] = 1;
+        queue.push_back(c);
+      }
+    if (queue.empty() && nc > 0) {  // a scan of small pieces only: trust the largest
+      const uint32_t big = uint32_t(std::max_element(area.begin(), area.end()) - area.begin());
+      anchored[big] = 1;
+      queue.push_back(big);
+    }
+    // near[] holds small -> any edges; walk them backwards from the anchors.
+    std::vector<std::vector<uint32_t>> reached_by(nc);
+    for (uint32_t a = 0; a < nc; ++a)
+      for (uint32_t b : near[a]) reached_by[b].push_back(a);
+    while (!queue.empty()) {
+      const uint32_t c = queue.back();
+      queue.pop_back();
+      for (uint32_t s : reached_by[c])
+        if (!anchored[s]) {
+          anchored[s] = 1;
+          queue.push_back(s);
+        }
+    }
+    for (uint32_t c = 0; c < nc; ++c)
+      if (!drop[c] && !anchored[c]) {
+        drop[c] = 2;
         ++st.isolated_pieces;
       }
   }
@@ -225,7 +256,7 @@ StageDef clean_stage() {
           {
               real_param("clean.weld", "Weld tolerance", "m", 0, 0.01, 0.0005, "vertices closer than this are merged (HoloLens duplicates chunk seams)"),
               real_param("clean.min_piece_area", "Min piece area", "m2", 0, 5, 0.01, "connected pieces with less surface than this are removed"),
-              real_param("clean.isolation", "Isolation distance", "m", 0, 2, 0.2, "a small piece with nothing else within this distance is a hallucination (0: off)"),
+              real_param("clean.isolation", "Isolation distance", "m", 0, 2, 0.2, "a small piece not within this of a chain of pieces reaching a large one is a hallucination (0: off)"),
               real_param("clean.max_isolated_area", "Max isolated area", "m2", 0, 20, 1.0, "pieces larger than this are never removed as isolated"),
               int_param("clean.sor_k", "Outlier neighbours", 0, 64, 8, "neighbours for the statistical outlier filter (0: off)"),
               real_param("clean.sor_std", "Outlier std-dev factor", "", 0.5, 20, 4.0, "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),

@@ -12,10 +12,13 @@ namespace holo {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Pwn = std::pair<Kernel::Point_3, Kernel::Vector_3>;
+// Efficient RANSAC reorders its input range while it builds its octree, so
+// every point carries its index into our cloud.
+using Pwn = std::tuple<Kernel::Point_3, Kernel::Vector_3, uint32_t>;
 using PwnVector = std::vector<Pwn>;
 using Traits = CGAL::Shape_detection::Efficient_RANSAC_traits<
-    Kernel, PwnVector, CGAL::First_of_pair_property_map<Pwn>, CGAL::Second_of_pair_property_map<Pwn>>;
+    Kernel, PwnVector, CGAL::Nth_of_tuple_property_map<0, Pwn>,
+    CGAL::Nth_of_tuple_property_map<1, Pwn>>;
 using EfficientRansac = CGAL::Shape_detection::Efficient_RANSAC<Traits>;
 using CgalPlane = CGAL::Shape_detection::Plane<Traits>;
 
@@ -30,7 +33,7 @@ InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t
   for (uint32_t i : candidates) {
     const Vec3& q = cloud.positions[i];
     const Vec3& n = cloud.normals[i];
-    pts.emplace_back(Kernel::Point_3(q.x(), q.y(), q.z()), Kernel::Vector_3(n.x(), n.y(), n.z()));
+    pts.emplace_back(Kernel::Point_3(q.x(), q.y(), q.z()), Kernel::Vector_3(n.x(), n.y(), n.z()), i);
   }
   EfficientRansac ransac;
   ransac.set_input(pts);
@@ -50,7 +53,7 @@ InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t
     const double len = std::sqrt(n.squared_length());
     if (len == 0 || std::abs(n.y()) / len > max_vertical) continue;  // not a wall
     std::vector<uint32_t> set;
-    for (std::size_t k : shape->indices_of_assigned_points()) set.push_back(candidates[k]);
+    for (std::size_t k : shape->indices_of_assigned_points()) set.push_back(std::get<2>(pts[k]));
     if (set.size() >= p.min_points) out.push_back(std::move(set));
     if (int(out.size()) >= p.max_planes) break;
   }

@@ -154,11 +154,16 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
   wp.iterations = ctx.params.get_int("walls.iterations");
   wp.max_planes = ctx.params.get_int("walls.max_planes");
   wp.min_points = size_t(ctx.p("min_points"));
-  wp.cluster_epsilon = ctx.p("piece_gap");
+  wp.cluster_epsilon = ctx.p("cgal_cluster");
   wp.probability = ctx.p("cgal_probability");
-  const InlierSets sets = ctx.params.get_choice("walls.method") == "cgal"
-                              ? detect_walls_cgal(d.down, cand, wp)
-                              : detect_walls_pcl(d.down, cand, wp);
+  const bool cgal = ctx.params.get_choice("walls.method") == "cgal";
+  if (cgal) {
+    // Efficient RANSAC scores candidates on samples: it needs tighter normal
+    // agreement and denser shapes than the axis-constrained PCL loop.
+    wp.cos_normal = std::cos(ctx.p("cgal_normal_angle") * kDeg);
+    wp.min_points = size_t(ctx.p("cgal_min_points"));
+  }
+  const InlierSets sets = cgal ? detect_walls_cgal(d.down, cand, wp) : detect_walls_pcl(d.down, cand, wp);
   ctx.step(0.7);
 
   std::vector<Piece> pieces;
@@ -262,6 +267,12 @@ StageDef walls_stage() {
               int_param("walls.max_planes", "Max planes", 1, 200, 40, "candidate planes before validation"),
               int_param("walls.min_points", "Min points", 5, 100000, 40, "smaller candidate planes end the search"),
               real_param("walls.cgal_probability", "CGAL miss probability", "", 0.001, 0.5, 0.05, "chance that Efficient RANSAC misses the largest plane (cgal)"),
+              real_param("walls.cgal_normal_angle", "CGAL normal cone", "deg", 1, 60, 15,
+                         "an inlier's normal must be within this of the plane's (cgal)"),
+              real_param("walls.cgal_cluster", "CGAL cluster distance", "m", 0.02, 2, 0.12,
+                         "points of one shape must connect within this (cgal)"),
+              int_param("walls.cgal_min_points", "CGAL min points", 10, 100000, 150,
+                        "smallest shape Efficient RANSAC reports (cgal)"),
               real_param("walls.piece_gap", "Piece gap", "m", 0.05, 3, 0.3, "inliers farther apart than this along a plane are separate pieces"),
               real_param("walls.merge_angle", "Merge angle", "deg", 0.5, 30, 5, "pieces closer in angle than this may be merged"),
               real_param("walls.merge_distance", "Merge distance", "m", 0.005, 1, 0.08, "pieces closer in offset than this may be merged"),

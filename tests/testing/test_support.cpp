@@ -1,0 +1,61 @@
+#include "test_support.h"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "stages/stage.h"
+
+namespace holo::testing {
+
+TempDir::TempDir() {
+  std::random_device rd;
+  dir_ = std::filesystem::temp_directory_path() /
+         ("holorecon-test-" + std::to_string(rd()) + std::to_string(rd()));
+  std::filesystem::create_directories(dir_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& bytes) const {
+  const std::string p = path(name);
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p;
+}
+
+std::string shared_data(const std::string& rel) {
+  const std::filesystem::path p = std::filesystem::path(HOLORECON_SHARED_DIR) / "data" / rel;
+  return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+double angle_deg(const Vec3d& a, const Vec3d& b) {
+  const double c = std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0);
+  return std::acos(c) * 180.0 / 3.14159265358979323846;
+}
+
+RunResult run_synthetic(const SynthOptions& o,
+                        const std::vector<std::pair<std::string, std::string>>& sets) {
+  RunResult r;
+  r.room = synth_room(o);
+  r.pipeline = std::make_unique<Pipeline>();
+  for (const auto& [id, v] : sets) r.pipeline->set_param(id, v);
+  Scan scan;
+  scan.path = "synthetic";
+  scan.format = "obj";
+  scan.mesh = r.room.mesh;
+  r.pipeline->set_scan(std::move(scan));
+  r.pipeline->run_all();
+  return r;
+}
+
+PlaneError plane_error(const Plane& found, const Plane& truth, const Vec3d& at) {
+  PlaneError e;
+  e.angle_deg = angle_deg(found.normal, truth.normal);
+  e.distance_m = std::abs(found.signed_distance(at));
+  return e;
+}
+
+}  // namespace holo::testing

@@ -1,0 +1,47 @@
+// Shared helpers for the test suites: temporary folders, synthetic rooms run
+// through the pipeline, and comparisons with ground truth.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "geometry.h"
+#include "pipeline.h"
+#include "synth/synth_room.h"
+
+namespace holo::testing {
+
+// A fresh folder under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& bytes) const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// ../shared/data/<rel> or "" when the shared folder is absent.
+std::string shared_data(const std::string& rel);
+
+// Angle between two directions, degrees.
+double angle_deg(const Vec3d& a, const Vec3d& b);
+
+// Runs the whole pipeline on a generated room held in memory.
+struct RunResult {
+  SynthRoom room;
+  std::unique_ptr<Pipeline> pipeline;
+};
+RunResult run_synthetic(const SynthOptions& o, const std::vector<std::pair<std::string, std::string>>& sets = {});
+
+// A detected plane (scan frame) compared with a true one at a point on the true plane.
+struct PlaneError {
+  double angle_deg = 0, distance_m = 0;
+};
+PlaneError plane_error(const Plane& found, const Plane& truth, const Vec3d& at);
+
+}  // namespace holo::testing
