@@ -65,10 +65,17 @@ struct PipelineData {
   Outline outline;  // outline
 
   std::optional<Segment> floor, ceiling;  // floor (and ceiling)
-  std::vector<Segment> horizontal_rejected;
+  std::vector<Segment> horizontal;  // every horizontal plane found, lowest first (inliers dropped)
 
   std::vector<Segment> walls;  // walls, ordered around the room
   size_t wall_candidates = 0, wall_rejected = 0;
+  // Merged vertical pieces that failed validation, with the reason: what a
+  // technician looks at when a wall is missing.
+  struct Rejected {
+    Segment piece;
+    std::string reason;
+  };
+  std::vector<Rejected> rejected_walls;
 
   // Plane or direction from the aligned frame back to the scan frame.
   Plane to_scan(const Plane& aligned_plane) const;

@@ -24,7 +24,7 @@ json segment(const PipelineData& d, const Segment& s, bool excluded) {
             {"plane", plane(d.to_scan(s.plane))},
             {"inliers", s.inliers.size()},
             {"area_seen_m2", s.area}};
-  if (s.kind == "wall") {
+  if (s.kind == "wall" || s.kind == "rejected") {
     j["length_m"] = s.length;
     j["height_m"] = s.height;
     // Seen extent along the floor, as scan-frame points at floor level.
@@ -85,6 +85,9 @@ std::string report_json(const Pipeline& p) {
   if (p.done(6)) {
     j["floor"] = d.floor ? segment(d, *d.floor, ex.count("floor") > 0) : json(nullptr);
     j["ceiling"] = d.ceiling ? segment(d, *d.ceiling, ex.count("ceiling") > 0) : json(nullptr);
+    j["horizontal_planes"] = json::array();
+    for (const auto& h : d.horizontal)
+      j["horizontal_planes"].push_back({{"height_m", -h.plane.d / h.plane.normal.y()}, {"area_seen_m2", h.area}});
     if (d.floor && d.ceiling)
       j["ceiling_height_m"] = -d.ceiling->plane.d / d.ceiling->plane.normal.y() +
                               d.floor->plane.d / d.floor->plane.normal.y();
@@ -94,6 +97,13 @@ std::string report_json(const Pipeline& p) {
     for (const auto& w : d.walls) j["walls"].push_back(segment(d, w, ex.count(w.id) > 0));
     j["wall_candidates"] = d.wall_candidates;
     j["wall_rejected"] = d.wall_rejected;
+    j["rejected_walls"] = json::array();
+    for (const auto& r : d.rejected_walls) {
+      json w = segment(d, r.piece, false);
+      w.erase("id");
+      w["reason"] = r.reason;
+      j["rejected_walls"].push_back(w);
+    }
   }
   j["excluded"] = json(std::vector<std::string>(ex.begin(), ex.end()));
   j["stages_done"] = json::array();

@@ -22,7 +22,7 @@ struct Candidate {
 void run_floor(PipelineData& d, const StageContext& ctx) {
   d.floor.reset();
   d.ceiling.reset();
-  d.horizontal_rejected.clear();
+  d.horizontal.clear();
   std::fill(d.down.labels.begin(), d.down.labels.end(), PointCloud::kUnlabelled);
   const double cos_n = std::cos(ctx.p("normal_angle") * kDeg);
   const double cos_in = std::cos(ctx.p("inlier_normal_angle") * kDeg);
@@ -79,10 +79,31 @@ void run_floor(PipelineData& d, const StageContext& ctx) {
                                   std::to_string(min_area) + " m2 (floor.min_area)");
     return;
   }
-  const size_t fi = 0;
+  for (const Candidate& c : found) {
+    Segment s;
+    s.id = "horizontal";
+    s.kind = "horizontal";
+    s.plane = c.plane;
+    s.area = c.area;
+    d.horizontal.push_back(s);
+  }
+  // The floor is the lowest plane that is large next to the largest one:
+  // HoloLens scans often hold smaller false levels below the floor.
+  double largest = 0;
+  for (const Candidate& c : found) largest = std::max(largest, c.area);
+  size_t fi = 0;
+  while (found[fi].area < ctx.p("min_share") * largest) ++fi;
   d.floor = make(found[fi], "floor", true);
+  // The ceiling: the highest plane far enough above the floor that is large
+  // next to the largest such plane (a warped ceiling also yields small
+  // parallel slivers a few cm off).
+  double largest_top = 0;
+  for (size_t i = fi + 1; i < found.size(); ++i)
+    if (found[i].height - found[fi].height >= ctx.p("min_height"))
+      largest_top = std::max(largest_top, found[i].area);
   for (size_t i = found.size(); i-- > fi + 1;)
-    if (found[i].height - found[fi].height >= ctx.p("min_height")) {
+    if (found[i].height - found[fi].height >= ctx.p("min_height") &&
+        found[i].area >= ctx.p("min_share") * largest_top) {
       d.ceiling = make(found[i], "ceiling", false);
       break;
     }
@@ -107,6 +128,8 @@ StageDef floor_stage() {
               int_param("floor.iterations", "RANSAC iterations", 10, 20000, 500, "iterations per plane"),
               int_param("floor.max_planes", "Max planes", 1, 50, 8, "horizontal planes tried before choosing floor and ceiling"),
               real_param("floor.min_area", "Min area", "m2", 0.05, 100, 1.0, "smaller horizontal planes are furniture tops, not floor or ceiling"),
+              real_param("floor.min_share", "Min floor share", "ratio", 0, 1, 0.3,
+                         "floor (ceiling): the lowest (highest) plane with this share of the largest one's area"),
               real_param("floor.min_height", "Min room height", "m", 0.5, 10, 1.8, "the ceiling must be at least this far above the floor"),
           },
           run_floor};

@@ -129,6 +129,7 @@ bool inside(const std::vector<Eigen::Vector2f>& poly, const V2& q) {
 void run_walls(PipelineData& d, const StageContext& ctx) {
   d.walls.clear();
   d.wall_candidates = d.wall_rejected = 0;
+  d.rejected_walls.clear();
   for (auto& l : d.down.labels)
     if (l >= 2) l = PointCloud::kUnlabelled;
   const double sin_n = std::sin(ctx.p("normal_angle") * kDeg);
@@ -144,7 +145,8 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
 
   std::vector<uint32_t> cand;
   for (uint32_t i = 0; i < d.down.size(); ++i)
-    if (d.down.labels[i] == PointCloud::kUnlabelled && std::abs(d.down.normals[i].y()) <= sin_n)
+    if (d.down.labels[i] == PointCloud::kUnlabelled && std::abs(d.down.normals[i].y()) <= sin_n &&
+        d.down.positions[i].y() > floor_y - 0.1 && d.down.positions[i].y() < ceil_y + 0.1)
       cand.push_back(i);
 
   WallDetectionParams wp;
@@ -204,6 +206,8 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
     for (const Vec3& q : d.down.positions) c += V2(q.x(), q.z());
     return V2(c / double(d.down.size()));
   }();
+  const double cos_in = std::cos(ctx.p("inlier_normal_angle") * kDeg);
+  const double behind_min = ctx.p("behind_min"), behind_max = ctx.p("behind_max");
   std::vector<std::pair<double, Segment>> walls;
   for (auto& [key, m] : merged) {
     m.plane = vertical_plane(d.down.positions, m.inliers);
@@ -212,10 +216,7 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
     for (uint32_t i : m.inliers) wy.push_back(d.down.positions[i].y());
     const double y0 = percentile(wy, 0.02), y1 = percentile(wy, 0.98);
     const double len = m.t1 - m.t0;
-    if (y1 - y0 < min_h || len < min_len) {
-      ++d.wall_rejected;
-      continue;
-    }
+
     // Into the room: the side of the wall that lies inside the footprint.
     const V2 mid = (m.a + m.b) / 2, n2(m.plane.normal.x(), m.plane.normal.z());
     bool flip = false;
@@ -230,9 +231,37 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
       m.plane.normal = -m.plane.normal;
       m.plane.d = -m.plane.d;
       std::swap(m.a, m.b);
+      std::swap(m.t0, m.t1);
+      m.t0 = -m.t0;
+      m.t1 = -m.t1;
     }
+
+    // A parallel surface a little behind it means it stands in front of a
+    // wall: a cabinet or wardrobe front, not the room's boundary.
+    size_t behind = 0;
+    if (behind_max > behind_min) {
+      const V2 dir = along(m.plane);
+      for (uint32_t i : cand) {
+        const Vec3& q = d.down.positions[i];
+        const double sd = m.plane.signed_distance(q.cast<double>());
+        // Up to the ceiling: behind a wardrobe only the wall above it is seen.
+        if (sd > -behind_min || sd < -behind_max || q.y() < y0 || q.y() > ceil_y) continue;
+        const double t = dir.dot(V2(q.x(), q.z()));
+        if (t < m.t0 || t > m.t1) continue;
+        if (std::abs(d.down.normals[i].cast<double>().dot(m.plane.normal)) >= cos_in) ++behind;
+      }
+    }
+    std::string reason;
+    if (y1 - y0 < min_h)
+      reason = "spans " + std::to_string(y1 - y0) + " m of the " + std::to_string(room_h) +
+               " m room height (walls.min_height)";
+    else if (len < min_len)
+      reason = "length " + std::to_string(len) + " m (walls.min_length)";
+    else if (double(behind) > ctx.p("behind_share") * double(m.inliers.size()))
+      reason = "a parallel surface lies behind it: furniture in front of a wall (walls.behind_*)";
+
     Segment s;
-    s.kind = "wall";
+    s.kind = reason.empty() ? "wall" : "rejected";
     s.plane = m.plane;
     s.inliers = std::move(m.inliers);
     s.length = len;
@@ -240,6 +269,11 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
     s.area = double(s.inliers.size()) * d.voxel * d.voxel;
     s.start = m.a;
     s.end = m.b;
+    if (!reason.empty()) {
+      ++d.wall_rejected;
+      d.rejected_walls.push_back({std::move(s), reason});
+      continue;
+    }
     walls.emplace_back(std::atan2(mid.y() - centre.y(), mid.x() - centre.x()), std::move(s));
   }
   // Ids by azimuth around the room centre: the same input gives the same ids.
@@ -277,7 +311,13 @@ StageDef walls_stage() {
               real_param("walls.merge_angle", "Merge angle", "deg", 0.5, 30, 5, "pieces closer in angle than this may be merged"),
               real_param("walls.merge_distance", "Merge distance", "m", 0.005, 1, 0.08, "pieces closer in offset than this may be merged"),
               real_param("walls.merge_gap", "Merge gap", "m", 0, 10, 1.5, "pieces on one plane with a gap below this (a door) are one wall"),
-              real_param("walls.min_height", "Min height", "ratio", 0.1, 1, 0.8, "a wall spans at least this share of the floor-to-ceiling height"),
+              real_param("walls.behind_min", "Behind from", "m", 0, 2, 0.3,
+                         "furniture test: look for a parallel surface from this far behind..."),
+              real_param("walls.behind_max", "Behind to", "m", 0, 3, 1.0,
+                         "...to this far behind a candidate (equal to behind_min: test off)"),
+              real_param("walls.behind_share", "Behind share", "ratio", 0, 5, 0.15,
+                         "a candidate with more points than this share behind it is furniture"),
+              real_param("walls.min_height", "Min height", "ratio", 0.1, 1, 0.6, "a wall spans at least this share of the floor-to-ceiling height"),
               real_param("walls.min_length", "Min length", "m", 0.1, 20, 0.6, "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
           },
           run_walls};

@@ -236,7 +236,7 @@ class LayoutBuilder {
       box.half = {w / 2, depth / 2};
       box.yaw = std::atan2(u.y(), u.x());
       box.y0 = 0;
-      box.y1 = U(0.9, 1.8);
+      box.y1 = U(0.9, 2.1);  // up to wardrobe height: only the behind test tells it from a wall
       if (!free_spot(box, 0.0, 0.4)) continue;
       // Its back (face -v or +v, whichever faces the wall) was never seen.
       const int back = n.dot(box.axis_v()) > 0 ? 5 : 4;
@@ -309,10 +309,11 @@ class SurfaceEmitter {
     const int nu = std::max(1, int(std::ceil(lu / step_)));
     const int nv = std::max(1, int(std::ceil(lv / step_)));
     const double du = lu / nu, dv = lv / nv;
-    // Warp ("bias"): a low-frequency offset along the normal, 1-2 cm (scaled by
-    // opt_.bias), with a constant part of at most 40 % of it.
+    // Bias: a low-frequency warp along the normal of 1-2 cm amplitude (scaled
+    // by opt_.bias), so the surface is locally that far off, with a constant
+    // part of at most a quarter of it (which no fit can undo).
     const double amp = opt_.bias * U(0.67, 1.33);
-    const double c0 = amp * U(-0.4, 0.4);
+    const double c0 = amp * U(-0.25, 0.25);
     const double lambda = U(1.5, 3.0), theta = U(0, 2 * kPi), phase = U(0, 2 * kPi);
     std::normal_distribution<double> gauss(0.0, opt_.noise);
     const uint32_t base = uint32_t(verts_.size());
@@ -418,7 +419,14 @@ void emit_room(const Layout& L, const SynthOptions& opt, double step, SurfaceEmi
     if (!inside_polygon(fp, (a + b) / 2 + n2 * 0.01)) n2 = -n2;
     const auto& holes = e < L.wall_holes.size() ? L.wall_holes[e] : std::vector<Circle>{};
     em.rect(Vec3d(a.x(), 0, a.y()), Vec3d(u2.x(), 0, u2.y()), up, len, H, Vec3d(n2.x(), 0, n2.y()),
-            [&](const Vec3d&, double u, double v) { return !in_holes(holes, V2(u, v)); });
+            [&](const Vec3d& c, double u, double v) {
+              // The wall behind a cabinet was never seen (only above it).
+              for (const auto& it : L.items)
+                if (it.what == "cabinet" && c.y() < it.bounds.y1 &&
+                    it.bounds.contains(V2(c.x(), c.z()), 0.05))
+                  return false;
+              return !in_holes(holes, V2(u, v));
+            });
   }
   for (const auto& it : L.items)
     for (size_t k = 0; k < it.boxes.size(); ++k) em.box(it.boxes[k], it.hidden_face[k]);
