@@ -26,6 +26,7 @@ holorecon_test(test_pipeline)
 holorecon_test(test_synth)
 holorecon_test(test_stages)
 holorecon_test(test_real_scans)
+holorecon_test(test_io)
 holorecon_test(test_cli)
 add_dependencies(test_cli holorecon)
 

@@ -1,2 +1,90 @@
+// Parameter declarations, validation and the params file.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include "error.h"
+#include "params.h"
+#include "pipeline.h"
+#include "report.h"
+#include "stages/stage.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+TEST(Params, EveryStageDeclaresCompleteParameters) {
+  for (const auto& st : Pipeline::stages())
+    for (const auto& p : st.params) {
+      EXPECT_EQ(p.stage(), st.id) << p.id;
+      EXPECT_FALSE(p.label.empty()) << p.id;
+      EXPECT_FALSE(p.help.empty()) << p.id;
+      EXPECT_LE(p.min, p.def) << p.id;
+      EXPECT_LE(p.def, p.max) << p.id;
+    }
+  EXPECT_GT(Pipeline::all_params().size(), 30u);
+}
+
+TEST(Params, RangesChoicesAndIntegersAreEnforced) {
+  ParamSet ps(Pipeline::all_params());
+  EXPECT_DOUBLE_EQ(ps.get("walls.distance"), 0.03);
+  ps.set("walls.distance", 0.05);
+  EXPECT_DOUBLE_EQ(ps.get("walls.distance"), 0.05);
+  EXPECT_THROW(ps.set("walls.distance", 5.0), Error);
+  EXPECT_THROW(ps.set("walls.distance", std::nan("")), Error);
+  EXPECT_THROW(ps.set("walls.iterations", 10.5), Error);
+  EXPECT_THROW(ps.get("walls.nonsense"), Error);
+  ps.set_from_string("walls.method", "cgal");
+  EXPECT_EQ(ps.get_choice("walls.method"), "cgal");
+  EXPECT_THROW(ps.set_from_string("walls.method", "magic"), Error);
+  EXPECT_THROW(ps.set_from_string("walls.distance", "3cm"), Error);
+  ps.reset("walls.distance");
+  EXPECT_DOUBLE_EQ(ps.get("walls.distance"), 0.03);
+  EXPECT_EQ(ps.changed().size(), 1u);  // walls.method
+  try {
+    ps.set("floor.distance", 9);
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("floor.distance"), std::string::npos);
+  }
+}
+
+TEST(ParamsFile, LoadsParamsAndExclusionsAndRoundTrips) {
+  TempDir t;
+  Pipeline p;
+  load_params_file(t.write("p.json", R"({"params": {"walls.distance": 0.04, "walls.method": "cgal"},
+                                         "exclude": ["wall-2"], "floor.min_area": 2.5,
+                                         "camera": {"ignored": true}})"),
+                   p);
+  EXPECT_DOUBLE_EQ(p.params().get("walls.distance"), 0.04);
+  EXPECT_EQ(p.params().get_choice("walls.method"), "cgal");
+  EXPECT_DOUBLE_EQ(p.params().get("floor.min_area"), 2.5);
+  EXPECT_EQ(p.excluded(), (std::set<std::string>{"wall-2"}));
+  Pipeline q;
+  load_params_file(t.write("q.json", params_json(p)), q);
+  EXPECT_EQ(q.params().changed(), p.params().changed());
+  EXPECT_EQ(q.excluded(), p.excluded());
+}
+
+TEST(ParamsFile, BadFilesNameTheFileAndEntry) {
+  TempDir t;
+  Pipeline p;
+  auto expect = [&](const std::string& name, const std::string& text, const std::string& part) {
+    const std::string path = t.write(name, text);
+    try {
+      load_params_file(path, p);
+      FAIL() << name;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      EXPECT_NE(m.find(part), std::string::npos) << m;
+    }
+  };
+  expect("broken.json", "{\"params\": {", "not valid JSON");
+  expect("range.json", R"({"params": {"walls.distance": 99}})", "walls.distance");
+  expect("unknown.json", R"({"params": {"walls.bogus": 1}})", "walls.bogus");
+  expect("type.json", R"({"params": {"walls.distance": [1]}})", "expected a number");
+  expect("exclude.json", R"({"exclude": "wall-1"})", "exclude");
+  expect("array.json", "[1, 2]", "JSON object");
+  EXPECT_THROW(load_params_file(t.path("missing.json"), p), InputError);
+}
+
+}  // namespace
+}  // namespace holo::testing

@@ -1,2 +1,166 @@
+// The stage framework: kept outputs, invalidation, progress, cancellation,
+// timings, stable segment ids and exclusions.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include <atomic>
+
+#include "error.h"
+#include "report.h"
+#include "stages/stage.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+Scan synthetic_scan(uint32_t seed = 1, const std::string& layout = "rect") {
+  SynthOptions o;
+  o.seed = seed;
+  o.layout = layout;
+  Scan s;
+  s.format = "obj";
+  s.mesh = synth_room(o).mesh;
+  return s;
+}
+
+TEST(Pipeline, StagesAreInTheDesignedOrder) {
+  std::vector<std::string> ids;
+  for (const auto& s : Pipeline::stages()) ids.push_back(s.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"import", "clean", "sample", "align", "downsample",
+                                           "outline", "floor", "walls"}));
+  EXPECT_THROW(Pipeline::stage_index("shell-of-the-future"), Error);
+}
+
+TEST(Pipeline, ParameterChangeRecomputesThatStageAndLaterOnly) {
+  Pipeline p;
+  p.set_scan(synthetic_scan());
+  p.run_all();
+  const int n = int(Pipeline::stages().size());
+  EXPECT_EQ(p.valid_count(), n);
+  const size_t samples = p.data().samples.size();
+  const void* mesh_before = p.data().mesh.vertices.data();
+
+  p.set_param("walls.distance", 0.035);
+  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("walls"));
+  p.set_param("walls.distance", 0.035);  // same value: nothing more to redo
+  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("walls"));
+  p.run_all();
+  EXPECT_EQ(p.valid_count(), n);
+  EXPECT_EQ(p.data().mesh.vertices.data(), mesh_before);  // clean's output untouched
+  EXPECT_EQ(p.data().samples.size(), samples);
+
+  p.set_param("downsample.voxel", 0.05);
+  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("downsample"));
+  p.set_param("clean.weld", 0.001);
+  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("clean"));
+  p.run_until(Pipeline::stage_index("sample"));
+  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("sample") + 1);
+}
+
+TEST(Pipeline, ProgressTimingsAndCancellation) {
+  Pipeline p;
+  p.set_scan(synthetic_scan());
+  std::vector<int> seen;
+  p.run_until(Pipeline::stage_index("downsample"), [&](int stage, double f) {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+    if (seen.empty() || seen.back() != stage) seen.push_back(stage);
+  });
+  EXPECT_EQ(seen, (std::vector<int>{0, 1, 2, 3, 4}));
+  for (int i = 1; i <= 4; ++i) EXPECT_GT(p.time_ms(i), 0.0);
+
+  std::atomic<bool> cancel{false};
+  int calls = 0;
+  EXPECT_THROW(p.run_until(
+                   Pipeline::stage_index("walls"),
+                   [&](int, double) {
+                     if (++calls == 3) cancel = true;
+                   },
+                   &cancel),
+               Cancelled);
+  // What was done before the cancel is kept, and the run can be resumed.
+  EXPECT_GE(p.valid_count(), Pipeline::stage_index("downsample") + 1);
+  EXPECT_LT(p.valid_count(), int(Pipeline::stages().size()));
+  cancel = false;
+  p.run_all();
+  EXPECT_TRUE(p.data().floor.has_value());
+}
+
+TEST(Pipeline, SegmentIdsAreStableAcrossIdenticalRuns) {
+  auto ids = [](Pipeline& p) {
+    std::vector<std::string> out;
+    for (const auto& w : p.data().walls) out.push_back(w.id + ":" + std::to_string(w.inliers.size()));
+    return out;
+  };
+  Pipeline a, b;
+  a.set_scan(synthetic_scan(2, "l-shape"));
+  b.set_scan(synthetic_scan(2, "l-shape"));
+  a.run_all();
+  b.run_all();
+  EXPECT_EQ(ids(a), ids(b));
+  EXPECT_EQ(report_json(a).substr(0, 2000), report_json(b).substr(0, 2000));
+  // Re-running after an unrelated change gives the same walls.
+  a.set_param("walls.max_planes", 41);
+  a.run_all();
+  EXPECT_EQ(ids(a), ids(b));
+}
+
+TEST(Pipeline, ExcludedSegmentsAreMarked) {
+  Pipeline p;
+  p.set_scan(synthetic_scan());
+  p.set_excluded({"wall-2", "ceiling"});
+  p.run_all();
+  const std::string r = report_json(p);
+  // The excluded wall keeps its id and is marked; the others are not.
+  const size_t w2 = r.find("\"id\": \"wall-2\"");
+  ASSERT_NE(w2, std::string::npos);
+  const size_t obj_start = r.rfind('{', w2);
+  const size_t obj_end = r.find('}', w2);
+  EXPECT_NE(r.substr(obj_start, obj_end - obj_start).find("\"excluded\": true"), std::string::npos);
+  EXPECT_EQ(p.excluded().count("wall-1"), 0u);
+}
+
+TEST(Pipeline, EmptyOrTinyScansFailInANamedStage) {
+  Pipeline p;
+  Scan s;
+  s.format = "obj";
+  s.mesh.vertices = {{0, 0, 0}, {0.01f, 0, 0}, {0, 0, 0.01f}};
+  s.mesh.triangles = {{0, 1, 2}};
+  s.mesh.triangle_group = {0};
+  s.mesh.group_names = {"g"};
+  p.set_scan(s);
+  try {
+    p.run_all();
+    FAIL() << "a 1 cm triangle gave a room";
+  } catch (const StageError& e) {
+    EXPECT_FALSE(e.stage().empty());
+    EXPECT_NE(std::string(e.what()).find("stage '"), std::string::npos);
+  }
+  EXPECT_GE(p.valid_count(), 1);  // import's output is kept
+}
+
+TEST(Pipeline, NoFloorIsReportedNotFatal) {
+  // A single vertical wall: no horizontal plane at all.
+  Pipeline p;
+  Scan s;
+  s.format = "obj";
+  s.mesh.group_names = {"wall"};
+  const int n = 40;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) s.mesh.vertices.emplace_back(i * 0.1f, j * 0.07f, 0.0f);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const uint32_t a = uint32_t(j * (n + 1) + i);
+      s.mesh.triangles.push_back({a, a + 1, a + uint32_t(n) + 2});
+      s.mesh.triangles.push_back({a, a + uint32_t(n) + 2, a + uint32_t(n) + 1});
+      s.mesh.triangle_group.insert(s.mesh.triangle_group.end(), 2, 0);
+    }
+  p.set_scan(s);
+  p.run_all();
+  EXPECT_FALSE(p.data().floor.has_value());
+  const std::string r = report_json(p);
+  EXPECT_NE(r.find("\"floor\": null"), std::string::npos);
+  EXPECT_NE(r.find("no floor found"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace holo::testing

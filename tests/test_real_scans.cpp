@@ -1,2 +1,81 @@
+// The real HoloLens scans in ../shared/data (skipped when it is absent): each
+// loads and gives a floor, a ceiling where the scan saw one, and walls.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+struct RealCase {
+  std::string file;
+  bool has_ceiling;
+  size_t min_walls;
+  double min_floor_area;  // m2 seen
+  std::vector<std::pair<std::string, std::string>> sets = {};  // what a technician would tune
+  double floor_y = 0;  // expected floor height (scan frame) where SOURCE.md states one, or 0
+};
+
+class RealScan : public ::testing::TestWithParam<RealCase> {};
+
+TEST_P(RealScan, FindsFloorCeilingAndWalls) {
+  const RealCase& c = GetParam();
+  const std::string path = shared_data(c.file);
+  if (path.empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  Pipeline p;
+  for (const auto& [id, v] : c.sets) p.set_param(id, v);
+  p.set_scan_path(path);
+  p.run_all();
+  const PipelineData& d = p.data();
+  ASSERT_TRUE(d.floor.has_value()) << c.file;
+  EXPECT_GT(d.floor->area, c.min_floor_area);
+  if (c.floor_y != 0) EXPECT_NEAR(d.to_scan(d.floor->plane).d, -c.floor_y, 0.1);
+  // Gravity: the scans are Y up within a few degrees.
+  EXPECT_LT(angle_deg(d.up, Vec3d::UnitY()), 3.0);
+  EXPECT_GT(d.floor->plane.normal.y(), 0.99);
+  if (c.has_ceiling) {
+    ASSERT_TRUE(d.ceiling.has_value()) << c.file;
+    const double h = -d.ceiling->plane.d / d.ceiling->plane.normal.y() +
+                     d.floor->plane.d / d.floor->plane.normal.y();
+    EXPECT_GT(h, 2.2);
+    EXPECT_LT(h, 3.5);
+  }
+  EXPECT_GE(d.walls.size(), c.min_walls);
+  for (const auto& w : d.walls) {
+    EXPECT_LT(std::abs(w.plane.normal.y()), 1e-6);  // vertical in the aligned frame
+    EXPECT_GT(w.length, 0.5);
+  }
+}
+
+std::string name(const ::testing::TestParamInfo<RealCase>& i) {
+  std::string s = i.param.file.substr(0, i.param.file.find('/'));
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shared, RealScan,
+    ::testing::Values(
+        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room", true, 3, 20, {}, -1.0},
+        RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8},
+        RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2},
+        RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1},
+        // A partial scan that saw under 1 m2 of floor: the technician lowers floor.min_area.
+        RealCase{"hololens_obj_reality/SpatialMapping.obj", false, 0, 0.5, {{"floor.min_area", "0.5"}}, -1.1}),
+    name);
+
+// Point clouds from other sensors still load and run without a crash.
+TEST(RealClouds, PclScansRunThrough) {
+  for (const std::string f : {"pcl_room_scans/room_scan1.pcd", "pcl_office1/office1_finite.ply"}) {
+    const std::string path = shared_data(f);
+    if (path.empty()) GTEST_SKIP() << "../shared/data absent";
+    Pipeline p;
+    p.set_scan_path(path);
+    EXPECT_NO_THROW(p.run_all()) << f;
+    EXPECT_GT(p.data().down.size(), 1000u);
+  }
+}
+
+}  // namespace
+}  // namespace holo::testing

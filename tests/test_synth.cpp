@@ -1,2 +1,116 @@
+// The synthetic room generator: deterministic, HoloLens-like, truthful.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) {}
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "import/import.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+TEST(Synth, SameSeedSameScanOtherSeedOtherScan) {
+  SynthOptions o;
+  const SynthRoom a = synth_room(o), b = synth_room(o);
+  EXPECT_EQ(a.mesh.vertices, b.mesh.vertices);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  o.seed = 2;
+  const SynthRoom c = synth_room(o);
+  EXPECT_NE(a.mesh.vertices.size(), c.mesh.vertices.size());
+}
+
+TEST(Synth, EveryLayoutHasItsShape) {
+  std::map<std::string, size_t> walls;
+  for (const auto& layout : synth_layouts()) {
+    SynthOptions o;
+    o.layout = layout;
+    const GroundTruth gt = synth_room(o).truth;
+    walls[layout] = gt.walls.size();
+    size_t pillars = 0, furniture = 0;
+    for (const auto& obj : gt.objects) {
+      (obj.kind == "pillar" ? pillars : furniture)++;
+      EXPECT_EQ(obj.decision, obj.kind == "pillar" ? "keep" : "discard");
+    }
+    EXPECT_GE(furniture, 2u) << layout;
+    EXPECT_EQ(pillars > 0, layout == "pillars") << layout;
+    if (layout == "pillars") EXPECT_GE(pillars, 3u);
+    EXPECT_GE(gt.hallucinations.size(), 3u);
+    EXPECT_GT(gt.floor_area, 10.0);
+    EXPECT_NEAR(gt.volume, gt.floor_area * gt.ceiling_height, 1e-9);
+  }
+  EXPECT_EQ(walls["rect"], 4u);
+  EXPECT_EQ(walls["l-shape"], 6u);
+  EXPECT_EQ(walls["angled"], 4u);
+  // The angled room has a wall at a non-right angle to its neighbour.
+  SynthOptions o;
+  o.layout = "angled";
+  const GroundTruth gt = synth_room(o).truth;
+  bool oblique = false;
+  for (size_t i = 0; i < gt.walls.size(); ++i) {
+    const double a = angle_deg(gt.walls[i].plane.normal, gt.walls[(i + 1) % gt.walls.size()].plane.normal);
+    if (std::abs(a - 90) > 10 && std::abs(a - 180) > 10 && a > 10) oblique = true;
+  }
+  EXPECT_TRUE(oblique);
+}
+
+TEST(Synth, LooksLikeAHoloLensScan) {
+  SynthOptions o;
+  o.layout = "l-shape";
+  const SynthRoom r = synth_room(o);
+  const GroundTruth& gt = r.truth;
+  // Y up with a slight tilt, origin at the head, floor about 1.6 m below.
+  const double tilt = angle_deg(gt.up, Vec3d::UnitY());
+  EXPECT_LE(tilt, 1.5);
+  EXPECT_NEAR(-gt.floor.d / gt.floor.normal.y(), -1.6, 0.15);
+  // Chunks with duplicated seam vertices.
+  EXPECT_GT(r.mesh.group_names.size(), 10u);
+  std::map<std::array<float, 3>, int> seen;
+  for (const Vec3& v : r.mesh.vertices) seen[{v.x(), v.y(), v.z()}]++;
+  size_t duplicated = 0;
+  for (const auto& [k, n] : seen) duplicated += n > 1;
+  EXPECT_GT(duplicated, 100u);
+  // Triangles of about 5 to 10 cm.
+  double edge = 0;
+  for (size_t t = 0; t < r.mesh.triangle_count(); ++t) {
+    const Tri& f = r.mesh.triangles[t];
+    edge += (r.mesh.vertices[f[1]] - r.mesh.vertices[f[0]]).norm();
+  }
+  edge /= double(r.mesh.triangle_count());
+  EXPECT_GT(edge, 0.05);
+  EXPECT_LT(edge, 0.10);
+  // Holes: the ceiling is far less complete than the floor.
+  double up_area = 0, down_area = 0;
+  for (size_t t = 0; t < r.mesh.triangle_count(); ++t) {
+    const Vec3d c = r.mesh.face_cross(t).cast<double>();
+    const double along = c.normalized().dot(gt.up);
+    if (along > 0.99) up_area += 0.5 * c.norm();
+    if (along < -0.99) down_area += 0.5 * c.norm();
+  }
+  EXPECT_LT(down_area, 0.9 * gt.floor_area);
+}
+
+TEST(Synth, TargetTriangleCountIsMet) {
+  SynthOptions o;
+  o.target_triangles = 120000;
+  const size_t n = synth_room(o).mesh.triangle_count();
+  EXPECT_NEAR(double(n), 120000.0, 12000.0);
+}
+
+TEST(Synth, ObjAndGroundTruthFilesRoundTrip) {
+  TempDir t;
+  SynthOptions o;
+  const SynthRoom r = synth_room(o);
+  const std::string path = t.write("room.obj", mesh_to_obj(r.mesh));
+  const Scan s = load_scan(path);
+  EXPECT_EQ(s.mesh.triangle_count(), r.mesh.triangle_count());
+  EXPECT_EQ(s.mesh.group_names.size(), r.mesh.group_names.size());
+  const auto j = nlohmann::json::parse(ground_truth_json(r.truth));
+  EXPECT_EQ(j["walls"].size(), r.truth.walls.size());
+  EXPECT_EQ(j["objects"].size(), r.truth.objects.size());
+  EXPECT_EQ(j["floor"]["plane"].size(), 4u);
+  EXPECT_TRUE(j.contains("ceiling_height_m"));
+}
+
+}  // namespace
+}  // namespace holo::testing
