@@ -39,7 +39,7 @@ struct Mesh {
 struct PointCloud {
   static constexpr int32_t kUnlabelled = -1;
   std::vector<Vec3> positions;
-  std::vector<Vec3> normals;   // empty or one per point
+  std::vector<Vec3> normals;    // empty or one per point
   std::vector<int32_t> labels;  // empty or one per point
 
   size_t size() const { return positions.size(); }

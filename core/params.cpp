@@ -50,8 +50,8 @@ ParamDecl int_param(std::string id, std::string label, double min, double max, d
   return d;
 }
 
-ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices,
-                       int def, std::string help) {
+ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices, int def,
+                       std::string help) {
   ParamDecl d = real_param(std::move(id), std::move(label), "", 0, double(choices.size() - 1), def,
                            std::move(help));
   d.choices = std::move(choices);
@@ -115,7 +115,9 @@ void ParamSet::set_from_string(const std::string& id, const std::string& text) {
   set(id, v);
 }
 
-void ParamSet::reset(const std::string& id) { set(id, decl(id).def); }
+void ParamSet::reset(const std::string& id) {
+  set(id, decl(id).def);
+}
 
 std::map<std::string, double> ParamSet::changed() const {
   std::map<std::string, double> out;

@@ -13,7 +13,7 @@ struct ParamDecl {
   std::string label;  // short human name for sliders
   std::string unit;   // "m", "deg", "pts/m2", "" ...
   double min = 0, max = 1, def = 0;
-  std::string help;  // one line
+  std::string help;                  // one line
   std::vector<std::string> choices;  // non-empty: an enumeration, the value is the index
   bool integer = false;
 
@@ -29,8 +29,8 @@ ParamDecl real_param(std::string id, std::string label, std::string unit, double
                      double def, std::string help);
 ParamDecl int_param(std::string id, std::string label, double min, double max, double def,
                     std::string help);
-ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices,
-                       int def, std::string help);
+ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices, int def,
+                       std::string help);
 
 // Current values for a set of declarations, validated on every change.
 class ParamSet {

@@ -76,7 +76,9 @@ void Pipeline::invalidate_from(int stage) {
   if (stage < valid_) valid_ = stage;
 }
 
-void Pipeline::run_all(const Progress& progress) { run_until(int(stages().size()) - 1, progress); }
+void Pipeline::run_all(const Progress& progress) {
+  run_until(int(stages().size()) - 1, progress);
+}
 
 void Pipeline::run_until(int last, const Progress& progress, const std::atomic<bool>* cancel) {
   const auto& defs = stages();

@@ -32,9 +32,9 @@ struct Outline {
 
 // A planar segment: floor, ceiling or a wall.
 struct Segment {
-  std::string id;    // "floor", "ceiling", "wall-N": stable across identical runs
-  std::string kind;  // floor | ceiling | wall
-  Plane plane;       // aligned frame, unit normal into the room
+  std::string id;                 // "floor", "ceiling", "wall-N": stable across identical runs
+  std::string kind;               // floor | ceiling | wall
+  Plane plane;                    // aligned frame, unit normal into the room
   std::vector<uint32_t> inliers;  // indices into PipelineData::down
   double length = 0, height = 0;  // walls: extent along the wall and vertically, m
   double area = 0;                // m2 seen (inliers times voxel area)

@@ -16,8 +16,12 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
-json plane(const Plane& p) { return {p.normal.x(), p.normal.y(), p.normal.z(), p.d}; }
+json vec(const Vec3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+json plane(const Plane& p) {
+  return {p.normal.x(), p.normal.y(), p.normal.z(), p.d};
+}
 
 json segment(const PipelineData& d, const Segment& s, bool excluded) {
   json j = {{"id", s.id},
@@ -42,7 +46,8 @@ PointCloud down_in_scan_frame(const PipelineData& d) {
   const Eigen::Matrix3f back = d.to_aligned.transpose().cast<float>();
   pc.positions.reserve(d.down.size());
   pc.normals.reserve(d.down.size());
-  for (size_t i = 0; i < d.down.size(); ++i) pc.push_back(back * d.down.positions[i], back * d.down.normals[i]);
+  for (size_t i = 0; i < d.down.size(); ++i)
+    pc.push_back(back * d.down.positions[i], back * d.down.normals[i]);
   return pc;
 }
 
@@ -54,7 +59,8 @@ std::string report_json(const Pipeline& p) {
   json j;
   j["input"] = {{"path", d.scan_path}, {"format", d.scan.format}};
   if (p.done(0)) {
-    j["input"]["vertices"] = d.scan.is_point_cloud() ? d.scan.points.size() : d.scan.mesh.vertex_count();
+    j["input"]["vertices"] =
+        d.scan.is_point_cloud() ? d.scan.points.size() : d.scan.mesh.vertex_count();
     j["input"]["triangles"] = d.scan.mesh.triangle_count();
     j["input"]["groups"] = d.scan.mesh.group_names.size();
   }
@@ -77,9 +83,10 @@ std::string report_json(const Pipeline& p) {
   }
   if (p.done(4)) j["downsampled_points"] = d.down.size();
   if (p.done(5)) {
-    j["outline"] = {{"footprint_area_m2", d.outline.footprint_area},
-                    {"footprint_vertices", d.outline.footprint.empty() ? 0 : d.outline.footprint[0].size()},
-                    {"hull_triangles", d.outline.hull.triangle_count()}};
+    j["outline"] = {
+        {"footprint_area_m2", d.outline.footprint_area},
+        {"footprint_vertices", d.outline.footprint.empty() ? 0 : d.outline.footprint[0].size()},
+        {"hull_triangles", d.outline.hull.triangle_count()}};
   }
   const auto& ex = p.excluded();
   if (p.done(6)) {
@@ -87,7 +94,8 @@ std::string report_json(const Pipeline& p) {
     j["ceiling"] = d.ceiling ? segment(d, *d.ceiling, ex.count("ceiling") > 0) : json(nullptr);
     j["horizontal_planes"] = json::array();
     for (const auto& h : d.horizontal)
-      j["horizontal_planes"].push_back({{"height_m", -h.plane.d / h.plane.normal.y()}, {"area_seen_m2", h.area}});
+      j["horizontal_planes"].push_back(
+          {{"height_m", -h.plane.d / h.plane.normal.y()}, {"area_seen_m2", h.area}});
     if (d.floor && d.ceiling)
       j["ceiling_height_m"] = -d.ceiling->plane.d / d.ceiling->plane.normal.y() +
                               d.floor->plane.d / d.floor->plane.normal.y();
@@ -118,7 +126,8 @@ std::string report_json(const Pipeline& p) {
     for (const auto& w : list) j["warnings"].push_back(stage + ": " + w);
   json params = json::object();
   for (const auto& decl : p.params().decls())
-    params[decl.id] = decl.is_choice() ? json(p.params().get_choice(decl.id)) : json(p.params().get(decl.id));
+    params[decl.id] =
+        decl.is_choice() ? json(p.params().get_choice(decl.id)) : json(p.params().get(decl.id));
   j["params"] = params;
   return j.dump(2) + "\n";
 }
@@ -204,7 +213,8 @@ std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::strin
     }
     if (p.done(6)) {
       std::vector<Rgb> colours;
-      for (int32_t l : d.down.labels) colours.push_back(segment_colour(l >= 2 && !p.done(7) ? -1 : l));
+      for (int32_t l : d.down.labels)
+        colours.push_back(segment_colour(l >= 2 && !p.done(7) ? -1 : l));
       emit(p.done(7) ? "segments.ply" : "floor.ply", ply_points(pc, colours));
     }
   }

@@ -58,9 +58,11 @@ TEST(Cli, SynthThenRunWritesReportAndStageOutputs) {
     EXPECT_GT(w["height_m"].get<double>(), 2.0);
     EXPECT_GT(w["inliers"].get<int>(), 100);
   }
-  for (const char* stage : {"import", "clean", "sample", "align", "downsample", "outline", "floor", "walls"})
+  for (const char* stage :
+       {"import", "clean", "sample", "align", "downsample", "outline", "floor", "walls"})
     EXPECT_TRUE(rep["timings_ms"].contains(stage)) << stage;
-  for (const char* f : {"clean.ply", "sample.ply", "downsample.ply", "segments.ply", "outline_hull.ply"})
+  for (const char* f :
+       {"clean.ply", "sample.ply", "downsample.ply", "segments.ply", "outline_hull.ply"})
     EXPECT_TRUE(std::filesystem::exists(t.path("out/") + f)) << f;
 }
 
@@ -92,8 +94,9 @@ TEST(Cli, ExitStatusesAndMessages) {
   EXPECT_EQ(stage.status, 1);
   EXPECT_NE(stage.output.find("unknown stage"), std::string::npos);
   // A stage failure (1 cm scan) writes what was done and exits 3.
-  Result tiny = holorecon("run " + t.write("tiny.obj", "v 0 0 0\nv 0.01 0 0\nv 0 0 0.01\nf 1 2 3\n") +
-                          " --out " + t.path("tiny"));
+  Result tiny =
+      holorecon("run " + t.write("tiny.obj", "v 0 0 0\nv 0.01 0 0\nv 0 0 0.01\nf 1 2 3\n") +
+                " --out " + t.path("tiny"));
   EXPECT_EQ(tiny.status, 3) << tiny.output;
   EXPECT_NE(tiny.output.find("stage '"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(t.path("tiny/report.json")));
@@ -102,7 +105,8 @@ TEST(Cli, ExitStatusesAndMessages) {
 TEST(Cli, HelpListsStagesAndParameters) {
   Result h = holorecon("--help");
   EXPECT_EQ(h.status, 0);
-  for (const char* s : {"run", "synth", "walls.distance", "floor.min_area", "downsample.voxel", "[0.005 .. 0.2]"})
+  for (const char* s :
+       {"run", "synth", "walls.distance", "floor.min_area", "downsample.voxel", "[0.005 .. 0.2]"})
     EXPECT_NE(h.output.find(s), std::string::npos) << s;
   Result r = holorecon("run --help");
   EXPECT_EQ(r.status, 0);

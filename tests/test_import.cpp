@@ -23,7 +23,8 @@ void expect_error(const std::string& path, const std::vector<std::string>& parts
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    for (const auto& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
   }
 }
 
@@ -80,7 +81,8 @@ TEST(ObjImport, BadInputNamesFileAndLine) {
   expect_error(t.write("short_v.obj", "v 0 0 0\nv 1 0\n"), {"line 2", "fewer than 3"});
   expect_error(t.write("short_f.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2"), {"line 4", "needs 3"});
   expect_error(t.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), {"line 2", "NaN"});
-  expect_error(t.write("inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"), {"line 2", "infinite"});
+  expect_error(t.write("inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"),
+               {"line 2", "infinite"});
   expect_error(t.write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), {"line 4", "index 0"});
   expect_error(t.write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"),
                {"line 4", "out of range"});
@@ -111,7 +113,8 @@ std::string room_record(const std::vector<float>& xyz, const std::vector<int32_t
 TEST(RoomImport, RecordsBecomeGroupsInARightHandedFrame) {
   TempDir t;
   const std::string bytes = room_record({0, 0, 0, 1, 0, 0, 0, 0, 1}, {0, 1, 2}) +
-                            room_record({0, 2, 0, 1, 2, 0, 0, 2, 1}, {0, 2, 1}) + "xyz";  // 3 trailing bytes
+                            room_record({0, 2, 0, 1, 2, 0, 0, 2, 1}, {0, 2, 1}) +
+                            "xyz";  // 3 trailing bytes
   const Scan s = load_scan(t.write("a.room", bytes));
   EXPECT_EQ(s.format, "room");
   ASSERT_EQ(s.mesh.vertex_count(), 6u);

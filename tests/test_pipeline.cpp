@@ -88,7 +88,8 @@ TEST(Pipeline, ProgressTimingsAndCancellation) {
 TEST(Pipeline, SegmentIdsAreStableAcrossIdenticalRuns) {
   auto ids = [](Pipeline& p) {
     std::vector<std::string> out;
-    for (const auto& w : p.data().walls) out.push_back(w.id + ":" + std::to_string(w.inliers.size()));
+    for (const auto& w : p.data().walls)
+      out.push_back(w.id + ":" + std::to_string(w.inliers.size()));
     return out;
   };
   Pipeline a, b;

@@ -11,7 +11,7 @@ struct RealCase {
   std::string file;
   bool has_ceiling;
   size_t min_walls;
-  double min_floor_area;  // m2 seen
+  double min_floor_area;                                       // m2 seen
   std::vector<std::pair<std::string, std::string>> sets = {};  // what a technician would tune
   double floor_y = 0;  // expected floor height (scan frame) where SOURCE.md states one, or 0
 };
@@ -62,7 +62,12 @@ INSTANTIATE_TEST_SUITE_P(
         RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2},
         RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1},
         // A partial scan that saw under 1 m2 of floor: the technician lowers floor.min_area.
-        RealCase{"hololens_obj_reality/SpatialMapping.obj", false, 0, 0.5, {{"floor.min_area", "0.5"}}, -1.1}),
+        RealCase{"hololens_obj_reality/SpatialMapping.obj",
+                 false,
+                 0,
+                 0.5,
+                 {{"floor.min_area", "0.5"}},
+                 -1.1}),
     name);
 
 // Point clouds from other sensors still load and run without a crash.

@@ -16,10 +16,13 @@ struct Case {
   std::string method;  // walls.method
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.layout << " seed " << c.seed << " " << c.method; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.layout << " seed " << c.seed << " " << c.method;
+}
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
-  std::string s = info.param.layout + "_" + std::to_string(info.param.seed) + "_" + info.param.method;
+  std::string s =
+      info.param.layout + "_" + std::to_string(info.param.seed) + "_" + info.param.method;
   for (char& c : s)
     if (c == '-') c = '_';
   return s;
@@ -45,7 +48,9 @@ class RoomTest : public ::testing::TestWithParam<Case> {
     return *slot;
   }
   // A point on the true floor below the head (the scan origin).
-  static Vec3d on_plane(const Plane& p, const Vec3d& q) { return q - p.signed_distance(q) * p.normal; }
+  static Vec3d on_plane(const Plane& p, const Vec3d& q) {
+    return q - p.signed_distance(q) * p.normal;
+  }
 };
 
 TEST_P(RoomTest, CleanRemovesHallucinationsAndKeepsTheRoom) {
@@ -54,7 +59,8 @@ TEST_P(RoomTest, CleanRemovesHallucinationsAndKeepsTheRoom) {
   EXPECT_GE(d.clean.isolated_pieces, r.room.truth.hallucinations.size());
   // No triangle is left near a fragment centre.
   for (const Vec3d& h : r.room.truth.hallucinations)
-    for (const Vec3& v : d.mesh.vertices) ASSERT_GT((v.cast<double>() - h).norm(), 0.1) << "fragment kept";
+    for (const Vec3& v : d.mesh.vertices)
+      ASSERT_GT((v.cast<double>() - h).norm(), 0.1) << "fragment kept";
   // Welding joined the chunk seams and almost every real triangle survived.
   EXPECT_LT(d.clean.vertices_out, d.clean.vertices_in);
   EXPECT_GT(double(d.clean.triangles_out), 0.98 * double(d.clean.triangles_in));
@@ -86,7 +92,8 @@ TEST_P(RoomTest, FloorAndCeilingWithin1DegAnd2Cm) {
   const GroundTruth& gt = r.room.truth;
   ASSERT_TRUE(d.floor.has_value());
   ASSERT_TRUE(d.ceiling.has_value());
-  for (const auto& [seg, truth] : {std::pair{&*d.floor, gt.floor}, std::pair{&*d.ceiling, gt.ceiling}}) {
+  for (const auto& [seg, truth] :
+       {std::pair{&*d.floor, gt.floor}, std::pair{&*d.ceiling, gt.ceiling}}) {
     const PlaneError e = plane_error(d.to_scan(seg->plane), truth, on_plane(truth, Vec3d::Zero()));
     EXPECT_LT(e.angle_deg, 1.0) << seg->id;
     EXPECT_LT(e.distance_m, 0.02) << seg->id;
@@ -119,7 +126,8 @@ TEST_P(RoomTest, EveryWallFoundWithin2DegAnd3CmAndNothingElse) {
       const PlaneError e = plane_error(p, w.plane, wall_point(w));
       if (e.angle_deg < 5 && e.distance_m < 0.1) matched = true;
     }
-    EXPECT_TRUE(matched) << s.id << " is not a wall: length " << s.length << ", height " << s.height;
+    EXPECT_TRUE(matched) << s.id << " is not a wall: length " << s.length << ", height "
+                         << s.height;
   }
   EXPECT_EQ(d.walls.size(), gt.walls.size());
 }

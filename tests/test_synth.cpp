@@ -48,7 +48,8 @@ TEST(Synth, EveryLayoutHasItsShape) {
   const GroundTruth gt = synth_room(o).truth;
   bool oblique = false;
   for (size_t i = 0; i < gt.walls.size(); ++i) {
-    const double a = angle_deg(gt.walls[i].plane.normal, gt.walls[(i + 1) % gt.walls.size()].plane.normal);
+    const double a =
+        angle_deg(gt.walls[i].plane.normal, gt.walls[(i + 1) % gt.walls.size()].plane.normal);
     if (std::abs(a - 90) > 10 && std::abs(a - 180) > 10 && a > 10) oblique = true;
   }
   EXPECT_TRUE(oblique);

@@ -26,7 +26,8 @@ std::string read_file_bytes(const std::string& path) {
 
 Scan load_scan(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".ply" || ext == ".pcd") {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
@@ -43,7 +44,8 @@ Scan load_scan(const std::string& path) {
     scan.format = "room";
     scan.mesh = parse_room(bytes, path);
   } else {
-    throw InputError(path, "", "unknown scan format '" + ext + "' (expected .obj, .room, .ply, .pcd)");
+    throw InputError(path, "",
+                     "unknown scan format '" + ext + "' (expected .obj, .room, .ply, .pcd)");
   }
   return scan;
 }

@@ -10,9 +10,9 @@ namespace holo {
 // What an input file held: a triangle mesh, or (PLY/PCD without faces) a point cloud.
 struct Scan {
   std::string path;
-  std::string format;  // "obj", "room", "ply", "pcd"
-  Mesh mesh;           // empty for point-cloud inputs
-  PointCloud points;   // filled only for point-cloud inputs
+  std::string format;                   // "obj", "room", "ply", "pcd"
+  Mesh mesh;                            // empty for point-cloud inputs
+  PointCloud points;                    // filled only for point-cloud inputs
   size_t dropped_nonfinite_points = 0;  // point clouds only: NaN entries of organised clouds
 
   bool is_point_cloud() const { return mesh.empty() && !points.empty(); }

@@ -1,9 +1,11 @@
 // OBJ reader for HoloLens Device Portal exports and general OBJ meshes.
 //
 // Written by hand rather than using PCL's OBJReader or vtkOBJReader because
-// (a) we need the group of every triangle, negative indices and errors that
-// name the line, and (b) it is measurably faster (see tests/bench: bench_import
-// compares it with both in the same run). Numbers are parsed with fast_float.
+// (a) PCL 1.13's reader throws std::length_error on real Device Portal exports
+// and crashes on CRLF files (both seen here), (b) we need the group of every
+// triangle, negative indices and errors that name the line, and (c) it is
+// measurably faster (tests/bench: BM_Import_Ours against BM_Import_PCL and
+// BM_Import_VTK in the same run). Numbers are parsed with fast_float.
 #include <fast_float/fast_float.h>
 
 #include <charconv>

@@ -1,8 +1,8 @@
 // PLY and PCD through PCL's readers: these formats have many variants
 // (ascii, binary, compressed, organised clouds) that PCL already handles.
 #include <pcl/PolygonMesh.h>
-#include <pcl/conversions.h>
 #include <pcl/console/print.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
@@ -47,7 +47,8 @@ void preflight_pcd(const std::string& path) {
       size_t v;
       while (in >> v) out.push_back(v);
     };
-    if (key == "VERSION" || key == "TYPE" || key == "VIEWPOINT" || key == "WIDTH" || key == "HEIGHT") {
+    if (key == "VERSION" || key == "TYPE" || key == "VIEWPOINT" || key == "WIDTH" ||
+        key == "HEIGHT") {
     } else if (key == "FIELDS") {
       have_fields = true;
     } else if (key == "SIZE") {
@@ -59,19 +60,22 @@ void preflight_pcd(const std::string& path) {
     } else if (key == "DATA") {
       in >> data;
     } else {
-      throw InputError(path, "line " + std::to_string(line), "not a PCD header line (not a PCD file?)");
+      throw InputError(path, "line " + std::to_string(line),
+                       "not a PCD header line (not a PCD file?)");
     }
   }
   if (!have_fields || data.empty() || sizes.empty())
     throw InputError(path, "", "PCD header lacks FIELDS, SIZE or DATA (not a PCD file?)");
-  for (size_t i = 0; i < sizes.size(); ++i) record += sizes[i] * (i < counts.size() ? counts[i] : 1);
+  for (size_t i = 0; i < sizes.size(); ++i)
+    record += sizes[i] * (i < counts.size() ? counts[i] : 1);
   const size_t body = pos <= bytes.size() ? bytes.size() - pos : 0;
   if (data == "binary" && points * record > body)
     throw InputError(path, "byte " + std::to_string(pos),
                      "binary data holds " + std::to_string(body) + " bytes, the header needs " +
                          std::to_string(points * record) + " (truncated file?)");
   if (data == "binary_compressed") {
-    if (body < 8) throw InputError(path, "byte " + std::to_string(pos), "truncated compressed data");
+    if (body < 8)
+      throw InputError(path, "byte " + std::to_string(pos), "truncated compressed data");
     uint32_t compressed = 0;
     std::memcpy(&compressed, bytes.data() + pos, 4);
     if (compressed > body - 8)
@@ -108,7 +112,8 @@ Scan load_with_pcl(const std::string& path, const std::string& format) {
   } catch (const std::exception& e) {
     throw InputError(path, "", std::string("cannot parse ") + format + ": " + e.what());
   }
-  if (rc < 0) throw InputError(path, "", "cannot parse " + format + " file (malformed or truncated)");
+  if (rc < 0)
+    throw InputError(path, "", "cannot parse " + format + " file (malformed or truncated)");
   if (!has_field(pm.cloud, "x") || !has_field(pm.cloud, "y") || !has_field(pm.cloud, "z"))
     throw InputError(path, "", "no x, y, z fields");
 

@@ -37,7 +37,8 @@ Mesh parse_room(const std::string& bytes, const std::string& path) {
     const int32_t ni = read_le<int32_t>(bytes.data() + pos + 4);
     const size_t rec_no = mesh.group_names.size() + 1;
     const std::string rec = "mesh record " + std::to_string(rec_no);
-    if (nv < 0 || ni < 0) fail(record, rec + ": negative vertex or index count (not a .room file?)");
+    if (nv < 0 || ni < 0)
+      fail(record, rec + ": negative vertex or index count (not a .room file?)");
     if (ni % 3 != 0)
       fail(record, rec + ": index count " + std::to_string(ni) + " is not a multiple of 3");
     const size_t need = 8 + 12 * size_t(nv) + 4 * size_t(ni);

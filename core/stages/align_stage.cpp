@@ -58,10 +58,14 @@ StageDef align_stage() {
   return {"align",
           "Align to gravity",
           {
-              choice_param("align.enabled", "Correct tilt", {"off", "on"}, 1, "estimate up from horizontal surfaces and rotate the scan to it"),
-              real_param("align.search_angle", "Search cone", "deg", 2, 45, 15, "normals within this of +Y start the up estimate"),
-              int_param("align.iterations", "Refinements", 1, 10, 4, "each halves the cone (down to 2 deg)"),
-              real_param("align.max_tilt", "Max tilt", "deg", 0.5, 45, 10, "a larger estimated tilt is distrusted and ignored"),
+              choice_param("align.enabled", "Correct tilt", {"off", "on"}, 1,
+                           "estimate up from horizontal surfaces and rotate the scan to it"),
+              real_param("align.search_angle", "Search cone", "deg", 2, 45, 15,
+                         "normals within this of +Y start the up estimate"),
+              int_param("align.iterations", "Refinements", 1, 10, 4,
+                        "each halves the cone (down to 2 deg)"),
+              real_param("align.max_tilt", "Max tilt", "deg", 0.5, 45, 10,
+                         "a larger estimated tilt is distrusted and ignored"),
           },
           run_align};
 }

@@ -251,18 +251,27 @@ void run_clean(PipelineData& d, const StageContext& ctx) {
 }  // namespace
 
 StageDef clean_stage() {
-  return {"clean",
-          "Clean",
-          {
-              real_param("clean.weld", "Weld tolerance", "m", 0, 0.01, 0.0005, "vertices closer than this are merged (HoloLens duplicates chunk seams)"),
-              real_param("clean.min_piece_area", "Min piece area", "m2", 0, 5, 0.01, "connected pieces with less surface than this are removed"),
-              real_param("clean.isolation", "Isolation distance", "m", 0, 2, 0.2, "a small piece not within this of a chain of pieces reaching a large one is a hallucination (0: off)"),
-              real_param("clean.max_isolated_area", "Max isolated area", "m2", 0, 20, 1.0, "pieces larger than this are never removed as isolated"),
-              int_param("clean.sor_k", "Outlier neighbours", 0, 64, 8, "neighbours for the statistical outlier filter (0: off)"),
-              real_param("clean.sor_std", "Outlier std-dev factor", "", 0.5, 20, 4.0, "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),
-              real_param("clean.sor_voxel", "Outlier voxel", "m", 0.01, 0.5, 0.05, "voxel size the outlier filter works on"),
-          },
-          run_clean};
+  return {
+      "clean",
+      "Clean",
+      {
+          real_param("clean.weld", "Weld tolerance", "m", 0, 0.01, 0.0005,
+                     "vertices closer than this are merged (HoloLens duplicates chunk seams)"),
+          real_param("clean.min_piece_area", "Min piece area", "m2", 0, 5, 0.01,
+                     "connected pieces with less surface than this are removed"),
+          real_param("clean.isolation", "Isolation distance", "m", 0, 2, 0.2,
+                     "a small piece not within this of a chain of pieces reaching a large one is a "
+                     "hallucination (0: off)"),
+          real_param("clean.max_isolated_area", "Max isolated area", "m2", 0, 20, 1.0,
+                     "pieces larger than this are never removed as isolated"),
+          int_param("clean.sor_k", "Outlier neighbours", 0, 64, 8,
+                    "neighbours for the statistical outlier filter (0: off)"),
+          real_param("clean.sor_std", "Outlier std-dev factor", "", 0.5, 20, 4.0,
+                     "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),
+          real_param("clean.sor_voxel", "Outlier voxel", "m", 0.01, 0.5, 0.05,
+                     "voxel size the outlier filter works on"),
+      },
+      run_clean};
 }
 
 }  // namespace holo

@@ -108,7 +108,8 @@ void run_floor(PipelineData& d, const StageContext& ctx) {
       break;
     }
   if (!d.ceiling)
-    d.warnings["floor"].push_back("no ceiling found at least " + std::to_string(ctx.p("min_height")) +
+    d.warnings["floor"].push_back("no ceiling found at least " +
+                                  std::to_string(ctx.p("min_height")) +
                                   " m above the floor (open top?)");
   for (uint32_t i : d.floor->inliers) d.down.labels[i] = 0;
   if (d.ceiling)
@@ -121,16 +122,25 @@ StageDef floor_stage() {
   return {"floor",
           "Floor and ceiling",
           {
-              real_param("floor.normal_angle", "Normal cone", "deg", 5, 60, 25, "points whose normal is within this of up are candidates"),
-              real_param("floor.inlier_normal_angle", "Inlier normal cone", "deg", 5, 90, 35, "an inlier's normal must be within this of the plane's"),
-              real_param("floor.distance", "Inlier distance", "m", 0.005, 0.2, 0.03, "points within this of a plane are its inliers"),
-              real_param("floor.angle", "Max plane tilt", "deg", 0.5, 20, 3, "how far from horizontal a floor or ceiling plane may be"),
-              int_param("floor.iterations", "RANSAC iterations", 10, 20000, 500, "iterations per plane"),
-              int_param("floor.max_planes", "Max planes", 1, 50, 8, "horizontal planes tried before choosing floor and ceiling"),
-              real_param("floor.min_area", "Min area", "m2", 0.05, 100, 1.0, "smaller horizontal planes are furniture tops, not floor or ceiling"),
+              real_param("floor.normal_angle", "Normal cone", "deg", 5, 60, 25,
+                         "points whose normal is within this of up are candidates"),
+              real_param("floor.inlier_normal_angle", "Inlier normal cone", "deg", 5, 90, 35,
+                         "an inlier's normal must be within this of the plane's"),
+              real_param("floor.distance", "Inlier distance", "m", 0.005, 0.2, 0.03,
+                         "points within this of a plane are its inliers"),
+              real_param("floor.angle", "Max plane tilt", "deg", 0.5, 20, 3,
+                         "how far from horizontal a floor or ceiling plane may be"),
+              int_param("floor.iterations", "RANSAC iterations", 10, 20000, 500,
+                        "iterations per plane"),
+              int_param("floor.max_planes", "Max planes", 1, 50, 8,
+                        "horizontal planes tried before choosing floor and ceiling"),
+              real_param("floor.min_area", "Min area", "m2", 0.05, 100, 1.0,
+                         "smaller horizontal planes are furniture tops, not floor or ceiling"),
               real_param("floor.min_share", "Min floor share", "ratio", 0, 1, 0.3,
-                         "floor (ceiling): the lowest (highest) plane with this share of the largest one's area"),
-              real_param("floor.min_height", "Min room height", "m", 0.5, 10, 1.8, "the ceiling must be at least this far above the floor"),
+                         "floor (ceiling): the lowest (highest) plane with this share of the "
+                         "largest one's area"),
+              real_param("floor.min_height", "Min room height", "m", 0.5, 10, 1.8,
+                         "the ceiling must be at least this far above the floor"),
           },
           run_floor};
 }

@@ -1,7 +1,7 @@
 // outline: the concave hull (alpha shape) of the cloud, and of its projection
 // onto the floor: the room's footprint. Both through PCL's ConcaveHull (qhull).
-#include <pcl/surface/concave_hull.h>
 #include <pcl/point_types.h>
+#include <pcl/surface/concave_hull.h>
 
 #include <algorithm>
 #include <unordered_set>
@@ -88,10 +88,14 @@ StageDef outline_stage() {
   return {"outline",
           "Outline",
           {
-              real_param("outline.cell", "Footprint cell", "m", 0.02, 0.5, 0.1, "the cloud is projected onto floor cells of this size before the hull"),
-              real_param("outline.alpha", "Footprint alpha", "m", 0.05, 10, 0.5, "alpha-shape radius of the footprint: smaller follows concavities closer"),
-              real_param("outline.hull_voxel", "Hull voxel", "m", 0, 1, 0.2, "voxel size of the cloud for the 3D hull (0: no 3D hull)"),
-              real_param("outline.hull_alpha", "Hull alpha", "m", 0.05, 10, 0.6, "alpha-shape radius of the 3D hull"),
+              real_param("outline.cell", "Footprint cell", "m", 0.02, 0.5, 0.1,
+                         "the cloud is projected onto floor cells of this size before the hull"),
+              real_param("outline.alpha", "Footprint alpha", "m", 0.05, 10, 0.5,
+                         "alpha-shape radius of the footprint: smaller follows concavities closer"),
+              real_param("outline.hull_voxel", "Hull voxel", "m", 0, 1, 0.2,
+                         "voxel size of the cloud for the 3D hull (0: no 3D hull)"),
+              real_param("outline.hull_alpha", "Hull alpha", "m", 0.05, 10, 0.6,
+                         "alpha-shape radius of the 3D hull"),
           },
           run_outline};
 }

@@ -60,8 +60,8 @@ void estimate_normals(PointCloud& pc, int k) {
   pc.normals.resize(pc.size());
   for (size_t i = 0; i < pc.size(); ++i) {
     const auto& n = normals[i];
-    pc.normals[i] = std::isfinite(n.normal_x) ? Vec3(n.normal_x, n.normal_y, n.normal_z)
-                                              : Vec3(0, 1, 0);
+    pc.normals[i] =
+        std::isfinite(n.normal_x) ? Vec3(n.normal_x, n.normal_y, n.normal_z) : Vec3(0, 1, 0);
   }
 }
 
@@ -69,7 +69,8 @@ void run_sample(PipelineData& d, const StageContext& ctx) {
   d.samples = {};
   if (d.scan.is_point_cloud()) {
     d.samples = d.scan.points;
-    if (!d.samples.has_normals()) estimate_normals(d.samples, ctx.params.get_int("sample.normal_k"));
+    if (!d.samples.has_normals())
+      estimate_normals(d.samples, ctx.params.get_int("sample.normal_k"));
   } else if (ctx.params.get_choice("sample.mode") == "vertices") {
     sample_vertices(d.mesh, d.samples);
   } else {
@@ -86,10 +87,13 @@ StageDef sample_stage() {
   return {"sample",
           "Sample points",
           {
-              choice_param("sample.mode", "Mode", {"area", "vertices"}, 0, "area: uniform over the surface; vertices: the mesh vertices"),
-              real_param("sample.density", "Density", "pts/m2", 10, 40000, 1000, "points per square metre of surface (area mode)"),
+              choice_param("sample.mode", "Mode", {"area", "vertices"}, 0,
+                           "area: uniform over the surface; vertices: the mesh vertices"),
+              real_param("sample.density", "Density", "pts/m2", 10, 40000, 1000,
+                         "points per square metre of surface (area mode)"),
               int_param("sample.seed", "Seed", 0, 1000000, 1, "random seed of area sampling"),
-              int_param("sample.normal_k", "Normal neighbours", 3, 100, 16, "neighbours for normals of point-cloud inputs (they have no faces)"),
+              int_param("sample.normal_k", "Normal neighbours", 3, 100, 16,
+                        "neighbours for normals of point-cloud inputs (they have no faces)"),
           },
           run_sample};
 }

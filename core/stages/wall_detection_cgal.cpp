@@ -16,9 +16,10 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 // every point carries its index into our cloud.
 using Pwn = std::tuple<Kernel::Point_3, Kernel::Vector_3, uint32_t>;
 using PwnVector = std::vector<Pwn>;
-using Traits = CGAL::Shape_detection::Efficient_RANSAC_traits<
-    Kernel, PwnVector, CGAL::Nth_of_tuple_property_map<0, Pwn>,
-    CGAL::Nth_of_tuple_property_map<1, Pwn>>;
+using Traits =
+    CGAL::Shape_detection::Efficient_RANSAC_traits<Kernel, PwnVector,
+                                                   CGAL::Nth_of_tuple_property_map<0, Pwn>,
+                                                   CGAL::Nth_of_tuple_property_map<1, Pwn>>;
 using EfficientRansac = CGAL::Shape_detection::Efficient_RANSAC<Traits>;
 using CgalPlane = CGAL::Shape_detection::Plane<Traits>;
 
@@ -33,7 +34,8 @@ InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t
   for (uint32_t i : candidates) {
     const Vec3& q = cloud.positions[i];
     const Vec3& n = cloud.normals[i];
-    pts.emplace_back(Kernel::Point_3(q.x(), q.y(), q.z()), Kernel::Vector_3(n.x(), n.y(), n.z()), i);
+    pts.emplace_back(Kernel::Point_3(q.x(), q.y(), q.z()), Kernel::Vector_3(n.x(), n.y(), n.z()),
+                     i);
   }
   EfficientRansac ransac;
   ransac.set_input(pts);

@@ -32,7 +32,9 @@ Plane vertical_plane(const std::vector<Vec3>& pts, const std::vector<uint32_t>& 
   return {n, -n.dot(c)};
 }
 
-V2 along(const Plane& p) { return V2(-p.normal.z(), p.normal.x()); }
+V2 along(const Plane& p) {
+  return V2(-p.normal.z(), p.normal.x());
+}
 
 struct Piece {
   Plane plane;
@@ -137,11 +139,13 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
   // Height band the walls must span.
   std::vector<double> ys;
   for (const Vec3& q : d.down.positions) ys.push_back(q.y());
-  const double floor_y = d.floor ? -d.floor->plane.d / d.floor->plane.normal.y() : percentile(ys, 0.01);
+  const double floor_y =
+      d.floor ? -d.floor->plane.d / d.floor->plane.normal.y() : percentile(ys, 0.01);
   const double ceil_y =
       d.ceiling ? -d.ceiling->plane.d / d.ceiling->plane.normal.y() : percentile(ys, 0.99);
   const double room_h = ceil_y - floor_y;
-  if (room_h <= 0.3) ctx.fail("room height " + std::to_string(room_h) + " m is too small for walls");
+  if (room_h <= 0.3)
+    ctx.fail("room height " + std::to_string(room_h) + " m is too small for walls");
 
   std::vector<uint32_t> cand;
   for (uint32_t i = 0; i < d.down.size(); ++i)
@@ -165,7 +169,8 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
     wp.cos_normal = std::cos(ctx.p("cgal_normal_angle") * kDeg);
     wp.min_points = size_t(ctx.p("cgal_min_points"));
   }
-  const InlierSets sets = cgal ? detect_walls_cgal(d.down, cand, wp) : detect_walls_pcl(d.down, cand, wp);
+  const InlierSets sets =
+      cgal ? detect_walls_cgal(d.down, cand, wp) : detect_walls_pcl(d.down, cand, wp);
   ctx.step(0.7);
 
   std::vector<Piece> pieces;
@@ -277,7 +282,8 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
     walls.emplace_back(std::atan2(mid.y() - centre.y(), mid.x() - centre.x()), std::move(s));
   }
   // Ids by azimuth around the room centre: the same input gives the same ids.
-  std::sort(walls.begin(), walls.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(walls.begin(), walls.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [az, s] : walls) {
     s.id = "wall-" + std::to_string(d.walls.size() + 1);
     for (uint32_t i : s.inliers) d.down.labels[i] = int32_t(2 + d.walls.size());
@@ -292,33 +298,48 @@ StageDef walls_stage() {
   return {"walls",
           "Walls",
           {
-              choice_param("walls.method", "Algorithm", {"pcl", "cgal"}, 0, "pcl: repeated SACSegmentation; cgal: Efficient RANSAC"),
-              real_param("walls.normal_angle", "Normal band", "deg", 5, 60, 30, "points whose normal is within this of horizontal are candidates"),
-              real_param("walls.inlier_normal_angle", "Inlier normal cone", "deg", 5, 90, 35, "an inlier's normal must be within this of the plane's"),
-              real_param("walls.distance", "Inlier distance", "m", 0.005, 0.2, 0.03, "points within this of a plane are its inliers"),
-              real_param("walls.angle", "Max plane tilt", "deg", 0.5, 20, 3, "how far from vertical a wall plane may be"),
-              int_param("walls.iterations", "RANSAC iterations", 10, 20000, 300, "iterations per plane (pcl)"),
-              int_param("walls.max_planes", "Max planes", 1, 200, 40, "candidate planes before validation"),
-              int_param("walls.min_points", "Min points", 5, 100000, 40, "smaller candidate planes end the search"),
-              real_param("walls.cgal_probability", "CGAL miss probability", "", 0.001, 0.5, 0.05, "chance that Efficient RANSAC misses the largest plane (cgal)"),
+              choice_param("walls.method", "Algorithm", {"pcl", "cgal"}, 0,
+                           "pcl: repeated SACSegmentation; cgal: Efficient RANSAC"),
+              real_param("walls.normal_angle", "Normal band", "deg", 5, 60, 30,
+                         "points whose normal is within this of horizontal are candidates"),
+              real_param("walls.inlier_normal_angle", "Inlier normal cone", "deg", 5, 90, 35,
+                         "an inlier's normal must be within this of the plane's"),
+              real_param("walls.distance", "Inlier distance", "m", 0.005, 0.2, 0.03,
+                         "points within this of a plane are its inliers"),
+              real_param("walls.angle", "Max plane tilt", "deg", 0.5, 20, 3,
+                         "how far from vertical a wall plane may be"),
+              int_param("walls.iterations", "RANSAC iterations", 10, 20000, 300,
+                        "iterations per plane (pcl)"),
+              int_param("walls.max_planes", "Max planes", 1, 200, 40,
+                        "candidate planes before validation"),
+              int_param("walls.min_points", "Min points", 5, 100000, 40,
+                        "smaller candidate planes end the search"),
+              real_param("walls.cgal_probability", "CGAL miss probability", "", 0.001, 0.5, 0.05,
+                         "chance that Efficient RANSAC misses the largest plane (cgal)"),
               real_param("walls.cgal_normal_angle", "CGAL normal cone", "deg", 1, 60, 15,
                          "an inlier's normal must be within this of the plane's (cgal)"),
               real_param("walls.cgal_cluster", "CGAL cluster distance", "m", 0.02, 2, 0.12,
                          "points of one shape must connect within this (cgal)"),
               int_param("walls.cgal_min_points", "CGAL min points", 10, 100000, 150,
                         "smallest shape Efficient RANSAC reports (cgal)"),
-              real_param("walls.piece_gap", "Piece gap", "m", 0.05, 3, 0.3, "inliers farther apart than this along a plane are separate pieces"),
-              real_param("walls.merge_angle", "Merge angle", "deg", 0.5, 30, 5, "pieces closer in angle than this may be merged"),
-              real_param("walls.merge_distance", "Merge distance", "m", 0.005, 1, 0.08, "pieces closer in offset than this may be merged"),
-              real_param("walls.merge_gap", "Merge gap", "m", 0, 10, 1.5, "pieces on one plane with a gap below this (a door) are one wall"),
+              real_param("walls.piece_gap", "Piece gap", "m", 0.05, 3, 0.3,
+                         "inliers farther apart than this along a plane are separate pieces"),
+              real_param("walls.merge_angle", "Merge angle", "deg", 0.5, 30, 5,
+                         "pieces closer in angle than this may be merged"),
+              real_param("walls.merge_distance", "Merge distance", "m", 0.005, 1, 0.08,
+                         "pieces closer in offset than this may be merged"),
+              real_param("walls.merge_gap", "Merge gap", "m", 0, 10, 1.5,
+                         "pieces on one plane with a gap below this (a door) are one wall"),
               real_param("walls.behind_min", "Behind from", "m", 0, 2, 0.3,
                          "furniture test: look for a parallel surface from this far behind..."),
               real_param("walls.behind_max", "Behind to", "m", 0, 3, 1.0,
                          "...to this far behind a candidate (equal to behind_min: test off)"),
               real_param("walls.behind_share", "Behind share", "ratio", 0, 5, 0.15,
                          "a candidate with more points than this share behind it is furniture"),
-              real_param("walls.min_height", "Min height", "ratio", 0.1, 1, 0.6, "a wall spans at least this share of the floor-to-ceiling height"),
-              real_param("walls.min_length", "Min length", "m", 0.1, 20, 0.6, "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
+              real_param("walls.min_height", "Min height", "ratio", 0.1, 1, 0.6,
+                         "a wall spans at least this share of the floor-to-ceiling height"),
+              real_param("walls.min_length", "Min length", "m", 0.1, 20, 0.6,
+                         "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
           },
           run_walls};
 }

@@ -9,8 +9,12 @@
 namespace holo {
 namespace {
 
-nlohmann::json vec(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json plane(const Plane& p) { return {p.normal.x(), p.normal.y(), p.normal.z(), p.d}; }
+nlohmann::json vec(const Vec3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+nlohmann::json plane(const Plane& p) {
+  return {p.normal.x(), p.normal.y(), p.normal.z(), p.d};
+}
 
 }  // namespace
 
@@ -24,9 +28,11 @@ std::string ground_truth_json(const GroundTruth& gt) {
   j["ceiling"] = {{"plane", plane(gt.ceiling)}};
   j["walls"] = nlohmann::json::array();
   for (const auto& w : gt.walls)
-    j["walls"].push_back(
-        {{"id", w.id}, {"plane", plane(w.plane)}, {"a", vec(w.a)}, {"b", vec(w.b)},
-         {"length_m", w.length}});
+    j["walls"].push_back({{"id", w.id},
+                          {"plane", plane(w.plane)},
+                          {"a", vec(w.a)},
+                          {"b", vec(w.b)},
+                          {"length_m", w.length}});
   j["objects"] = nlohmann::json::array();
   for (const auto& o : gt.objects)
     j["objects"].push_back({{"id", o.id},
@@ -44,7 +50,8 @@ std::string ground_truth_json(const GroundTruth& gt) {
   j["wall_area_m2"] = gt.wall_area;
   j["head_in_room_frame"] = vec(gt.head);
   nlohmann::json r = nlohmann::json::array();
-  for (int i = 0; i < 3; ++i) r.push_back({gt.rotation(i, 0), gt.rotation(i, 1), gt.rotation(i, 2)});
+  for (int i = 0; i < 3; ++i)
+    r.push_back({gt.rotation(i, 0), gt.rotation(i, 1), gt.rotation(i, 2)});
   j["room_to_scan_rotation"] = r;
   nlohmann::json fp = nlohmann::json::array();
   for (const auto& p : gt.footprint) fp.push_back({p.x(), p.y()});
@@ -59,7 +66,8 @@ std::string mesh_to_obj(const Mesh& mesh) {
   char buf[128];
   // Device Portal numbers vertices globally and emits the group's faces after its vertices.
   std::vector<std::vector<uint32_t>> by_group(mesh.group_names.size());
-  for (uint32_t t = 0; t < mesh.triangles.size(); ++t) by_group[mesh.triangle_group[t]].push_back(t);
+  for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
+    by_group[mesh.triangle_group[t]].push_back(t);
   std::vector<uint32_t> id(mesh.vertices.size(), 0);
   uint32_t next = 1;
   for (size_t g = 0; g < by_group.size(); ++g) {

@@ -326,8 +326,8 @@ class SurfaceEmitter {
         if (i > 0 && i < nu) a += du * U(-0.3, 0.3);
         if (j > 0 && j < nv) b += dv * U(-0.3, 0.3);
         const double off =
-            c0 + amp * std::sin(2 * kPi * (a * std::cos(theta) + b * std::sin(theta)) / lambda +
-                                phase) +
+            c0 +
+            amp * std::sin(2 * kPi * (a * std::cos(theta) + b * std::sin(theta)) / lambda + phase) +
             gauss(rng_);
         clean.push_back(exact);
         verts_.push_back(origin + a * u + b * v + off * normal);
@@ -557,9 +557,9 @@ SynthRoom build(const SynthOptions& opt, double step) {
         box.extend((R * (Vec3d(q.x(), y, q.y()) - head)).cast<float>());
     o.bbox_min = box.min.cast<double>();
     o.bbox_max = box.max.cast<double>();
-    o.centroid = R * (Vec3d(it.bounds.centre.x(), (it.bounds.y0 + it.bounds.y1) / 2,
-                            it.bounds.centre.y()) -
-                      head);
+    o.centroid =
+        R * (Vec3d(it.bounds.centre.x(), (it.bounds.y0 + it.bounds.y1) / 2, it.bounds.centre.y()) -
+             head);
     if (it.what == "pillar") pillar_area += 4 * it.bounds.half.x() * it.bounds.half.y();
     gt.objects.push_back(o);
   }
@@ -573,7 +573,9 @@ SynthRoom build(const SynthOptions& opt, double step) {
 
 }  // namespace
 
-std::vector<std::string> synth_layouts() { return {"rect", "l-shape", "angled", "pillars"}; }
+std::vector<std::string> synth_layouts() {
+  return {"rect", "l-shape", "angled", "pillars"};
+}
 
 SynthRoom synth_room(const SynthOptions& options) {
   double step = options.triangle_size;

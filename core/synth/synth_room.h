@@ -25,23 +25,23 @@ struct SynthOptions {
 
 struct GtWall {
   std::string id;
-  Plane plane;    // scan frame, normal into the room
-  Vec3d a, b;     // segment ends on the floor, scan frame
+  Plane plane;  // scan frame, normal into the room
+  Vec3d a, b;   // segment ends on the floor, scan frame
   double length = 0;
 };
 
 struct GtObject {
   std::string id;
-  std::string kind;      // pillar | furniture
-  std::string what;      // table, desk, cabinet, pillar
-  std::string decision;  // keep | discard
+  std::string kind;                    // pillar | furniture
+  std::string what;                    // table, desk, cabinet, pillar
+  std::string decision;                // keep | discard
   Vec3d centroid, bbox_min, bbox_max;  // scan frame, box axis-aligned in the scan frame
 };
 
 struct GroundTruth {
   std::string layout;
   uint32_t seed = 0;
-  Vec3d up;  // scan frame
+  Vec3d up;              // scan frame
   Plane floor, ceiling;  // scan frame, normals into the room
   std::vector<GtWall> walls;
   std::vector<GtObject> objects;

@@ -36,7 +36,8 @@ struct RunResult {
   SynthRoom room;
   std::unique_ptr<Pipeline> pipeline;
 };
-RunResult run_synthetic(const SynthOptions& o, const std::vector<std::pair<std::string, std::string>>& sets = {});
+RunResult run_synthetic(const SynthOptions& o,
+                        const std::vector<std::pair<std::string, std::string>>& sets = {});
 
 // A detected plane (scan frame) compared with a true one at a point on the true plane.
 struct PlaneError {

@@ -21,7 +21,8 @@ std::string stages_help() {
 }
 
 void add_params_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("params", "List every stage and parameter (id, default, range, help)");
+  auto* cmd =
+      app.add_subcommand("params", "List every stage and parameter (id, default, range, help)");
   cmd->callback([] { std::fputs(stages_help().c_str(), stdout); });
 }
 

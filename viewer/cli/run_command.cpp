@@ -81,11 +81,14 @@ int run(const RunOptions& o) {
       if (p.done(5)) std::printf("  outline    footprint %.2f m2\n", d.outline.footprint_area);
       if (p.done(6)) {
         auto h = [](const Segment& s) { return -s.plane.d / s.plane.normal.y(); };
-        if (d.floor) std::printf("  floor      found (%zu inliers)\n", d.floor->inliers.size());
-        else std::printf("  floor      NOT FOUND\n");
+        if (d.floor)
+          std::printf("  floor      found (%zu inliers)\n", d.floor->inliers.size());
+        else
+          std::printf("  floor      NOT FOUND\n");
         if (d.ceiling && d.floor)
           std::printf("  ceiling    %.3f m above the floor\n", h(*d.ceiling) - h(*d.floor));
-        else std::printf("  ceiling    not found\n");
+        else
+          std::printf("  ceiling    not found\n");
       }
       if (p.done(7)) {
         std::printf("  walls      %zu found (%zu candidate pieces, %zu rejected)\n", d.walls.size(),
@@ -98,8 +101,8 @@ int run(const RunOptions& o) {
         for (const auto& w : list) std::printf("  warning    %s: %s\n", stage.c_str(), w.c_str());
       double total = 0;
       for (int i = 0; i < p.valid_count(); ++i) total += p.time_ms(i);
-      std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json, ",
-                  total, o.out.c_str(), files.size());
+      std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json, ", total,
+                  o.out.c_str(), files.size());
       for (size_t i = 0; i + 1 < files.size(); ++i)
         std::printf("%s%s", std::filesystem::path(files[i]).filename().c_str(),
                     i + 2 < files.size() ? ", " : ")\n");
@@ -118,9 +121,11 @@ void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "Run the pipeline on a scan without any display");
   cmd->add_option("scan", o->scan, "scan file: .obj, .room, .ply or .pcd")->required();
-  cmd->add_option("--out", o->out, "output folder (report.json and one file per stage)")->required();
-  cmd->add_option("--params", o->params_file,
-                  "params JSON: {\"params\": {\"walls.distance\": 0.03}, \"exclude\": [\"wall-2\"]}");
+  cmd->add_option("--out", o->out, "output folder (report.json and one file per stage)")
+      ->required();
+  cmd->add_option(
+      "--params", o->params_file,
+      "params JSON: {\"params\": {\"walls.distance\": 0.03}, \"exclude\": [\"wall-2\"]}");
   cmd->add_option("--set", o->sets, "override a parameter: --set walls.distance=0.04 (repeatable)");
   cmd->add_option("--until", o->until, "stop after this stage");
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")

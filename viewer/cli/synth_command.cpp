@@ -12,13 +12,16 @@ namespace holo::cli {
 void add_synth_command(CLI::App& app) {
   auto o = std::make_shared<SynthOptions>();
   auto out = std::make_shared<std::string>();
-  auto* cmd = app.add_subcommand("synth", "Write a synthetic HoloLens-like room scan and room.gt.json");
+  auto* cmd =
+      app.add_subcommand("synth", "Write a synthetic HoloLens-like room scan and room.gt.json");
   cmd->add_option("--layout", o->layout, "rect | l-shape | angled | pillars")
       ->check(CLI::IsMember(synth_layouts()))
       ->default_val("rect");
   cmd->add_option("--seed", o->seed, "random seed")->default_val(1);
-  cmd->add_option("--triangles", o->target_triangles, "about this many triangles (overrides --triangle-size)");
-  cmd->add_option("--triangle-size", o->triangle_size, "m, grid step of the surfaces")->default_val(0.07);
+  cmd->add_option("--triangles", o->target_triangles,
+                  "about this many triangles (overrides --triangle-size)");
+  cmd->add_option("--triangle-size", o->triangle_size, "m, grid step of the surfaces")
+      ->default_val(0.07);
   cmd->add_option("--noise", o->noise, "m, Gaussian noise along normals")->default_val(0.003);
   cmd->add_option("--bias", o->bias, "m, amplitude of each surface's warp")->default_val(0.015);
   cmd->add_option("--tilt", o->max_tilt_deg, "deg, largest gravity tilt")->default_val(1.5);
@@ -36,11 +39,11 @@ void add_synth_command(CLI::App& app) {
       std::filesystem::path gt = path;
       gt.replace_extension(".gt.json");
       write_file_atomic(gt.string(), ground_truth_json(room.truth));
-      std::printf("holorecon synth: %s room, seed %u: %zu triangles in %zu groups, %zu walls, "
-                  "%zu objects\n  wrote %s and %s\n",
-                  o->layout.c_str(), o->seed, room.mesh.triangle_count(),
-                  room.mesh.group_names.size(), room.truth.walls.size(), room.truth.objects.size(),
-                  path.c_str(), gt.c_str());
+      std::printf(
+          "holorecon synth: %s room, seed %u: %zu triangles in %zu groups, %zu walls, "
+          "%zu objects\n  wrote %s and %s\n",
+          o->layout.c_str(), o->seed, room.mesh.triangle_count(), room.mesh.group_names.size(),
+          room.truth.walls.size(), room.truth.objects.size(), path.c_str(), gt.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "holorecon synth: %s\n", e.what());
       throw CLI::RuntimeError(kUsage);

@@ -1,0 +1,85 @@
+// Our stages, each timed through the pipeline (invalidate, then recompute only it).
+#include <benchmark/benchmark.h>
+
+#include "bench_rooms.h"
+#include "import/import.h"
+#include "stages/stage.h"
+
+namespace holo::bench {
+namespace {
+
+void stage_bench(benchmark::State& st, const std::string& stage,
+                 const std::vector<std::pair<std::string, std::string>>& sets = {}) {
+  const size_t n = size_t(st.range(0));
+  const int idx = Pipeline::stage_index(stage);
+  Pipeline& p = room_pipeline(n, Pipeline::stages()[size_t(idx - 1)].id);
+  std::vector<std::pair<std::string, double>> saved;
+  for (const auto& [id, v] : sets) {
+    saved.emplace_back(id, p.params().get(id));
+    p.set_param(id, v);
+  }
+  for (auto _ : st) {
+    p.invalidate_from(idx);
+    p.run_until(idx);
+  }
+  st.counters["triangles"] = double(p.data().scan.mesh.triangle_count());
+  st.counters["points"] = double(p.data().down.size());
+  for (const auto& [id, v] : saved) p.set_param(id, v);
+}
+
+void BM_Import_Ours(benchmark::State& st) {
+  const std::string& f = room_file(size_t(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(load_scan(f));
+}
+void BM_Clean(benchmark::State& st) {
+  stage_bench(st, "clean");
+}
+void BM_Sample(benchmark::State& st) {
+  stage_bench(st, "sample");
+}
+void BM_Align(benchmark::State& st) {
+  stage_bench(st, "align");
+}
+void BM_Downsample_Ours(benchmark::State& st) {
+  stage_bench(st, "downsample");
+}
+void BM_Outline(benchmark::State& st) {
+  stage_bench(st, "outline");
+}
+void BM_Floor_Ours(benchmark::State& st) {
+  stage_bench(st, "floor");
+}
+void BM_Walls_Ours_PCL(benchmark::State& st) {
+  stage_bench(st, "walls", {{"walls.method", "pcl"}});
+}
+void BM_Walls_Ours_CGAL(benchmark::State& st) {
+  stage_bench(st, "walls", {{"walls.method", "cgal"}});
+}
+
+// The target: import through walls on a fresh pipeline.
+void BM_RunThroughWalls(benchmark::State& st) {
+  const std::string& f = room_file(size_t(st.range(0)));
+  for (auto _ : st) {
+    Pipeline p;
+    p.set_scan_path(f);
+    p.run_all();
+    benchmark::DoNotOptimize(p.data().walls.size());
+  }
+}
+
+#define SIZES Unit(benchmark::kMillisecond)->Arg(30000)->Arg(300000)->Arg(2000000)->UseRealTime()
+BENCHMARK(BM_Import_Ours)->SIZES;
+BENCHMARK(BM_Clean)->SIZES;
+BENCHMARK(BM_Sample)->SIZES;
+BENCHMARK(BM_Align)->SIZES;
+BENCHMARK(BM_Downsample_Ours)->SIZES;
+BENCHMARK(BM_Outline)->SIZES;
+BENCHMARK(BM_Floor_Ours)->SIZES;
+BENCHMARK(BM_Walls_Ours_PCL)->SIZES;
+BENCHMARK(BM_Walls_Ours_CGAL)->SIZES;
+BENCHMARK(BM_RunThroughWalls)->SIZES;
+
+}  // namespace
+}  // namespace holo::bench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,54 @@
+#include "bench_rooms.h"
+
+#include <filesystem>
+#include <map>
+
+#include "import/import.h"
+#include "io/atomic_file.h"
+#include "synth/synth_room.h"
+
+namespace holo::bench {
+
+const std::string& room_file(size_t triangles) {
+  static std::map<size_t, std::string> files;
+  auto& f = files[triangles];
+  if (f.empty()) {
+    const auto dir = std::filesystem::temp_directory_path() / "holorecon-bench";
+    std::filesystem::create_directories(dir);
+    f = (dir / ("room-" + std::to_string(triangles) + ".obj")).string();
+    if (!std::filesystem::exists(f)) {
+      SynthOptions o;
+      o.layout = "l-shape";
+      o.target_triangles = triangles;
+      write_file_atomic(f, mesh_to_obj(synth_room(o).mesh));
+    }
+  }
+  return f;
+}
+
+const std::string& room_file_lf(size_t triangles) {
+  static std::map<size_t, std::string> files;
+  auto& f = files[triangles];
+  if (f.empty()) {
+    f = room_file(triangles) + ".lf.obj";
+    if (!std::filesystem::exists(f)) {
+      std::string text = read_file_bytes(room_file(triangles));
+      std::erase(text, '\r');
+      write_file_atomic(f, text);
+    }
+  }
+  return f;
+}
+
+Pipeline& room_pipeline(size_t triangles, const std::string& through_stage) {
+  static std::map<size_t, std::unique_ptr<Pipeline>> pipes;
+  auto& p = pipes[triangles];
+  if (!p) {
+    p = std::make_unique<Pipeline>();
+    p->set_scan_path(room_file(triangles));
+  }
+  p->run_until(Pipeline::stage_index(through_stage));
+  return *p;
+}
+
+}  // namespace holo::bench
