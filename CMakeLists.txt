@@ -33,8 +33,8 @@ find_package(Threads REQUIRED)
 
 # The program embeds its shaders; see shaders/CMakeLists.txt.
 add_subdirectory(core)
-add_subdirectory(viewer)
 add_subdirectory(panels)
+add_subdirectory(viewer)
 
 if(HOLORECON_BUILD_TESTS)
   enable_testing()

@@ -27,6 +27,8 @@ holorecon_test(test_synth)
 holorecon_test(test_stages)
 holorecon_test(test_real_scans)
 holorecon_test(test_io)
+holorecon_test(test_viewer)
+target_link_libraries(test_viewer PRIVATE holorecon_viewer holorecon_panels)
 holorecon_test(test_cli)
 add_dependencies(test_cli holorecon)
 

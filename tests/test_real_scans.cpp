@@ -29,7 +29,9 @@ TEST_P(RealScan, FindsFloorCeilingAndWalls) {
   const PipelineData& d = p.data();
   ASSERT_TRUE(d.floor.has_value()) << c.file;
   EXPECT_GT(d.floor->area, c.min_floor_area);
-  if (c.floor_y != 0) EXPECT_NEAR(d.to_scan(d.floor->plane).d, -c.floor_y, 0.1);
+  if (c.floor_y != 0) {
+    EXPECT_NEAR(d.to_scan(d.floor->plane).d, -c.floor_y, 0.1);
+  }
   // Gravity: the scans are Y up within a few degrees.
   EXPECT_LT(angle_deg(d.up, Vec3d::UnitY()), 3.0);
   EXPECT_GT(d.floor->plane.normal.y(), 0.99);

@@ -34,7 +34,9 @@ TEST(Synth, EveryLayoutHasItsShape) {
     }
     EXPECT_GE(furniture, 2u) << layout;
     EXPECT_EQ(pillars > 0, layout == "pillars") << layout;
-    if (layout == "pillars") EXPECT_GE(pillars, 3u);
+    if (layout == "pillars") {
+      EXPECT_GE(pillars, 3u);
+    }
     EXPECT_GE(gt.hallucinations.size(), 3u);
     EXPECT_GT(gt.floor_area, 10.0);
     EXPECT_NEAR(gt.volume, gt.floor_area * gt.ceiling_height, 1e-9);

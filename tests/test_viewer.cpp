@@ -1,0 +1,77 @@
+// The viewport camera and the generated parameter panel (no GL needed).
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <Eigen/Geometry>
+
+#include "camera.h"
+#include "param_panel.h"
+#include "pipeline.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+Eigen::Vector3f to_ndc(const view::Camera& c, float aspect, const Vec3& p) {
+  const Eigen::Vector4f h = c.projection(aspect) * c.view() * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
+  return h.head<3>() / h.w();
+}
+
+TEST(Camera, FitFramesEveryCornerOfTheScene) {
+  Box3 b;
+  b.extend({-3, -1.6f, -2});
+  b.extend({4, 1.1f, 3});
+  for (auto preset : {view::Camera::Preset::kIso, view::Camera::Preset::kTop,
+                      view::Camera::Preset::kFront, view::Camera::Preset::kSide})
+    for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
+      view::Camera c;
+      c.set_preset(preset);
+      c.fit(b, aspect);
+      for (int i = 0; i < 8; ++i) {
+        const Vec3 p(i & 1 ? b.max.x() : b.min.x(), i & 2 ? b.max.y() : b.min.y(),
+                     i & 4 ? b.max.z() : b.min.z());
+        const Eigen::Vector3f n = to_ndc(c, aspect, p);
+        EXPECT_LE(n.cwiseAbs().maxCoeff(), 1.0f) << "corner " << i << " aspect " << aspect;
+      }
+    }
+}
+
+TEST(Camera, TopLooksDownAndOrbitStopsAtThePole) {
+  view::Camera c;
+  c.set_preset(view::Camera::Preset::kTop);
+  const Vec3 dir = (c.target() - c.eye()).normalized();
+  EXPECT_LT(dir.y(), -0.999f);
+  c.orbit(0, 10);
+  EXPECT_LT(c.pitch(), 1.5708f);
+  const float d = c.distance();
+  c.zoom(0.5f);
+  EXPECT_FLOAT_EQ(c.distance(), d * 0.5f);
+  const Vec3 t = c.target();
+  c.pan(0.1f, 0);
+  EXPECT_GT((c.target() - t).norm(), 0.0f);
+  EXPECT_NEAR((c.target() - t).y(), 0.0f, 1e-4f);  // seen from the top, pan stays horizontal
+}
+
+TEST(ParamPanel, DrawsOneWidgetPerParameterAndReturnsNoEditWithoutInput) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(800, 600);
+  unsigned char* px;
+  int w, h;
+  io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
+  Pipeline p;
+  for (int frame = 0; frame < 2; ++frame) {
+    ImGui::NewFrame();
+    ImGui::Begin("Parameters");
+    const auto edit = panels::param_panel(p.params(), "walls");
+    EXPECT_FALSE(edit.has_value());
+    ImGui::End();
+    ImGui::Render();
+  }
+  EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 1000);
+  ImGui::DestroyContext();
+}
+
+}  // namespace
+}  // namespace holo::testing

@@ -1,0 +1,80 @@
+#include "camera.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace holo::view {
+namespace {
+constexpr float kPi = 3.14159265358979f;
+constexpr float kMaxPitch = kPi / 2 - 1e-3f;  // straight down/up, kept off the pole
+}  // namespace
+
+void Camera::orbit(float dyaw, float dpitch) {
+  yaw_ = std::remainder(yaw_ + dyaw, 2 * kPi);
+  pitch_ = std::clamp(pitch_ + dpitch, -kMaxPitch, kMaxPitch);
+}
+
+void Camera::pan(float dx, float dy) {
+  const Eigen::Matrix4f v = view();
+  const Vec3 right = v.block<1, 3>(0, 0).transpose(), up = v.block<1, 3>(1, 0).transpose();
+  const float h = 2 * distance_ * std::tan(fov_y_ / 2);
+  target_ += (-dx * right + dy * up) * h;
+}
+
+void Camera::zoom(float factor) {
+  distance_ = std::clamp(distance_ * factor, 0.05f, 1e4f);
+}
+
+void Camera::fit(const Box3& box, float aspect) {
+  if (!box.valid()) return;
+  target_ = (box.min + box.max) / 2;
+  scene_radius_ = std::max(0.5f * box.size().norm(), 0.01f);
+  const float half = std::min(fov_y_, 2 * std::atan(std::tan(fov_y_ / 2) * aspect)) / 2;
+  distance_ = 1.05f * scene_radius_ / std::sin(half);
+}
+
+void Camera::set_preset(Preset p) {
+  switch (p) {
+    case Preset::kIso: yaw_ = kPi / 4, pitch_ = 0.6f; break;
+    case Preset::kTop: yaw_ = 0, pitch_ = kMaxPitch; break;
+    case Preset::kFront: yaw_ = 0, pitch_ = 0; break;
+    case Preset::kSide: yaw_ = kPi / 2, pitch_ = 0; break;
+  }
+}
+
+Vec3 Camera::eye() const {
+  const Vec3 dir(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_),
+                 std::cos(pitch_) * std::cos(yaw_));
+  return target_ + distance_ * dir;
+}
+
+Eigen::Matrix4f Camera::view() const {
+  const Vec3 e = eye();
+  const Vec3 f = (target_ - e).normalized();
+  const Vec3 r = f.cross(Vec3::UnitY()).normalized();
+  const Vec3 u = r.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = r.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -r.dot(e);
+  m(1, 3) = -u.dot(e);
+  m(2, 3) = f.dot(e);
+  return m;
+}
+
+Eigen::Matrix4f Camera::projection(float aspect) const {
+  const float n = std::max(0.01f, distance_ - 2 * scene_radius_);
+  const float f = distance_ + 2 * scene_radius_;
+  const float t = 1.0f / std::tan(fov_y_ / 2);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Zero();
+  m(0, 0) = t / aspect;
+  m(1, 1) = t;
+  m(2, 2) = (f + n) / (n - f);
+  m(2, 3) = 2 * f * n / (n - f);
+  m(3, 2) = -1;
+  return m;
+}
+
+}  // namespace holo::view

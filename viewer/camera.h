@@ -1,0 +1,40 @@
+// The orbit camera of the viewport: orbit, pan, zoom, fit to the scene, view
+// presets. Pure math (Eigen), so it is tested without a GL context.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "geometry.h"
+
+namespace holo::view {
+
+class Camera {
+ public:
+  enum class Preset { kIso, kTop, kFront, kSide };
+
+  // Angles in radians: yaw around +Y from +Z, pitch above the horizon.
+  void orbit(float dyaw, float dpitch);
+  // Moves the target in the view plane; dx, dy in fractions of the view height.
+  void pan(float dx, float dy);
+  // distance *= factor (factor < 1 moves closer).
+  void zoom(float factor);
+  // Frames the box (with a small margin) for a viewport of this aspect ratio.
+  void fit(const Box3& box, float aspect);
+  void set_preset(Preset p);
+
+  Vec3 eye() const;
+  Vec3 target() const { return target_; }
+  float distance() const { return distance_; }
+  float pitch() const { return pitch_; }
+  Eigen::Matrix4f view() const;
+  Eigen::Matrix4f projection(float aspect) const;
+
+ private:
+  Vec3 target_ = Vec3::Zero();
+  float distance_ = 6.0f;
+  float yaw_ = 0.7f, pitch_ = 0.6f;
+  float fov_y_ = 0.8f;       // radians
+  float scene_radius_ = 5;   // for near/far planes
+};
+
+}  // namespace holo::view
