@@ -28,6 +28,7 @@ endif()
 find_package(PCL 1.10 REQUIRED COMPONENTS common io filters features kdtree search sample_consensus segmentation surface)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -27,11 +27,26 @@ add_library(holorecon_core STATIC
   stages/walls_stage.cpp
   stages/wall_detection_pcl.cpp
   stages/wall_detection_cgal.cpp
+  stages/patches_stage.cpp
+  stages/shell_stage.cpp
+  stages/interior_stage.cpp
+  stages/objects_stage.cpp
+  stages/meshes_stage.cpp
+  stages/object_mesh_methods.cpp
+  stages/final_stage.cpp
+  polygon2d.cpp
+  mesh/triangulate.cpp
+  mesh/concave_outline.cpp
+  mesh/room_polygon.cpp
+  mesh/mesh_check.cpp
+  export/export.cpp
+  export/glb_writer.cpp
+  decisions.cpp
 )
 target_include_directories(holorecon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_core PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_core
   PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
 target_include_directories(holorecon_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS})

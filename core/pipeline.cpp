@@ -15,10 +15,18 @@ Plane PipelineData::to_scan(const Plane& p) const {
   return out;
 }
 
+Mesh PipelineData::mesh_to_scan(const Mesh& aligned) const {
+  Mesh m = aligned;
+  const Eigen::Matrix3f back = to_aligned.transpose().cast<float>();
+  for (Vec3& v : m.vertices) v = back * v;
+  return m;
+}
+
 const std::vector<StageDef>& Pipeline::stages() {
-  static const std::vector<StageDef> defs = {import_stage(), clean_stage(),      sample_stage(),
-                                             align_stage(),  downsample_stage(), outline_stage(),
-                                             floor_stage(),  walls_stage()};
+  static const std::vector<StageDef> defs = {
+      import_stage(),   clean_stage(),   sample_stage(), align_stage(),   downsample_stage(),
+      outline_stage(),  floor_stage(),   walls_stage(),  patches_stage(), shell_stage(),
+      interior_stage(), objects_stage(), meshes_stage(), final_stage()};
   return defs;
 }
 
@@ -41,6 +49,7 @@ Pipeline::Pipeline() : params_(all_params()), times_ms_(stages().size(), 0.0) {}
 Pipeline::~Pipeline() = default;
 
 void Pipeline::set_scan_path(const std::string& path) {
+  if (path != data_.scan_path) data_.objects.clear();
   data_.scan_path = path;
   scan_in_memory_ = false;
   invalidate_from(0);
@@ -48,6 +57,7 @@ void Pipeline::set_scan_path(const std::string& path) {
 
 void Pipeline::set_scan(Scan scan) {
   data_.scan_path.clear();
+  data_.objects.clear();  // ids of another scan's objects mean nothing here
   data_.scan = std::move(scan);
   scan_in_memory_ = true;
   invalidate_from(0);
@@ -69,7 +79,30 @@ void Pipeline::set_excluded(std::set<std::string> ids) {
   if (ids == excluded_) return;
   excluded_ = std::move(ids);
   // Exclusions are read by the stages that build on the segments (the shell);
-  // the detection stages themselves only mark them, so nothing is recomputed.
+  // the detection stages themselves only mark them.
+  invalidate_from(stage_index("shell"));
+}
+
+void Pipeline::set_decision(const std::string& id, const std::string& decision) {
+  if (decision != "keep" && decision != "discard")
+    throw Error("object " + id + ": decision must be keep or discard, not '" + decision + "'");
+  if (decisions_.count(id) && decisions_[id] == decision) return;
+  decisions_[id] = decision;
+  invalidate_from(stage_index("final"));
+}
+
+void Pipeline::set_decisions(std::map<std::string, std::string> decisions) {
+  for (const auto& [id, d] : decisions)
+    if (d != "keep" && d != "discard")
+      throw Error("object " + id + ": decision must be keep or discard, not '" + d + "'");
+  if (decisions == decisions_) return;
+  decisions_ = std::move(decisions);
+  invalidate_from(stage_index("final"));
+}
+
+void Pipeline::set_object_hints(std::vector<ObjectHint> hints) {
+  data_.object_hints = std::move(hints);
+  invalidate_from(stage_index("objects"));
 }
 
 void Pipeline::invalidate_from(int stage) {
@@ -85,7 +118,7 @@ void Pipeline::run_until(int last, const Progress& progress, const std::atomic<b
   if (last >= int(defs.size())) last = int(defs.size()) - 1;
   for (int i = valid_; i <= last; ++i) {
     const StageDef& s = defs[size_t(i)];
-    StageContext ctx{params_, excluded_, nullptr, cancel, s.id};
+    StageContext ctx{params_, excluded_, decisions_, nullptr, cancel, s.id};
     if (progress) ctx.progress = [&progress, i](double f) { progress(i, f); };
     const auto t0 = std::chrono::steady_clock::now();
     ctx.step(0.0);

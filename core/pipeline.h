@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -36,6 +37,13 @@ class Pipeline {
   const std::set<std::string>& excluded() const { return excluded_; }
   void set_excluded(std::set<std::string> ids);
 
+  // The user's keep / discard per object id; they override the suggestions.
+  const std::map<std::string, std::string>& decisions() const { return decisions_; }
+  void set_decision(const std::string& object_id, const std::string& decision);
+  void set_decisions(std::map<std::string, std::string> decisions);
+  // Where objects were in an earlier run (a decisions file), to keep their ids.
+  void set_object_hints(std::vector<ObjectHint> hints);
+
   using Progress = std::function<void(int stage, double fraction)>;
   // Runs every stale stage up to and including `last`. A StageError or
   // Cancelled leaves the earlier stages' outputs in place.
@@ -53,6 +61,7 @@ class Pipeline {
  private:
   ParamSet params_;
   std::set<std::string> excluded_;
+  std::map<std::string, std::string> decisions_;
   PipelineData data_;
   int valid_ = 0;
   bool scan_in_memory_ = false;

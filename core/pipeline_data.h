@@ -41,6 +41,49 @@ struct Segment {
   Eigen::Vector2d start{0, 0}, end{0, 0};  // walls: ends of the seen extent, aligned (x, z)
 };
 
+// What the scan saw of one segment: its inliers' concave outline on its plane,
+// triangulated. Aligned frame.
+struct Patch {
+  std::string id;  // the segment's id
+  Mesh mesh;
+  double area = 0;        // m2 of the patch
+  double coverage = -1;   // share of the segment's extent in the shell the patch covers (shell)
+  double shell_area = 0;  // m2 of the segment in the shell (shell)
+};
+
+// The closed room: the floor polygon extruded from the floor to the ceiling.
+struct Shell {
+  Mesh mesh;  // aligned frame; groups: floor, ceiling, wall ids (gap-N where no wall was seen)
+  std::vector<Eigen::Vector2d> polygon;  // floor polygon, counter-clockwise in (x, z)
+  std::vector<std::string> edge_labels;  // per polygon edge i -> i+1
+  double floor_y = 0, ceiling_y = 0;     // aligned frame
+  double floor_area = 0, height = 0, volume = 0, wall_area = 0;
+  bool watertight = false;
+  bool ceiling_from_scan_top = false;  // no ceiling plane: closed at the scan's top
+  std::string check;                   // the watertightness check's words
+  size_t cells = 0, cells_kept = 0;    // arrangement cells and those chosen as the room
+};
+
+// A cluster of interior points: furniture, a pillar or clutter.
+struct RoomObject {
+  std::string id;                // object-N, kept across re-runs while the object exists
+  std::string kind;              // pillar | furniture | clutter
+  std::string suggestion;        // keep | discard
+  std::vector<uint32_t> points;  // indices into PipelineData::down
+  Vec3d centroid{0, 0, 0};       // aligned frame
+  Box3 box;                      // aligned frame
+  double height = 0, width = 0;  // vertical extent; largest horizontal extent, m
+  bool touches_floor = false, touches_ceiling = false;
+  Mesh mesh;  // meshes: aligned frame
+};
+
+// Where an object was in an earlier run (scan frame): lets a new run give the
+// same object the same id, so that decisions survive parameter changes.
+struct ObjectHint {
+  std::string id;
+  Vec3d centroid{0, 0, 0}, bbox_min{0, 0, 0}, bbox_max{0, 0, 0};
+};
+
 struct PipelineData {
   // Problems a stage met without failing (no ceiling found...), keyed by stage id.
   std::map<std::string, std::vector<std::string>> warnings;
@@ -77,9 +120,25 @@ struct PipelineData {
   };
   std::vector<Rejected> rejected_walls;
 
+  std::vector<Patch> patches;  // patches: floor, ceiling, walls
+
+  Shell shell;  // shell
+
+  std::vector<uint32_t> interior;  // interior: indices into `down` inside the shell, off it
+
+  std::vector<RoomObject> objects;       // objects (meshes adds each one's mesh)
+  std::vector<ObjectHint> object_hints;  // from a decisions file or an earlier run
+  std::string object_method;             // meshes: how the object meshes were made
+
+  // final: the shell plus the kept objects, aligned frame, one group per segment and object.
+  Mesh final_model;
+  std::map<std::string, std::string> decisions;  // final: object id -> keep | discard, as used
+
   // Plane or direction from the aligned frame back to the scan frame.
   Plane to_scan(const Plane& aligned_plane) const;
   Vec3d to_scan(const Vec3d& aligned_point) const { return to_aligned.transpose() * aligned_point; }
+  Vec3d to_aligned_frame(const Vec3d& scan_point) const { return to_aligned * scan_point; }
+  Mesh mesh_to_scan(const Mesh& aligned) const;  // every vertex back to the scan frame
 };
 
 }  // namespace holo

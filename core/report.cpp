@@ -4,7 +4,9 @@
 
 #include <filesystem>
 
+#include "decisions.h"
 #include "error.h"
+#include "export/export.h"
 #include "import/import.h"
 #include "io/atomic_file.h"
 #include "io/ply_writer.h"
@@ -113,6 +115,68 @@ std::string report_json(const Pipeline& p) {
       j["rejected_walls"].push_back(w);
     }
   }
+  auto done = [&](const char* id) { return p.done(Pipeline::stage_index(id)); };
+  if (done("patches")) {
+    j["patches"] = json::array();
+    for (const auto& pa : d.patches) {
+      json e = {{"id", pa.id}, {"area_m2", pa.area}, {"triangles", pa.mesh.triangle_count()}};
+      if (pa.coverage >= 0) {
+        e["coverage"] = pa.coverage;
+        e["shell_area_m2"] = pa.shell_area;
+      }
+      j["patches"].push_back(e);
+    }
+  }
+  if (done("shell")) {
+    const Shell& s = d.shell;
+    j["shell"] = {{"watertight", s.watertight},
+                  {"check", s.check},
+                  {"floor_area_m2", s.floor_area},
+                  {"ceiling_height_m", s.height},
+                  {"volume_m3", s.volume},
+                  {"wall_area_m2", s.wall_area},
+                  {"triangles", s.mesh.triangle_count()},
+                  {"corners", s.polygon.size()},
+                  {"cells", s.cells},
+                  {"cells_kept", s.cells_kept},
+                  {"ceiling_from", s.ceiling_from_scan_top ? "scan top" : "ceiling plane"}};
+    json edges = json::array();
+    for (size_t i = 0; i < s.polygon.size(); ++i) {
+      const auto& a = s.polygon[i];
+      const auto& b = s.polygon[(i + 1) % s.polygon.size()];
+      edges.push_back({{"label", s.edge_labels[i]},
+                       {"length_m", (b - a).norm()},
+                       {"start", vec(d.to_scan(Vec3d(a.x(), s.floor_y, a.y())))},
+                       {"end", vec(d.to_scan(Vec3d(b.x(), s.floor_y, b.y())))}});
+    }
+    j["shell"]["outline"] = edges;
+  }
+  if (done("interior")) j["interior_points"] = d.interior.size();
+  if (done("objects")) {
+    j["objects"] = json::array();
+    for (const RoomObject& o : d.objects) {
+      const ObjectHint h = object_in_scan_frame(d, o);
+      std::string decision = o.suggestion;
+      if (done("final") && d.decisions.count(o.id)) decision = d.decisions.at(o.id);
+      json e = {{"id", o.id},
+                {"kind", o.kind},
+                {"decision", decision},
+                {"suggested", o.suggestion},
+                {"centroid", vec(h.centroid)},
+                {"bbox_min", vec(h.bbox_min)},
+                {"bbox_max", vec(h.bbox_max)},
+                {"points", o.points.size()},
+                {"height_m", o.height},
+                {"width_m", o.width},
+                {"touches_floor", o.touches_floor},
+                {"touches_ceiling", o.touches_ceiling}};
+      if (done("meshes")) e["mesh_triangles"] = o.mesh.triangle_count();
+      j["objects"].push_back(e);
+    }
+  }
+  if (done("final"))
+    j["final"] = {{"triangles", d.final_model.triangle_count()},
+                  {"object_method", d.object_method}};
   j["excluded"] = json(std::vector<std::string>(ex.begin(), ex.end()));
   j["stages_done"] = json::array();
   j["timings_ms"] = json::object();
@@ -217,6 +281,42 @@ std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::strin
         colours.push_back(segment_colour(l >= 2 && !p.done(7) ? -1 : l));
       emit(p.done(7) ? "segments.ply" : "floor.ply", ply_points(pc, colours));
     }
+  }
+  auto done = [&](const char* id) { return p.done(Pipeline::stage_index(id)); };
+  if (done("patches")) {
+    Mesh all;
+    for (const Patch& pa : d.patches) {
+      const uint32_t base = uint32_t(all.vertices.size()), g = uint32_t(all.group_names.size());
+      all.group_names.push_back(pa.id);
+      all.vertices.insert(all.vertices.end(), pa.mesh.vertices.begin(), pa.mesh.vertices.end());
+      for (const Tri& t : pa.mesh.triangles) {
+        all.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+        all.triangle_group.push_back(g);
+      }
+    }
+    if (!all.empty()) emit("patches.ply", ply_mesh(d.mesh_to_scan(all)));
+  }
+  if (done("shell") && !d.shell.mesh.empty()) {
+    const Mesh shell = d.mesh_to_scan(d.shell.mesh);
+    for (const auto& f : export_mesh(shell, (std::filesystem::path(dir) / "shell.obj").string()))
+      files.push_back(f);
+  }
+  if (done("objects") && !d.objects.empty()) {
+    std::vector<Rgb> colours;
+    PointCloud pc;
+    const Eigen::Matrix3f back = d.to_aligned.transpose().cast<float>();
+    for (size_t k = 0; k < d.objects.size(); ++k)
+      for (uint32_t i : d.objects[k].points) {
+        pc.push_back(back * d.down.positions[i], back * d.down.normals[i]);
+        colours.push_back(segment_colour(int32_t(100 + k)));
+      }
+    emit("objects.ply", ply_points(pc, colours));
+  }
+  if (done("final")) {
+    const Mesh fin = d.mesh_to_scan(d.final_model);
+    for (const auto& f : export_mesh(fin, (std::filesystem::path(dir) / "final.obj").string()))
+      files.push_back(f);
+    emit("decisions.json", decisions_json(p));
   }
   return files;
 }

@@ -2,6 +2,8 @@
 // timings, stable segment ids and exclusions.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <atomic>
 
 #include "error.h"
@@ -26,7 +28,8 @@ TEST(Pipeline, StagesAreInTheDesignedOrder) {
   std::vector<std::string> ids;
   for (const auto& s : Pipeline::stages()) ids.push_back(s.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"import", "clean", "sample", "align", "downsample",
-                                           "outline", "floor", "walls"}));
+                                           "outline", "floor", "walls", "patches", "shell",
+                                           "interior", "objects", "meshes", "final"}));
   EXPECT_THROW(Pipeline::stage_index("shell-of-the-future"), Error);
 }
 
@@ -110,14 +113,22 @@ TEST(Pipeline, ExcludedSegmentsAreMarked) {
   p.set_scan(synthetic_scan());
   p.set_excluded({"wall-2", "ceiling"});
   p.run_all();
-  const std::string r = report_json(p);
+  const auto r = nlohmann::json::parse(report_json(p));
   // The excluded wall keeps its id and is marked; the others are not.
-  const size_t w2 = r.find("\"id\": \"wall-2\"");
-  ASSERT_NE(w2, std::string::npos);
-  const size_t obj_start = r.rfind('{', w2);
-  const size_t obj_end = r.find('}', w2);
-  EXPECT_NE(r.substr(obj_start, obj_end - obj_start).find("\"excluded\": true"), std::string::npos);
-  EXPECT_EQ(p.excluded().count("wall-1"), 0u);
+  bool found = false;
+  for (const auto& w : r.at("walls")) {
+    if (w.at("id") == "wall-2") {
+      found = true;
+      EXPECT_TRUE(w.value("excluded", false));
+    } else {
+      EXPECT_FALSE(w.value("excluded", false)) << w.at("id");
+    }
+  }
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(r.at("ceiling").value("excluded", false));
+  // The shell leaves the excluded wall out and closes the room without the ceiling plane.
+  for (const auto& e : r.at("shell").at("outline")) EXPECT_NE(e.at("label"), "wall-2");
+  EXPECT_EQ(r.at("shell").at("ceiling_from"), "scan top");
 }
 
 TEST(Pipeline, EmptyOrTinyScansFailInANamedStage) {
@@ -156,8 +167,14 @@ TEST(Pipeline, NoFloorIsReportedNotFatal) {
       s.mesh.triangle_group.insert(s.mesh.triangle_group.end(), 2, 0);
     }
   p.set_scan(s);
-  p.run_all();
+  p.run_until(Pipeline::stage_index("walls"));  // no floor is not an error yet...
   EXPECT_FALSE(p.data().floor.has_value());
+  try {  // ...but the shell cannot be closed without one
+    p.run_all();
+    FAIL();
+  } catch (const StageError& e) {
+    EXPECT_EQ(e.stage(), "shell");
+  }
   const std::string r = report_json(p);
   EXPECT_NE(r.find("\"floor\": null"), std::string::npos);
   EXPECT_NE(r.find("no floor found"), std::string::npos);

@@ -2,6 +2,7 @@
 // loads and gives a floor, a ceiling where the scan saw one, and walls.
 #include <gtest/gtest.h>
 
+#include "error.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -49,6 +50,36 @@ TEST_P(RealScan, FindsFloorCeilingAndWalls) {
   }
 }
 
+TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
+  const RealCase& c = GetParam();
+  const std::string path = shared_data(c.file);
+  if (path.empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  Pipeline p;
+  for (const auto& [id, v] : c.sets) p.set_param(id, v);
+  p.set_scan_path(path);
+  p.run_all();
+  const PipelineData& d = p.data();
+  const Shell& s = d.shell;
+  EXPECT_TRUE(s.watertight) << s.check;
+  EXPECT_EQ(s.ceiling_from_scan_top, !c.has_ceiling);
+  // The shell's floor is close to the footprint the scan covers.
+  EXPECT_GT(s.floor_area, 0.6 * d.outline.footprint_area);
+  EXPECT_LT(s.floor_area, 1.2 * d.outline.footprint_area);
+  EXPECT_GT(s.height, 2.0);
+  EXPECT_LT(s.height, 3.5);
+  // Objects lie inside the room and none is the room itself.
+  size_t in_objects = 0;
+  for (const auto& o : d.objects) {
+    in_objects += o.points.size();
+    EXPECT_GT(o.box.min.y(), s.floor_y - 0.01) << o.id;
+    EXPECT_LT(o.box.max.y(), s.ceiling_y + 0.01) << o.id;
+    EXPECT_LT(o.width, 8.0) << o.id;
+    EXPECT_TRUE(o.suggestion == (o.kind == "pillar" ? "keep" : "discard")) << o.id;
+  }
+  EXPECT_LE(in_objects, d.interior.size());
+  EXPECT_LT(double(d.interior.size()), 0.6 * double(d.down.size()));
+}
+
 std::string name(const ::testing::TestParamInfo<RealCase>& i) {
   std::string s = i.param.file.substr(0, i.param.file.find('/'));
   for (char& ch : s)
@@ -79,7 +110,12 @@ TEST(RealClouds, PclScansRunThrough) {
     if (path.empty()) GTEST_SKIP() << "../shared/data absent";
     Pipeline p;
     p.set_scan_path(path);
-    EXPECT_NO_THROW(p.run_all()) << f;
+    // They are not rooms seen from inside: a later stage may refuse, by name.
+    try {
+      p.run_all();
+    } catch (const StageError& e) {
+      EXPECT_GE(Pipeline::stage_index(e.stage()), Pipeline::stage_index("shell")) << e.what();
+    }
     EXPECT_GT(p.data().down.size(), 1000u);
   }
 }

@@ -13,7 +13,8 @@ namespace holo::testing {
 namespace {
 
 Eigen::Vector3f to_ndc(const view::Camera& c, float aspect, const Vec3& p) {
-  const Eigen::Vector4f h = c.projection(aspect) * c.view() * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
+  const Eigen::Vector4f h =
+      c.projection(aspect) * c.view() * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
   return h.head<3>() / h.w();
 }
 

@@ -36,10 +36,18 @@ void Camera::fit(const Box3& box, float aspect) {
 
 void Camera::set_preset(Preset p) {
   switch (p) {
-    case Preset::kIso: yaw_ = kPi / 4, pitch_ = 0.6f; break;
-    case Preset::kTop: yaw_ = 0, pitch_ = kMaxPitch; break;
-    case Preset::kFront: yaw_ = 0, pitch_ = 0; break;
-    case Preset::kSide: yaw_ = kPi / 2, pitch_ = 0; break;
+    case Preset::kIso:
+      yaw_ = kPi / 4, pitch_ = 0.6f;
+      break;
+    case Preset::kTop:
+      yaw_ = 0, pitch_ = kMaxPitch;
+      break;
+    case Preset::kFront:
+      yaw_ = 0, pitch_ = 0;
+      break;
+    case Preset::kSide:
+      yaw_ = kPi / 2, pitch_ = 0;
+      break;
   }
 }
 

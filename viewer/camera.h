@@ -33,8 +33,8 @@ class Camera {
   Vec3 target_ = Vec3::Zero();
   float distance_ = 6.0f;
   float yaw_ = 0.7f, pitch_ = 0.6f;
-  float fov_y_ = 0.8f;       // radians
-  float scene_radius_ = 5;   // for near/far planes
+  float fov_y_ = 0.8f;      // radians
+  float scene_radius_ = 5;  // for near/far planes
 };
 
 }  // namespace holo::view

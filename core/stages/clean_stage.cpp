@@ -268,7 +268,7 @@ StageDef clean_stage() {
                     "neighbours for the statistical outlier filter (0: off)"),
           real_param("clean.sor_std", "Outlier std-dev factor", "", 0.5, 20, 4.0,
                      "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),
-          real_param("clean.sor_voxel", "Outlier voxel", "m", 0.01, 0.5, 0.05,
+          real_param("clean.sor_voxel", "Outlier voxel", "m", 0.01, 0.5, 0.1,
                      "voxel size the outlier filter works on"),
       },
       run_clean};

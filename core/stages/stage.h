@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -16,8 +17,9 @@ namespace holo {
 
 struct StageContext {
   const ParamSet& params;
-  const std::set<std::string>& excluded;  // segment ids the user turned off
-  std::function<void(double)> progress;   // fraction of this stage done
+  const std::set<std::string>& excluded;                // segment ids the user turned off
+  const std::map<std::string, std::string>& decisions;  // object id -> keep | discard
+  std::function<void(double)> progress;                 // fraction of this stage done
   const std::atomic<bool>* cancel = nullptr;
   std::string stage;
 
@@ -45,5 +47,11 @@ StageDef downsample_stage();
 StageDef outline_stage();
 StageDef floor_stage();
 StageDef walls_stage();
+StageDef patches_stage();
+StageDef shell_stage();
+StageDef interior_stage();
+StageDef objects_stage();
+StageDef meshes_stage();
+StageDef final_stage();
 
 }  // namespace holo

@@ -202,6 +202,7 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
   }
 
   const double min_h = ctx.p("min_height") * room_h, min_len = ctx.p("min_length");
+  const double min_h_edge = std::min(ctx.p("edge_min_height"), ctx.p("min_height")) * room_h;
   const V2 centre = [&] {
     V2 c = V2::Zero();
     if (!d.outline.footprint.empty()) {
@@ -224,11 +225,12 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
 
     // Into the room: the side of the wall that lies inside the footprint.
     const V2 mid = (m.a + m.b) / 2, n2(m.plane.normal.x(), m.plane.normal.z());
-    bool flip = false;
+    bool flip = false, boundary = false;
     if (!d.outline.footprint.empty()) {
       const auto& fp = d.outline.footprint[0];
       const bool front = inside(fp, mid + 0.3 * n2), back = inside(fp, mid - 0.3 * n2);
       flip = front == back ? n2.dot(centre - mid) < 0 : back;
+      boundary = front != back;  // the room on one side, nothing scanned on the other
     } else {
       flip = n2.dot(centre - mid) < 0;
     }
@@ -257,9 +259,11 @@ void run_walls(PipelineData& d, const StageContext& ctx) {
       }
     }
     std::string reason;
-    if (y1 - y0 < min_h)
+    // On the footprint's edge a wall may be seen lower: wearers rarely look up.
+    if (y1 - y0 < (boundary ? min_h_edge : min_h))
       reason = "spans " + std::to_string(y1 - y0) + " m of the " + std::to_string(room_h) +
-               " m room height (walls.min_height)";
+               (boundary ? " m room height (walls.edge_min_height)"
+                         : " m room height (walls.min_height; inside the footprint)");
     else if (len < min_len)
       reason = "length " + std::to_string(len) + " m (walls.min_length)";
     else if (double(behind) > ctx.p("behind_share") * double(m.inliers.size()))
@@ -338,6 +342,8 @@ StageDef walls_stage() {
                          "a candidate with more points than this share behind it is furniture"),
               real_param("walls.min_height", "Min height", "ratio", 0.1, 1, 0.6,
                          "a wall spans at least this share of the floor-to-ceiling height"),
+              real_param("walls.edge_min_height", "Min height at the edge", "ratio", 0.1, 1, 0.4,
+                         "the same, for candidates on the footprint's edge (walls seen low)"),
               real_param("walls.min_length", "Min length", "m", 0.1, 20, 0.6,
                          "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
           },

@@ -4,7 +4,9 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "decisions.h"
 #include "error.h"
+#include "export/export.h"
 #include "io/atomic_file.h"
 #include "pipeline.h"
 #include "report.h"
@@ -14,7 +16,7 @@ namespace holo::cli {
 namespace {
 
 struct RunOptions {
-  std::string scan, out, params_file, until;
+  std::string scan, out, params_file, until, decisions_file, export_file;
   std::vector<std::string> sets, exclude;
   bool quiet = false;
 };
@@ -25,6 +27,7 @@ int run(const RunOptions& o) {
   try {
     if (!o.until.empty()) last = Pipeline::stage_index(o.until);
     if (!o.params_file.empty()) load_params_file(o.params_file, p);
+    if (!o.decisions_file.empty()) load_decisions_file(o.decisions_file, p);
     for (const auto& s : o.sets) {
       const auto eq = s.find('=');
       if (eq == std::string::npos) throw Error("--set expects id=value, got '" + s + "'");
@@ -68,6 +71,13 @@ int run(const RunOptions& o) {
     write_file_atomic(report, report_json(p));
     files.push_back(report);
     const auto& d = p.data();
+    auto done = [&](const char* id) { return p.done(Pipeline::stage_index(id)); };
+    if (!o.export_file.empty()) {
+      if (!done("final"))
+        throw Error("--export " + o.export_file + ": the final model was not built");
+      for (const auto& f : export_mesh(d.mesh_to_scan(d.final_model), o.export_file))
+        files.push_back(f);
+    }
     if (!o.quiet) {
       std::printf("holorecon: %s\n", o.scan.c_str());
       if (p.done(0))
@@ -97,16 +107,32 @@ int run(const RunOptions& o) {
           std::printf("    %-8s length %.2f m, height %.2f m%s\n", w.id.c_str(), w.length, w.height,
                       p.excluded().count(w.id) ? " (excluded)" : "");
       }
+      if (done("shell"))
+        std::printf("  shell      %s, %zu corners, floor %.2f m2, height %.3f m, volume %.2f m3\n",
+                    d.shell.watertight ? "watertight" : d.shell.check.c_str(),
+                    d.shell.polygon.size(), d.shell.floor_area, d.shell.height, d.shell.volume);
+      if (done("objects")) {
+        size_t kinds[3] = {0, 0, 0};
+        for (const auto& ob : d.objects)
+          ++kinds[ob.kind == "pillar" ? 0 : ob.kind == "furniture" ? 1 : 2];
+        std::printf("  objects    %zu (%zu pillars, %zu furniture, %zu clutter)\n",
+                    d.objects.size(), kinds[0], kinds[1], kinds[2]);
+      }
+      if (done("final")) {
+        size_t kept = 0;
+        for (const auto& [id, dec] : d.decisions) kept += dec == "keep";
+        std::printf("  final      %zu triangles (shell + %zu kept objects)\n",
+                    d.final_model.triangle_count(), kept);
+      }
       for (const auto& [stage, list] : d.warnings)
         for (const auto& w : list) std::printf("  warning    %s: %s\n", stage.c_str(), w.c_str());
       double total = 0;
       for (int i = 0; i < p.valid_count(); ++i) total += p.time_ms(i);
-      std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json, ", total,
-                  o.out.c_str(), files.size());
-      for (size_t i = 0; i + 1 < files.size(); ++i)
-        std::printf("%s%s", std::filesystem::path(files[i]).filename().c_str(),
-                    i + 2 < files.size() ? ", " : ")\n");
-      if (files.size() == 1) std::printf(")\n");
+      std::string names;
+      for (const auto& f : files)
+        if (f != report) names += ", " + std::filesystem::path(f).filename().string();
+      std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json%s)\n", total,
+                  o.out.c_str(), files.size(), names.c_str());
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
@@ -128,6 +154,11 @@ void add_run_command(CLI::App& app) {
       "params JSON: {\"params\": {\"walls.distance\": 0.03}, \"exclude\": [\"wall-2\"]}");
   cmd->add_option("--set", o->sets, "override a parameter: --set walls.distance=0.04 (repeatable)");
   cmd->add_option("--until", o->until, "stop after this stage");
+  cmd->add_option("--decisions", o->decisions_file,
+                  "decisions JSON: per-object keep/discard and excluded segments (as written to "
+                  "DIR/decisions.json)");
+  cmd->add_option("--export", o->export_file,
+                  "also write the final model here: .obj (+ .mtl), .ply, .stl or .glb");
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")
       ->delimiter(',');
   cmd->add_flag("--quiet,-q", o->quiet, "print only errors");

@@ -1,0 +1,129 @@
+#include "export.h"
+
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "error.h"
+#include "io/atomic_file.h"
+#include "io/ply_writer.h"
+
+namespace holo {
+
+const std::vector<std::string>& export_formats() {
+  static const std::vector<std::string> f = {"obj", "ply", "stl", "glb"};
+  return f;
+}
+
+std::string material_of(const std::string& g) {
+  if (g == "floor" || g == "ceiling") return g;
+  if (g.rfind("object", 0) == 0) return "object";
+  return "wall";  // wall-N, gap-N, boundary
+}
+
+namespace {
+struct Colour {
+  float r, g, b;
+};
+Colour colour_of(const std::string& material) {
+  static const std::map<std::string, Colour> c = {{"floor", {0.55f, 0.45f, 0.35f}},
+                                                  {"ceiling", {0.85f, 0.85f, 0.8f}},
+                                                  {"wall", {0.75f, 0.78f, 0.82f}},
+                                                  {"object", {0.35f, 0.55f, 0.75f}}};
+  auto it = c.find(material);
+  return it == c.end() ? Colour{0.6f, 0.6f, 0.6f} : it->second;
+}
+std::string group_of(const Mesh& m, size_t t) {
+  if (m.triangle_group.size() == m.triangles.size() && m.triangle_group[t] < m.group_names.size())
+    return m.group_names[m.triangle_group[t]];
+  return "model";
+}
+}  // namespace
+
+std::string obj_text(const Mesh& m, const std::string& mtl_name) {
+  std::string s = "# holorecon model: " + std::to_string(m.vertex_count()) + " vertices, " +
+                  std::to_string(m.triangle_count()) + " triangles\n";
+  if (!mtl_name.empty()) s += "mtllib " + mtl_name + "\n";
+  char buf[128];
+  for (const Vec3& v : m.vertices) {
+    std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", v.x(), v.y(), v.z());
+    s += buf;
+  }
+  // Triangles grouped: one `g` per group, in the order groups first appear.
+  std::map<std::string, std::vector<size_t>> by;
+  std::vector<std::string> order;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const std::string g = group_of(m, t);
+    if (!by.count(g)) order.push_back(g);
+    by[g].push_back(t);
+  }
+  for (const auto& g : order) {
+    s += "g " + g + "\nusemtl " + material_of(g) + "\n";
+    for (size_t t : by[g]) {
+      const Tri& f = m.triangles[t];
+      std::snprintf(buf, sizeof buf, "f %u %u %u\n", f[0] + 1, f[1] + 1, f[2] + 1);
+      s += buf;
+    }
+  }
+  return s;
+}
+
+std::string mtl_text(const Mesh& m) {
+  std::set<std::string> mats;
+  for (size_t t = 0; t < m.triangles.size(); ++t) mats.insert(material_of(group_of(m, t)));
+  std::string s = "# holorecon materials\n";
+  char buf[128];
+  for (const auto& name : mats) {
+    const Colour c = colour_of(name);
+    std::snprintf(buf, sizeof buf, "newmtl %s\nKd %.3f %.3f %.3f\nKa 0 0 0\nd 1\n\n", name.c_str(),
+                  c.r, c.g, c.b);
+    s += buf;
+  }
+  return s;
+}
+
+std::string stl_bytes(const Mesh& m) {
+  // Binary STL: 80-byte header, count, then per triangle normal, 3 vertices, attribute.
+  std::string s(80, '\0');
+  std::memcpy(s.data(), "holorecon", 9);
+  const uint32_t n = uint32_t(m.triangles.size());
+  s.append(reinterpret_cast<const char*>(&n), 4);
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    Vec3 nrm = m.face_cross(t);
+    if (nrm.norm() > 0) nrm.normalize();
+    float rec[12] = {nrm.x(), nrm.y(), nrm.z()};
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) rec[3 + 3 * k + c] = m.vertices[m.triangles[t][size_t(k)]][c];
+    s.append(reinterpret_cast<const char*>(rec), sizeof rec);
+    s.append(2, '\0');
+  }
+  return s;
+}
+
+std::vector<std::string> export_mesh(const Mesh& m, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::string ext = fs::path(path).extension().string();
+  for (auto& c : ext) c = char(std::tolower(c));
+  std::vector<std::string> files;
+  if (ext == ".obj") {
+    const fs::path mtl = fs::path(path).replace_extension(".mtl");
+    write_file_atomic(mtl.string(), mtl_text(m));
+    write_file_atomic(path, obj_text(m, mtl.filename().string()));
+    files = {path, mtl.string()};
+  } else if (ext == ".ply") {
+    write_file_atomic(path, ply_mesh(m));
+    files = {path};
+  } else if (ext == ".stl") {
+    write_file_atomic(path, stl_bytes(m));
+    files = {path};
+  } else if (ext == ".glb") {
+    write_file_atomic(path, glb_bytes(m));
+    files = {path};
+  } else {
+    throw Error(path + ": unknown export format '" + ext + "' (use .obj, .ply, .stl or .glb)");
+  }
+  return files;
+}
+
+}  // namespace holo

@@ -1,0 +1,27 @@
+// Model export: OBJ (+ MTL), PLY, STL and glTF 2.0 binary, chosen by the file's
+// extension. One group per segment and object; one material per label
+// (floor, ceiling, wall, object). Written atomically.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+
+namespace holo {
+
+const std::vector<std::string>& export_formats();  // "obj", "ply", "stl", "glb"
+
+// Throws holo::Error naming the file for an unknown extension or a write failure.
+// Returns the files written (an OBJ also writes its .mtl).
+std::vector<std::string> export_mesh(const Mesh& m, const std::string& path);
+
+// The label a group gets a material for: floor, ceiling, wall or object.
+std::string material_of(const std::string& group);
+
+std::string obj_text(const Mesh& m, const std::string& mtl_name);
+std::string mtl_text(const Mesh& m);
+std::string stl_bytes(const Mesh& m);
+std::string glb_bytes(const Mesh& m);
+
+}  // namespace holo

@@ -1,0 +1,41 @@
+#include "concave_outline.h"
+
+#include <pcl/point_types.h>
+#include <pcl/surface/concave_hull.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace holo {
+
+std::vector<Ring> concave_outline(const std::vector<V2>& points, double cell, double alpha) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr flat(new pcl::PointCloud<pcl::PointXYZ>);
+  std::unordered_set<uint64_t> seen;
+  for (const V2& p : points) {
+    const int64_t i = int64_t(std::floor(p.x() / cell)), j = int64_t(std::floor(p.y() / cell));
+    if (seen.insert((uint64_t(i + (1 << 30)) << 32) ^ uint64_t(j + (1 << 30))).second)
+      flat->push_back(
+          pcl::PointXYZ(float((double(i) + 0.5) * cell), 0.0f, float((double(j) + 0.5) * cell)));
+  }
+  std::vector<Ring> rings;
+  if (flat->size() < 4) return rings;
+  pcl::ConcaveHull<pcl::PointXYZ> hull;
+  hull.setInputCloud(flat);
+  hull.setAlpha(alpha);
+  hull.setDimension(2);
+  pcl::PointCloud<pcl::PointXYZ> pts;
+  std::vector<pcl::Vertices> polys;
+  hull.reconstruct(pts, polys);
+  for (const auto& poly : polys) {
+    Ring r;
+    for (auto i : poly.vertices) r.emplace_back(pts[i].x, pts[i].z);
+    if (r.size() >= 3) rings.push_back(std::move(r));
+  }
+  std::sort(rings.begin(), rings.end(), [](const Ring& a, const Ring& b) {
+    return std::abs(signed_area(a)) > std::abs(signed_area(b));
+  });
+  return rings;
+}
+
+}  // namespace holo

@@ -1,0 +1,25 @@
+// Checks on triangle meshes: is it closed and consistently oriented, and its
+// enclosed volume.
+#pragma once
+
+#include <string>
+
+#include "geometry.h"
+
+namespace holo {
+
+struct MeshCheck {
+  bool closed = false;    // every edge shared by exactly two faces
+  bool oriented = false;  // the two faces of every edge run it in opposite directions
+  bool outward = false;   // the enclosed signed volume is positive
+  size_t boundary_edges = 0, nonmanifold_edges = 0, misoriented_edges = 0;
+  double volume = 0;  // signed, by the divergence theorem
+  bool watertight() const { return closed && oriented && outward; }
+  std::string describe() const;
+};
+
+// Written by hand: one pass over a sorted edge list, cheaper than building a
+// CGAL Surface_mesh just to ask is_closed().
+MeshCheck check_mesh(const Mesh& m);
+
+}  // namespace holo

@@ -1,0 +1,116 @@
+#include "object_mesh_methods.h"
+
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/concave_hull.h>
+#include <pcl/surface/poisson.h>
+
+#include <array>
+
+namespace holo {
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+}
+
+Mesh convex_hull_mesh(const std::vector<Vec3>& pts) {
+  Mesh m;
+  if (pts.size() < 4) return m;
+  std::vector<K::Point_3> in;
+  for (const Vec3& p : pts) in.emplace_back(p.x(), p.y(), p.z());
+  CGAL::Surface_mesh<K::Point_3> sm;
+  CGAL::convex_hull_3(in.begin(), in.end(), sm);
+  std::vector<uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), 0);
+  for (auto v : sm.vertices()) {
+    index[v.idx()] = uint32_t(m.vertices.size());
+    const auto& p = sm.point(v);
+    m.vertices.emplace_back(float(p.x()), float(p.y()), float(p.z()));
+  }
+  for (auto f : sm.faces()) {
+    std::vector<uint32_t> poly;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) poly.push_back(index[v.idx()]);
+    for (size_t i = 1; i + 1 < poly.size(); ++i)
+      m.triangles.push_back({poly[0], poly[i], poly[i + 1]});
+  }
+  return m;
+}
+
+Mesh alpha_shape_mesh(const std::vector<Vec3>& pts, double alpha) {
+  Mesh m;
+  if (pts.size() < 5) return m;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Vec3& p : pts) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::ConcaveHull<pcl::PointXYZ> hull;
+  hull.setInputCloud(cloud);
+  hull.setAlpha(alpha);
+  hull.setDimension(3);
+  pcl::PointCloud<pcl::PointXYZ> out;
+  std::vector<pcl::Vertices> polys;
+  hull.reconstruct(out, polys);
+  for (const auto& p : out) m.vertices.emplace_back(p.x, p.y, p.z);
+  for (const auto& poly : polys)
+    for (size_t i = 1; i + 1 < poly.vertices.size(); ++i)
+      m.triangles.push_back(
+          {uint32_t(poly.vertices[0]), uint32_t(poly.vertices[i]), uint32_t(poly.vertices[i + 1])});
+  return m;
+}
+
+Mesh advancing_front_mesh(const std::vector<Vec3>& pts) {
+  Mesh m;
+  if (pts.size() < 4) return m;
+  std::vector<K::Point_3> in;
+  for (const Vec3& p : pts) in.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::array<std::size_t, 3>> facets;
+  CGAL::advancing_front_surface_reconstruction(in.begin(), in.end(), std::back_inserter(facets));
+  m.vertices = pts;
+  for (const auto& f : facets)
+    m.triangles.push_back({uint32_t(f[0]), uint32_t(f[1]), uint32_t(f[2])});
+  return m;
+}
+
+Mesh poisson_mesh(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals, int depth,
+                  double trim) {
+  Mesh m;
+  if (pts.size() < 10) return m;
+  pcl::PointCloud<pcl::PointNormal>::Ptr cloud(new pcl::PointCloud<pcl::PointNormal>);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    pcl::PointNormal p;
+    p.x = pts[i].x(), p.y = pts[i].y(), p.z = pts[i].z();
+    p.normal_x = normals[i].x(), p.normal_y = normals[i].y(), p.normal_z = normals[i].z();
+    cloud->push_back(p);
+  }
+  pcl::Poisson<pcl::PointNormal> poisson;
+  poisson.setDepth(depth);
+  poisson.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointNormal> out;
+  std::vector<pcl::Vertices> polys;
+  poisson.reconstruct(out, polys);
+  // Poisson closes every surface, ballooning over what was never scanned (the
+  // underside of a table): keep only the part near the points.
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  tree.setInputCloud(cloud);
+  std::vector<int> nn(1);
+  std::vector<float> d2(1);
+  std::vector<bool> near(out.size(), false);
+  for (size_t i = 0; i < out.size(); ++i)
+    near[i] = tree.nearestKSearch(out[i], 1, nn, d2) > 0 && d2[0] < trim * trim;
+  std::vector<int64_t> index(out.size(), -1);  // only the vertices kept triangles use
+  auto vertex = [&](uint32_t i) {
+    if (index[i] < 0) {
+      index[i] = int64_t(m.vertices.size());
+      m.vertices.emplace_back(out[i].x, out[i].y, out[i].z);
+    }
+    return uint32_t(index[i]);
+  };
+  for (const auto& poly : polys)
+    for (size_t i = 1; i + 1 < poly.vertices.size(); ++i) {
+      const uint32_t a = poly.vertices[0], b = poly.vertices[i], c = poly.vertices[i + 1];
+      if (near[a] && near[b] && near[c]) m.triangles.push_back({vertex(a), vertex(b), vertex(c)});
+    }
+  return m;
+}
+
+}  // namespace holo

@@ -1,0 +1,166 @@
+// The second half of the pipeline on synthetic rooms of every layout over
+// several seeds: patches, the watertight shell, interior objects with their
+// suggestions, object meshes and the final model, against ground truth.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "decisions.h"
+#include "mesh/mesh_check.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+struct Case {
+  std::string layout;
+  uint32_t seed;
+};
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.layout << " seed " << c.seed;
+}
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string s = info.param.layout + "_" + std::to_string(info.param.seed);
+  for (char& c : s)
+    if (c == '-') c = '_';
+  return s;
+}
+
+class ShellTest : public ::testing::TestWithParam<Case> {
+ protected:
+  const RunResult& result() {
+    static std::map<std::string, std::shared_ptr<RunResult>> cache;
+    const Case& c = GetParam();
+    auto& slot = cache[c.layout + std::to_string(c.seed)];
+    if (!slot) {
+      SynthOptions o;
+      o.layout = c.layout;
+      o.seed = c.seed;
+      slot = std::make_shared<RunResult>(run_synthetic(o));
+    }
+    return *slot;
+  }
+};
+
+TEST_P(ShellTest, ShellIsWatertightAndOutward) {
+  const auto& r = result();
+  const PipelineData& d = r.pipeline->data();
+  ASSERT_TRUE(r.pipeline->done(Pipeline::stage_index("final")));
+  const MeshCheck c = check_mesh(d.shell.mesh);
+  EXPECT_TRUE(c.closed) << c.describe();
+  EXPECT_TRUE(c.oriented) << c.describe();
+  EXPECT_TRUE(c.outward) << c.describe();
+  EXPECT_TRUE(d.shell.watertight);
+  // The same holds in the scan frame, where it is exported.
+  EXPECT_TRUE(check_mesh(d.mesh_to_scan(d.shell.mesh)).watertight());
+}
+
+TEST_P(ShellTest, AreaHeightAndVolumeMatchTheTruth) {
+  const auto& r = result();
+  const Shell& s = r.pipeline->data().shell;
+  const GroundTruth& gt = r.room.truth;
+  EXPECT_NEAR(s.floor_area, gt.floor_area, 0.03 * gt.floor_area);
+  EXPECT_NEAR(s.height, gt.ceiling_height, 0.02);
+  EXPECT_NEAR(s.volume, gt.volume, 0.04 * gt.volume);
+  EXPECT_NEAR(s.volume, s.floor_area * s.height, 1e-3 * s.volume);  // a prism
+}
+
+TEST_P(ShellTest, EveryFaceIsLabelledAndEveryWallIsInTheOutline) {
+  const auto& r = result();
+  const PipelineData& d = r.pipeline->data();
+  const Mesh& m = d.shell.mesh;
+  ASSERT_EQ(m.triangle_group.size(), m.triangle_count());
+  std::set<std::string> walls;
+  for (const auto& w : d.walls) walls.insert(w.id);
+  std::set<std::string> seen;
+  for (uint32_t g : m.triangle_group) {
+    const std::string& name = m.group_names.at(g);
+    EXPECT_TRUE(name == "floor" || name == "ceiling" || walls.count(name) ||
+                name.rfind("gap-", 0) == 0)
+        << name;
+    seen.insert(name);
+  }
+  EXPECT_TRUE(seen.count("floor") && seen.count("ceiling"));
+  // The synthetic rooms are fully scanned walls: the outline has one edge per true wall.
+  EXPECT_EQ(d.shell.polygon.size(), r.room.truth.walls.size());
+  for (const auto& id : walls) EXPECT_TRUE(seen.count(id)) << id << " missing from the shell";
+}
+
+TEST_P(ShellTest, PatchesCoverWhatTheScanSaw) {
+  const auto& r = result();
+  const PipelineData& d = r.pipeline->data();
+  ASSERT_EQ(d.patches.size(), 2 + d.walls.size());
+  for (const Patch& p : d.patches) {
+    EXPECT_FALSE(p.mesh.empty()) << p.id;
+    EXPECT_GE(p.coverage, 0.0) << p.id;
+    EXPECT_LE(p.coverage, 1.0) << p.id;
+    // Every patch vertex lies on its segment's plane.
+    const Segment* s = p.id == "floor" ? &*d.floor : p.id == "ceiling" ? &*d.ceiling : nullptr;
+    for (const auto& w : d.walls)
+      if (w.id == p.id) s = &w;
+    ASSERT_NE(s, nullptr);
+    for (const Vec3& v : p.mesh.vertices)
+      ASSERT_NEAR(s->plane.signed_distance(v.cast<double>()), 0.0, 1e-3) << p.id;
+  }
+  // The floor is mostly seen; the ceiling has large unseen areas in these rooms.
+  EXPECT_GT(d.patches[0].coverage, 0.8);
+  EXPECT_LT(d.patches[1].coverage, d.patches[0].coverage);
+}
+
+TEST_P(ShellTest, ObjectsFoundWithTheRightSuggestion) {
+  const auto& r = result();
+  const PipelineData& d = r.pipeline->data();
+  std::vector<ObjectHint> found;
+  for (const auto& o : d.objects) found.push_back(object_in_scan_frame(d, o));
+  size_t matched = 0;
+  for (const GtObject& g : r.room.truth.objects) {
+    const RoomObject* hit = nullptr;
+    for (size_t k = 0; k < found.size(); ++k) {
+      const Vec3d lo = found[k].bbox_min.array() - 0.15, hi = found[k].bbox_max.array() + 0.15;
+      if ((g.centroid.array() >= lo.array()).all() && (g.centroid.array() <= hi.array()).all())
+        hit = &d.objects[k];
+    }
+    if (!hit) continue;
+    ++matched;
+    if (g.kind == "pillar") {
+      EXPECT_EQ(hit->kind, "pillar") << g.id;
+      EXPECT_EQ(hit->suggestion, "keep") << g.id;
+    } else {
+      EXPECT_NE(hit->kind, "pillar") << g.id << " (" << g.what << ")";
+      EXPECT_EQ(hit->suggestion, "discard") << g.id;
+    }
+  }
+  EXPECT_GE(double(matched), 0.9 * double(r.room.truth.objects.size()));
+  // Nothing else is suggested for keeping: one pillar found per true pillar at most.
+  size_t pillars = 0, true_pillars = 0;
+  for (const auto& o : d.objects) pillars += o.kind == "pillar";
+  for (const auto& g : r.room.truth.objects) true_pillars += g.kind == "pillar";
+  EXPECT_EQ(pillars, true_pillars);
+}
+
+TEST_P(ShellTest, FinalModelIsTheShellPlusKeptObjects) {
+  const auto& r = result();
+  const PipelineData& d = r.pipeline->data();
+  size_t expected = d.shell.mesh.triangle_count();
+  for (const auto& o : d.objects)
+    if (d.decisions.at(o.id) == "keep") expected += o.mesh.triangle_count();
+  EXPECT_EQ(d.final_model.triangle_count(), expected);
+  for (const auto& o : d.objects) {
+    EXPECT_EQ(d.decisions.at(o.id), o.suggestion);
+    if (o.kind == "pillar") {
+      EXPECT_TRUE(check_mesh(o.mesh).closed) << o.id;
+    }
+  }
+}
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cs;
+  for (const auto& l : synth_layouts())
+    for (uint32_t seed : {1u, 2u, 3u}) cs.push_back({l, seed});
+  return cs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Synthetic, ShellTest, ::testing::ValuesIn(all_cases()), case_name);
+
+}  // namespace
+}  // namespace holo::testing
