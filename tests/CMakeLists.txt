@@ -5,12 +5,14 @@ include(GoogleTest)
 # skip cleanly when it is absent.
 get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
-add_library(holorecon_testing STATIC testing/test_support.cpp)
+add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp)
 target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(holorecon_testing PUBLIC holorecon_core GTest::gtest)
+target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest)
 target_compile_definitions(holorecon_testing PUBLIC
   HOLORECON_SHARED_DIR="${HOLORECON_SHARED_DIR}"
-  HOLORECON_BINARY="$<TARGET_FILE:holorecon>")
+  HOLORECON_BINARY="$<TARGET_FILE:holorecon>"
+  HOLORECON_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  HOLORECON_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_compile_options(holorecon_testing PRIVATE ${HOLORECON_WARNINGS})
 
 function(holorecon_test name)
@@ -40,6 +42,7 @@ holorecon_test(test_io)
 holorecon_test(test_viewer)
 target_link_libraries(test_viewer PRIVATE holorecon_viewer holorecon_panels)
 holorecon_suite(test_shell)
+holorecon_suite(test_render)
 holorecon_test(test_objects)
 holorecon_test(test_export)
 target_link_libraries(test_export PRIVATE TinyGLTF::TinyGLTF ${PCL_LIBRARIES})

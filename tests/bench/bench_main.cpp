@@ -62,7 +62,7 @@ void BM_RunThroughWalls(benchmark::State& st) {
   for (auto _ : st) {
     Pipeline p;
     p.set_scan_path(f);
-    p.run_all();
+    p.run_until(Pipeline::stage_index("walls"));
     benchmark::DoNotOptimize(p.data().walls.size());
   }
 }

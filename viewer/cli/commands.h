@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+namespace holo {
+class Pipeline;
+}
+
 namespace holo::cli {
 
 // Exit statuses a script can test.
@@ -15,7 +19,19 @@ enum Exit : int {
   kStageFailed = 3,  // a stage failed; earlier stages' outputs and report.json were written
 };
 
+// What run and snapshot share: params file, decisions file, --set, --exclude.
+struct Settings {
+  std::string params_file, decisions_file;
+  std::vector<std::string> sets, exclude;
+};
+// Applies them; prints the problem and returns a non-zero exit status on error.
+int configure(Pipeline& p, const Settings& s);
+
+// Writes DIR/snapshots/NN-stage.png for every finished stage; returns the paths.
+std::vector<std::string> write_stage_snapshots(const Pipeline& p, const std::string& dir);
+
 void add_run_command(CLI::App& app);
+void add_snapshot_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_params_command(CLI::App& app);
 

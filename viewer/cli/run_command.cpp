@@ -18,7 +18,7 @@ namespace {
 struct RunOptions {
   std::string scan, out, params_file, until, decisions_file, export_file;
   std::vector<std::string> sets, exclude;
-  bool quiet = false;
+  bool quiet = false, snapshots = false;
 };
 
 int run(const RunOptions& o) {
@@ -26,25 +26,12 @@ int run(const RunOptions& o) {
   int last = int(Pipeline::stages().size()) - 1;
   try {
     if (!o.until.empty()) last = Pipeline::stage_index(o.until);
-    if (!o.params_file.empty()) load_params_file(o.params_file, p);
-    if (!o.decisions_file.empty()) load_decisions_file(o.decisions_file, p);
-    for (const auto& s : o.sets) {
-      const auto eq = s.find('=');
-      if (eq == std::string::npos) throw Error("--set expects id=value, got '" + s + "'");
-      p.set_param(s.substr(0, eq), s.substr(eq + 1));
-    }
-    if (!o.exclude.empty()) {
-      std::set<std::string> ex = p.excluded();
-      ex.insert(o.exclude.begin(), o.exclude.end());
-      p.set_excluded(ex);
-    }
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kBadInput;
   } catch (const Error& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
     return kUsage;
   }
+  if (const int rc = configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude}); rc != kOk)
+    return rc;
   p.set_scan_path(o.scan);
 
   int status = kOk;
@@ -67,6 +54,14 @@ int run(const RunOptions& o) {
   try {
     std::filesystem::create_directories(o.out);
     auto files = write_stage_outputs(p, o.out);
+    if (o.snapshots) {
+      try {
+        for (const auto& f : write_stage_snapshots(p, o.out)) files.push_back(f);
+      } catch (const Error& e) {
+        std::fprintf(stderr, "holorecon: snapshots: %s\n", e.what());
+        status = status == kOk ? kStageFailed : status;
+      }
+    }
     const std::string report = (std::filesystem::path(o.out) / "report.json").string();
     write_file_atomic(report, report_json(p));
     files.push_back(report);
@@ -143,6 +138,30 @@ int run(const RunOptions& o) {
 
 }  // namespace
 
+int configure(Pipeline& p, const Settings& s) {
+  try {
+    if (!s.params_file.empty()) load_params_file(s.params_file, p);
+    if (!s.decisions_file.empty()) load_decisions_file(s.decisions_file, p);
+    for (const auto& kv : s.sets) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw Error("--set expects id=value, got '" + kv + "'");
+      p.set_param(kv.substr(0, eq), kv.substr(eq + 1));
+    }
+    if (!s.exclude.empty()) {
+      std::set<std::string> ex = p.excluded();
+      ex.insert(s.exclude.begin(), s.exclude.end());
+      p.set_excluded(ex);
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kBadInput;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kUsage;
+  }
+  return kOk;
+}
+
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "Run the pipeline on a scan without any display");
@@ -161,6 +180,8 @@ void add_run_command(CLI::App& app) {
                   "also write the final model here: .obj (+ .mtl), .ply, .stl or .glb");
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")
       ->delimiter(',');
+  cmd->add_flag("--snapshots", o->snapshots,
+                "also render every finished stage offscreen to DIR/snapshots/NN-stage.png");
   cmd->add_flag("--quiet,-q", o->quiet, "print only errors");
   cmd->footer(stages_help() +
               "\nExit status: 0 done, 1 bad command line, 2 unreadable input, 3 a stage failed "

@@ -1,0 +1,196 @@
+// The renderer, offscreen through OSMesa (no display): golden snapshots of
+// every stage of a synthetic room and of one real scan, and checks that fail
+// on a blank image, a hidden segment still drawn, or a cutaway that leaves the
+// ceiling in. Also picking and upload-only-what-changed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "render/snapshot.h"
+#include "stages/stage.h"
+#include "testing/image_compare.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+constexpr int kW = 320, kH = 240;
+
+// The README's default room: L-shaped, seed 1.
+Pipeline& room() {
+  static RunResult r = [] {
+    SynthOptions o;
+    o.layout = "l-shape";
+    o.seed = 1;
+    return run_synthetic(o);
+  }();
+  return *r.pipeline;
+}
+
+view::Snapshotter& shot() {
+  static view::Snapshotter s(1280, 720);
+  return s;
+}
+
+view::SnapshotOptions options(const std::string& stage,
+                              view::Camera::Preset preset = view::Camera::Preset::kIso) {
+  view::SnapshotOptions o;
+  o.scene.stage = stage;
+  o.view = preset;
+  o.width = kW;
+  o.height = kH;
+  // As `run --snapshots` does: from the floor on, the ceiling is cut away.
+  o.cutaway = Pipeline::stage_index(stage) >= Pipeline::stage_index("floor");
+  o.cutaway_height = 2.0f;
+  return o;
+}
+
+size_t count_id(const std::vector<uint32_t>& ids, const view::Renderer& r, const std::string& id) {
+  const int k = r.scene().pick_index(id);
+  if (k < 0) return 0;
+  return size_t(std::count(ids.begin(), ids.end(), uint32_t(k + 1)));
+}
+
+class StageSnapshot : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StageSnapshot, MatchesItsGolden) {
+  const view::Image img = shot().render(room(), options(GetParam()));
+  ASSERT_EQ(img.width, kW);
+  EXPECT_GT(non_background_share(img), 0.05) << GetParam() << ": the image is blank";
+  const std::string problem = check_golden(img, "synthetic-" + GetParam());
+  EXPECT_TRUE(problem.empty()) << problem;
+}
+
+std::vector<std::string> stage_ids() {
+  std::vector<std::string> ids;
+  for (const auto& s : Pipeline::stages()) ids.push_back(s.id);
+  return ids;
+}
+
+INSTANTIATE_TEST_SUITE_P(Synthetic, StageSnapshot, ::testing::ValuesIn(stage_ids()));
+
+TEST(Snapshot, RealScanMatchesItsGolden) {
+  const std::string path = shared_data("hololens_obj_collabxr/SRMesh.obj");
+  if (path.empty()) GTEST_SKIP() << "../shared/data absent";
+  Pipeline p;
+  p.set_scan_path(path);
+  p.run_all();
+  for (const char* stage : {"walls", "final"}) {
+    const view::Image img = shot().render(p, options(stage));
+    const std::string problem = check_golden(img, std::string("real-collabxr-") + stage);
+    EXPECT_TRUE(problem.empty()) << problem;
+  }
+}
+
+TEST(Snapshot, BlankRenderIsCaught) {
+  // An empty scene (everything hidden) gives a background-only image, which the check sees.
+  view::SnapshotOptions o = options("floor");
+  o.scene.hidden = {"floor", "ceiling", ""};
+  o.scene.grid = o.scene.axes = false;
+
+  const view::Image img = shot().render(room(), o);
+  const double share = non_background_share(img);
+  // Unlabelled points are still drawn; hide them through the id they lack: nothing is blank here,
+  // so render a scene with no items at all instead.
+  shot().renderer().set_scene(view::Scene{});
+  const view::Image blank = shot().renderer().render_image();
+  EXPECT_LT(non_background_share(blank), 0.001);
+  EXPECT_GT(share, non_background_share(blank));
+}
+
+TEST(Snapshot, HiddenSegmentIsNotDrawn) {
+  const auto o = options("walls", view::Camera::Preset::kTop);
+  const auto ids = shot().render_ids(room(), o);
+  const std::string wall = room().data().walls.at(0).id;
+  const size_t seen = count_id(ids, shot().renderer(), wall);
+  ASSERT_GT(seen, 50u) << wall << " should be visible from above with the ceiling cut away";
+  const view::Image with = shot().render(room(), o);
+  auto hidden = o;
+  hidden.scene.hidden = {wall};
+  const auto ids2 = shot().render_ids(room(), hidden);
+  EXPECT_EQ(count_id(ids2, shot().renderer(), wall), 0u);
+  EXPECT_EQ(shot().renderer().scene().pick_index(wall), -1);
+  const view::Image without = shot().render(room(), hidden);
+  // Where the wall was, the picture changed.
+  size_t changed = 0, at_wall = 0;
+  const int k = [&] {
+    shot().render_ids(room(), o);
+    return shot().renderer().scene().pick_index(wall) + 1;
+  }();
+  for (size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] != uint32_t(k)) continue;
+    ++at_wall;
+    int m = 0;
+    for (int c = 0; c < 3; ++c)
+      m = std::max(
+          m, std::abs(int(with.rgba[4 * i + size_t(c)]) - int(without.rgba[4 * i + size_t(c)])));
+    changed += m > 10;
+  }
+  EXPECT_GT(double(changed), 0.8 * double(at_wall));
+}
+
+TEST(Snapshot, CutawayRemovesTheCeiling) {
+  auto o = options("shell", view::Camera::Preset::kTop);
+  o.cutaway = false;
+  const auto closed = shot().render_ids(room(), o);
+  const size_t ceiling = count_id(closed, shot().renderer(), "ceiling");
+  EXPECT_GT(ceiling, size_t(kW * kH / 10)) << "from above, the closed shell shows its ceiling";
+  o.cutaway = true;
+  o.cutaway_height = 2.0f;
+  const auto open = shot().render_ids(room(), o);
+  EXPECT_EQ(count_id(open, shot().renderer(), "ceiling"), 0u);
+  EXPECT_GT(count_id(open, shot().renderer(), "floor"), size_t(kW * kH / 10));
+}
+
+TEST(Renderer, PickingMapsAPixelToASegment) {
+  auto o = options("shell", view::Camera::Preset::kTop);
+  shot().render(room(), o);
+  const auto ids = shot().renderer().render_ids();
+  // Find a floor pixel and ask for it by coordinates.
+  const int k = shot().renderer().scene().pick_index("floor") + 1;
+  ASSERT_GT(k, 0);
+  const auto it = std::find(ids.begin(), ids.end(), uint32_t(k));
+  ASSERT_NE(it, ids.end());
+  const int i = int(it - ids.begin());
+  EXPECT_EQ(shot().renderer().pick(i % kW, i / kW), "floor");
+  EXPECT_EQ(shot().renderer().pick(-1, 0), "");
+}
+
+TEST(Renderer, UploadsOnlyWhatChangedAndDrawsOnlyWhenNeeded) {
+  view::Renderer& r = shot().renderer();
+  view::SceneOptions so;
+  so.stage = "walls";
+  r.set_scene(view::build_scene(room(), so));
+  r.draw(true);
+  EXPECT_EQ(r.set_scene(view::build_scene(room(), so)), 0u);  // same content: nothing uploaded
+  EXPECT_FALSE(r.draw());                                     // and nothing to draw
+  so.hidden = {"floor"};
+  EXPECT_EQ(r.set_scene(view::build_scene(room(), so)), 0u);  // hiding uploads nothing...
+  EXPECT_TRUE(r.needs_redraw());                              // ...but redraws
+  so.colour = view::SceneOptions::Colour::kHeight;
+  EXPECT_GT(r.set_scene(view::build_scene(room(), so)), 0u);  // new colours are uploaded
+}
+
+TEST(SceneBuilder, EveryStageHasSomethingToShowAndRespectsHiding) {
+  for (const auto& s : Pipeline::stages()) {
+    view::SceneOptions so;
+    so.stage = s.id;
+    const view::Scene scene = view::build_scene(room(), so);
+    EXPECT_GT(scene.items.size(), 1u) << s.id;
+    EXPECT_TRUE(scene.bounds.valid()) << s.id;
+    for (const auto& id : scene.ids) {
+      so.hidden = {id};
+      for (const auto& it : view::build_scene(room(), so).items) EXPECT_NE(it.segment, id) << s.id;
+    }
+  }
+  // Discarded objects are ghosted in the final model, kept ones solid.
+  view::SceneOptions so;
+  so.stage = "final";
+  for (const auto& it : view::build_scene(room(), so).items)
+    if (it.segment.rfind("object-", 0) == 0) {
+      EXPECT_EQ(it.ghost, room().data().decisions.at(it.segment) == "discard") << it.segment;
+    }
+}
+
+}  // namespace
+}  // namespace holo::testing

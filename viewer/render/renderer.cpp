@@ -1,0 +1,324 @@
+#include "renderer.h"
+
+#include <algorithm>
+
+#include "error.h"
+#include "gl_api.h"
+#include "shader_sources.h"
+
+namespace holo::view {
+
+using namespace holo::gl;
+
+namespace {
+
+GLuint compile(GLenum type, const std::string& name) {
+  const auto& src = shader_sources();
+  const auto it = src.find(name);
+  if (it == src.end()) throw Error("shader " + name + " is not embedded");
+  const GLuint s = glCreateShader(type);
+  const char* text = it->second.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw Error("shader " + name + ": " + log);
+  }
+  return s;
+}
+
+GLuint link(const std::string& vs, const std::string& fs) {
+  const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    throw Error("program " + vs + "+" + fs + ": " + log);
+  }
+  return p;
+}
+
+}  // namespace
+
+struct Renderer::Programs {
+  GLuint mesh = link("mesh.vert", "mesh.frag");
+  GLuint unlit = link("unlit.vert", "unlit.frag");
+  GLuint pick = link("pick.vert", "pick.frag");
+  ~Programs() {
+    glDeleteProgram(mesh);
+    glDeleteProgram(unlit);
+    glDeleteProgram(pick);
+  }
+};
+
+struct Renderer::Gpu {
+  GLuint vao = 0, vbo[3] = {0, 0, 0}, ibo = 0;
+  GLsizei count = 0;  // indices, or vertices when there are none
+  uint64_t version = 0;
+  ~Gpu() {
+    glDeleteBuffers(3, vbo);
+    glDeleteBuffers(1, &ibo);
+    glDeleteVertexArrays(1, &vao);
+  }
+  void upload(const DrawItem& it) {
+    if (!vao) {
+      glGenVertexArrays(1, &vao);
+      glGenBuffers(3, vbo);
+      glGenBuffers(1, &ibo);
+    }
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo[0]);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(it.positions.size() * sizeof(Vec3)),
+                 it.positions.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vec3), nullptr);
+    if (!it.normals.empty()) {
+      glBindBuffer(GL_ARRAY_BUFFER, vbo[1]);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(it.normals.size() * sizeof(Vec3)), it.normals.data(),
+                   GL_STATIC_DRAW);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vec3), nullptr);
+    } else {
+      glDisableVertexAttribArray(1);
+      glVertexAttrib4f(1, 0, 1, 0, 0);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, vbo[2]);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(it.colors.size() * sizeof(Rgba)), it.colors.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Rgba), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(it.indices.size() * 4), it.indices.data(),
+                 GL_STATIC_DRAW);
+    count = GLsizei(it.indices.empty() ? it.positions.size() : it.indices.size());
+    version = it.version;
+    glBindVertexArray(0);
+  }
+};
+
+Renderer::Renderer() : programs_(std::make_unique<Programs>()) {}
+
+Renderer::~Renderer() {
+  gpu_.clear();
+  programs_.reset();
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (colour_rb_) glDeleteRenderbuffers(1, &colour_rb_);
+  if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
+}
+
+size_t Renderer::set_scene(Scene scene) {
+  size_t uploaded = 0;
+  std::map<std::string, std::unique_ptr<Gpu>> next;
+  for (const DrawItem& it : scene.items) {
+    auto found = gpu_.find(it.key);
+    std::unique_ptr<Gpu> g;
+    if (found != gpu_.end()) g = std::move(found->second);
+    if (!g) g = std::make_unique<Gpu>();
+    if (g->version != it.version || g->count == 0) {
+      g->upload(it);
+      ++uploaded;
+    }
+    next[it.key] = std::move(g);
+  }
+  gpu_ = std::move(next);  // items gone from the scene free their buffers
+  // A changed scene needs a redraw even if nothing was uploaded (items hidden).
+  if (uploaded || scene.items.size() != scene_.items.size()) dirty_ = true;
+  for (size_t i = 0; !dirty_ && i < scene.items.size(); ++i)
+    if (scene.items[i].key != scene_.items[i].key) dirty_ = true;
+  scene_ = std::move(scene);
+  uploads_ += uploaded;
+  return uploaded;
+}
+
+void Renderer::set_view(const ViewState& v) {
+  if (!(v == view_)) dirty_ = true;
+  view_ = v;
+}
+
+namespace {
+void set_common(GLuint prog, const ViewState& v, const Scene& s) {
+  const Eigen::Matrix4f vp = v.projection * v.view;
+  glUniformMatrix4fv(glGetUniformLocation(prog, "u_view_projection"), 1, GL_FALSE, vp.data());
+  // The cutaway plane: above floor + height, along the floor's normal.
+  float clip[4] = {0, 0, 0, -1};
+  if (v.cutaway && s.has_floor) {
+    clip[0] = float(s.floor.normal.x());
+    clip[1] = float(s.floor.normal.y());
+    clip[2] = float(s.floor.normal.z());
+    clip[3] = float(s.floor.d) - v.cutaway_height;
+  }
+  glUniform4f(glGetUniformLocation(prog, "u_clip"), clip[0], clip[1], clip[2], clip[3]);
+}
+}  // namespace
+
+void Renderer::draw_items(bool ids) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glDisable(GL_CULL_FACE);
+  // Opaque first, ghosts after with blending and no depth writes.
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool ghosts = pass == 1;
+    if (ghosts && !ids) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+    }
+    for (const DrawItem& it : scene_.items) {
+      if (it.ghost != ghosts) continue;
+      const auto found = gpu_.find(it.key);
+      if (found == gpu_.end() || found->second->count == 0) continue;
+      const Gpu& g = *found->second;
+      const GLenum mode = it.kind == DrawItem::Kind::kTriangles ? GL_TRIANGLES
+                          : it.kind == DrawItem::Kind::kLines   ? GL_LINES
+                                                                : GL_POINTS;
+      GLuint prog =
+          ids ? programs_->pick
+              : (it.kind == DrawItem::Kind::kTriangles ? programs_->mesh : programs_->unlit);
+      if (ids && it.segment.empty()) continue;  // grid, axes and outlines are not pickable
+      glUseProgram(prog);
+      set_common(prog, view_, scene_);
+      glUniform1f(glGetUniformLocation(prog, "u_point_size"), it.point_size);
+      if (ids) {
+        const uint32_t id = uint32_t(scene_.pick_index(it.segment) + 1);
+        glUniform4f(glGetUniformLocation(prog, "u_id_color"), float(id & 255) / 255.0f,
+                    float((id >> 8) & 255) / 255.0f, float((id >> 16) & 255) / 255.0f, 1.0f);
+      } else {
+        glUniform1f(glGetUniformLocation(prog, "u_alpha"), 1.0f);
+        if (prog == programs_->mesh) {
+          glUniform4f(glGetUniformLocation(prog, "u_tint"), 1, 1, 1, 0);
+          glUniform1i(glGetUniformLocation(prog, "u_flat"), it.flat ? 1 : 0);
+          const GLint eye = glGetUniformLocation(prog, "u_eye");
+          glUniform3f(eye, view_.eye.x(), view_.eye.y(), view_.eye.z());
+        }
+      }
+      glBindVertexArray(g.vao);
+      const bool indexed = !it.indices.empty();
+      if (mode == GL_TRIANGLES && it.wireframe && !ids) {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);
+      }
+      if (indexed)
+        glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
+      else
+        glDrawArrays(mode, 0, g.count);
+      if (mode == GL_TRIANGLES && it.wireframe && !ids) {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glUniform4f(glGetUniformLocation(prog, "u_tint"), 0.35f, 0.35f, 0.35f, 1);
+        glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+      }
+    }
+    if (ghosts && !ids) {
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+    }
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+bool Renderer::draw(bool force) {
+  if (!dirty_ && !force) return false;
+  glViewport(0, 0, view_.width, view_.height);
+  glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_items(false);
+  dirty_ = false;
+  return true;
+}
+
+void Renderer::bind_target(bool) {
+  if (!fbo_ || fbo_w_ != view_.width || fbo_h_ != view_.height) {
+    if (!fbo_) {
+      glGenFramebuffers(1, &fbo_);
+      glGenRenderbuffers(1, &colour_rb_);
+      glGenRenderbuffers(1, &depth_rb_);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_rb_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, view_.width, view_.height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, view_.width, view_.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("renderer: offscreen framebuffer incomplete");
+    fbo_w_ = view_.width;
+    fbo_h_ = view_.height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+}
+
+namespace {
+std::vector<uint8_t> read_rgba(int w, int h) {
+  std::vector<uint8_t> px(size_t(w) * size_t(h) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  // GL's first row is the bottom one.
+  std::vector<uint8_t> flipped(px.size());
+  const size_t row = size_t(w) * 4;
+  for (int y = 0; y < h; ++y)
+    std::copy_n(px.begin() + long(size_t(h - 1 - y) * row), row,
+                flipped.begin() + long(size_t(y) * row));
+  return flipped;
+}
+}  // namespace
+
+Image Renderer::render_image() {
+  bind_target(false);
+  draw(true);
+  Image img{view_.width, view_.height, read_rgba(view_.width, view_.height)};
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return img;
+}
+
+std::vector<uint32_t> Renderer::render_ids() {
+  bind_target(true);
+  glViewport(0, 0, view_.width, view_.height);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_items(true);
+  const std::vector<uint8_t> px = read_rgba(view_.width, view_.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  dirty_ = true;  // the id pass overwrote what was on screen
+  std::vector<uint32_t> ids(px.size() / 4);
+  for (size_t i = 0; i < ids.size(); ++i)
+    ids[i] = uint32_t(px[4 * i]) | uint32_t(px[4 * i + 1]) << 8 | uint32_t(px[4 * i + 2]) << 16;
+  return ids;
+}
+
+std::string Renderer::pick(int x, int y) {
+  if (x < 0 || y < 0 || x >= view_.width || y >= view_.height) return "";
+  const std::vector<uint32_t> ids = render_ids();
+  const uint32_t id = ids[size_t(y) * size_t(view_.width) + size_t(x)];
+  return id == 0 || id > scene_.ids.size() ? "" : scene_.ids[id - 1];
+}
+
+ViewState framed_view(const Scene& scene, Camera::Preset preset, int width, int height) {
+  Camera cam;
+  cam.set_preset(preset);
+  const float aspect = float(width) / float(std::max(height, 1));
+  if (scene.bounds.valid()) cam.fit(scene.bounds, aspect);
+  ViewState v;
+  v.view = cam.view();
+  v.projection = cam.projection(aspect);
+  v.eye = cam.eye();
+  v.width = width;
+  v.height = height;
+  return v;
+}
+
+}  // namespace holo::view

@@ -1,0 +1,78 @@
+// The OpenGL 3.3 core renderer, the same on screen and offscreen. It keeps
+// each scene item on the GPU and uploads an item again only when its content
+// changed; draw() does nothing when neither the scene nor the view changed.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camera.h"
+#include "scene/scene.h"
+
+namespace holo::view {
+
+struct ViewState {
+  Eigen::Matrix4f view = Eigen::Matrix4f::Identity(), projection = Eigen::Matrix4f::Identity();
+  Vec3 eye = Vec3::Zero();
+  bool cutaway = false;
+  float cutaway_height = 0;  // m above the floor: everything higher is clipped
+  int width = 640, height = 480;
+  bool operator==(const ViewState& o) const {
+    return view == o.view && projection == o.projection && eye == o.eye && cutaway == o.cutaway &&
+           cutaway_height == o.cutaway_height && width == o.width && height == o.height;
+  }
+};
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;  // top row first
+};
+
+class Renderer {
+ public:
+  Renderer();  // needs a current GL context with the functions loaded
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Takes the scene; returns how many items were (re)uploaded.
+  size_t set_scene(Scene scene);
+  void set_view(const ViewState& v);
+  bool needs_redraw() const { return dirty_; }
+
+  // Draws into the bound framebuffer (size from the view). Returns false, and
+  // draws nothing, when nothing changed since the last draw and !force.
+  bool draw(bool force = false);
+
+  // Offscreen: colour image of the scene, and the id pass (scene.ids index + 1
+  // per pixel, 0 for the background).
+  Image render_image();
+  std::vector<uint32_t> render_ids();
+  // The id under a pixel (x, y from the top left), "" for none.
+  std::string pick(int x, int y);
+
+  const Scene& scene() const { return scene_; }
+  size_t uploads() const { return uploads_; }  // items uploaded since creation
+
+ private:
+  struct Gpu;
+  struct Programs;
+  void draw_items(bool ids);
+  void bind_target(bool ids);
+  std::unique_ptr<Programs> programs_;
+  std::map<std::string, std::unique_ptr<Gpu>> gpu_;  // by item key
+  Scene scene_;
+  ViewState view_;
+  bool dirty_ = true;
+  size_t uploads_ = 0;
+  unsigned fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
+  int fbo_w_ = 0, fbo_h_ = 0;
+};
+
+// The view for a camera preset framing the scene (iso, top, front, side).
+ViewState framed_view(const Scene& scene, Camera::Preset preset, int width, int height);
+
+}  // namespace holo::view

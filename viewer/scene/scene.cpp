@@ -1,0 +1,58 @@
+#include "scene.h"
+
+#include <cstring>
+
+#include "io/ply_writer.h"
+
+namespace holo::view {
+
+int Scene::pick_index(const std::string& id) const {
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (ids[i] == id) return int(i);
+  return -1;
+}
+
+Rgba colour_for_id(const std::string& id) {
+  auto number = [&](size_t at) {
+    try {
+      return std::stoi(id.substr(at));
+    } catch (...) {
+      return 0;
+    }
+  };
+  Rgb c{150, 150, 150};
+  if (id == "floor")
+    c = segment_colour(0);
+  else if (id == "ceiling")
+    c = segment_colour(1);
+  else if (id.rfind("wall-", 0) == 0)
+    c = segment_colour(1 + number(5));
+  else if (id.rfind("gap-", 0) == 0)
+    c = {230, 160, 60};
+  else if (id.rfind("object-", 0) == 0)
+    c = segment_colour(4 + 3 * number(7));
+  return {c[0], c[1], c[2], 255};
+}
+
+void stamp(DrawItem& it) {
+  // FNV-1a over 8-byte words of every array: a few ms for a million vertices.
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    size_t i = 0;
+    for (; i + 8 <= bytes; i += 8) {
+      uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      h = (h ^ w) * 1099511628211ull;
+    }
+    for (; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    h = (h ^ bytes) * 1099511628211ull;
+  };
+  mix(it.positions.data(), it.positions.size() * sizeof(Vec3));
+  mix(it.normals.data(), it.normals.size() * sizeof(Vec3));
+  mix(it.colors.data(), it.colors.size() * sizeof(Rgba));
+  mix(it.indices.data(), it.indices.size() * 4);
+  it.version = h;
+}
+
+}  // namespace holo::view
