@@ -45,6 +45,16 @@ int Pipeline::stage_index(const std::string& id) {
   throw Error("unknown stage '" + id + "' (stages: " + names + ")");
 }
 
+int Pipeline::stage_count() {
+  return int(stages().size());
+}
+const std::string& Pipeline::stage_id(int i) {
+  return stages().at(size_t(i)).id;
+}
+const std::string& Pipeline::stage_title(int i) {
+  return stages().at(size_t(i)).title;
+}
+
 Pipeline::Pipeline() : params_(all_params()), times_ms_(stages().size(), 0.0) {}
 Pipeline::~Pipeline() = default;
 

@@ -25,6 +25,9 @@ class Pipeline {
   static const std::vector<StageDef>& stages();
   static std::vector<ParamDecl> all_params();
   static int stage_index(const std::string& id);  // throws holo::Error for an unknown id
+  static int stage_count();
+  static const std::string& stage_id(int index);
+  static const std::string& stage_title(int index);
 
   void set_scan_path(const std::string& path);
   void set_scan(Scan scan);  // in memory (tests, generated rooms)

@@ -1,7 +1,15 @@
 # holorecon_panels: ImGui panels. They read core state and return edits; no GL.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(holorecon_panels STATIC param_panel.cpp)
+add_library(holorecon_panels STATIC
+  param_panel.cpp
+  panel_model.cpp
+  editor_panels.cpp
+  editor/pipeline_worker.cpp
+  editor/editor.cpp
+  editor/session.cpp
+  editor/script.cpp
+)
 target_include_directories(holorecon_panels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_panels PRIVATE ${HOLORECON_WARNINGS})
-target_link_libraries(holorecon_panels PUBLIC holorecon_core PkgConfig::IMGUI)
+target_link_libraries(holorecon_panels PUBLIC holorecon_core PkgConfig::IMGUI PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

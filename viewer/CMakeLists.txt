@@ -3,6 +3,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(glfw3 REQUIRED)
 
 file(GLOB HOLORECON_SHADERS ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag)
 set(HOLORECON_SHADER_CPP ${CMAKE_BINARY_DIR}/generated/shader_sources.cpp)
@@ -28,7 +30,21 @@ target_include_directories(holorecon_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_viewer PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_viewer PUBLIC holorecon_core PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 
-# The holorecon program: headless subcommands today, the editor window later.
+# The editor: ImGui's GL3 and GLFW backends (built from Debian's sources), the
+# app that draws viewport and panels, and the window / offscreen hosts.
+add_library(holorecon_editor STATIC
+  app/imgui_backend_opengl3.cpp
+  app/imgui_backend_glfw.cpp
+  app/editor_app.cpp
+  app/gui.cpp
+)
+target_include_directories(holorecon_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(holorecon_editor PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_include_directories(holorecon_editor PRIVATE /usr/include/imgui/backends)
+target_link_libraries(holorecon_editor PUBLIC holorecon_viewer holorecon_panels PkgConfig::IMGUI glfw PRIVATE nlohmann_json::nlohmann_json)
+set_source_files_properties(app/imgui_backend_opengl3.cpp app/imgui_backend_glfw.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+# The holorecon program: the editor, and the headless subcommands.
 add_executable(holorecon
   main.cpp
   cli/help_text.cpp
@@ -38,5 +54,5 @@ add_executable(holorecon
 )
 target_include_directories(holorecon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon PRIVATE ${HOLORECON_WARNINGS})
-target_link_libraries(holorecon PRIVATE holorecon_core holorecon_viewer holorecon_panels CLI11::CLI11)
+target_link_libraries(holorecon PRIVATE holorecon_core holorecon_viewer holorecon_panels holorecon_editor CLI11::CLI11)
 set_target_properties(holorecon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,14 +1,48 @@
-// The holorecon program: headless subcommands for now (run, synth, params);
-// the interactive editor opens here once the window code exists.
+// The holorecon program: `holorecon [SCAN]` opens the editor; the subcommands
+// (run, snapshot, synth, params) work with no display at all.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstring>
 
+#include "app/gui.h"
 #include "cli/commands.h"
 
+namespace {
+
+bool is_subcommand(const char* a) {
+  for (const char* s : {"run", "snapshot", "synth", "params", "--help", "-h"})
+    if (std::strcmp(a, s) == 0) return true;
+  return false;
+}
+
+int gui(int argc, char** argv) {
+  CLI::App app{
+      "holorecon - the room-scan editor (a window; `holorecon --help` lists the headless "
+      "commands)"};
+  holo::view::GuiOptions o;
+  app.add_option("scan", o.scan, "scan to open: .obj, .room, .ply or .pcd");
+  app.add_option("--script", o.script,
+                 "run editor commands from this file (stage, set, hide, keep, discard, undo, redo, "
+                 "save-session, export, screenshot, quit ...)");
+  app.add_flag("--offscreen", o.offscreen,
+               "draw the editor through OSMesa with no display (scripts, goldens)");
+  app.add_option("--size", o.size, "window size WxH (default 1280x800)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return holo::view::run_gui(o);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc < 2 || !is_subcommand(argv[1])) return gui(argc, argv);
   CLI::App app{
       "holorecon - turns a HoloLens spatial-mapping scan into a clean, watertight room model.\n"
-      "Reads .obj (Device Portal), .room (HoloToolkit/MRTK), .ply and .pcd."};
+      "Reads .obj (Device Portal), .room (HoloToolkit/MRTK), .ply and .pcd.\n"
+      "`holorecon [SCAN]` opens the editor; these subcommands need no display."};
   app.require_subcommand(1);
   holo::cli::add_run_command(app);
   holo::cli::add_snapshot_command(app);
@@ -17,7 +51,9 @@ int main(int argc, char** argv) {
   app.footer(holo::cli::stages_help() +
              "\nExamples:\n  holorecon synth --layout l-shape --seed 3 --out room.obj\n"
              "  holorecon run room.obj --out out/ --set walls.method=cgal\n"
-             "  holorecon snapshot room.obj --stage walls --view top --out walls.png\n");
+             "  holorecon snapshot room.obj --stage walls --view top --out walls.png\n"
+             "  holorecon room.obj                      (the editor)\n"
+             "  holorecon room.obj --offscreen --script demo.txt\n");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -50,6 +50,8 @@ typedef void(APIENTRYP PFNGLBINDTEXTUREPROC)(GLenum target, GLuint texture);
   X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                       \
   X(PFNGLBINDBUFFERPROC, glBindBuffer)                             \
   X(PFNGLBUFFERDATAPROC, glBufferData)                             \
+  X(PFNGLBUFFERSUBDATAPROC, glBufferSubData)                       \
+  X(PFNGLGETSTRINGIPROC, glGetStringi)                             \
   X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                   \
   X(PFNGLDELETEVERTEXARRAYSPROC, glDeleteVertexArrays)             \
   X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                   \

@@ -1,0 +1,154 @@
+#include "pipeline_worker.h"
+
+#include <chrono>
+
+#include "error.h"
+#include "stages/stage.h"
+
+namespace holo::panels {
+
+bool EditorState::operator==(const EditorState& o) const {
+  for (const auto& d : params.decls())
+    if (params.get(d.id) != o.params.get(d.id)) return false;
+  return scan_path == o.scan_path && excluded == o.excluded && hidden == o.hidden &&
+         solo == o.solo && decisions == o.decisions && stage == o.stage && view == o.view &&
+         cutaway == o.cutaway && cutaway_height == o.cutaway_height;
+}
+
+PipelineWorker::PipelineWorker() : status_(size_t(Pipeline::stage_count())) {
+  thread_ = std::thread([this] { loop(); });
+}
+
+PipelineWorker::~PipelineWorker() {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    quit_ = true;
+    cancel_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void PipelineWorker::post(const EditorState& s) {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    wanted_ = s;
+    ++posted_;
+    cancel_ = true;  // a newer value cancels the run in flight
+  }
+  cv_.notify_all();
+}
+
+void PipelineWorker::wait_idle() {
+  std::unique_lock<std::mutex> l(m_);
+  idle_cv_.wait(l, [&] { return done_ == posted_; });
+}
+
+std::vector<StageStatus> PipelineWorker::status() const {
+  std::lock_guard<std::mutex> l(m_);
+  return status_;
+}
+
+bool PipelineWorker::try_with(const std::function<void(const Pipeline&)>& fn) {
+  std::unique_lock<std::mutex> l(pipeline_mutex_, std::try_to_lock);
+  if (!l.owns_lock()) return false;
+  fn(pipeline_);
+  return true;
+}
+
+void PipelineWorker::with(const std::function<void(const Pipeline&)>& fn) {
+  std::lock_guard<std::mutex> l(pipeline_mutex_);
+  fn(pipeline_);
+}
+
+void PipelineWorker::apply(const EditorState& s) {
+  // Only what changed: set_param invalidates from the owning stage, nothing before.
+  for (const auto& d : s.params.decls())
+    if (pipeline_.params().get(d.id) != s.params.get(d.id))
+      pipeline_.set_param(d.id, s.params.get(d.id));
+  pipeline_.set_excluded(s.excluded);
+  pipeline_.set_decisions(s.decisions);
+  if (s.scan_path != scan_applied_) {
+    pipeline_.set_scan_path(s.scan_path);
+    scan_applied_ = s.scan_path;
+  }
+}
+
+void PipelineWorker::loop() {
+  for (;;) {
+    EditorState want;
+    uint64_t ticket = 0;
+    {
+      std::unique_lock<std::mutex> l(m_);
+      cv_.wait(l, [&] { return quit_ || done_ < posted_; });
+      if (quit_) return;
+      want = wanted_;
+      ticket = posted_;
+      cancel_ = false;
+      busy_ = true;
+    }
+    bool cancelled = false;
+    {
+      std::lock_guard<std::mutex> pl(pipeline_mutex_);
+      apply(want);
+    }
+    const int n = Pipeline::stage_count();
+    {
+      std::lock_guard<std::mutex> l(m_);
+      for (int i = 0; i < n; ++i) {
+        std::lock_guard<std::mutex> pl(pipeline_mutex_);
+        if (pipeline_.done(i)) {
+          status_[size_t(i)].state = StageStatus::State::kDone;
+          status_[size_t(i)].time_ms = pipeline_.time_ms(i);
+        } else {
+          status_[size_t(i)] = {};
+        }
+      }
+    }
+    if (!want.scan_path.empty()) {
+      for (int i = 0; i <= want.stage && i < n && !cancelled; ++i) {
+        std::unique_lock<std::mutex> pl(pipeline_mutex_);
+        if (pipeline_.done(i)) continue;
+        {
+          std::lock_guard<std::mutex> l(m_);
+          status_[size_t(i)] = {StageStatus::State::kRunning, 0, 0, ""};
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+          pipeline_.run_until(
+              i,
+              [&](int stage, double f) {
+                std::lock_guard<std::mutex> l(m_);
+                status_[size_t(stage)].progress = f;
+              },
+              &cancel_);
+          std::lock_guard<std::mutex> l(m_);
+          status_[size_t(i)] = {StageStatus::State::kDone, pipeline_.time_ms(i), 1, ""};
+        } catch (const Cancelled&) {
+          std::lock_guard<std::mutex> l(m_);
+          status_[size_t(i)] = {};
+          cancelled = true;
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> l(m_);
+          status_[size_t(i)] = {StageStatus::State::kFailed, 0, 0, e.what()};
+          for (int k = i + 1; k < n; ++k) status_[size_t(k)] = {};
+          cancelled = true;  // nothing after a failed stage can run
+        }
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        if (ms > longest_ms_) longest_ms_ = ms;
+        pl.unlock();
+        ++generation_;
+      }
+    }
+    {
+      std::lock_guard<std::mutex> l(m_);
+      if (done_ < ticket) done_ = ticket;
+      busy_ = done_ < posted_;
+    }
+    idle_cv_.notify_all();
+  }
+}
+
+}  // namespace holo::panels

@@ -1,0 +1,64 @@
+// Runs the pipeline on a background thread so the UI never waits for it. The
+// UI posts the state it wants; the worker cancels the run in flight (between
+// steps), applies the new parameters and runs the stale stages up to the
+// selected one, one stage at a time, so each finished stage shows at once.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "editor_state.h"
+#include "pipeline.h"
+
+namespace holo::panels {
+
+struct StageStatus {
+  enum class State { kStale, kRunning, kDone, kFailed } state = State::kStale;
+  double time_ms = 0, progress = 0;
+  std::string message;  // the error, for kFailed
+};
+
+class PipelineWorker {
+ public:
+  PipelineWorker();
+  ~PipelineWorker();
+
+  // Hands over the wanted state; cancels the run in flight if any.
+  void post(const EditorState& s);
+  // Blocks until every posted state has been applied and run (scripts, tests).
+  void wait_idle();
+  bool busy() const { return busy_; }
+  // Bumped whenever a stage finishes: the viewport rebuilds its scene then.
+  uint64_t generation() const { return generation_; }
+
+  std::vector<StageStatus> status() const;
+  // Calls fn with the pipeline if it is not being run right now; false if busy.
+  bool try_with(const std::function<void(const Pipeline&)>& fn);
+  // Waits for the pipeline (never from the UI thread while a run is long).
+  void with(const std::function<void(const Pipeline&)>& fn);
+  // The longest the pipeline lock was held by one stage, ms (responsiveness).
+  double longest_stage_ms() const { return longest_ms_; }
+
+ private:
+  void loop();
+  void apply(const EditorState& s);
+  Pipeline pipeline_;
+  std::mutex pipeline_mutex_;
+  mutable std::mutex m_;
+  std::condition_variable cv_, idle_cv_;
+  EditorState wanted_;
+  uint64_t posted_ = 0, done_ = 0;
+  std::atomic<bool> cancel_{false}, quit_{false}, busy_{false};
+  std::atomic<uint64_t> generation_{0};
+  std::vector<StageStatus> status_;
+  std::string scan_applied_;
+  std::atomic<double> longest_ms_{0};
+  std::thread thread_;
+};
+
+}  // namespace holo::panels

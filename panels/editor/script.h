@@ -1,0 +1,37 @@
+// Scripted mode: commands run one per line through the same action layer the
+// panels use. For GUI tests and reproducible demos. Lines:
+//   stage ID | set ID VALUE | reset ID | hide ID | show ID | solo ID | unsolo
+//   exclude ID | include ID | keep ID | discard ID | keep-all KIND | discard-all KIND
+//   view iso|top|front|side | cutaway H | cutaway off | undo | redo | wait
+//   save-session FILE | open-session FILE | export FILE | screenshot FILE | quit
+// '#' starts a comment. Commands that read results wait for the pipeline first.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "editor.h"
+
+namespace holo::panels {
+
+struct ScriptLine {
+  int line = 0;
+  std::vector<std::string> words;
+};
+
+// Throws InputError naming the file and line for an unknown command or a wrong word count.
+std::vector<ScriptLine> parse_script(const std::string& text, const std::string& path);
+
+struct ScriptHost {
+  // Takes a screenshot of the whole window (panels included) into a PNG.
+  std::function<void(const std::string& path)> screenshot;
+  // Draws a frame or more, so the UI catches up with the edits.
+  std::function<void()> frame;
+};
+
+// Runs one line; returns false for `quit`. Throws Error (with the line) on failure.
+bool run_script_line(Editor& e, const ScriptLine& l, const ScriptHost& host,
+                     const std::string& path);
+
+}  // namespace holo::panels

@@ -1,0 +1,97 @@
+#include "session.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+#include "error.h"
+#include "import/import.h"
+
+namespace holo::panels {
+
+using nlohmann::json;
+
+std::string file_hash(const std::string& path) {
+  std::string bytes;
+  try {
+    bytes = read_file_bytes(path);
+  } catch (const Error&) {
+    return "";
+  }
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string session_json(const EditorState& s) {
+  json params = json::object();
+  for (const auto& [id, v] : s.params.changed()) {
+    const ParamDecl& d = s.params.decl(id);
+    params[id] = d.is_choice() ? json(d.choices[size_t(v)]) : json(v);
+  }
+  json objects = json::array();
+  for (const auto& [id, d] : s.decisions) objects.push_back({{"id", id}, {"decision", d}});
+  json j = {{"holorecon_session", 1},
+            {"scan", s.scan_path},
+            {"scan_hash", file_hash(s.scan_path)},
+            {"params", params},
+            {"exclude", std::vector<std::string>(s.excluded.begin(), s.excluded.end())},
+            {"hidden", std::vector<std::string>(s.hidden.begin(), s.hidden.end())},
+            {"solo", s.solo},
+            {"objects", objects},
+            {"stage", Pipeline::stage_id(s.stage)}};
+  j["camera"] = {{"view", s.view}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
+  return j.dump(2) + "\n";
+}
+
+EditorState parse_session(const std::string& path, std::vector<std::string>& warnings) {
+  const std::string text = read_file_bytes(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  }
+  if (!j.is_object()) throw InputError(path, "", "expected a JSON object");
+  EditorState s;
+  try {
+    s.scan_path = j.value("scan", "");
+    if (j.contains("params"))
+      for (const auto& [id, v] : j["params"].items()) {
+        if (v.is_string())
+          s.params.set_from_string(id, v.get<std::string>());
+        else
+          s.params.set(id, v.get<double>());
+      }
+    for (const auto& e : j.value("exclude", json::array())) s.excluded.insert(e.get<std::string>());
+    for (const auto& e : j.value("hidden", json::array())) s.hidden.insert(e.get<std::string>());
+    s.solo = j.value("solo", "");
+    const std::string hash = j.value("scan_hash", "");
+    const bool same_scan = hash.empty() || hash == file_hash(s.scan_path);
+    if (!same_scan)
+      warnings.push_back(s.scan_path + " changed on disk since the session was saved: its " +
+                         "object decisions were not applied");
+    if (same_scan && j.contains("objects"))
+      for (const auto& o : j["objects"]) {
+        const std::string d = o.value("decision", "");
+        if (d != "keep" && d != "discard")
+          throw InputError(path, "objects", "decision must be keep or discard");
+        s.decisions[o.at("id").get<std::string>()] = d;
+      }
+    if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
+    if (j.contains("camera")) {
+      s.view = j["camera"].value("view", "iso");
+      s.cutaway = j["camera"].value("cutaway", true);
+      s.cutaway_height = j["camera"].value("cutaway_height", 2.0f);
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path, "", e.what());
+  }
+  return s;
+}
+
+}  // namespace holo::panels

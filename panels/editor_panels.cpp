@@ -1,0 +1,301 @@
+#include "editor_panels.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "param_panel.h"
+
+namespace holo::panels {
+namespace {
+
+using K = Action::Kind;
+
+ImVec4 rgb(const std::array<uint8_t, 3>& c) {
+  return ImVec4(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1);
+}
+
+const char* state_name(StageStatus::State s) {
+  switch (s) {
+    case StageStatus::State::kDone:
+      return "done";
+    case StageStatus::State::kRunning:
+      return "running";
+    case StageStatus::State::kFailed:
+      return "FAILED";
+    default:
+      return "stale";
+  }
+}
+
+void pipeline_panel(const EditorState& s, const PanelModel& m, PanelFlags& f, UiRequests& r,
+                    bool can_undo, bool can_redo) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
+  ImGui::Begin("Pipeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+  ImGui::TextUnformatted(s.scan_path.empty()
+                             ? "(no scan: open one, or drop a file here)"
+                             : std::filesystem::path(s.scan_path).filename().c_str());
+  if (ImGui::Button("Open...")) f.show_open = true;
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!can_undo);
+  if (ImGui::Button("Undo")) r.undo = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!can_redo);
+  if (ImGui::Button("Redo")) r.redo = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Help")) f.show_help = !f.show_help;
+  ImGui::Separator();
+  for (int i = 0; i < Pipeline::stage_count() && i < int(m.stages.size()); ++i) {
+    const StageStatus& st = m.stages[size_t(i)];
+    ImGui::PushID(i);
+    char label[96];
+    std::snprintf(label, sizeof label, "%2d %-10s", i + 1, Pipeline::stage_id(i).c_str());
+    if (ImGui::Selectable(label, s.stage == i, 0, ImVec2(150, 0)))
+      r.actions.push_back(act(K::kSelectStage, Pipeline::stage_id(i)));
+    ImGui::SameLine(160);
+    if (st.state == StageStatus::State::kRunning) {
+      ImGui::ProgressBar(float(st.progress), ImVec2(120, 0));
+    } else if (st.state == StageStatus::State::kDone) {
+      ImGui::Text("done %6.0f ms", st.time_ms);
+    } else {
+      ImGui::TextColored(st.state == StageStatus::State::kFailed ? ImVec4(0.9f, 0.2f, 0.2f, 1)
+                                                                 : ImVec4(0.5f, 0.5f, 0.5f, 1),
+                         "%s", state_name(st.state));
+    }
+    if (st.state == StageStatus::State::kFailed && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", st.message.c_str());
+    ImGui::PopID();
+  }
+  for (const auto& st : m.stages)
+    if (st.state == StageStatus::State::kFailed) ImGui::TextWrapped("%s", st.message.c_str());
+  if (ImGui::Button("< Back") && s.stage > 0)
+    r.actions.push_back(act(K::kSelectStage, Pipeline::stage_id(s.stage - 1)));
+  ImGui::SameLine();
+  if (ImGui::Button("Next >") && s.stage + 1 < Pipeline::stage_count())
+    r.actions.push_back(act(K::kSelectStage, Pipeline::stage_id(s.stage + 1)));
+  ImGui::Separator();
+  ImGui::TextUnformatted("View");
+  for (const char* v : {"iso", "top", "front", "side"}) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(v, s.view == v)) r.actions.push_back(act(K::kSetView, "", v));
+  }
+  bool cut = s.cutaway;
+  float h = s.cutaway_height;
+  if (ImGui::Checkbox("Cutaway", &cut))
+    r.actions.push_back(act(K::kSetCutaway, "", "", "", h, cut));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::SliderFloat("##cut", &h, 0.2f, 4.0f, "%.2f m") && ImGui::IsItemDeactivatedAfterEdit())
+    r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
+  if (ImGui::IsItemDeactivatedAfterEdit())
+    r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
+  if (!f.message.empty()) ImGui::TextWrapped("%s", f.message.c_str());
+  ImGui::End();
+}
+
+void params_window(const EditorState& s, UiRequests& r) {
+  ImGui::SetNextWindowPos(ImVec2(8, 420), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, 260), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Parameters");
+  const std::string stage = Pipeline::stage_id(s.stage);
+  ImGui::Text("%s", Pipeline::stage_title(s.stage).c_str());
+  ImGui::PushItemWidth(140);
+  if (auto e = param_panel(s.params, stage)) {
+    Action a = act(K::kSetParam, e->id, "", "", e->value);
+    a.coalesce = !e->final;
+    r.actions.push_back(a);
+  }
+  ImGui::PopItemWidth();
+  bool any = false;
+  for (const auto& d : s.params.decls()) any |= d.stage() == stage;
+  if (!any) ImGui::TextDisabled("this stage has no parameters");
+  ImGui::End();
+}
+
+void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width) {
+  ImGui::SetNextWindowPos(ImVec2(float(width) - 348, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_Always);
+  ImGui::Begin("Segments", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+  if (m.segments.empty()) ImGui::TextDisabled("none yet (floor and walls stages)");
+  for (const auto& seg : m.segments) {
+    ImGui::PushID(seg.id.c_str());
+    ImGui::ColorButton("##c", rgb(seg.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+    ImGui::SameLine();
+    bool shown = !s.hidden.count(seg.id);
+    if (ImGui::Checkbox("##eye", &shown))
+      r.actions.push_back(act(K::kSetHidden, seg.id, "", "", 0, !shown));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("show / hide");
+    ImGui::SameLine();
+    if (ImGui::SmallButton(s.solo == seg.id ? "unsolo" : "solo"))
+      r.actions.push_back(act(K::kSolo, s.solo == seg.id ? "" : seg.id));
+    ImGui::SameLine();
+    bool in_shell = !s.excluded.count(seg.id);
+    if (ImGui::Checkbox("##shell", &in_shell))
+      r.actions.push_back(act(K::kSetExcluded, seg.id, "", "", 0, !in_shell));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("part of the shell (untick to exclude a wrongly detected segment)");
+    ImGui::SameLine();
+    ImGui::Text("%-8s %6zu pts %5.1f m2", seg.id.c_str(), seg.points, seg.area);
+    ImGui::PopID();
+  }
+  ImGui::End();
+}
+
+void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width) {
+  ImGui::SetNextWindowPos(ImVec2(float(width) - 348, 250), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Objects");
+  auto bulk = [&](const char* label, const std::string& decision, const std::string& kind) {
+    if (!ImGui::Button(label)) return;
+    Action a = act(K::kDecideAllKind, "", decision, kind);
+    for (const auto& o : m.objects)
+      if (o.kind == kind) a.ids.push_back(o.id);
+    r.actions.push_back(a);
+  };
+  bulk("Discard all furniture", "discard", "furniture");
+  ImGui::SameLine();
+  bulk("Keep all pillars", "keep", "pillar");
+  if (m.objects.empty())
+    ImGui::TextDisabled("none yet (objects stage); click one in the view to flip it");
+  for (const auto& o : m.objects) {
+    ImGui::PushID(o.id.c_str());
+    ImGui::ColorButton("##c", rgb(o.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+    ImGui::SameLine();
+    bool keep = o.decision == "keep";
+    if (ImGui::Checkbox("keep", &keep))
+      r.actions.push_back(act(K::kSetDecision, o.id, keep ? "keep" : "discard"));
+    ImGui::SameLine();
+    bool shown = !s.hidden.count(o.id);
+    if (ImGui::Checkbox("##eye", &shown))
+      r.actions.push_back(act(K::kSetHidden, o.id, "", "", 0, !shown));
+    ImGui::SameLine();
+    ImGui::Text("%-10s %-9s %5zu pts (suggest %s)", o.id.c_str(), o.kind.c_str(), o.points,
+                o.suggestion.c_str());
+    ImGui::PopID();
+  }
+  ImGui::End();
+}
+
+void stats_window(const PanelModel& m, UiRequests& r, int width, int height) {
+  ImGui::SetNextWindowPos(ImVec2(float(width) - 348, float(height) - 230), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 222), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Stats and export");
+  ImGui::Text("surface %.1f m2: horizontal %.1f, wall %.1f, floor %.1f", m.total_area,
+              m.horizontal_area, m.wall_area, m.floor_area_seen);
+  if (m.has_shell) {
+    ImGui::Text("room: floor %.2f m2, height %.2f m, volume %.1f m3 (%s)", m.floor_area,
+                m.ceiling_height, m.volume, m.watertight ? "watertight" : "NOT watertight");
+    std::string walls;
+    for (const auto& [id, len] : m.wall_lengths) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%s %.2f  ", id.c_str(), len);
+      walls += buf;
+    }
+    ImGui::TextWrapped("walls: %s", walls.c_str());
+  }
+  for (const auto& seg : m.segments)
+    if (seg.coverage >= 0) {
+      ImGui::Text("%-8s seen", seg.id.c_str());
+      ImGui::SameLine(110);
+      ImGui::ProgressBar(float(seg.coverage), ImVec2(120, 0));
+    }
+  static char path[256] = "room.glb";
+  ImGui::SetNextItemWidth(150);
+  ImGui::InputText("##export", path, sizeof path);
+  ImGui::SameLine();
+  if (ImGui::Button("Export")) r.export_path = path;
+  static char shot[256] = "viewport.png";
+  ImGui::SetNextItemWidth(150);
+  ImGui::InputText("##shot", shot, sizeof shot);
+  ImGui::SameLine();
+  if (ImGui::Button("Screenshot")) r.screenshot_path = shot;
+  static char session[256] = "room.holorecon.json";
+  ImGui::SetNextItemWidth(150);
+  ImGui::InputText("##session", session, sizeof session);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) r.save_session = session;
+  ImGui::SameLine();
+  if (ImGui::Button("Load")) r.open_session = session;
+  ImGui::End();
+}
+
+void open_window(PanelFlags& f, UiRequests& r) {
+  if (!f.show_open) return;
+  ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Open a scan", &f.show_open);
+  ImGui::TextWrapped("%s", std::filesystem::absolute(f.browse_dir).c_str());
+  if (!f.recent.empty()) {
+    ImGui::TextUnformatted("Recent:");
+    for (const auto& p : f.recent)
+      if (ImGui::Selectable(p.c_str())) r.open_scan = p;
+    ImGui::Separator();
+  }
+  if (ImGui::Selectable(".."))
+    f.browse_dir = (std::filesystem::path(f.browse_dir) / "..").lexically_normal().string();
+  std::vector<std::filesystem::directory_entry> entries;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(f.browse_dir, ec)) entries.push_back(e);
+  std::sort(entries.begin(), entries.end(),
+            [](const auto& a, const auto& b) { return a.path() < b.path(); });
+  for (const auto& e : entries) {
+    const std::string name = e.path().filename().string();
+    const std::string ext = e.path().extension().string();
+    if (e.is_directory(ec)) {
+      if (ImGui::Selectable((name + "/").c_str())) f.browse_dir = e.path().string();
+    } else if (ext == ".obj" || ext == ".room" || ext == ".ply" || ext == ".pcd") {
+      if (ImGui::Selectable(name.c_str())) {
+        r.open_scan = e.path().string();
+        f.show_open = false;
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void help_window(PanelFlags& f) {
+  if (!f.show_help) return;
+  ImGui::SetNextWindowPos(ImVec2(320, 8), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Help", &f.show_help, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::TextUnformatted(
+      "Mouse: left drag orbits, right drag pans, wheel zooms; a click on an object flips keep / "
+      "discard.");
+  for (const auto& [key, what] : shortcuts()) ImGui::Text("%-16s %s", key.c_str(), what.c_str());
+  ImGui::End();
+}
+
+}  // namespace
+
+const std::vector<std::pair<std::string, std::string>>& shortcuts() {
+  static const std::vector<std::pair<std::string, std::string>> s = {
+      {"Ctrl+Z", "undo"},
+      {"Ctrl+Shift+Z", "redo"},
+      {"Ctrl+S", "save the session"},
+      {"Ctrl+O", "open a scan"},
+      {"PageUp / PageDown", "previous / next stage"},
+      {"1 2 3 4", "iso, top, front, side view"},
+      {"F", "fit the view"},
+      {"C", "cutaway on / off"},
+      {"F1", "this help"},
+      {"Esc", "quit"}};
+  return s;
+}
+
+UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelFlags& f, int width,
+                              int height, bool can_undo, bool can_redo) {
+  UiRequests r;
+  pipeline_panel(s, m, f, r, can_undo, can_redo);
+  params_window(s, r);
+  segments_window(s, m, r, width);
+  objects_window(s, m, r, width);
+  stats_window(m, r, width, height);
+  open_window(f, r);
+  help_window(f);
+  return r;
+}
+
+}  // namespace holo::panels

@@ -1,0 +1,35 @@
+// The editor's ImGui panels: pipeline, parameters, segments, objects, stats,
+// export and help. They draw the state and the panel model and return what the
+// user asked for; they never touch GL nor change state themselves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "editor/editor.h"
+#include "panel_model.h"
+
+namespace holo::panels {
+
+struct UiRequests {
+  std::vector<Action> actions;
+  bool undo = false, redo = false, fit = false, quit = false;
+  std::string open_scan, save_session, open_session, export_path, screenshot_path;
+};
+
+struct PanelFlags {
+  bool show_help = false;
+  bool show_open = false;
+  std::string browse_dir = ".";
+  std::vector<std::string> recent;
+  std::string message;  // last error or notice, shown in the pipeline panel
+};
+
+// Draws every panel for a window of this size (pixels) and returns the requests.
+UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelFlags& flags,
+                              int width, int height, bool can_undo, bool can_redo);
+
+// The keyboard shortcuts, as the help panel lists them.
+const std::vector<std::pair<std::string, std::string>>& shortcuts();
+
+}  // namespace holo::panels

@@ -1,0 +1,43 @@
+// What the panels show, read from the pipeline once per change: stage states,
+// segments, objects and the room's numbers. Built outside ImGui so panels stay
+// pure drawing code, and tested without a UI.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "editor/pipeline_worker.h"
+#include "pipeline.h"
+
+namespace holo::panels {
+
+struct SegmentRow {
+  std::string id, kind;  // floor | ceiling | wall
+  std::array<uint8_t, 3> colour{150, 150, 150};
+  size_t points = 0;
+  double area = 0, coverage = -1, length = 0;
+};
+
+struct ObjectRow {
+  std::string id, kind, suggestion, decision;
+  std::array<uint8_t, 3> colour{150, 150, 150};
+  size_t points = 0;
+  double height = 0;
+};
+
+struct PanelModel {
+  std::vector<StageStatus> stages;
+  std::vector<SegmentRow> segments;
+  std::vector<ObjectRow> objects;
+  // Stats, in the terms the HoloLens SDK uses, then the result.
+  double total_area = 0, horizontal_area = 0, wall_area = 0, floor_area_seen = 0;
+  bool has_shell = false, watertight = false;
+  double floor_area = 0, ceiling_height = 0, volume = 0;
+  std::vector<std::pair<std::string, double>> wall_lengths;
+  std::vector<std::string> warnings;
+};
+
+PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& status);
+
+}  // namespace holo::panels

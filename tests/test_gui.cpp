@@ -1,0 +1,134 @@
+// The editor end to end through its scripted mode: offscreen (OSMesa, with
+// golden images of the whole UI) and in a real window under xvfb-run. The
+// script changes a parameter, hides a segment, discards objects, undoes and
+// redoes, saves a session, exports and takes window screenshots.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "decisions.h"
+#include "import/import.h"
+#include "render/png_io.h"
+#include "report.h"
+#include "testing/image_compare.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+struct ScriptRun {
+  TempDir tmp;
+  std::string scan, script;
+};
+
+void write_script(ScriptRun& r) {
+  SynthOptions o;
+  o.layout = "pillars";
+  o.seed = 1;
+  r.scan = r.tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  const std::string d = r.tmp.path("");
+  r.script = r.tmp.write("script.txt",
+                         "wait\n"
+                         "stage walls\n"
+                         "set walls.distance 0.035\n"
+                         "wait\n"
+                         "screenshot " +
+                             d +
+                             "walls.png\n"
+                             "hide wall-1\n"
+                             "wait\n"
+                             "screenshot " +
+                             d +
+                             "walls-hidden.png\n"
+                             "stage final\n"
+                             "discard-all pillar\n"
+                             "keep object-2\n"
+                             "undo\n"
+                             "redo\n"
+                             "wait\n"
+                             "screenshot " +
+                             d +
+                             "final.png\n"
+                             "save-session " +
+                             d +
+                             "room.holorecon.json\n"
+                             "export " +
+                             d +
+                             "room.obj.export.ply\n"
+                             "quit\n");
+}
+
+void check_outputs(const ScriptRun& r, const std::string& label) {
+  const std::string d = r.tmp.path("");
+  // The saved session holds the edits, after the undo and redo.
+  const auto j = nlohmann::json::parse(read_file_bytes(d + "room.holorecon.json"));
+  EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.035) << label;
+  EXPECT_EQ(j["hidden"], nlohmann::json::array({"wall-1"})) << label;
+  std::map<std::string, std::string> dec;
+  for (const auto& o : j["objects"]) dec[o["id"]] = o["decision"];
+  EXPECT_EQ(dec["object-2"], "keep") << label;
+  // The exported model: the shell plus object-2's mesh.
+  const Scan model = load_scan(d + "room.obj.export.ply");
+  Pipeline p;
+  load_params_file(d + "room.holorecon.json", p);
+  load_decisions_file(d + "room.holorecon.json", p);
+  p.set_scan_path(r.scan);
+  p.run_all();
+  EXPECT_EQ(model.mesh.triangle_count(), p.data().final_model.triangle_count()) << label;
+  // The screenshots: not blank, panels present, the hidden wall gone.
+  const view::Image walls = view::read_png(d + "walls.png");
+  const view::Image hidden = view::read_png(d + "walls-hidden.png");
+  EXPECT_GT(non_background_share(walls), 0.2) << label;
+  // The pipeline panel sits at the top left: its title bar is not the viewport's background.
+  const size_t px = (size_t(12) * size_t(walls.width) + 100) * 4;
+  EXPECT_NE(
+      walls.rgba[px],
+      walls.rgba[(size_t(walls.height / 2) * size_t(walls.width) + size_t(walls.width / 2)) * 4 +
+                 100])
+      << label;
+  const ImageDiff diff = compare_images(walls, hidden, 30);
+  EXPECT_GT(diff.share, 0.005) << label << ": hiding wall-1 changed nothing";
+}
+
+TEST(Gui, OffscreenScriptMatchesGoldens) {
+  ScriptRun r;
+  write_script(r);
+  const std::string cmd = std::string(HOLORECON_BINARY) + " " + r.scan +
+                          " --offscreen --size 1280x800 --script " + r.script;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  check_outputs(r, "offscreen");
+  for (const char* shot : {"walls", "final"}) {
+    const std::string problem = check_golden(view::read_png(r.tmp.path(std::string(shot) + ".png")),
+                                             std::string("editor-") + shot, 40, 0.03);
+    EXPECT_TRUE(problem.empty()) << problem;
+  }
+}
+
+TEST(Gui, WindowUnderXvfb) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run not installed";
+  ScriptRun r;
+  write_script(r);
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " +
+                          std::string(HOLORECON_BINARY) + " " + r.scan +
+                          " --size 1280x800 --script " + r.script;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  check_outputs(r, "window");
+}
+
+TEST(Gui, NoDisplaySaysSoAndPointsAtTheHeadlessCommands) {
+  TempDir tmp;
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HOLORECON_BINARY) +
+                          " 2>" + tmp.path("err.txt");
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 4);
+  const std::string err = read_file_bytes(tmp.path("err.txt"));
+  EXPECT_NE(err.find("no display"), std::string::npos) << err;
+  EXPECT_NE(err.find("holorecon run"), std::string::npos) << err;
+  EXPECT_NE(err.find("xvfb-run"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace holo::testing

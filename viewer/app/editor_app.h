@@ -1,0 +1,70 @@
+// The editor: the action layer (panels::Editor), the renderer and the ImGui
+// panels, drawn into an offscreen framebuffer each frame. The same app runs in
+// a GLFW window (window_host) or, for golden images and headless scripts, in
+// an OSMesa context (its own pixels, no display).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "camera.h"
+#include "editor/editor.h"
+#include "editor_panels.h"
+#include "render/renderer.h"
+
+struct ImGuiContext;
+
+namespace holo::view {
+
+class EditorApp {
+ public:
+  // Needs a current GL context with the functions loaded.
+  EditorApp(int width, int height);
+  ~EditorApp();
+
+  panels::Editor& editor() { return editor_; }
+  void open(const std::string& scan);
+  void resize(int width, int height);
+
+  // One frame: scene rebuilt if the pipeline or the state changed, the viewport
+  // drawn, the panels drawn and their requests applied. Returns true if the
+  // picture changed. Input comes from ImGui's IO (the window host feeds it).
+  bool frame(double dt);
+  // The whole window (viewport and panels) as it was last drawn.
+  Image read_window();
+  // Copies the last frame to the bound (default) framebuffer of the window.
+  void present(int fb_width, int fb_height);
+
+  // Mouse in the viewport (pixels from the top left), when ImGui does not want it.
+  void drag(int button, float dx, float dy);
+  void scroll(float dy);
+  void click(int x, int y);  // picks: an object flips keep / discard
+  void key(int key, bool ctrl, bool shift);
+  bool quit_requested() const { return quit_; }
+  std::string message() const { return flags_.message; }
+  void set_message(const std::string& m) { flags_.message = m; }
+  double longest_frame_ms() const { return longest_frame_ms_; }
+
+ private:
+  void apply(const panels::UiRequests& r);
+  void rebuild_scene();
+  void ensure_target();
+  panels::Editor editor_;
+  std::unique_ptr<Renderer> renderer_;
+  ImGuiContext* imgui_ = nullptr;
+  Camera camera_;
+  bool camera_fitted_ = false;
+  std::string last_view_;
+  int width_, height_;
+  unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
+  int fbo_w_ = 0, fbo_h_ = 0;
+  uint64_t seen_generation_ = ~0ull;
+  panels::EditorState seen_state_;
+  bool scene_ready_ = false;
+  panels::PanelModel model_;
+  panels::PanelFlags flags_;
+  bool quit_ = false;
+  double longest_frame_ms_ = 0;
+};
+
+}  // namespace holo::view
