@@ -50,6 +50,7 @@ const view::Scene& mesh_scene(size_t triangles) {
 }
 
 void setup(benchmark::State& st) {
+  gl().ctx->make_current();
   const view::Scene& s = mesh_scene(size_t(st.range(0)));
   gl().renderer->set_scene(s);
   gl().renderer->set_view(view::framed_view(s, view::Camera::Preset::kIso, kW, kH));
@@ -75,6 +76,7 @@ void BM_Render_IdPass(benchmark::State& st) {
 }
 
 void BM_Render_Upload(benchmark::State& st) {
+  gl().ctx->make_current();
   view::Scene s = mesh_scene(size_t(st.range(0)));
   for (auto _ : st) {
     s.items[0].version += 1;  // forces the upload, content unchanged
