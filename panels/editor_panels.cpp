@@ -94,6 +94,25 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelFlags& f, Ui
     r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
   if (ImGui::IsItemDeactivatedAfterEdit())
     r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
+  bool flat = s.flat, wire = s.wireframe;
+  if (ImGui::Checkbox("Flat", &flat))
+    r.actions.push_back(act(K::kSetDisplay, "shading", flat ? "flat" : "smooth"));
+  ImGui::SameLine();
+  if (ImGui::Checkbox("Wireframe", &wire))
+    r.actions.push_back(act(K::kSetDisplay, "wireframe", "", "", 0, wire));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::BeginCombo("##colour", s.colour.c_str())) {
+    for (const char* c : {"segment", "normal", "height"})
+      if (ImGui::Selectable(c, s.colour == c))
+        r.actions.push_back(act(K::kSetDisplay, "colour", c));
+    ImGui::EndCombo();
+  }
+  float ps = s.point_size;
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("Point size", &ps, 1, 8, "%.0f px");
+  if (ImGui::IsItemDeactivatedAfterEdit())
+    r.actions.push_back(act(K::kSetDisplay, "point-size", "", "", ps));
   if (!f.message.empty()) ImGui::TextWrapped("%s", f.message.c_str());
   ImGui::End();
 }

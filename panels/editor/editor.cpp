@@ -83,6 +83,23 @@ void Editor::apply(const Action& a) {
         throw Error("unknown view '" + a.text + "'");
       s.view = a.text;
       break;
+    case K::kSetDisplay:
+      if (a.id == "shading") {
+        if (a.text != "flat" && a.text != "smooth") throw Error("shading is flat or smooth");
+        s.flat = a.text == "flat";
+      } else if (a.id == "wireframe") {
+        s.wireframe = a.flag;
+      } else if (a.id == "colour") {
+        if (a.text != "segment" && a.text != "normal" && a.text != "height")
+          throw Error("colour is segment, normal or height");
+        s.colour = a.text;
+      } else if (a.id == "point-size") {
+        if (a.number < 1 || a.number > 20) throw Error("point size is 1 .. 20 pixels");
+        s.point_size = float(a.number);
+      } else {
+        throw Error("unknown display setting '" + a.id + "'");
+      }
+      break;
     case K::kSetCutaway:
       s.cutaway = a.flag;
       if (a.flag && a.number > 0) s.cutaway_height = float(a.number);

@@ -24,6 +24,8 @@ struct Action {
     kDecideAllKind,  // text keep | discard, kind (pillar | furniture | clutter)
     kSetView,        // text iso | top | front | side
     kSetCutaway,     // flag, number (height)
+    kSetDisplay,  // id: shading (text flat | smooth), wireframe (flag), colour (text), point-size
+                  // (number)
   };
   Kind kind = Kind::kSelectStage;
   std::string id, text, kind_filter;

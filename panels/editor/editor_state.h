@@ -23,6 +23,10 @@ struct EditorState {
   std::string view = "iso";                      // iso | top | front | side
   bool cutaway = true;
   float cutaway_height = 2.0f;  // m above the floor
+  // Display: mesh shading, edges over the scan, point colouring and size.
+  bool flat = true, wireframe = false;
+  std::string colour = "segment";  // segment | normal | height
+  float point_size = 2;
 
   bool operator==(const EditorState& o) const;
 };

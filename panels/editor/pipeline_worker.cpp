@@ -12,7 +12,8 @@ bool EditorState::operator==(const EditorState& o) const {
     if (params.get(d.id) != o.params.get(d.id)) return false;
   return scan_path == o.scan_path && excluded == o.excluded && hidden == o.hidden &&
          solo == o.solo && decisions == o.decisions && stage == o.stage && view == o.view &&
-         cutaway == o.cutaway && cutaway_height == o.cutaway_height;
+         cutaway == o.cutaway && cutaway_height == o.cutaway_height && flat == o.flat &&
+         wireframe == o.wireframe && colour == o.colour && point_size == o.point_size;
 }
 
 PipelineWorker::PipelineWorker() : status_(size_t(Pipeline::stage_count())) {

@@ -17,6 +17,7 @@ const std::map<std::string, size_t>& commands() {
       {"include", 1},     {"keep", 1},       {"discard", 1},      {"keep-all", 1},
       {"discard-all", 1}, {"view", 1},       {"cutaway", 1},      {"undo", 0},
       {"redo", 0},        {"wait", 0},       {"save-session", 1}, {"open-session", 1},
+      {"shading", 1},     {"wireframe", 1},  {"colour", 1},       {"point-size", 1},
       {"export", 1},      {"screenshot", 1}, {"quit", 0}};
   return c;
 }
@@ -82,7 +83,13 @@ bool run_script_line(Editor& e, const ScriptLine& l, const ScriptHost& host,
         e.apply(act(K::kSetCutaway, "", "", "", 0, false));
       else
         e.apply(act(K::kSetCutaway, "", "", "", std::stod(w[1]), true));
-    } else if (c == "undo")
+    } else if (c == "shading" || c == "colour")
+      e.apply(act(K::kSetDisplay, c, w[1]));
+    else if (c == "wireframe")
+      e.apply(act(K::kSetDisplay, c, "", "", 0, w[1] == "on"));
+    else if (c == "point-size")
+      e.apply(act(K::kSetDisplay, c, "", "", std::stod(w[1])));
+    else if (c == "undo")
       e.undo();
     else if (c == "redo")
       e.redo();

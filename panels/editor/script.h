@@ -3,6 +3,7 @@
 //   stage ID | set ID VALUE | reset ID | hide ID | show ID | solo ID | unsolo
 //   exclude ID | include ID | keep ID | discard ID | keep-all KIND | discard-all KIND
 //   view iso|top|front|side | cutaway H | cutaway off | undo | redo | wait
+//   shading flat|smooth | wireframe on|off | colour segment|normal|height | point-size N
 //   save-session FILE | open-session FILE | export FILE | screenshot FILE | quit
 // '#' starts a comment. Commands that read results wait for the pipeline first.
 #pragma once

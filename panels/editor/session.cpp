@@ -43,6 +43,10 @@ std::string session_json(const EditorState& s) {
             {"objects", objects},
             {"stage", Pipeline::stage_id(s.stage)}};
   j["camera"] = {{"view", s.view}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
+  j["display"] = {{"flat", s.flat},
+                  {"wireframe", s.wireframe},
+                  {"colour", s.colour},
+                  {"point_size", s.point_size}};
   return j.dump(2) + "\n";
 }
 
@@ -81,6 +85,12 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
         s.decisions[o.at("id").get<std::string>()] = d;
       }
     if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
+    if (j.contains("display")) {
+      s.flat = j["display"].value("flat", true);
+      s.wireframe = j["display"].value("wireframe", false);
+      s.colour = j["display"].value("colour", "segment");
+      s.point_size = j["display"].value("point_size", 2.0f);
+    }
     if (j.contains("camera")) {
       s.view = j["camera"].value("view", "iso");
       s.cutaway = j["camera"].value("cutaway", true);

@@ -3,10 +3,15 @@
 #include <imgui.h>
 
 #include <backends/imgui_impl_opengl3.h>
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "error.h"
 #include "export/export.h"
+#include "io/atomic_file.h"
 #include "render/gl_api.h"
 #include "render/png_io.h"
 #include "render/snapshot.h"
@@ -15,6 +20,16 @@
 namespace holo::view {
 
 using namespace holo::gl;
+
+namespace {
+std::filesystem::path recent_file() {
+  const char* xdg = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg) return std::filesystem::path(xdg) / "holorecon" / "recent.txt";
+  if (home && *home) return std::filesystem::path(home) / ".local/state/holorecon/recent.txt";
+  return std::filesystem::temp_directory_path() / "holorecon" / "recent.txt";
+}
+}  // namespace
 
 EditorApp::EditorApp(int w, int h)
     : renderer_(std::make_unique<Renderer>()), width_(w), height_(h) {
@@ -27,6 +42,9 @@ EditorApp::EditorApp(int w, int h)
   ImGui::StyleColorsLight();
   ImGui::GetStyle().WindowRounding = 0;
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  std::ifstream in(recent_file());
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) flags_.recent.push_back(line);
 }
 
 EditorApp::~EditorApp() {
@@ -39,8 +57,23 @@ EditorApp::~EditorApp() {
   if (depth_) glDeleteRenderbuffers(1, &depth_);
 }
 
+
 void EditorApp::open(const std::string& scan) {
   editor_.open_scan(scan);
+  // Recent files: newest first, eight at most, kept between sessions.
+  const std::string abs = std::filesystem::absolute(scan).string();
+  flags_.recent.erase(std::remove(flags_.recent.begin(), flags_.recent.end(), abs),
+                      flags_.recent.end());
+  flags_.recent.insert(flags_.recent.begin(), abs);
+  if (flags_.recent.size() > 8) flags_.recent.resize(8);
+  try {
+    std::string text;
+    for (const auto& r : flags_.recent) text += r + "\n";
+    std::filesystem::create_directories(recent_file().parent_path());
+    write_file_atomic(recent_file().string(), text);
+  } catch (const std::exception&) {
+    // Not being able to remember recent files must not stop opening one.
+  }
   camera_fitted_ = false;
   scene_ready_ = false;
 }
@@ -79,6 +112,12 @@ void EditorApp::rebuild_scene() {
     SceneOptions so;
     so.stage = Pipeline::stage_id(std::min(s.stage, p.valid_count() - 1));
     so.hidden = s.hidden;
+    so.flat = s.flat;
+    so.wireframe = s.wireframe;
+    so.point_size = s.point_size;
+    so.colour = s.colour == "normal"   ? SceneOptions::Colour::kNormal
+                : s.colour == "height" ? SceneOptions::Colour::kHeight
+                                       : SceneOptions::Colour::kSegment;
     Scene scene = build_scene(p, so);
     if (!s.solo.empty()) {
       std::vector<DrawItem> keep;

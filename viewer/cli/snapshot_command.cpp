@@ -16,7 +16,9 @@ namespace {
 
 struct SnapshotCli {
   std::string scan, stage = "final", view = "iso", size = "960x540", out;
-  double cutaway = -1;
+  double cutaway = -1, point_size = 2;
+  std::string shading = "flat", colour = "segment";
+  bool wireframe = false;
   std::vector<std::string> hide;
   Settings settings;
 };
@@ -39,6 +41,12 @@ int snapshot(const SnapshotCli& o) {
     return kUsage;
   }
   so.scene.stage = o.stage;
+  so.scene.flat = o.shading != "smooth";
+  so.scene.wireframe = o.wireframe;
+  so.scene.point_size = float(o.point_size);
+  so.scene.colour = o.colour == "normal"   ? view::SceneOptions::Colour::kNormal
+                    : o.colour == "height" ? view::SceneOptions::Colour::kHeight
+                                           : view::SceneOptions::Colour::kSegment;
   so.scene.hidden = std::set<std::string>(o.hide.begin(), o.hide.end());
   so.cutaway = o.cutaway >= 0;
   so.cutaway_height = float(o.cutaway);
@@ -100,6 +108,13 @@ void add_snapshot_command(CLI::App& app) {
   cmd->add_option("--cutaway", o->cutaway, "clip everything higher than this above the floor, m");
   cmd->add_option("--hide", o->hide, "segment or object ids not to draw (wall-2,object-3)")
       ->delimiter(',');
+  cmd->add_option("--shading", o->shading, "flat | smooth (meshes)")
+      ->check(CLI::IsMember({"flat", "smooth"}));
+  cmd->add_flag("--wireframe", o->wireframe, "edges over the scan mesh");
+  cmd->add_option("--colour", o->colour, "points by segment | normal | height")
+      ->check(CLI::IsMember({"segment", "normal", "height"}));
+  cmd->add_option("--point-size", o->point_size, "point size in pixels")
+      ->check(CLI::Range(1.0, 20.0));
   cmd->add_option("--params", o->settings.params_file, "params JSON (as for run)");
   cmd->add_option("--decisions", o->settings.decisions_file, "decisions JSON (as for run)");
   cmd->add_option("--set", o->settings.sets, "override a parameter: --set walls.distance=0.04");
