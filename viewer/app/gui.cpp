@@ -93,6 +93,9 @@ int run_window(const GuiOptions& o, int w, int h) {
     EditorApp app(w, h);
     static EditorApp* current = nullptr;
     static Mouse mouse;
+    // Draw only when something changed: input (a few frames, for ImGui's
+    // hover and focus), news from the worker, or a script line.
+    static int pending = 3;
     current = &app;
     // Our callbacks first; ImGui's backend chains to them.
     glfwSetCursorPosCallback(win, [](GLFWwindow*, double x, double y) {
@@ -100,10 +103,12 @@ int run_window(const GuiOptions& o, int w, int h) {
         for (int b = 0; b < 2; ++b)
           if (mouse.down[b]) current->drag(b, float(x - mouse.x), float(y - mouse.y));
       if (std::abs(x - mouse.press_x) + std::abs(y - mouse.press_y) > 3) mouse.moved = true;
+      pending = 3;
       mouse.x = x;
       mouse.y = y;
     });
     glfwSetMouseButtonCallback(win, [](GLFWwindow*, int button, int action, int) {
+      pending = 3;
       if (button > 1) return;
       if (action == GLFW_PRESS) {
         if (ImGui::GetIO().WantCaptureMouse) return;
@@ -118,13 +123,18 @@ int run_window(const GuiOptions& o, int w, int h) {
       }
     });
     glfwSetScrollCallback(win, [](GLFWwindow*, double, double dy) {
+      pending = 3;
       if (!ImGui::GetIO().WantCaptureMouse) current->scroll(float(dy));
     });
     glfwSetKeyCallback(win, [](GLFWwindow*, int key, int, int action, int mods) {
+      pending = 3;
       if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
       current->key(key, mods & GLFW_MOD_CONTROL, mods & GLFW_MOD_SHIFT);
     });
+    glfwSetWindowRefreshCallback(win, [](GLFWwindow*) { pending = 3; });
+    glfwSetFramebufferSizeCallback(win, [](GLFWwindow*, int, int) { pending = 3; });
     glfwSetDropCallback(win, [](GLFWwindow*, int n, const char** paths) {
+      pending = 3;
       if (n > 0) {
         try {
           current->open(paths[0]);
@@ -155,14 +165,20 @@ int run_window(const GuiOptions& o, int w, int h) {
       }
     };
     host.screenshot = [&](const std::string& path) { write_png(path, app.read_window()); };
-    auto last = std::chrono::steady_clock::now();
+    uint64_t drawn_generation = ~0ull;
     while (!glfwWindowShouldClose(win) && !app.quit_requested()) {
       // Idle: sleep until input or until the worker has news; busy: keep drawing progress.
-      if (next < lines.size() || app.editor().worker().busy())
+      const bool busy = app.editor().worker().busy();
+      if (next < lines.size() || busy)
         glfwPollEvents();
       else
         glfwWaitEventsTimeout(0.25);
-      draw();
+      const uint64_t gen = app.editor().worker().generation();
+      if (pending > 0 || busy || gen != drawn_generation || next < lines.size()) {
+        draw();
+        drawn_generation = gen;
+        if (pending > 0) --pending;
+      }
       if (next < lines.size()) {
         try {
           if (!panels::run_script_line(app.editor(), lines[next++], host, o.script)) break;
@@ -172,7 +188,6 @@ int run_window(const GuiOptions& o, int w, int h) {
           break;
         }
       }
-      (void)last;
     }
     ImGui_ImplGlfw_Shutdown();
   }
