@@ -69,7 +69,7 @@ StageDef patches_stage() {
   return {"patches",
           "Plane patches",
           {
-              real_param("patches.cell", "Patch cell", "m", 0.01, 0.5, 0.05,
+              real_param("patches.cell", "Patch cell", "m", 0.01, 0.5, 0.1,
                          "inliers are snapped to cells of this size on their plane"),
               real_param("patches.alpha", "Patch alpha", "m", 0.05, 5, 0.2,
                          "alpha-shape radius of each outline: holes wider than this show"),
