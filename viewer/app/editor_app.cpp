@@ -57,7 +57,6 @@ EditorApp::~EditorApp() {
   if (depth_) glDeleteRenderbuffers(1, &depth_);
 }
 
-
 void EditorApp::open(const std::string& scan) {
   editor_.open_scan(scan);
   // Recent files: newest first, eight at most, kept between sessions.
