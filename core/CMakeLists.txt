@@ -39,6 +39,7 @@ add_library(holorecon_core STATIC
   mesh/concave_outline.cpp
   mesh/room_polygon.cpp
   mesh/mesh_check.cpp
+  mesh/polyfit_shell.cpp
   export/export.cpp
   export/glb_writer.cpp
   decisions.cpp
@@ -47,6 +48,6 @@ target_include_directories(holorecon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_core PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_core
   PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF glpk CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
 target_include_directories(holorecon_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS})

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "decisions.h"
 #include "error.h"
@@ -155,6 +156,24 @@ TEST(ObjectMeshes, EveryMethodGivesAMeshPerObject) {
                     (v.array() <= b.max.array() + 0.3f).all())
             << m << " " << o.id;
     }
+  }
+}
+
+TEST(ShellMethods, PolyFitGivesAWatertightLabelledRoomToo) {
+  for (const auto& layout : synth_layouts()) {
+    SynthOptions o;
+    o.layout = layout;
+    o.seed = 1;
+    auto r = run_synthetic(o, {{"shell.method", "polyfit"}});
+    const PipelineData& d = r.pipeline->data();
+    EXPECT_TRUE(d.warnings.count("shell") == 0) << layout;  // no fallback to the prism
+    const MeshCheck c = check_mesh(d.shell.mesh);
+    EXPECT_TRUE(c.watertight()) << layout << ": " << c.describe();
+    EXPECT_NEAR(d.shell.volume, r.room.truth.volume, 0.04 * r.room.truth.volume) << layout;
+    std::set<std::string> labels;
+    for (uint32_t g : d.shell.mesh.triangle_group) labels.insert(d.shell.mesh.group_names.at(g));
+    EXPECT_TRUE(labels.count("floor") && labels.count("ceiling")) << layout;
+    for (const auto& w : d.walls) EXPECT_TRUE(labels.count(w.id)) << layout << " " << w.id;
   }
 }
 

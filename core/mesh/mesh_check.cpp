@@ -1,6 +1,8 @@
 #include "mesh_check.h"
 
 #include <algorithm>
+#include <deque>
+#include <map>
 
 namespace holo {
 
@@ -52,6 +54,41 @@ MeshCheck check_mesh(const Mesh& m) {
   c.volume = v;
   c.outward = v > 0;
   return c;
+}
+
+void orient_outward(Mesh& m) {
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> by_edge;  // undirected -> triangles
+  auto key = [](uint32_t a, uint32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      by_edge[key(m.triangles[t][size_t(k)], m.triangles[t][size_t((k + 1) % 3)])].push_back(t);
+  auto runs = [&](size_t t, uint32_t a, uint32_t b) {  // does t run the edge a -> b?
+    const Tri& f = m.triangles[t];
+    for (int k = 0; k < 3; ++k)
+      if (f[size_t(k)] == a && f[size_t((k + 1) % 3)] == b) return true;
+    return false;
+  };
+  std::vector<bool> seen(m.triangles.size(), false);
+  for (size_t start = 0; start < m.triangles.size(); ++start) {
+    if (seen[start]) continue;
+    seen[start] = true;
+    std::deque<size_t> q{start};
+    while (!q.empty()) {
+      const size_t t = q.front();
+      q.pop_front();
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = m.triangles[t][size_t(k)], b = m.triangles[t][size_t((k + 1) % 3)];
+        for (size_t n : by_edge[key(a, b)]) {
+          if (n == t || seen[n]) continue;
+          if (runs(n, a, b)) std::swap(m.triangles[n][1], m.triangles[n][2]);  // must run b -> a
+          seen[n] = true;
+          q.push_back(n);
+        }
+      }
+    }
+  }
+  if (check_mesh(m).volume < 0)
+    for (Tri& t : m.triangles) std::swap(t[1], t[2]);
 }
 
 }  // namespace holo

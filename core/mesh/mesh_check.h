@@ -22,4 +22,9 @@ struct MeshCheck {
 // CGAL Surface_mesh just to ask is_closed().
 MeshCheck check_mesh(const Mesh& m);
 
+// Flips triangles so that neighbours agree (breadth-first over shared edges),
+// then the whole mesh so that it encloses a positive volume. For closed,
+// manifold meshes whose faces came out with mixed orientation (PolyFit).
+void orient_outward(Mesh& m);
+
 }  // namespace holo

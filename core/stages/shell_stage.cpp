@@ -7,6 +7,7 @@
 #include <map>
 
 #include "mesh/mesh_check.h"
+#include "mesh/polyfit_shell.h"
 #include "mesh/room_polygon.h"
 #include "mesh/triangulate.h"
 #include "stage.h"
@@ -123,6 +124,39 @@ void run_shell(PipelineData& d, const StageContext& ctx) {
   }
   s.height = s.ceiling_y - s.floor_y;
   s.mesh = extrude(rp.polygon, rp.labels, s.floor_y, s.ceiling_y, ctx.stage);
+  if (ctx.params.get_choice("shell.method") == "polyfit") {
+    // PolyFit over the floor, the ceiling and the walls kept in the shell.
+    std::vector<std::string> ids;
+    std::vector<Plane> planes;
+    std::vector<int> remap(2 + d.walls.size(), -1);
+    auto use = [&](const Segment& seg, size_t label) {
+      remap[label] = int(ids.size());
+      ids.push_back(seg.id);
+      planes.push_back(seg.plane);
+    };
+    use(*d.floor, 0);
+    if (!open_top) use(*d.ceiling, 1);
+    for (size_t k = 0; k < d.walls.size(); ++k)
+      if (!ex.count(d.walls[k].id)) use(d.walls[k], 2 + k);
+    std::vector<int> plane(d.down.size(), -1);
+    for (size_t i = 0; i < d.down.size(); ++i)
+      if (d.down.labels[i] >= 0 && size_t(d.down.labels[i]) < remap.size())
+        plane[i] = remap[size_t(d.down.labels[i])];
+    try {
+      Mesh pf = polyfit_shell(
+          d.down.positions, d.down.normals, plane, ids, planes,
+          {ctx.p("polyfit_fitting"), ctx.p("polyfit_coverage"), ctx.p("polyfit_complexity")});
+      orient_outward(pf);
+      const MeshCheck pc = check_mesh(pf);
+      if (pc.watertight())
+        s.mesh = std::move(pf);
+      else
+        d.warnings["shell"].push_back("PolyFit's surface is not watertight (" + pc.describe() +
+                                      "): kept the prism");
+    } catch (const Error& e) {
+      d.warnings["shell"].push_back(std::string(e.what()) + ": kept the prism");
+    }
+  }
   const MeshCheck c = check_mesh(s.mesh);
   s.watertight = c.watertight();
   s.check = c.describe();
@@ -169,6 +203,15 @@ StageDef shell_stage() {
                          "the footprint is grown by this much: walls a little outside it count"),
               real_param("shell.min_cover", "Min cell cover", "ratio", 0.05, 0.95, 0.5,
                          "cells of the wall arrangement covered more than this are the room"),
+              choice_param("shell.method", "Method", {"prism", "polyfit"}, 0,
+                           "prism: the floor polygon extruded; polyfit: CGAL PolyFit over the "
+                           "planes (rooms that are not prisms)"),
+              real_param("shell.polyfit_fitting", "PolyFit fitting", "", 0, 1, 0.43,
+                         "weight of the data fitting term (method polyfit)"),
+              real_param("shell.polyfit_coverage", "PolyFit coverage", "", 0, 1, 0.27,
+                         "weight of the point coverage term (method polyfit)"),
+              real_param("shell.polyfit_complexity", "PolyFit complexity", "", 0, 1, 0.3,
+                         "weight of the model complexity term (method polyfit)"),
               choice_param("shell.open_top", "Without a ceiling", {"close", "fail"}, 0,
                            "close the room at the top of the scan, or stop with an error"),
               real_param("shell.gap_distance", "Gap distance", "m", 0.05, 2, 0.3,
