@@ -48,6 +48,9 @@ void BM_Patches(benchmark::State& st) {
 void BM_Shell(benchmark::State& st) {
   stage_bench(st, "shell");
 }
+void BM_Shell_PolyFit(benchmark::State& st) {
+  stage_bench(st, "shell", {{"shell.method", "polyfit"}});
+}
 void BM_Interior_Ours(benchmark::State& st) {
   stage_bench(st, "interior");
 }
@@ -159,6 +162,7 @@ void BM_RunAll(benchmark::State& st) {
 #define SIZES Unit(benchmark::kMillisecond)->Arg(30000)->Arg(300000)->Arg(2000000)->UseRealTime()
 BENCHMARK(BM_Patches)->SIZES;
 BENCHMARK(BM_Shell)->SIZES;
+BENCHMARK(BM_Shell_PolyFit)->SIZES;
 BENCHMARK(BM_Interior_Ours)->SIZES;
 BENCHMARK(BM_Interior_CGALAabb)->SIZES;
 BENCHMARK(BM_Objects_Ours)->SIZES;
