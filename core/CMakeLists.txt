@@ -13,6 +13,7 @@ add_library(holorecon_core STATIC
   import/room_reader.cpp
   import/pcl_reader.cpp
   io/atomic_file.cpp
+  io/json_file.cpp
   io/ply_writer.cpp
   synth/synth_room.cpp
   synth/synth_io.cpp

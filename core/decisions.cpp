@@ -4,6 +4,7 @@
 
 #include "error.h"
 #include "import/import.h"
+#include "io/json_file.h"
 #include "pipeline.h"
 
 namespace holo {
@@ -22,6 +23,14 @@ ObjectHint object_in_scan_frame(const PipelineData& d, const RoomObject& o) {
   return h;
 }
 
+std::string decision_of(const Pipeline& p, const RoomObject& o) {
+  const PipelineData& d = p.data();
+  if (p.done(Pipeline::stage_index("final")) && d.decisions.count(o.id))
+    return d.decisions.at(o.id);
+  if (p.decisions().count(o.id)) return p.decisions().at(o.id);
+  return o.suggestion;
+}
+
 namespace {
 Vec3d vec3(const json& j, const std::string& path, const std::string& what) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
@@ -31,14 +40,7 @@ Vec3d vec3(const json& j, const std::string& path, const std::string& what) {
 }  // namespace
 
 void load_decisions_file(const std::string& path, Pipeline& p) {
-  const std::string text = read_file_bytes(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
-  if (!j.is_object()) throw InputError(path, "", "expected a JSON object");
+  json j = read_json_object(path);
   std::map<std::string, std::string> decisions;
   std::vector<ObjectHint> hints;
   auto decision = [&](const std::string& id, const json& v) {
@@ -91,14 +93,9 @@ void load_decisions_file(const std::string& path, Pipeline& p) {
 std::string decisions_json(const Pipeline& p) {
   const PipelineData& d = p.data();
   json objs = json::array();
-  const bool have = p.done(Pipeline::stage_index("final"));
   for (const RoomObject& o : d.objects) {
     const ObjectHint h = object_in_scan_frame(d, o);
-    std::string dec = o.suggestion;
-    if (have && d.decisions.count(o.id))
-      dec = d.decisions.at(o.id);
-    else if (p.decisions().count(o.id))
-      dec = p.decisions().at(o.id);
+    const std::string dec = decision_of(p, o);
     objs.push_back({{"id", o.id},
                     {"decision", dec},
                     {"kind", o.kind},

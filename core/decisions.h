@@ -11,6 +11,11 @@ namespace holo {
 
 class Pipeline;
 
+// The decision in force for an object: the final model's, else the user's,
+// else the suggestion. What report.json, decisions.json, the panels and the
+// viewport all show.
+std::string decision_of(const Pipeline& p, const RoomObject& o);
+
 // An object's centre and box in the scan frame (the box axis-aligned there).
 ObjectHint object_in_scan_frame(const PipelineData& d, const RoomObject& o);
 

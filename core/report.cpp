@@ -9,6 +9,7 @@
 #include "export/export.h"
 #include "import/import.h"
 #include "io/atomic_file.h"
+#include "io/json_file.h"
 #include "io/ply_writer.h"
 #include "pipeline.h"
 #include "stages/stage.h"
@@ -156,8 +157,7 @@ std::string report_json(const Pipeline& p) {
     j["objects"] = json::array();
     for (const RoomObject& o : d.objects) {
       const ObjectHint h = object_in_scan_frame(d, o);
-      std::string decision = o.suggestion;
-      if (done("final") && d.decisions.count(o.id)) decision = d.decisions.at(o.id);
+      const std::string decision = decision_of(p, o);
       json e = {{"id", o.id},
                 {"kind", o.kind},
                 {"decision", decision},
@@ -197,14 +197,7 @@ std::string report_json(const Pipeline& p) {
 }
 
 void load_params_file(const std::string& path, Pipeline& p) {
-  const std::string text = read_file_bytes(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
-  if (!j.is_object()) throw InputError(path, "", "expected a JSON object");
+  json j = read_json_object(path);
   auto apply = [&](const std::string& id, const json& v) {
     try {
       if (v.is_string())

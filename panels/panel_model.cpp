@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "decisions.h"
 #include "io/ply_writer.h"
 
 namespace holo::panels {
 namespace {
-std::array<uint8_t, 3> colour_of(int32_t label) {
-  const Rgb c = segment_colour(label);
+std::array<uint8_t, 3> colour_of(const std::string& id) {
+  const Rgb c = id_colour(id);
   return {c[0], c[1], c[2]};
 }
 }  // namespace
@@ -45,30 +46,24 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
   };
   if (p.done(Pipeline::stage_index("floor"))) {
     if (d.floor)
-      m.segments.push_back({"floor", "floor", colour_of(0), d.floor->inliers.size(), d.floor->area,
-                            coverage("floor"), 0});
+      m.segments.push_back({"floor", "floor", colour_of("floor"), d.floor->inliers.size(),
+                            d.floor->area, coverage("floor"), 0});
     if (d.ceiling)
-      m.segments.push_back({"ceiling", "ceiling", colour_of(1), d.ceiling->inliers.size(),
+      m.segments.push_back({"ceiling", "ceiling", colour_of("ceiling"), d.ceiling->inliers.size(),
                             d.ceiling->area, coverage("ceiling"), 0});
   }
   if (p.done(Pipeline::stage_index("walls")))
     for (size_t k = 0; k < d.walls.size(); ++k) {
       const Segment& w = d.walls[k];
-      m.segments.push_back({w.id, "wall", colour_of(int32_t(2 + k)), w.inliers.size(), w.area,
-                            coverage(w.id), w.length});
+      m.segments.push_back(
+          {w.id, "wall", colour_of(w.id), w.inliers.size(), w.area, coverage(w.id), w.length});
     }
   if (p.done(Pipeline::stage_index("objects")))
     for (size_t k = 0; k < d.objects.size(); ++k) {
       const RoomObject& o = d.objects[k];
-      std::string dec = o.suggestion;
-      if (p.decisions().count(o.id)) dec = p.decisions().at(o.id);
-      int n = 0;
-      try {
-        n = std::stoi(o.id.substr(7));
-      } catch (...) {
-      }
+      const std::string dec = decision_of(p, o);
       m.objects.push_back(
-          {o.id, o.kind, o.suggestion, dec, colour_of(4 + 3 * n), o.points.size(), o.height});
+          {o.id, o.kind, o.suggestion, dec, colour_of(o.id), o.points.size(), o.height});
     }
   if (p.done(Pipeline::stage_index("shell"))) {
     const Shell& s = d.shell;

@@ -22,24 +22,29 @@ std::string material_of(const std::string& g) {
   return "wall";  // wall-N, gap-N, boundary
 }
 
-namespace {
-struct Colour {
-  float r, g, b;
-};
-Colour colour_of(const std::string& material) {
-  static const std::map<std::string, Colour> c = {{"floor", {0.55f, 0.45f, 0.35f}},
-                                                  {"ceiling", {0.85f, 0.85f, 0.8f}},
-                                                  {"wall", {0.75f, 0.78f, 0.82f}},
-                                                  {"object", {0.35f, 0.55f, 0.75f}}};
+std::array<float, 3> material_colour(const std::string& material) {
+  static const std::map<std::string, std::array<float, 3>> c = {{"floor", {0.55f, 0.45f, 0.35f}},
+                                                                {"ceiling", {0.85f, 0.85f, 0.8f}},
+                                                                {"wall", {0.75f, 0.78f, 0.82f}},
+                                                                {"object", {0.35f, 0.55f, 0.75f}}};
   auto it = c.find(material);
-  return it == c.end() ? Colour{0.6f, 0.6f, 0.6f} : it->second;
+  return it == c.end() ? std::array<float, 3>{0.6f, 0.6f, 0.6f} : it->second;
 }
-std::string group_of(const Mesh& m, size_t t) {
-  if (m.triangle_group.size() == m.triangles.size() && m.triangle_group[t] < m.group_names.size())
-    return m.group_names[m.triangle_group[t]];
-  return "model";
+
+std::vector<std::pair<std::string, std::vector<size_t>>> triangles_by_group(const Mesh& m) {
+  std::vector<std::pair<std::string, std::vector<size_t>>> out;
+  std::map<std::string, size_t> slot;
+  const bool grouped = m.triangle_group.size() == m.triangles.size();
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const std::string g = grouped && m.triangle_group[t] < m.group_names.size()
+                              ? m.group_names[m.triangle_group[t]]
+                              : std::string("model");
+    auto [it, fresh] = slot.emplace(g, out.size());
+    if (fresh) out.emplace_back(g, std::vector<size_t>{});
+    out[it->second].second.push_back(t);
+  }
+  return out;
 }
-}  // namespace
 
 std::string obj_text(const Mesh& m, const std::string& mtl_name) {
   std::string s = "# holorecon model: " + std::to_string(m.vertex_count()) + " vertices, " +
@@ -50,17 +55,9 @@ std::string obj_text(const Mesh& m, const std::string& mtl_name) {
     std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", v.x(), v.y(), v.z());
     s += buf;
   }
-  // Triangles grouped: one `g` per group, in the order groups first appear.
-  std::map<std::string, std::vector<size_t>> by;
-  std::vector<std::string> order;
-  for (size_t t = 0; t < m.triangles.size(); ++t) {
-    const std::string g = group_of(m, t);
-    if (!by.count(g)) order.push_back(g);
-    by[g].push_back(t);
-  }
-  for (const auto& g : order) {
+  for (const auto& [g, tris] : triangles_by_group(m)) {
     s += "g " + g + "\nusemtl " + material_of(g) + "\n";
-    for (size_t t : by[g]) {
+    for (size_t t : tris) {
       const Tri& f = m.triangles[t];
       std::snprintf(buf, sizeof buf, "f %u %u %u\n", f[0] + 1, f[1] + 1, f[2] + 1);
       s += buf;
@@ -71,13 +68,13 @@ std::string obj_text(const Mesh& m, const std::string& mtl_name) {
 
 std::string mtl_text(const Mesh& m) {
   std::set<std::string> mats;
-  for (size_t t = 0; t < m.triangles.size(); ++t) mats.insert(material_of(group_of(m, t)));
+  for (const auto& [g, tris] : triangles_by_group(m)) mats.insert(material_of(g));
   std::string s = "# holorecon materials\n";
   char buf[128];
   for (const auto& name : mats) {
-    const Colour c = colour_of(name);
+    const auto c = material_colour(name);
     std::snprintf(buf, sizeof buf, "newmtl %s\nKd %.3f %.3f %.3f\nKa 0 0 0\nd 1\n\n", name.c_str(),
-                  c.r, c.g, c.b);
+                  c[0], c[1], c[2]);
     s += buf;
   }
   return s;

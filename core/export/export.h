@@ -3,7 +3,9 @@
 // (floor, ceiling, wall, object). Written atomically.
 #pragma once
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry.h"
@@ -18,6 +20,12 @@ std::vector<std::string> export_mesh(const Mesh& m, const std::string& path);
 
 // The label a group gets a material for: floor, ceiling, wall or object.
 std::string material_of(const std::string& group);
+// That material's diffuse colour, rgb in [0, 1].
+std::array<float, 3> material_colour(const std::string& material);
+
+// Triangle indices per group name, groups in the order they first appear
+// ("model" for a mesh without groups): what every writer emits group by group.
+std::vector<std::pair<std::string, std::vector<size_t>>> triangles_by_group(const Mesh& m);
 
 std::string obj_text(const Mesh& m, const std::string& mtl_name);
 std::string mtl_text(const Mesh& m);

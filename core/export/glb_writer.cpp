@@ -19,23 +19,14 @@ std::string glb_bytes(const Mesh& m) {
   model.asset.generator = "holorecon";
   tinygltf::Buffer buffer;
   std::map<std::string, int> material_index;
-  std::map<std::string, std::vector<size_t>> by;
-  std::vector<std::string> order;
-  for (size_t t = 0; t < m.triangles.size(); ++t) {
-    const std::string g = m.triangle_group.size() == m.triangles.size()
-                              ? m.group_names.at(m.triangle_group[t])
-                              : std::string("model");
-    if (!by.count(g)) order.push_back(g);
-    by[g].push_back(t);
-  }
   tinygltf::Scene scene;
-  for (const auto& g : order) {
+  for (const auto& [g, tris] : triangles_by_group(m)) {
     // Each group gets its own vertices: the file stays simple to read back.
     std::vector<float> pos;
     std::vector<uint32_t> idx;
     std::map<uint32_t, uint32_t> remap;
     float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
-    for (size_t t : by[g])
+    for (size_t t : tris)
       for (uint32_t v : m.triangles[t]) {
         auto [it, fresh] = remap.emplace(v, uint32_t(remap.size()));
         if (fresh)
@@ -78,12 +69,8 @@ std::string glb_bytes(const Mesh& m) {
     if (!material_index.count(mat)) {
       tinygltf::Material mt;
       mt.name = mat;
-      const std::map<std::string, std::vector<double>> c = {{"floor", {0.55, 0.45, 0.35, 1}},
-                                                            {"ceiling", {0.85, 0.85, 0.8, 1}},
-                                                            {"wall", {0.75, 0.78, 0.82, 1}},
-                                                            {"object", {0.35, 0.55, 0.75, 1}}};
-      mt.pbrMetallicRoughness.baseColorFactor =
-          c.count(mat) ? c.at(mat) : std::vector<double>{0.6, 0.6, 0.6, 1};
+      const auto c = material_colour(mat);
+      mt.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], 1.0};
       mt.pbrMetallicRoughness.metallicFactor = 0;
       mt.doubleSided = false;
       model.materials.push_back(mt);

@@ -25,6 +25,22 @@ Rgb segment_colour(int32_t label) {
   return kPalette[size_t(label - 2) % (sizeof kPalette / sizeof kPalette[0])];
 }
 
+Rgb id_colour(const std::string& id) {
+  auto number = [&](size_t at) {
+    try {
+      return std::stoi(id.substr(at));
+    } catch (...) {
+      return 0;
+    }
+  };
+  if (id == "floor") return segment_colour(0);
+  if (id == "ceiling") return segment_colour(1);
+  if (id.rfind("wall-", 0) == 0) return segment_colour(1 + number(5));
+  if (id.rfind("gap-", 0) == 0) return {230, 160, 60};
+  if (id.rfind("object-", 0) == 0) return segment_colour(4 + 3 * number(7));
+  return {150, 150, 150};
+}
+
 std::string ply_points(const PointCloud& pc, const std::vector<Rgb>& colours) {
   const bool normals = pc.has_normals();
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment holorecon\nelement vertex " +

@@ -38,4 +38,24 @@ std::vector<Ring> concave_outline(const std::vector<V2>& points, double cell, do
   return rings;
 }
 
+Mesh alpha_shape_3d(const std::vector<Vec3>& pts, double alpha) {
+  Mesh m;
+  if (pts.size() < 5) return m;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Vec3& p : pts) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::ConcaveHull<pcl::PointXYZ> hull;
+  hull.setInputCloud(cloud);
+  hull.setAlpha(alpha);
+  hull.setDimension(3);
+  pcl::PointCloud<pcl::PointXYZ> out;
+  std::vector<pcl::Vertices> polys;
+  hull.reconstruct(out, polys);
+  for (const auto& p : out) m.vertices.emplace_back(p.x, p.y, p.z);
+  for (const auto& poly : polys)
+    for (size_t i = 1; i + 1 < poly.vertices.size(); ++i)
+      m.triangles.push_back(
+          {uint32_t(poly.vertices[0]), uint32_t(poly.vertices[i]), uint32_t(poly.vertices[i + 1])});
+  return m;
+}
+
 }  // namespace holo

@@ -1,9 +1,11 @@
-// The concave outline (alpha shape) of points in a plane, through PCL's
-// ConcaveHull (qhull): the rings of its boundary, outer ones and holes.
+// Alpha shapes through PCL's ConcaveHull (qhull): the concave outline of
+// points in a plane (the rings of its boundary, outer ones and holes), and the
+// concave hull of points in space as a triangle mesh.
 #pragma once
 
 #include <vector>
 
+#include "geometry.h"
 #include "polygon2d.h"
 
 namespace holo {
@@ -11,5 +13,8 @@ namespace holo {
 // Points are first snapped to cells of size `cell` (one per cell), which bounds
 // the hull's cost whatever the density. Rings are sorted largest first.
 std::vector<Ring> concave_outline(const std::vector<V2>& points, double cell, double alpha);
+
+// Empty for fewer than five points.
+Mesh alpha_shape_3d(const std::vector<Vec3>& points, double alpha);
 
 }  // namespace holo

@@ -3,6 +3,7 @@
 // advancing front or Poisson.
 #include <unordered_map>
 
+#include "mesh/concave_outline.h"
 #include "object_mesh_methods.h"
 #include "stage.h"
 #include "voxel_grid.h"
@@ -56,7 +57,7 @@ void run_meshes(PipelineData& d, const StageContext& ctx) {
       if (method == "convex")
         o.mesh = convex_hull_mesh(pts);
       else if (method == "alpha")
-        o.mesh = alpha_shape_mesh(pts, ctx.p("alpha"));
+        o.mesh = alpha_shape_3d(pts, ctx.p("alpha"));
       else if (method == "advancing")
         o.mesh = advancing_front_mesh(pts);
       else

@@ -6,9 +6,8 @@
 
 namespace holo {
 
-Mesh convex_hull_mesh(const std::vector<Vec3>& pts);                // CGAL convex_hull_3
-Mesh alpha_shape_mesh(const std::vector<Vec3>& pts, double alpha);  // PCL ConcaveHull (3D)
-Mesh advancing_front_mesh(const std::vector<Vec3>& pts);            // CGAL advancing front
+Mesh convex_hull_mesh(const std::vector<Vec3>& pts);      // CGAL convex_hull_3
+Mesh advancing_front_mesh(const std::vector<Vec3>& pts);  // CGAL advancing front
 // PCL Poisson, trimmed to triangles within `trim` of the points.
 Mesh poisson_mesh(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals, int depth,
                   double trim);

@@ -1,77 +1,33 @@
 // outline: the concave hull (alpha shape) of the cloud, and of its projection
 // onto the floor: the room's footprint. Both through PCL's ConcaveHull (qhull).
-#include <pcl/point_types.h>
-#include <pcl/surface/concave_hull.h>
+#include <cmath>
 
-#include <algorithm>
-#include <unordered_set>
-
+#include "mesh/concave_outline.h"
 #include "stage.h"
 #include "voxel_grid.h"
 
 namespace holo {
 namespace {
 
-double polygon_area(const std::vector<Eigen::Vector2f>& p) {
-  double a = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const auto& u = p[i];
-    const auto& v = p[(i + 1) % p.size()];
-    a += double(u.x()) * v.y() - double(v.x()) * u.y();
-  }
-  return 0.5 * std::abs(a);
-}
-
 void footprint(PipelineData& d, double cell, double alpha) {
-  // One point per occupied floor cell bounds the hull's cost, whatever the density.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr flat(new pcl::PointCloud<pcl::PointXYZ>);
-  std::unordered_set<uint64_t> cells;
-  const float inv = float(1.0 / cell);
-  for (const Vec3& p : d.down.positions) {
-    const Vec3 q(p.x(), 0, p.z());
-    if (cells.insert(voxel_key(q, inv)).second)
-      flat->push_back(pcl::PointXYZ((std::floor(p.x() * inv) + 0.5f) / inv, 0.0f,
-                                    (std::floor(p.z() * inv) + 0.5f) / inv));
-  }
-  if (flat->size() < 4) return;
-  pcl::ConcaveHull<pcl::PointXYZ> hull;
-  hull.setInputCloud(flat);
-  hull.setAlpha(alpha);
-  hull.setDimension(2);
-  pcl::PointCloud<pcl::PointXYZ> pts;
-  std::vector<pcl::Vertices> polys;
-  hull.reconstruct(pts, polys);
-  for (const auto& poly : polys) {
+  std::vector<V2> flat;
+  flat.reserve(d.down.size());
+  for (const Vec3& p : d.down.positions) flat.emplace_back(p.x(), p.z());
+  for (const Ring& r : concave_outline(flat, cell, alpha)) {  // largest first
     std::vector<Eigen::Vector2f> ring;
-    for (auto i : poly.vertices) ring.emplace_back(pts[i].x, pts[i].z);
-    if (ring.size() >= 3) d.outline.footprint.push_back(std::move(ring));
+    for (const V2& q : r) ring.emplace_back(float(q.x()), float(q.y()));
+    d.outline.footprint.push_back(std::move(ring));
   }
-  std::sort(d.outline.footprint.begin(), d.outline.footprint.end(),
-            [](const auto& a, const auto& b) { return polygon_area(a) > polygon_area(b); });
-  if (!d.outline.footprint.empty()) d.outline.footprint_area = polygon_area(d.outline.footprint[0]);
+  if (!d.outline.footprint.empty())
+    d.outline.footprint_area = std::abs(signed_area(to_ring(d.outline.footprint[0])));
 }
 
 void hull3d(PipelineData& d, double voxel, double alpha) {
   const PointCloud coarse = voxel_downsample(d.down, float(voxel));
   if (coarse.size() < 8) return;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const Vec3& p : coarse.positions) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  pcl::ConcaveHull<pcl::PointXYZ> hull;
-  hull.setInputCloud(cloud);
-  hull.setAlpha(alpha);
-  hull.setDimension(3);
-  pcl::PointCloud<pcl::PointXYZ> pts;
-  std::vector<pcl::Vertices> polys;
-  hull.reconstruct(pts, polys);
-  Mesh& m = d.outline.hull;
-  for (const auto& p : pts) m.vertices.emplace_back(p.x, p.y, p.z);
-  m.group_names = {"hull"};
-  for (const auto& poly : polys)
-    for (size_t i = 1; i + 1 < poly.vertices.size(); ++i) {
-      m.triangles.push_back(
-          {uint32_t(poly.vertices[0]), uint32_t(poly.vertices[i]), uint32_t(poly.vertices[i + 1])});
-      m.triangle_group.push_back(0);
-    }
+  d.outline.hull = alpha_shape_3d(coarse.positions, alpha);
+  d.outline.hull.group_names = {"hull"};
+  d.outline.hull.triangle_group.assign(d.outline.hull.triangles.size(), 0);
 }
 
 void run_outline(PipelineData& d, const StageContext& ctx) {

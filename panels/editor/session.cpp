@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "import/import.h"
+#include "io/json_file.h"
 
 namespace holo::panels {
 
@@ -51,14 +52,7 @@ std::string session_json(const EditorState& s) {
 }
 
 EditorState parse_session(const std::string& path, std::vector<std::string>& warnings) {
-  const std::string text = read_file_bytes(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
-  if (!j.is_object()) throw InputError(path, "", "expected a JSON object");
+  json j = read_json_object(path);
   EditorState s;
   try {
     s.scan_path = j.value("scan", "");

@@ -13,24 +13,7 @@ int Scene::pick_index(const std::string& id) const {
 }
 
 Rgba colour_for_id(const std::string& id) {
-  auto number = [&](size_t at) {
-    try {
-      return std::stoi(id.substr(at));
-    } catch (...) {
-      return 0;
-    }
-  };
-  Rgb c{150, 150, 150};
-  if (id == "floor")
-    c = segment_colour(0);
-  else if (id == "ceiling")
-    c = segment_colour(1);
-  else if (id.rfind("wall-", 0) == 0)
-    c = segment_colour(1 + number(5));
-  else if (id.rfind("gap-", 0) == 0)
-    c = {230, 160, 60};
-  else if (id.rfind("object-", 0) == 0)
-    c = segment_colour(4 + 3 * number(7));
+  const Rgb c = id_colour(id);
   return {c[0], c[1], c[2], 255};
 }
 

@@ -161,7 +161,7 @@ class Builder {
 
   void objects(bool points, bool meshes) {
     for (const RoomObject& ob : d_.objects) {
-      const bool keep = decision(ob) == "keep";
+      const bool keep = decision_of(p_, ob) == "keep";
       if (points) {
         DrawItem it;
         it.kind = DrawItem::Kind::kPoints;
@@ -184,13 +184,6 @@ class Builder {
         mesh_by_group(m, "object-mesh", true, !keep, false);
       }
     }
-  }
-
-  std::string decision(const RoomObject& ob) const {
-    if (p_.done(Pipeline::stage_index("final")) && d_.decisions.count(ob.id))
-      return d_.decisions.at(ob.id);
-    if (p_.decisions().count(ob.id)) return p_.decisions().at(ob.id);
-    return ob.suggestion;
   }
 
   void grid_and_axes() {

@@ -1,0 +1,20 @@
+#include "json_file.h"
+
+#include "error.h"
+#include "import/import.h"
+
+namespace holo {
+
+nlohmann::json read_json_object(const std::string& path) {
+  const std::string text = read_file_bytes(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  }
+  if (!j.is_object()) throw InputError(path, "", "expected a JSON object");
+  return j;
+}
+
+}  // namespace holo
