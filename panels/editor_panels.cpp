@@ -90,9 +90,8 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelFlags& f, Ui
     r.actions.push_back(act(K::kSetCutaway, "", "", "", h, cut));
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
-  if (ImGui::SliderFloat("##cut", &h, 0.2f, 4.0f, "%.2f m") && ImGui::IsItemDeactivatedAfterEdit())
-    r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
-  if (ImGui::IsItemDeactivatedAfterEdit())
+  // The slider shows the state's value each frame, so every change is applied at once.
+  if (ImGui::SliderFloat("##cut", &h, 0.2f, 4.0f, "%.2f m"))
     r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
   bool flat = s.flat, wire = s.wireframe;
   if (ImGui::Checkbox("Flat", &flat))

@@ -2,6 +2,9 @@
 // loads and gives a floor, a ceiling where the scan saw one, and walls.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <memory>
+
 #include "error.h"
 #include "testing/test_support.h"
 
@@ -17,16 +20,26 @@ struct RealCase {
   double floor_y = 0;  // expected floor height (scan frame) where SOURCE.md states one, or 0
 };
 
-class RealScan : public ::testing::TestWithParam<RealCase> {};
+class RealScan : public ::testing::TestWithParam<RealCase> {
+ protected:
+  // One run per scan, shared by the checks that run in the same process.
+  static const Pipeline& run(const RealCase& c) {
+    static std::map<std::string, std::unique_ptr<Pipeline>> done;
+    auto& p = done[c.file];
+    if (!p) {
+      p = std::make_unique<Pipeline>();
+      for (const auto& [id, v] : c.sets) p->set_param(id, v);
+      p->set_scan_path(shared_data(c.file));
+      p->run_all();
+    }
+    return *p;
+  }
+};
 
 TEST_P(RealScan, FindsFloorCeilingAndWalls) {
   const RealCase& c = GetParam();
-  const std::string path = shared_data(c.file);
-  if (path.empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
-  Pipeline p;
-  for (const auto& [id, v] : c.sets) p.set_param(id, v);
-  p.set_scan_path(path);
-  p.run_all();
+  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  const Pipeline& p = run(c);
   const PipelineData& d = p.data();
   ASSERT_TRUE(d.floor.has_value()) << c.file;
   EXPECT_GT(d.floor->area, c.min_floor_area);
@@ -52,12 +65,8 @@ TEST_P(RealScan, FindsFloorCeilingAndWalls) {
 
 TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
   const RealCase& c = GetParam();
-  const std::string path = shared_data(c.file);
-  if (path.empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
-  Pipeline p;
-  for (const auto& [id, v] : c.sets) p.set_param(id, v);
-  p.set_scan_path(path);
-  p.run_all();
+  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  const Pipeline& p = run(c);
   const PipelineData& d = p.data();
   const Shell& s = d.shell;
   EXPECT_TRUE(s.watertight) << s.check;

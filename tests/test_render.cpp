@@ -83,15 +83,13 @@ TEST(Snapshot, RealScanMatchesItsGolden) {
 }
 
 TEST(Snapshot, BlankRenderIsCaught) {
-  // An empty scene (everything hidden) gives a background-only image, which the check sees.
+  // The blank check tells a drawn stage (here with floor, ceiling, grid and axes left out)
+  // from a frame where nothing was drawn.
   view::SnapshotOptions o = options("floor");
-  o.scene.hidden = {"floor", "ceiling", ""};
+  o.scene.hidden = {"floor", "ceiling"};
   o.scene.grid = o.scene.axes = false;
-
   const view::Image img = shot().render(room(), o);
   const double share = non_background_share(img);
-  // Unlabelled points are still drawn; hide them through the id they lack: nothing is blank here,
-  // so render a scene with no items at all instead.
   shot().renderer().set_scene(view::Scene{});
   const view::Image blank = shot().renderer().render_image();
   EXPECT_LT(non_background_share(blank), 0.001);

@@ -8,25 +8,6 @@
 namespace holo::bench {
 namespace {
 
-void stage_bench(benchmark::State& st, const std::string& stage,
-                 const std::vector<std::pair<std::string, std::string>>& sets = {}) {
-  const size_t n = size_t(st.range(0));
-  const int idx = Pipeline::stage_index(stage);
-  Pipeline& p = room_pipeline(n, Pipeline::stages()[size_t(idx - 1)].id);
-  std::vector<std::pair<std::string, double>> saved;
-  for (const auto& [id, v] : sets) {
-    saved.emplace_back(id, p.params().get(id));
-    p.set_param(id, v);
-  }
-  for (auto _ : st) {
-    p.invalidate_from(idx);
-    p.run_until(idx);
-  }
-  st.counters["triangles"] = double(p.data().scan.mesh.triangle_count());
-  st.counters["points"] = double(p.data().down.size());
-  for (const auto& [id, v] : saved) p.set_param(id, v);
-}
-
 void BM_Import_Ours(benchmark::State& st) {
   const std::string& f = room_file(size_t(st.range(0)));
   for (auto _ : st) benchmark::DoNotOptimize(load_scan(f));

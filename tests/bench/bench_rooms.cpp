@@ -51,4 +51,25 @@ Pipeline& room_pipeline(size_t triangles, const std::string& through_stage) {
   return *p;
 }
 
+void stage_bench(benchmark::State& st, const std::string& stage,
+                 const std::vector<std::pair<std::string, std::string>>& sets) {
+  const size_t n = size_t(st.range(0));
+  const int idx = Pipeline::stage_index(stage);
+  Pipeline& p = room_pipeline(n, Pipeline::stage_id(idx - 1));
+  std::vector<std::pair<std::string, double>> saved;
+  for (const auto& [id, v] : sets) {
+    saved.emplace_back(id, p.params().get(id));
+    p.set_param(id, v);
+  }
+  for (auto _ : st) {
+    p.invalidate_from(idx);
+    p.run_until(idx);
+  }
+  st.counters["triangles"] = double(p.data().scan.mesh.triangle_count());
+  st.counters["points"] = double(p.data().down.size());
+  if (p.done(Pipeline::stage_index("objects")))
+    st.counters["objects"] = double(p.data().objects.size());
+  for (const auto& [id, v] : saved) p.set_param(id, v);
+}
+
 }  // namespace holo::bench

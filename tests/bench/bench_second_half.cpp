@@ -21,27 +21,6 @@
 namespace holo::bench {
 namespace {
 
-void stage_bench(benchmark::State& st, const std::string& stage,
-                 const std::vector<std::pair<std::string, std::string>>& sets = {}) {
-  const size_t n = size_t(st.range(0));
-  const int idx = Pipeline::stage_index(stage);
-  Pipeline& p = room_pipeline(n, "final");
-  std::vector<std::pair<std::string, double>> saved;
-  for (const auto& [id, v] : sets) {
-    saved.emplace_back(id, p.params().get(id));
-    p.set_param(id, v);
-  }
-  p.run_all();
-  for (auto _ : st) {
-    p.invalidate_from(idx);
-    p.run_until(idx);
-  }
-  st.counters["points"] = double(p.data().down.size());
-  st.counters["objects"] = double(p.data().objects.size());
-  for (const auto& [id, v] : saved) p.set_param(id, v);
-  p.run_all();
-}
-
 void BM_Patches(benchmark::State& st) {
   stage_bench(st, "patches");
 }

@@ -239,7 +239,7 @@ bool Renderer::draw(bool force) {
   return true;
 }
 
-void Renderer::bind_target(bool) {
+void Renderer::bind_target() {
   if (!fbo_ || fbo_w_ != view_.width || fbo_h_ != view_.height) {
     if (!fbo_) {
       glGenFramebuffers(1, &fbo_);
@@ -278,7 +278,7 @@ std::vector<uint8_t> read_rgba(int w, int h) {
 }  // namespace
 
 Image Renderer::render_image() {
-  bind_target(false);
+  bind_target();
   draw(true);
   Image img{view_.width, view_.height, read_rgba(view_.width, view_.height)};
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -286,7 +286,7 @@ Image Renderer::render_image() {
 }
 
 std::vector<uint32_t> Renderer::render_ids() {
-  bind_target(true);
+  bind_target();
   glViewport(0, 0, view_.width, view_.height);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
