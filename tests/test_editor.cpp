@@ -112,6 +112,12 @@ TEST(Session, RoundTripAndAChangedScanWarns) {
   e.apply(act(K::kSetExcluded, "wall-2", "", "", 0, true));
   e.apply(act(K::kSetDecision, "object-1", "keep"));
   e.apply(act(K::kSetView, "", "top"));
+  e.apply(act(K::kSetDisplay, "shading", "smooth"));
+  e.apply(act(K::kSetDisplay, "colour", "height"));
+  e.apply(act(K::kSetDisplay, "point-size", "", "", 4));
+  EXPECT_FALSE(e.state().flat);
+  EXPECT_THROW(e.apply(act(K::kSetDisplay, "colour", "plaid")), Error);
+  EXPECT_THROW(e.apply(act(K::kSetDisplay, "point-size", "", "", 99)), Error);
   const std::string session = tmp.path("room.holorecon.json");
   e.save_session(session);
   panels::Editor f;

@@ -181,6 +181,23 @@ TEST(SceneBuilder, EveryStageHasSomethingToShowAndRespectsHiding) {
       for (const auto& it : view::build_scene(room(), so).items) EXPECT_NE(it.segment, id) << s.id;
     }
   }
+  // Display options reach the items: shading and edges of the scan mesh, point size.
+  {
+    view::SceneOptions d;
+    d.stage = "clean";
+    d.flat = false;
+    d.wireframe = true;
+    const view::Scene s = view::build_scene(room(), d);
+    ASSERT_FALSE(s.items.empty());
+    EXPECT_FALSE(s.items[0].flat);
+    EXPECT_TRUE(s.items[0].wireframe);
+    d.stage = "walls";
+    d.point_size = 5;
+    for (const auto& it : view::build_scene(room(), d).items)
+      if (it.kind == view::DrawItem::Kind::kPoints) {
+        EXPECT_EQ(it.point_size, 5);
+      }
+  }
   // Discarded objects are ghosted in the final model, kept ones solid.
   view::SceneOptions so;
   so.stage = "final";
