@@ -8,6 +8,13 @@ add_library(holorecon_core STATIC
   plane_fit.cpp
   voxel_grid.cpp
   report.cpp
+  report_helpers.cpp
+  params_json.cpp
+  pipeline_inputs.cpp
+  segment.cpp
+  colours.cpp
+  display.cpp
+  formats.cpp
   import/import.cpp
   import/obj_reader.cpp
   import/room_reader.cpp
@@ -15,8 +22,10 @@ add_library(holorecon_core STATIC
   io/atomic_file.cpp
   io/json_file.cpp
   io/ply_writer.cpp
+  io/output_files.cpp
   synth/synth_room.cpp
   synth/synth_io.cpp
+  stages/stage_list.cpp
   stages/import_stage.cpp
   stages/clean_stage.cpp
   stages/sample_stage.cpp
@@ -39,6 +48,7 @@ add_library(holorecon_core STATIC
   mesh/triangulate.cpp
   mesh/concave_outline.cpp
   mesh/room_polygon.cpp
+  mesh/mesh_ops.cpp
   mesh/mesh_check.cpp
   mesh/polyfit_shell.cpp
   export/export.cpp

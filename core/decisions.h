@@ -3,27 +3,33 @@
 // the same file read back (or a GUI session) gives the same model.
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
-#include "pipeline_data.h"
+#include <nlohmann/json_fwd.hpp>
+
+#include "pipeline_inputs.h"
 
 namespace holo {
 
 class Pipeline;
-
-// The decision in force for an object: the final model's, else the user's,
-// else the suggestion. What report.json, decisions.json, the panels and the
-// viewport all show.
-std::string decision_of(const Pipeline& p, const RoomObject& o);
-
-// An object's centre and box in the scan frame (the box axis-aligned there).
-ObjectHint object_in_scan_frame(const PipelineData& d, const RoomObject& o);
 
 // {"exclude": [...], "objects": [{"id": "object-1", "decision": "keep", "centroid": [..],
 //   "bbox_min": [..], "bbox_max": [..]}, ...]}; "objects" may also be {"object-1": "keep"}.
 // Throws InputError naming the file and the entry.
 void load_decisions_file(const std::string& path, Pipeline& p);
 
+// The objects of a decisions file or a session: decisions and where the objects were.
+struct ObjectDecisions {
+  std::map<std::string, Decision> decisions;
+  std::vector<ObjectHint> hints;
+};
+ObjectDecisions parse_object_decisions(const nlohmann::json& objects, const std::string& path);
+
 std::string decisions_json(const Pipeline& p);
+// The "objects" list of decisions.json (and of sessions): id, decision, kind,
+// suggestion, centre and box in the scan frame.
+nlohmann::json objects_json(const Pipeline& p);
 
 }  // namespace holo

@@ -59,23 +59,26 @@ ParamDecl choice_param(std::string id, std::string label, std::vector<std::strin
   return d;
 }
 
-ParamSet::ParamSet(std::vector<ParamDecl> decls) : decls_(std::move(decls)) {
-  for (size_t i = 0; i < decls_.size(); ++i) {
-    if (!index_.emplace(decls_[i].id, i).second)
-      throw Error("parameter '" + decls_[i].id + "' declared twice");
-    values_.push_back(decls_[i].def);
+ParamSet::ParamSet(std::vector<ParamDecl> decls) {
+  auto t = std::make_shared<Table>();
+  t->decls = std::move(decls);
+  for (size_t i = 0; i < t->decls.size(); ++i) {
+    if (!t->index.emplace(t->decls[i].id, i).second)
+      throw Error("parameter '" + t->decls[i].id + "' declared twice");
+    values_.push_back(t->decls[i].def);
   }
+  table_ = std::move(t);
 }
 
-const ParamDecl& ParamSet::decl(const std::string& id) const {
-  auto it = index_.find(id);
-  if (it == index_.end()) throw Error("unknown parameter '" + id + "' (see holorecon --help)");
-  return decls_[it->second];
+size_t ParamSet::index_of(const std::string& id) const {
+  auto it = table_->index.find(id);
+  if (it == table_->index.end())
+    throw Error("unknown parameter '" + id + "' (see holorecon --help)");
+  return it->second;
 }
 
 double ParamSet::get(const std::string& id) const {
-  decl(id);
-  return values_[index_.at(id)];
+  return values_[index_of(id)];
 }
 
 const std::string& ParamSet::get_choice(const std::string& id) const {
@@ -95,7 +98,7 @@ void ParamSet::set(const std::string& id, double value) {
   }
   if (d.integer && value != std::floor(value))
     throw Error("parameter '" + id + "': expected a whole number");
-  values_[index_.at(id)] = value;
+  values_[index_of(id)] = value;
 }
 
 void ParamSet::set_from_string(const std::string& id, const std::string& text) {
@@ -121,8 +124,8 @@ void ParamSet::reset(const std::string& id) {
 
 std::map<std::string, double> ParamSet::changed() const {
   std::map<std::string, double> out;
-  for (size_t i = 0; i < decls_.size(); ++i)
-    if (values_[i] != decls_[i].def) out[decls_[i].id] = values_[i];
+  for (size_t i = 0; i < decls().size(); ++i)
+    if (values_[i] != decls()[i].def) out[decls()[i].id] = values_[i];
   return out;
 }
 

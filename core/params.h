@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,14 +33,15 @@ ParamDecl int_param(std::string id, std::string label, double min, double max, d
 ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices, int def,
                        std::string help);
 
-// Current values for a set of declarations, validated on every change.
+// Current values for a set of declarations, validated on every change. The
+// declarations are shared between copies: an undo step copies only the values.
 class ParamSet {
  public:
   explicit ParamSet(std::vector<ParamDecl> decls);
 
-  const std::vector<ParamDecl>& decls() const { return decls_; }
-  const ParamDecl& decl(const std::string& id) const;
-  bool has(const std::string& id) const { return index_.count(id) != 0; }
+  const std::vector<ParamDecl>& decls() const { return table_->decls; }
+  const ParamDecl& decl(const std::string& id) const { return decls()[index_of(id)]; }
+  bool has(const std::string& id) const { return table_->index.count(id) != 0; }
 
   double get(const std::string& id) const;
   int get_int(const std::string& id) const { return static_cast<int>(get(id)); }
@@ -54,9 +56,15 @@ class ParamSet {
   // Values that differ from the defaults.
   std::map<std::string, double> changed() const;
 
+  bool operator==(const ParamSet& o) const { return values_ == o.values_; }
+
  private:
-  std::vector<ParamDecl> decls_;
-  std::map<std::string, size_t> index_;
+  struct Table {
+    std::vector<ParamDecl> decls;
+    std::map<std::string, size_t> index;
+  };
+  size_t index_of(const std::string& id) const;  // throws holo::Error for an unknown id
+  std::shared_ptr<const Table> table_;
   std::vector<double> values_;
 };
 

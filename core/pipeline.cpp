@@ -3,37 +3,27 @@
 #include <chrono>
 
 #include "error.h"
-#include "stages/stage.h"
+#include "import/import.h"
+#include "stages/stage_list.h"
 
 namespace holo {
 
-Plane PipelineData::to_scan(const Plane& p) const {
-  // A rotation keeps distances to the origin: only the normal turns.
-  Plane out;
-  out.normal = to_aligned.transpose() * p.normal;
-  out.d = p.d;
-  return out;
-}
-
-Mesh PipelineData::mesh_to_scan(const Mesh& aligned) const {
-  Mesh m = aligned;
-  const Eigen::Matrix3f back = to_aligned.transpose().cast<float>();
-  for (Vec3& v : m.vertices) v = back * v;
-  return m;
-}
-
 const std::vector<StageDef>& Pipeline::stages() {
-  static const std::vector<StageDef> defs = {
-      import_stage(),   clean_stage(),   sample_stage(), align_stage(),   downsample_stage(),
-      outline_stage(),  floor_stage(),   walls_stage(),  patches_stage(), shell_stage(),
-      interior_stage(), objects_stage(), meshes_stage(), final_stage()};
+  static const std::vector<StageDef> defs = stage_list();
   return defs;
 }
 
 std::vector<ParamDecl> Pipeline::all_params() {
-  std::vector<ParamDecl> all;
-  for (const auto& s : stages()) all.insert(all.end(), s.params.begin(), s.params.end());
-  return all;
+  return default_params().decls();
+}
+
+const ParamSet& Pipeline::default_params() {
+  static const ParamSet params = [] {
+    std::vector<ParamDecl> all;
+    for (const auto& s : stages()) all.insert(all.end(), s.params.begin(), s.params.end());
+    return ParamSet(std::move(all));
+  }();
+  return params;
 }
 
 int Pipeline::stage_index(const std::string& id) {
@@ -55,22 +45,28 @@ const std::string& Pipeline::stage_title(int i) {
   return stages().at(size_t(i)).title;
 }
 
-Pipeline::Pipeline() : params_(all_params()), times_ms_(stages().size(), 0.0) {}
+int Pipeline::first_reader(unsigned input) {
+  for (int i = 0; i < stage_count(); ++i)
+    if (stages()[size_t(i)].reads & input) return i;
+  return stage_count();
+}
+
+Pipeline::Pipeline() : params_(default_params()), times_ms_(stages().size(), 0.0) {}
 Pipeline::~Pipeline() = default;
 
 void Pipeline::set_scan_path(const std::string& path) {
-  if (path != data_.scan_path) data_.objects.clear();
-  data_.scan_path = path;
-  scan_in_memory_ = false;
-  invalidate_from(0);
+  // Another scan's outputs (object ids included) mean nothing for this one.
+  if (path != inputs_.scan_path || inputs_.scan) data_.clear();
+  inputs_.scan_path = path;
+  inputs_.scan.reset();
+  input_changed(kReadsScan);
 }
 
 void Pipeline::set_scan(Scan scan) {
-  data_.scan_path.clear();
-  data_.objects.clear();  // ids of another scan's objects mean nothing here
-  data_.scan = std::move(scan);
-  scan_in_memory_ = true;
-  invalidate_from(0);
+  data_.clear();
+  inputs_.scan_path.clear();
+  inputs_.scan = std::make_shared<const Scan>(std::move(scan));
+  input_changed(kReadsScan);
 }
 
 void Pipeline::set_param(const std::string& id, double value) {
@@ -85,34 +81,33 @@ void Pipeline::set_param(const std::string& id, const std::string& text) {
   if (old != params_.get(id)) invalidate_from(stage_index(params_.decl(id).stage()));
 }
 
+void Pipeline::set_params(const ParamSet& ps) {
+  for (const auto& d : ps.decls())
+    if (params_.get(d.id) != ps.get(d.id)) set_param(d.id, ps.get(d.id));
+}
+
 void Pipeline::set_excluded(std::set<std::string> ids) {
-  if (ids == excluded_) return;
-  excluded_ = std::move(ids);
-  // Exclusions are read by the stages that build on the segments (the shell);
-  // the detection stages themselves only mark them.
-  invalidate_from(stage_index("shell"));
+  if (ids == inputs_.excluded) return;
+  inputs_.excluded = std::move(ids);
+  input_changed(kReadsExclusions);
 }
 
-void Pipeline::set_decision(const std::string& id, const std::string& decision) {
-  if (decision != "keep" && decision != "discard")
-    throw Error("object " + id + ": decision must be keep or discard, not '" + decision + "'");
-  if (decisions_.count(id) && decisions_[id] == decision) return;
-  decisions_[id] = decision;
-  invalidate_from(stage_index("final"));
+void Pipeline::set_decision(const std::string& id, Decision decision) {
+  auto it = inputs_.decisions.find(id);
+  if (it != inputs_.decisions.end() && it->second == decision) return;
+  inputs_.decisions[id] = decision;
+  input_changed(kReadsDecisions);
 }
 
-void Pipeline::set_decisions(std::map<std::string, std::string> decisions) {
-  for (const auto& [id, d] : decisions)
-    if (d != "keep" && d != "discard")
-      throw Error("object " + id + ": decision must be keep or discard, not '" + d + "'");
-  if (decisions == decisions_) return;
-  decisions_ = std::move(decisions);
-  invalidate_from(stage_index("final"));
+void Pipeline::set_decisions(std::map<std::string, Decision> decisions) {
+  if (decisions == inputs_.decisions) return;
+  inputs_.decisions = std::move(decisions);
+  input_changed(kReadsDecisions);
 }
 
 void Pipeline::set_object_hints(std::vector<ObjectHint> hints) {
-  data_.object_hints = std::move(hints);
-  invalidate_from(stage_index("objects"));
+  inputs_.object_hints = std::move(hints);
+  input_changed(kReadsObjectHints);
 }
 
 void Pipeline::invalidate_from(int stage) {
@@ -120,7 +115,7 @@ void Pipeline::invalidate_from(int stage) {
 }
 
 void Pipeline::run_all(const Progress& progress) {
-  run_until(int(stages().size()) - 1, progress);
+  run_until(stage_count() - 1, progress);
 }
 
 void Pipeline::run_until(int last, const Progress& progress, const std::atomic<bool>* cancel) {
@@ -128,16 +123,25 @@ void Pipeline::run_until(int last, const Progress& progress, const std::atomic<b
   if (last >= int(defs.size())) last = int(defs.size()) - 1;
   for (int i = valid_; i <= last; ++i) {
     const StageDef& s = defs[size_t(i)];
-    StageContext ctx{params_, excluded_, decisions_, nullptr, cancel, s.id};
+    std::vector<std::string> warnings;
+    // A stage's warnings are kept whether it finishes or fails (they say why).
+    auto keep_warnings = [&] {
+      if (warnings.empty())
+        data_.warnings.erase(s.id);
+      else
+        data_.warnings[s.id] = std::move(warnings);
+    };
+    StageContext ctx{inputs_, s.id, nullptr, cancel, &warnings};
     if (progress) ctx.progress = [&progress, i](double f) { progress(i, f); };
     const auto t0 = std::chrono::steady_clock::now();
-    ctx.step(0.0);
-    data_.warnings.erase(s.id);
-    if (i == 0 && scan_in_memory_) {
-      // Handed over in memory: nothing to read.
-    } else {
-      s.run(data_, ctx);
+    try {
+      ctx.step(0.0);
+      s.run(data_, params_, ctx);
+    } catch (...) {
+      keep_warnings();
+      throw;
     }
+    keep_warnings();
     times_ms_[size_t(i)] =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     valid_ = i + 1;

@@ -4,13 +4,14 @@
 #include <atomic>
 #include <functional>
 #include <map>
-#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "import/import.h"
 #include "params.h"
 #include "pipeline_data.h"
+#include "pipeline_inputs.h"
 
 namespace holo {
 
@@ -23,11 +24,14 @@ class Pipeline {
 
   // Every stage in order, and all their parameters.
   static const std::vector<StageDef>& stages();
+  static const ParamSet& default_params();  // every declaration, at its default
   static std::vector<ParamDecl> all_params();
   static int stage_index(const std::string& id);  // throws holo::Error for an unknown id
   static int stage_count();
   static const std::string& stage_id(int index);
   static const std::string& stage_title(int index);
+  // The first stage that reads the input (a Reads bit); the stage count if none.
+  static int first_reader(unsigned input);
 
   void set_scan_path(const std::string& path);
   void set_scan(Scan scan);  // in memory (tests, generated rooms)
@@ -36,14 +40,17 @@ class Pipeline {
   // Changes a parameter and invalidates its stage and those after it if the value changed.
   void set_param(const std::string& id, double value);
   void set_param(const std::string& id, const std::string& text);
+  // Takes every value of `ps` (the pipeline's declarations); invalidates from
+  // the earliest stage whose value changed.
+  void set_params(const ParamSet& ps);
 
-  const std::set<std::string>& excluded() const { return excluded_; }
+  const PipelineInputs& inputs() const { return inputs_; }
+  const std::set<std::string>& excluded() const { return inputs_.excluded; }
   void set_excluded(std::set<std::string> ids);
-
   // The user's keep / discard per object id; they override the suggestions.
-  const std::map<std::string, std::string>& decisions() const { return decisions_; }
-  void set_decision(const std::string& object_id, const std::string& decision);
-  void set_decisions(std::map<std::string, std::string> decisions);
+  const std::map<std::string, Decision>& decisions() const { return inputs_.decisions; }
+  void set_decision(const std::string& object_id, Decision decision);
+  void set_decisions(std::map<std::string, Decision> decisions);
   // Where objects were in an earlier run (a decisions file), to keep their ids.
   void set_object_hints(std::vector<ObjectHint> hints);
 
@@ -56,18 +63,31 @@ class Pipeline {
 
   int valid_count() const { return valid_; }  // stages [0, valid_) are up to date
   bool done(int stage) const { return stage < valid_; }
+  bool done(const std::string& stage) const { return done(stage_index(stage)); }
   double time_ms(int stage) const { return times_ms_.at(size_t(stage)); }
   const PipelineData& data() const { return data_; }
+
+  // A finished stage's output; null while that stage is stale or has not run.
+  template <class Out>
+  const Out* find() const {
+    static const int index = stage_index(Out::kStage);
+    return done(index) ? data_.find<Out>() : nullptr;
+  }
+  // The same, throwing holo::Error when the stage is not done.
+  template <class Out>
+  const Out& get() const {
+    if (const Out* o = find<Out>()) return *o;
+    throw Error(std::string("the ") + Out::kStage + " stage has not run");
+  }
 
   void invalidate_from(int stage);
 
  private:
+  void input_changed(unsigned input) { invalidate_from(first_reader(input)); }
   ParamSet params_;
-  std::set<std::string> excluded_;
-  std::map<std::string, std::string> decisions_;
+  PipelineInputs inputs_;
   PipelineData data_;
   int valid_ = 0;
-  bool scan_in_memory_ = false;
   std::vector<double> times_ms_;
 };
 

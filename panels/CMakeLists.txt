@@ -8,6 +8,7 @@ add_library(holorecon_panels STATIC
   editor/pipeline_worker.cpp
   editor/editor.cpp
   editor/session.cpp
+  editor/state_dir.cpp
   editor/script.cpp
 )
 target_include_directories(holorecon_panels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

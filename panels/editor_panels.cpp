@@ -1,17 +1,19 @@
 #include "editor_panels.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
+#include "formats.h"
 #include "param_panel.h"
 
 namespace holo::panels {
 namespace {
 
-using K = Action::Kind;
+namespace a = action;
 
 ImVec4 rgb(const std::array<uint8_t, 3>& c) {
   return ImVec4(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1);
@@ -30,7 +32,7 @@ const char* state_name(StageStatus::State s) {
   }
 }
 
-void pipeline_panel(const EditorState& s, const PanelModel& m, PanelFlags& f, UiRequests& r,
+void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
                     bool can_undo, bool can_redo) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
@@ -56,7 +58,7 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelFlags& f, Ui
     char label[96];
     std::snprintf(label, sizeof label, "%2d %-10s", i + 1, Pipeline::stage_id(i).c_str());
     if (ImGui::Selectable(label, s.stage == i, 0, ImVec2(150, 0)))
-      r.actions.push_back(act(K::kSelectStage, Pipeline::stage_id(i)));
+      r.actions.push_back(a::SelectStage{Pipeline::stage_id(i)});
     ImGui::SameLine(160);
     if (st.state == StageStatus::State::kRunning) {
       ImGui::ProgressBar(float(st.progress), ImVec2(120, 0));
@@ -74,44 +76,39 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelFlags& f, Ui
   for (const auto& st : m.stages)
     if (st.state == StageStatus::State::kFailed) ImGui::TextWrapped("%s", st.message.c_str());
   if (ImGui::Button("< Back") && s.stage > 0)
-    r.actions.push_back(act(K::kSelectStage, Pipeline::stage_id(s.stage - 1)));
+    r.actions.push_back(a::SelectStage{Pipeline::stage_id(s.stage - 1)});
   ImGui::SameLine();
   if (ImGui::Button("Next >") && s.stage + 1 < Pipeline::stage_count())
-    r.actions.push_back(act(K::kSelectStage, Pipeline::stage_id(s.stage + 1)));
+    r.actions.push_back(a::SelectStage{Pipeline::stage_id(s.stage + 1)});
   ImGui::Separator();
   ImGui::TextUnformatted("View");
-  for (const char* v : {"iso", "top", "front", "side"}) {
+  for (ViewPreset v : {ViewPreset::kIso, ViewPreset::kTop, ViewPreset::kFront, ViewPreset::kSide}) {
     ImGui::SameLine();
-    if (ImGui::RadioButton(v, s.view == v)) r.actions.push_back(act(K::kSetView, "", v));
+    if (ImGui::RadioButton(view_name(v), s.view == v)) r.actions.push_back(a::SetView{v});
   }
   bool cut = s.cutaway;
   float h = s.cutaway_height;
-  if (ImGui::Checkbox("Cutaway", &cut))
-    r.actions.push_back(act(K::kSetCutaway, "", "", "", h, cut));
+  if (ImGui::Checkbox("Cutaway", &cut)) r.actions.push_back(a::SetCutaway{cut, h});
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120);
   // The slider shows the state's value each frame, so every change is applied at once.
   if (ImGui::SliderFloat("##cut", &h, 0.2f, 4.0f, "%.2f m"))
-    r.actions.push_back(act(K::kSetCutaway, "", "", "", h, true));
+    r.actions.push_back(a::SetCutaway{true, h});
   bool flat = s.flat, wire = s.wireframe;
-  if (ImGui::Checkbox("Flat", &flat))
-    r.actions.push_back(act(K::kSetDisplay, "shading", flat ? "flat" : "smooth"));
+  if (ImGui::Checkbox("Flat", &flat)) r.actions.push_back(a::SetShading{flat});
   ImGui::SameLine();
-  if (ImGui::Checkbox("Wireframe", &wire))
-    r.actions.push_back(act(K::kSetDisplay, "wireframe", "", "", 0, wire));
+  if (ImGui::Checkbox("Wireframe", &wire)) r.actions.push_back(a::SetWireframe{wire});
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
-  if (ImGui::BeginCombo("##colour", s.colour.c_str())) {
-    for (const char* c : {"segment", "normal", "height"})
-      if (ImGui::Selectable(c, s.colour == c))
-        r.actions.push_back(act(K::kSetDisplay, "colour", c));
+  if (ImGui::BeginCombo("##colour", colour_name(s.colour))) {
+    for (ColourMode c : {ColourMode::kSegment, ColourMode::kNormal, ColourMode::kHeight})
+      if (ImGui::Selectable(colour_name(c), s.colour == c)) r.actions.push_back(a::SetColour{c});
     ImGui::EndCombo();
   }
   float ps = s.point_size;
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("Point size", &ps, 1, 8, "%.0f px");
-  if (ImGui::IsItemDeactivatedAfterEdit())
-    r.actions.push_back(act(K::kSetDisplay, "point-size", "", "", ps));
+  if (ImGui::IsItemDeactivatedAfterEdit()) r.actions.push_back(a::SetPointSize{ps});
   if (!f.message.empty()) ImGui::TextWrapped("%s", f.message.c_str());
   ImGui::End();
 }
@@ -123,11 +120,8 @@ void params_window(const EditorState& s, UiRequests& r) {
   const std::string stage = Pipeline::stage_id(s.stage);
   ImGui::Text("%s", Pipeline::stage_title(s.stage).c_str());
   ImGui::PushItemWidth(140);
-  if (auto e = param_panel(s.params, stage)) {
-    Action a = act(K::kSetParam, e->id, "", "", e->value);
-    a.coalesce = !e->final;
-    r.actions.push_back(a);
-  }
+  if (auto e = param_panel(s.params, stage))
+    r.actions.push_back(a::SetParam{e->id, e->value, !e->final});
   ImGui::PopItemWidth();
   bool any = false;
   for (const auto& d : s.params.decls()) any |= d.stage() == stage;
@@ -145,16 +139,15 @@ void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, i
     ImGui::ColorButton("##c", rgb(seg.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     bool shown = !s.hidden.count(seg.id);
-    if (ImGui::Checkbox("##eye", &shown))
-      r.actions.push_back(act(K::kSetHidden, seg.id, "", "", 0, !shown));
+    if (ImGui::Checkbox("##eye", &shown)) r.actions.push_back(a::SetHidden{seg.id, !shown});
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("show / hide");
     ImGui::SameLine();
     if (ImGui::SmallButton(s.solo == seg.id ? "unsolo" : "solo"))
-      r.actions.push_back(act(K::kSolo, s.solo == seg.id ? "" : seg.id));
+      r.actions.push_back(a::Solo{s.solo == seg.id ? "" : seg.id});
     ImGui::SameLine();
     bool in_shell = !s.excluded.count(seg.id);
     if (ImGui::Checkbox("##shell", &in_shell))
-      r.actions.push_back(act(K::kSetExcluded, seg.id, "", "", 0, !in_shell));
+      r.actions.push_back(a::SetExcluded{seg.id, !in_shell});
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("part of the shell (untick to exclude a wrongly detected segment)");
     ImGui::SameLine();
@@ -168,38 +161,37 @@ void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, in
   ImGui::SetNextWindowPos(ImVec2(float(width) - 348, 250), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
   ImGui::Begin("Objects");
-  auto bulk = [&](const char* label, const std::string& decision, const std::string& kind) {
+  auto bulk = [&](const char* label, Decision decision, ObjectKind kind) {
     if (!ImGui::Button(label)) return;
-    Action a = act(K::kDecideAllKind, "", decision, kind);
+    a::DecideKind d{kind, decision, {}};
     for (const auto& o : m.objects)
-      if (o.kind == kind) a.ids.push_back(o.id);
-    r.actions.push_back(a);
+      if (o.kind == kind) d.ids.push_back(o.id);
+    r.actions.push_back(d);
   };
-  bulk("Discard all furniture", "discard", "furniture");
+  bulk("Discard all furniture", Decision::kDiscard, ObjectKind::kFurniture);
   ImGui::SameLine();
-  bulk("Keep all pillars", "keep", "pillar");
+  bulk("Keep all pillars", Decision::kKeep, ObjectKind::kPillar);
   if (m.objects.empty())
     ImGui::TextDisabled("none yet (objects stage); click one in the view to flip it");
   for (const auto& o : m.objects) {
     ImGui::PushID(o.id.c_str());
     ImGui::ColorButton("##c", rgb(o.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
-    bool keep = o.decision == "keep";
+    bool keep = o.decision == Decision::kKeep;
     if (ImGui::Checkbox("keep", &keep))
-      r.actions.push_back(act(K::kSetDecision, o.id, keep ? "keep" : "discard"));
+      r.actions.push_back(a::SetDecision{o.id, keep ? Decision::kKeep : Decision::kDiscard});
     ImGui::SameLine();
     bool shown = !s.hidden.count(o.id);
-    if (ImGui::Checkbox("##eye", &shown))
-      r.actions.push_back(act(K::kSetHidden, o.id, "", "", 0, !shown));
+    if (ImGui::Checkbox("##eye", &shown)) r.actions.push_back(a::SetHidden{o.id, !shown});
     ImGui::SameLine();
-    ImGui::Text("%-10s %-9s %5zu pts (suggest %s)", o.id.c_str(), o.kind.c_str(), o.points,
-                o.suggestion.c_str());
+    ImGui::Text("%-10s %-9s %5zu pts (suggest %s)", o.id.c_str(), kind_name(o.kind), o.points,
+                decision_name(o.suggestion));
     ImGui::PopID();
   }
   ImGui::End();
 }
 
-void stats_window(const PanelModel& m, UiRequests& r, int width, int height) {
+void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, int height) {
   ImGui::SetNextWindowPos(ImVec2(float(width) - 348, float(height) - 230), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 222), ImGuiCond_FirstUseEver);
   ImGui::Begin("Stats and export");
@@ -222,27 +214,24 @@ void stats_window(const PanelModel& m, UiRequests& r, int width, int height) {
       ImGui::SameLine(110);
       ImGui::ProgressBar(float(seg.coverage), ImVec2(120, 0));
     }
-  static char path[256] = "room.glb";
   ImGui::SetNextItemWidth(150);
-  ImGui::InputText("##export", path, sizeof path);
+  ImGui::InputText("##export", &f.export_path);
   ImGui::SameLine();
-  if (ImGui::Button("Export")) r.export_path = path;
-  static char shot[256] = "viewport.png";
+  if (ImGui::Button("Export")) r.export_path = f.export_path;
   ImGui::SetNextItemWidth(150);
-  ImGui::InputText("##shot", shot, sizeof shot);
+  ImGui::InputText("##shot", &f.screenshot_path);
   ImGui::SameLine();
-  if (ImGui::Button("Screenshot")) r.screenshot_path = shot;
-  static char session[256] = "room.holorecon.json";
+  if (ImGui::Button("Screenshot")) r.screenshot_path = f.screenshot_path;
   ImGui::SetNextItemWidth(150);
-  ImGui::InputText("##session", session, sizeof session);
+  ImGui::InputText("##session", &f.session_path);
   ImGui::SameLine();
-  if (ImGui::Button("Save")) r.save_session = session;
+  if (ImGui::Button("Save")) r.save_session = f.session_path;
   ImGui::SameLine();
-  if (ImGui::Button("Load")) r.open_session = session;
+  if (ImGui::Button("Load")) r.open_session = f.session_path;
   ImGui::End();
 }
 
-void open_window(PanelFlags& f, UiRequests& r) {
+void open_window(PanelState& f, UiRequests& r) {
   if (!f.show_open) return;
   ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
   ImGui::Begin("Open a scan", &f.show_open);
@@ -262,10 +251,9 @@ void open_window(PanelFlags& f, UiRequests& r) {
             [](const auto& a, const auto& b) { return a.path() < b.path(); });
   for (const auto& e : entries) {
     const std::string name = e.path().filename().string();
-    const std::string ext = e.path().extension().string();
     if (e.is_directory(ec)) {
       if (ImGui::Selectable((name + "/").c_str())) f.browse_dir = e.path().string();
-    } else if (ext == ".obj" || ext == ".room" || ext == ".ply" || ext == ".pcd") {
+    } else if (is_scan_file(name)) {
       if (ImGui::Selectable(name.c_str())) {
         r.open_scan = e.path().string();
         f.show_open = false;
@@ -275,7 +263,7 @@ void open_window(PanelFlags& f, UiRequests& r) {
   ImGui::End();
 }
 
-void help_window(PanelFlags& f) {
+void help_window(PanelState& f) {
   if (!f.show_help) return;
   ImGui::SetNextWindowPos(ImVec2(320, 8), ImGuiCond_FirstUseEver);
   ImGui::Begin("Help", &f.show_help, ImGuiWindowFlags_AlwaysAutoResize);
@@ -303,14 +291,14 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
   return s;
 }
 
-UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelFlags& f, int width,
+UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelState& f, int width,
                               int height, bool can_undo, bool can_redo) {
   UiRequests r;
   pipeline_panel(s, m, f, r, can_undo, can_redo);
   params_window(s, r);
   segments_window(s, m, r, width);
   objects_window(s, m, r, width);
-  stats_window(m, r, width, height);
+  stats_window(m, f, r, width, height);
   open_window(f, r);
   help_window(f);
   return r;

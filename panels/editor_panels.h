@@ -1,6 +1,7 @@
 // The editor's ImGui panels: pipeline, parameters, segments, objects, stats,
 // export and help. They draw the state and the panel model and return what the
-// user asked for; they never touch GL nor change state themselves.
+// user asked for; they never touch GL nor change state themselves. What the
+// panels remember between frames (open windows, text fields) is PanelState.
 #pragma once
 
 #include <string>
@@ -17,16 +18,19 @@ struct UiRequests {
   std::string open_scan, save_session, open_session, export_path, screenshot_path;
 };
 
-struct PanelFlags {
+struct PanelState {
   bool show_help = false;
   bool show_open = false;
   std::string browse_dir = ".";
   std::vector<std::string> recent;
   std::string message;  // last error or notice, shown in the pipeline panel
+  // The text fields of the Stats and export panel.
+  std::string export_path = "room.glb", screenshot_path = "viewport.png",
+              session_path = "room.holorecon.json";
 };
 
 // Draws every panel for a window of this size (pixels) and returns the requests.
-UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelFlags& flags,
+UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelState& state,
                               int width, int height, bool can_undo, bool can_redo);
 
 // The keyboard shortcuts, as the help panel lists them.

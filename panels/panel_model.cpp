@@ -2,82 +2,81 @@
 
 #include <cmath>
 
-#include "decisions.h"
-#include "io/ply_writer.h"
+#include "colours.h"
+#include "report.h"
+#include "stages/align_stage.h"
+#include "stages/clean_stage.h"
+#include "stages/floor_stage.h"
+#include "stages/shell_stage.h"
+#include "stages/walls_stage.h"
 
 namespace holo::panels {
 namespace {
-std::array<uint8_t, 3> colour_of(const std::string& id) {
-  const Rgb c = id_colour(id);
-  return {c[0], c[1], c[2]};
+
+// Surface areas by orientation, as the HoloLens SDK's scan-quality numbers.
+void surface_areas(const Pipeline& p, PanelModel& m) {
+  const CleanOut* clean = p.find<CleanOut>();
+  const AlignOut* align = p.find<AlignOut>();
+  if (!clean || !align) return;
+  const FloorOut* fl = p.find<FloorOut>();
+  const Mesh& mesh = clean->mesh;
+  const Eigen::Matrix3f rot = align->to_aligned.cast<float>();
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Vec3 c = mesh.face_cross(t);
+    const double a = 0.5 * c.norm();
+    m.total_area += a;
+    if (a <= 0) continue;
+    const float ny = (rot * c).normalized().y();
+    if (std::abs(ny) > 0.9f) m.horizontal_area += a;
+    if (std::abs(ny) < 0.3f) m.wall_area += a;
+    if (ny > 0.9f && fl && fl->floor) {
+      const Tri& f = mesh.triangles[t];
+      const Vec3 mid =
+          rot * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3);
+      if (std::abs(fl->floor->plane.signed_distance(mid.cast<double>())) < 0.1)
+        m.floor_area_seen += a;
+    }
+  }
 }
+
+void segment_rows(const Pipeline& p, PanelModel& m) {
+  const ShellOut* shell = p.find<ShellOut>();
+  auto row = [&](const Segment& s) {
+    SegmentRow r{s.id, s.kind, id_colour(s.id), s.inliers.size(), s.area, -1, s.length};
+    if (shell && shell->cover.count(s.id)) r.coverage = shell->cover.at(s.id).coverage;
+    m.segments.push_back(r);
+  };
+  if (const FloorOut* fl = p.find<FloorOut>()) {
+    if (fl->floor) row(*fl->floor);
+    if (fl->ceiling) row(*fl->ceiling);
+  }
+  if (const WallsOut* w = p.find<WallsOut>())
+    for (const Segment& s : w->walls) row(s);
+}
+
+void room_numbers(const ShellOut& s, PanelModel& m) {
+  m.has_shell = true;
+  m.watertight = s.watertight;
+  m.floor_area = s.floor_area;
+  m.ceiling_height = s.height;
+  m.volume = s.volume;
+  for (size_t i = 0; i < s.polygon.size(); ++i)
+    m.wall_lengths.emplace_back(s.edge_labels[i], s.edge_length(i));
+}
+
 }  // namespace
 
 PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& status) {
   PanelModel m;
   m.stages = status;
-  const PipelineData& d = p.data();
-  if (p.done(Pipeline::stage_index("clean"))) {
-    // Surface areas by orientation, as the HoloLens SDK's scan-quality numbers.
-    const Eigen::Matrix3f rot = d.to_aligned.cast<float>();
-    for (size_t t = 0; t < d.mesh.triangles.size(); ++t) {
-      const Vec3 c = d.mesh.face_cross(t);
-      const double a = 0.5 * c.norm();
-      m.total_area += a;
-      if (a <= 0) continue;
-      const float ny = (rot * c).normalized().y();
-      if (std::abs(ny) > 0.9f) m.horizontal_area += a;
-      if (std::abs(ny) < 0.3f) m.wall_area += a;
-      if (ny > 0.9f && d.floor) {
-        const Tri& f = d.mesh.triangles[t];
-        const Vec3 mid =
-            rot * ((d.mesh.vertices[f[0]] + d.mesh.vertices[f[1]] + d.mesh.vertices[f[2]]) / 3);
-        if (std::abs(d.floor->plane.signed_distance(mid.cast<double>())) < 0.1)
-          m.floor_area_seen += a;
-      }
-    }
-  }
-  const bool shell = p.done(Pipeline::stage_index("shell"));
-  auto coverage = [&](const std::string& id) {
-    if (!shell) return -1.0;
-    for (const auto& pa : d.patches)
-      if (pa.id == id) return pa.coverage;
-    return -1.0;
-  };
-  if (p.done(Pipeline::stage_index("floor"))) {
-    if (d.floor)
-      m.segments.push_back({"floor", "floor", colour_of("floor"), d.floor->inliers.size(),
-                            d.floor->area, coverage("floor"), 0});
-    if (d.ceiling)
-      m.segments.push_back({"ceiling", "ceiling", colour_of("ceiling"), d.ceiling->inliers.size(),
-                            d.ceiling->area, coverage("ceiling"), 0});
-  }
-  if (p.done(Pipeline::stage_index("walls")))
-    for (size_t k = 0; k < d.walls.size(); ++k) {
-      const Segment& w = d.walls[k];
-      m.segments.push_back(
-          {w.id, "wall", colour_of(w.id), w.inliers.size(), w.area, coverage(w.id), w.length});
-    }
-  if (p.done(Pipeline::stage_index("objects")))
-    for (size_t k = 0; k < d.objects.size(); ++k) {
-      const RoomObject& o = d.objects[k];
-      const std::string dec = decision_of(p, o);
-      m.objects.push_back(
-          {o.id, o.kind, o.suggestion, dec, colour_of(o.id), o.points.size(), o.height});
-    }
-  if (p.done(Pipeline::stage_index("shell"))) {
-    const Shell& s = d.shell;
-    m.has_shell = true;
-    m.watertight = s.watertight;
-    m.floor_area = s.floor_area;
-    m.ceiling_height = s.height;
-    m.volume = s.volume;
-    for (size_t i = 0; i < s.polygon.size(); ++i)
-      m.wall_lengths.emplace_back(s.edge_labels[i],
-                                  (s.polygon[(i + 1) % s.polygon.size()] - s.polygon[i]).norm());
-  }
-  for (const auto& [stage, list] : d.warnings)
-    for (const auto& w : list) m.warnings.push_back(stage + ": " + w);
+  surface_areas(p, m);
+  segment_rows(p, m);
+  if (const ObjectsOut* o = p.find<ObjectsOut>())
+    for (const RoomObject& ob : o->objects)
+      m.objects.push_back({ob.id, ob.kind, ob.suggestion, decision_of(p, ob), id_colour(ob.id),
+                           ob.points.size(), ob.height});
+  if (const ShellOut* s = p.find<ShellOut>()) room_numbers(*s, m);
+  m.warnings = warning_lines(p);
   return m;
 }
 

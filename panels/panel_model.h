@@ -9,18 +9,23 @@
 
 #include "editor/pipeline_worker.h"
 #include "pipeline.h"
+#include "segment.h"
+#include "stages/objects_stage.h"
 
 namespace holo::panels {
 
 struct SegmentRow {
-  std::string id, kind;  // floor | ceiling | wall
+  std::string id;
+  SegmentKind kind = SegmentKind::kWall;
   std::array<uint8_t, 3> colour{150, 150, 150};
   size_t points = 0;
   double area = 0, coverage = -1, length = 0;
 };
 
 struct ObjectRow {
-  std::string id, kind, suggestion, decision;
+  std::string id;
+  ObjectKind kind = ObjectKind::kFurniture;
+  Decision suggestion = Decision::kDiscard, decision = Decision::kDiscard;
   std::array<uint8_t, 3> colour{150, 150, 150};
   size_t points = 0;
   double height = 0;

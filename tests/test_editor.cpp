@@ -17,8 +17,7 @@
 namespace holo::testing {
 namespace {
 
-using panels::act;
-using K = panels::Action::Kind;
+namespace a = panels::action;
 
 std::string room_file(const TempDir& tmp, const char* layout = "pillars") {
   SynthOptions o;
@@ -40,8 +39,8 @@ TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
   e.open_scan(room_file(tmp));
   e.worker().wait_idle();
   e.worker().with([&](const Pipeline& p) { EXPECT_TRUE(p.done(Pipeline::stage_index("final"))); });
-  e.apply(act(K::kSetParam, "walls.distance", "", "", 0.04));
-  e.apply(act(K::kSetHidden, "wall-1", "", "", 0, true));
+  e.apply(a::SetParam{"walls.distance", 0.04});
+  e.apply(a::SetHidden{"wall-1", true});
   e.worker().wait_idle();
   EXPECT_DOUBLE_EQ(walls_distance(e), 0.04);
   EXPECT_TRUE(e.state().hidden.count("wall-1"));
@@ -53,8 +52,8 @@ TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
   ASSERT_TRUE(e.redo());
   e.worker().wait_idle();
   EXPECT_DOUBLE_EQ(walls_distance(e), 0.04);
-  EXPECT_THROW(e.apply(act(K::kSetParam, "walls.distance", "", "", 99.0)), Error);
-  EXPECT_THROW(e.apply(act(K::kSetDecision, "object-1", "perhaps")), Error);
+  EXPECT_THROW(e.apply(a::SetParam{"walls.distance", 99.0}), Error);
+  EXPECT_THROW(e.apply(a::SelectStage{"shell-of-the-future"}), Error);
   // The autosave has every edit.
   const auto j = nlohmann::json::parse(read_file_bytes(e.autosave_path()));
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.04);
@@ -66,11 +65,9 @@ TEST(Editor, ASliderDragIsOneUndoStepAndTheLastValueWins) {
   panels::Editor e;
   e.open_scan(room_file(tmp));
   for (double v : {0.031, 0.033, 0.036, 0.039}) {
-    auto a = act(K::kSetParam, "walls.distance", "", "", v);
-    a.coalesce = true;  // dragging: each value cancels the run in flight
-    e.apply(a);
+    e.apply(a::SetParam{"walls.distance", v, true});  // dragging: each cancels the run in flight
   }
-  e.apply(act(K::kSetParam, "walls.distance", "", "", 0.04));  // released
+  e.apply(a::SetParam{"walls.distance", 0.04});  // released
   e.worker().wait_idle();
   EXPECT_DOUBLE_EQ(walls_distance(e), 0.04);
   e.worker().with([&](const Pipeline& p) { EXPECT_TRUE(p.done(Pipeline::stage_count() - 1)); });
@@ -86,17 +83,17 @@ TEST(Editor, DecisionsAndBulkActionsReachTheFinalModel) {
   e.worker().wait_idle();
   size_t pillars = 0, before = 0;
   e.worker().with([&](const Pipeline& p) {
-    before = p.data().final_model.triangle_count();
-    for (const auto& o : p.data().objects) pillars += o.kind == "pillar";
+    before = p.get<FinalOut>().model.triangle_count();
+    for (const auto& o : p.get<ObjectsOut>().objects) pillars += o.kind == ObjectKind::kPillar;
   });
   ASSERT_GT(pillars, 0u);
-  e.apply(act(K::kDecideAllKind, "", "discard", "pillar"));
+  e.apply(a::DecideKind{ObjectKind::kPillar, Decision::kDiscard, {}});
   e.worker().wait_idle();
   e.worker().with([&](const Pipeline& p) {
-    EXPECT_EQ(p.data().final_model.triangle_count(), p.data().shell.mesh.triangle_count());
-    EXPECT_LT(p.data().final_model.triangle_count(), before);
+    EXPECT_EQ(p.get<FinalOut>().model.triangle_count(), p.get<ShellOut>().mesh.triangle_count());
+    EXPECT_LT(p.get<FinalOut>().model.triangle_count(), before);
     const auto m = panels::build_panel_model(p, e.worker().status());
-    for (const auto& o : m.objects) EXPECT_EQ(o.decision, "discard") << o.id;
+    for (const auto& o : m.objects) EXPECT_EQ(o.decision, Decision::kDiscard) << o.id;
     EXPECT_TRUE(m.has_shell);
     EXPECT_GT(m.total_area, m.horizontal_area);
   });
@@ -108,16 +105,16 @@ TEST(Session, RoundTripAndAChangedScanWarns) {
   const std::string scan = room_file(tmp);
   panels::Editor e;
   e.open_scan(scan);
-  e.apply(act(K::kSetParam, "walls.distance", "", "", 0.035));
-  e.apply(act(K::kSetExcluded, "wall-2", "", "", 0, true));
-  e.apply(act(K::kSetDecision, "object-1", "keep"));
-  e.apply(act(K::kSetView, "", "top"));
-  e.apply(act(K::kSetDisplay, "shading", "smooth"));
-  e.apply(act(K::kSetDisplay, "colour", "height"));
-  e.apply(act(K::kSetDisplay, "point-size", "", "", 4));
+  e.apply(a::SetParam{"walls.distance", 0.035});
+  e.apply(a::SetExcluded{"wall-2", true});
+  e.apply(a::SetDecision{"object-1", Decision::kKeep});
+  e.apply(a::SetView{ViewPreset::kTop});
+  e.apply(a::SetShading{false});
+  e.apply(a::SetColour{ColourMode::kHeight});
+  e.apply(a::SetPointSize{4});
   EXPECT_FALSE(e.state().flat);
-  EXPECT_THROW(e.apply(act(K::kSetDisplay, "colour", "plaid")), Error);
-  EXPECT_THROW(e.apply(act(K::kSetDisplay, "point-size", "", "", 99)), Error);
+  EXPECT_THROW(parse_colour("plaid"), Error);
+  EXPECT_THROW(e.apply(a::SetPointSize{99}), Error);
   const std::string session = tmp.path("room.holorecon.json");
   e.save_session(session);
   panels::Editor f;

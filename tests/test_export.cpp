@@ -29,8 +29,8 @@ const RunResult& room() {
 }
 
 Mesh final_model() {
-  const PipelineData& d = room().pipeline->data();
-  return d.mesh_to_scan(d.final_model);
+  const Pipeline& d = *room().pipeline;
+  return d.get<AlignOut>().mesh_to_scan(d.get<FinalOut>().model);
 }
 
 TEST(Export, ObjReloadsWithItsGroupsAndMaterials) {
@@ -48,7 +48,8 @@ TEST(Export, ObjReloadsWithItsGroupsAndMaterials) {
   for (const char* mat : {"newmtl floor", "newmtl ceiling", "newmtl wall", "newmtl object"})
     EXPECT_NE(mtl.find(mat), std::string::npos) << mat;
   // The shell part is still watertight after the round trip through text.
-  const Mesh shell = room().pipeline->data().mesh_to_scan(room().pipeline->data().shell.mesh);
+  const Mesh shell =
+      room().pipeline->get<AlignOut>().mesh_to_scan(room().pipeline->get<ShellOut>().mesh);
   export_mesh(shell, tmp.path("shell.obj"));
   EXPECT_TRUE(check_mesh(load_scan(tmp.path("shell.obj")).mesh).watertight());
 }

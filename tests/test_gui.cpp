@@ -76,7 +76,7 @@ void check_outputs(const ScriptRun& r, const std::string& label) {
   load_decisions_file(d + "room.holorecon.json", p);
   p.set_scan_path(r.scan);
   p.run_all();
-  EXPECT_EQ(model.mesh.triangle_count(), p.data().final_model.triangle_count()) << label;
+  EXPECT_EQ(model.mesh.triangle_count(), p.get<FinalOut>().model.triangle_count()) << label;
   // The screenshots: not blank, panels present, the hidden wall gone.
   const view::Image walls = view::read_png(d + "walls.png");
   const view::Image hidden = view::read_png(d + "walls-hidden.png");

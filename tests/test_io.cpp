@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "colours.h"
 #include "error.h"
 #include "import/import.h"
 #include "io/atomic_file.h"
@@ -57,12 +58,12 @@ TEST(PlyWriter, PointsAndMeshesReadBack) {
   PointCloud pc;
   pc.push_back({1, 2, 3}, {0, 1, 0});
   pc.push_back({4, 5, 6}, {1, 0, 0});
-  write_file_atomic(t.path("p.ply"), ply_points(pc, {segment_colour(0), segment_colour(2)}));
+  write_file_atomic(t.path("p.ply"), ply_points(pc, {id_colour("floor"), id_colour("wall-1")}));
   const Scan s = load_scan(t.path("p.ply"));
   ASSERT_EQ(s.points.size(), 2u);
   EXPECT_FLOAT_EQ(s.points.positions[1].z(), 6.0f);
-  EXPECT_NE(segment_colour(2), segment_colour(3));
-  EXPECT_EQ(segment_colour(-1), (Rgb{150, 150, 150}));
+  EXPECT_NE(id_colour("wall-1"), id_colour("wall-2"));
+  EXPECT_EQ(id_colour("chair"), kNoSegmentColour);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ SynthOptions pillared(uint32_t seed = 2) {
 
 std::map<std::string, Vec3d> centroids(const Pipeline& p) {
   std::map<std::string, Vec3d> m;
-  for (const auto& o : p.data().objects) m[o.id] = p.data().to_scan(o.centroid);
+  for (const auto& o : p.get<ObjectsOut>().objects) m[o.id] = p.get<AlignOut>().to_scan(o.centroid);
   return m;
 }
 
@@ -69,8 +69,8 @@ TEST(ObjectIds, DecisionsFileKeepsIdsInAFreshRun) {
   p.set_scan(std::move(scan));
   p.set_object_hints([&] {
     std::vector<ObjectHint> h;
-    for (const auto& o : r.pipeline->data().objects)
-      h.push_back(object_in_scan_frame(r.pipeline->data(), o));
+    for (const auto& o : r.pipeline->get<ObjectsOut>().objects)
+      h.push_back(object_in_scan_frame(*r.pipeline, o));
     return h;
   }());
   p.run_all();
@@ -80,34 +80,34 @@ TEST(ObjectIds, DecisionsFileKeepsIdsInAFreshRun) {
 TEST(Decisions, OverrideSuggestionsAndOnlyRebuildTheFinalModel) {
   auto r = run_synthetic(pillared());
   Pipeline& p = *r.pipeline;
-  const auto& objs = p.data().objects;
+  const auto& objs = p.get<ObjectsOut>().objects;
   ASSERT_FALSE(objs.empty());
   std::string pillar, furniture;
-  for (const auto& o : objs) (o.kind == "pillar" ? pillar : furniture) = o.id;
+  for (const auto& o : objs) (o.kind == ObjectKind::kPillar ? pillar : furniture) = o.id;
   ASSERT_FALSE(pillar.empty());
   ASSERT_FALSE(furniture.empty());
-  const size_t before = p.data().final_model.triangle_count();
-  p.set_decision(pillar, "discard");
-  p.set_decision(furniture, "keep");
+  const size_t before = p.get<FinalOut>().model.triangle_count();
+  p.set_decision(pillar, Decision::kDiscard);
+  p.set_decision(furniture, Decision::kKeep);
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("final"));
   p.run_all();
-  EXPECT_EQ(p.data().decisions.at(pillar), "discard");
-  EXPECT_EQ(p.data().decisions.at(furniture), "keep");
-  EXPECT_NE(p.data().final_model.triangle_count(), before);
-  EXPECT_THROW(p.set_decision(pillar, "maybe"), Error);
+  EXPECT_EQ(p.get<FinalOut>().decisions.at(pillar), Decision::kDiscard);
+  EXPECT_EQ(p.get<FinalOut>().decisions.at(furniture), Decision::kKeep);
+  EXPECT_NE(p.get<FinalOut>().model.triangle_count(), before);
+  EXPECT_THROW(parse_decision("maybe"), Error);
 }
 
 TEST(Decisions, FileRoundTripAndBadEntries) {
   TempDir tmp;
   auto r = run_synthetic(pillared());
   Pipeline& p = *r.pipeline;
-  p.set_decision(p.data().objects[0].id, "keep");
+  p.set_decision(p.get<ObjectsOut>().objects[0].id, Decision::kKeep);
   p.run_all();
   const std::string text = decisions_json(p);
   Pipeline q;
   load_decisions_file(tmp.write("d.json", text), q);
-  EXPECT_EQ(q.decisions().at(p.data().objects[0].id), "keep");
-  EXPECT_EQ(q.decisions().size(), p.data().objects.size());
+  EXPECT_EQ(q.decisions().at(p.get<ObjectsOut>().objects[0].id), Decision::kKeep);
+  EXPECT_EQ(q.decisions().size(), p.get<ObjectsOut>().objects.size());
   try {
     load_decisions_file(tmp.write("bad.json", R"({"objects": {"object-1": "perhaps"}})"), q);
     FAIL();
@@ -124,12 +124,12 @@ TEST(Exclusion, ExcludingAWallClosesTheGapAlongTheFootprint) {
   o.seed = 3;
   auto r = run_synthetic(o);
   Pipeline& p = *r.pipeline;
-  const double area = p.data().shell.floor_area;
-  const std::string wall = p.data().walls.at(1).id;
+  const double area = p.get<ShellOut>().floor_area;
+  const std::string wall = p.get<WallsOut>().walls.at(1).id;
   p.set_excluded({wall});
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("shell"));
   p.run_all();
-  const Shell& s = p.data().shell;
+  const ShellOut& s = p.get<ShellOut>();
   EXPECT_TRUE(s.watertight) << s.check;
   EXPECT_NEAR(s.floor_area, area, 0.05 * area);  // the footprint stands in for the wall
   bool gap = false;
@@ -146,12 +146,16 @@ TEST(ObjectMeshes, EveryMethodGivesAMeshPerObject) {
   for (const char* m : {"convex", "scan", "alpha", "advancing", "poisson"}) {
     p.set_param("meshes.method", std::string(m));
     p.run_all();
-    for (const auto& o : p.data().objects) {
-      if (o.kind == "clutter") continue;
-      EXPECT_GT(o.mesh.triangle_count(), 4u) << m << " " << o.id;
+    const auto& objects = p.get<ObjectsOut>().objects;
+    ASSERT_EQ(p.get<MeshesOut>().meshes.size(), objects.size());
+    for (size_t k = 0; k < objects.size(); ++k) {
+      const RoomObject& o = objects[k];
+      const Mesh& mesh = p.get<MeshesOut>().meshes[k];
+      if (o.kind == ObjectKind::kClutter) continue;
+      EXPECT_GT(mesh.triangle_count(), 4u) << m << " " << o.id;
       // Every mesh stays near its object's points.
       Box3 b = o.box;
-      for (const Vec3& v : o.mesh.vertices)
+      for (const Vec3& v : mesh.vertices)
         ASSERT_TRUE((v.array() >= b.min.array() - 0.3f).all() &&
                     (v.array() <= b.max.array() + 0.3f).all())
             << m << " " << o.id;
@@ -165,15 +169,18 @@ TEST(ShellMethods, PolyFitGivesAWatertightLabelledRoomToo) {
     o.layout = layout;
     o.seed = 1;
     auto r = run_synthetic(o, {{"shell.method", "polyfit"}});
-    const PipelineData& d = r.pipeline->data();
-    EXPECT_TRUE(d.warnings.count("shell") == 0) << layout;  // no fallback to the prism
-    const MeshCheck c = check_mesh(d.shell.mesh);
+    const Pipeline& d = *r.pipeline;
+    EXPECT_TRUE(d.data().warnings.count("shell") == 0) << layout;  // no fallback to the prism
+    const MeshCheck c = check_mesh(d.get<ShellOut>().mesh);
     EXPECT_TRUE(c.watertight()) << layout << ": " << c.describe();
-    EXPECT_NEAR(d.shell.volume, r.room.truth.volume, 0.04 * r.room.truth.volume) << layout;
+    EXPECT_NEAR(d.get<ShellOut>().volume, r.room.truth.volume, 0.04 * r.room.truth.volume)
+        << layout;
     std::set<std::string> labels;
-    for (uint32_t g : d.shell.mesh.triangle_group) labels.insert(d.shell.mesh.group_names.at(g));
+    for (uint32_t g : d.get<ShellOut>().mesh.triangle_group)
+      labels.insert(d.get<ShellOut>().mesh.group_names.at(g));
     EXPECT_TRUE(labels.count("floor") && labels.count("ceiling")) << layout;
-    for (const auto& w : d.walls) EXPECT_TRUE(labels.count(w.id)) << layout << " " << w.id;
+    for (const auto& w : d.get<WallsOut>().walls)
+      EXPECT_TRUE(labels.count(w.id)) << layout << " " << w.id;
   }
 }
 
@@ -195,7 +202,7 @@ TEST(BadInput, NoWallsFailsTheShellStageAndKeepsTheRest) {
     EXPECT_NE(std::string(e.what()).find("no walls"), std::string::npos);
   }
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("shell"));
-  EXPECT_TRUE(p.data().floor.has_value());
+  EXPECT_TRUE(p.get<FloorOut>().floor.has_value());
   const auto j = nlohmann::json::parse(report_json(p));
   EXPECT_TRUE(j.contains("walls"));
   EXPECT_FALSE(j.contains("shell"));
@@ -233,11 +240,11 @@ TEST(BadInput, OpenTopClosesAtTheScanTopOrFailsAsAsked) {
       continue;
     }
     p.run_all();
-    EXPECT_FALSE(p.data().ceiling.has_value());
-    EXPECT_TRUE(p.data().shell.ceiling_from_scan_top);
-    EXPECT_TRUE(p.data().shell.watertight);
+    EXPECT_FALSE(p.get<FloorOut>().ceiling.has_value());
+    EXPECT_TRUE(p.get<ShellOut>().ceiling_from_scan_top);
+    EXPECT_TRUE(p.get<ShellOut>().watertight);
     EXPECT_FALSE(p.data().warnings.at("shell").empty());
-    EXPECT_NEAR(p.data().shell.height, room.truth.ceiling_height, 0.3);
+    EXPECT_NEAR(p.get<ShellOut>().height, room.truth.ceiling_height, 0.3);
   }
 }
 
@@ -269,11 +276,11 @@ TEST(BadInput, EmptyRoomHasNoObjectsAndAWarning) {
   o.furniture = false;
   o.hallucinations = false;
   auto r = run_synthetic(o);
-  const PipelineData& d = r.pipeline->data();
+  const Pipeline& d = *r.pipeline;
   ASSERT_TRUE(r.pipeline->done(Pipeline::stage_index("final")));
-  for (const auto& ob : d.objects) EXPECT_NE(ob.kind, "pillar");
-  EXPECT_TRUE(d.shell.watertight);
-  EXPECT_EQ(d.final_model.triangle_count(), d.shell.mesh.triangle_count());
+  for (const auto& ob : d.get<ObjectsOut>().objects) EXPECT_NE(ob.kind, ObjectKind::kPillar);
+  EXPECT_TRUE(d.get<ShellOut>().watertight);
+  EXPECT_EQ(d.get<FinalOut>().model.triangle_count(), d.get<ShellOut>().mesh.triangle_count());
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ TEST(Pipeline, ParameterChangeRecomputesThatStageAndLaterOnly) {
   p.run_all();
   const int n = int(Pipeline::stages().size());
   EXPECT_EQ(p.valid_count(), n);
-  const size_t samples = p.data().samples.size();
-  const void* mesh_before = p.data().mesh.vertices.data();
+  const size_t samples = p.get<SampleOut>().cloud.size();
+  const void* mesh_before = p.get<CleanOut>().mesh.vertices.data();
 
   p.set_param("walls.distance", 0.035);
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("walls"));
@@ -48,8 +48,8 @@ TEST(Pipeline, ParameterChangeRecomputesThatStageAndLaterOnly) {
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("walls"));
   p.run_all();
   EXPECT_EQ(p.valid_count(), n);
-  EXPECT_EQ(p.data().mesh.vertices.data(), mesh_before);  // clean's output untouched
-  EXPECT_EQ(p.data().samples.size(), samples);
+  EXPECT_EQ(p.get<CleanOut>().mesh.vertices.data(), mesh_before);  // clean's output untouched
+  EXPECT_EQ(p.get<SampleOut>().cloud.size(), samples);
 
   p.set_param("downsample.voxel", 0.05);
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("downsample"));
@@ -85,13 +85,13 @@ TEST(Pipeline, ProgressTimingsAndCancellation) {
   EXPECT_LT(p.valid_count(), int(Pipeline::stages().size()));
   cancel = false;
   p.run_all();
-  EXPECT_TRUE(p.data().floor.has_value());
+  EXPECT_TRUE(p.get<FloorOut>().floor.has_value());
 }
 
 TEST(Pipeline, SegmentIdsAreStableAcrossIdenticalRuns) {
   auto ids = [](Pipeline& p) {
     std::vector<std::string> out;
-    for (const auto& w : p.data().walls)
+    for (const auto& w : p.get<WallsOut>().walls)
       out.push_back(w.id + ":" + std::to_string(w.inliers.size()));
     return out;
   };
@@ -168,7 +168,7 @@ TEST(Pipeline, NoFloorIsReportedNotFatal) {
     }
   p.set_scan(s);
   p.run_until(Pipeline::stage_index("walls"));  // no floor is not an error yet...
-  EXPECT_FALSE(p.data().floor.has_value());
+  EXPECT_FALSE(p.get<FloorOut>().floor.has_value());
   try {  // ...but the shell cannot be closed without one
     p.run_all();
     FAIL();

@@ -40,24 +40,25 @@ TEST_P(RealScan, FindsFloorCeilingAndWalls) {
   const RealCase& c = GetParam();
   if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
   const Pipeline& p = run(c);
-  const PipelineData& d = p.data();
-  ASSERT_TRUE(d.floor.has_value()) << c.file;
-  EXPECT_GT(d.floor->area, c.min_floor_area);
+  const Pipeline& d = p;
+  ASSERT_TRUE(d.get<FloorOut>().floor.has_value()) << c.file;
+  EXPECT_GT(d.get<FloorOut>().floor->area, c.min_floor_area);
   if (c.floor_y != 0) {
-    EXPECT_NEAR(d.to_scan(d.floor->plane).d, -c.floor_y, 0.1);
+    EXPECT_NEAR(d.get<AlignOut>().to_scan(d.get<FloorOut>().floor->plane).d, -c.floor_y, 0.1);
   }
   // Gravity: the scans are Y up within a few degrees.
-  EXPECT_LT(angle_deg(d.up, Vec3d::UnitY()), 3.0);
-  EXPECT_GT(d.floor->plane.normal.y(), 0.99);
+  EXPECT_LT(angle_deg(d.get<AlignOut>().up, Vec3d::UnitY()), 3.0);
+  EXPECT_GT(d.get<FloorOut>().floor->plane.normal.y(), 0.99);
   if (c.has_ceiling) {
-    ASSERT_TRUE(d.ceiling.has_value()) << c.file;
-    const double h = -d.ceiling->plane.d / d.ceiling->plane.normal.y() +
-                     d.floor->plane.d / d.floor->plane.normal.y();
+    ASSERT_TRUE(d.get<FloorOut>().ceiling.has_value()) << c.file;
+    const double h =
+        -d.get<FloorOut>().ceiling->plane.d / d.get<FloorOut>().ceiling->plane.normal.y() +
+        d.get<FloorOut>().floor->plane.d / d.get<FloorOut>().floor->plane.normal.y();
     EXPECT_GT(h, 2.2);
     EXPECT_LT(h, 3.5);
   }
-  EXPECT_GE(d.walls.size(), c.min_walls);
-  for (const auto& w : d.walls) {
+  EXPECT_GE(d.get<WallsOut>().walls.size(), c.min_walls);
+  for (const auto& w : d.get<WallsOut>().walls) {
     EXPECT_LT(std::abs(w.plane.normal.y()), 1e-6);  // vertical in the aligned frame
     EXPECT_GT(w.length, 0.5);
   }
@@ -67,26 +68,29 @@ TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
   const RealCase& c = GetParam();
   if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
   const Pipeline& p = run(c);
-  const PipelineData& d = p.data();
-  const Shell& s = d.shell;
+  const Pipeline& d = p;
+  const ShellOut& s = d.get<ShellOut>();
   EXPECT_TRUE(s.watertight) << s.check;
   EXPECT_EQ(s.ceiling_from_scan_top, !c.has_ceiling);
   // The shell's floor is close to the footprint the scan covers.
-  EXPECT_GT(s.floor_area, 0.6 * d.outline.footprint_area);
-  EXPECT_LT(s.floor_area, 1.2 * d.outline.footprint_area);
+  EXPECT_GT(s.floor_area, 0.6 * d.get<OutlineOut>().footprint_area);
+  EXPECT_LT(s.floor_area, 1.2 * d.get<OutlineOut>().footprint_area);
   EXPECT_GT(s.height, 2.0);
   EXPECT_LT(s.height, 3.5);
   // Objects lie inside the room and none is the room itself.
   size_t in_objects = 0;
-  for (const auto& o : d.objects) {
+  for (const auto& o : d.get<ObjectsOut>().objects) {
     in_objects += o.points.size();
     EXPECT_GT(o.box.min.y(), s.floor_y - 0.01) << o.id;
     EXPECT_LT(o.box.max.y(), s.ceiling_y + 0.01) << o.id;
     EXPECT_LT(o.width, 8.0) << o.id;
-    EXPECT_TRUE(o.suggestion == (o.kind == "pillar" ? "keep" : "discard")) << o.id;
+    EXPECT_TRUE(o.suggestion ==
+                (o.kind == ObjectKind::kPillar ? Decision::kKeep : Decision::kDiscard))
+        << o.id;
   }
-  EXPECT_LE(in_objects, d.interior.size());
-  EXPECT_LT(double(d.interior.size()), 0.6 * double(d.down.size()));
+  EXPECT_LE(in_objects, d.get<InteriorOut>().points.size());
+  EXPECT_LT(double(d.get<InteriorOut>().points.size()),
+            0.6 * double(d.get<DownsampleOut>().cloud.size()));
 }
 
 std::string name(const ::testing::TestParamInfo<RealCase>& i) {
@@ -125,7 +129,7 @@ TEST(RealClouds, PclScansRunThrough) {
     } catch (const StageError& e) {
       EXPECT_GE(Pipeline::stage_index(e.stage()), Pipeline::stage_index("shell")) << e.what();
     }
-    EXPECT_GT(p.data().down.size(), 1000u);
+    EXPECT_GT(p.get<DownsampleOut>().cloud.size(), 1000u);
   }
 }
 

@@ -99,7 +99,7 @@ TEST(Snapshot, BlankRenderIsCaught) {
 TEST(Snapshot, HiddenSegmentIsNotDrawn) {
   const auto o = options("walls", view::Camera::Preset::kTop);
   const auto ids = shot().render_ids(room(), o);
-  const std::string wall = room().data().walls.at(0).id;
+  const std::string wall = room().get<WallsOut>().walls.at(0).id;
   const size_t seen = count_id(ids, shot().renderer(), wall);
   ASSERT_GT(seen, 50u) << wall << " should be visible from above with the ceiling cut away";
   const view::Image with = shot().render(room(), o);
@@ -165,7 +165,7 @@ TEST(Renderer, UploadsOnlyWhatChangedAndDrawsOnlyWhenNeeded) {
   so.hidden = {"floor"};
   EXPECT_EQ(r.set_scene(view::build_scene(room(), so)), 0u);  // hiding uploads nothing...
   EXPECT_TRUE(r.needs_redraw());                              // ...but redraws
-  so.colour = view::SceneOptions::Colour::kHeight;
+  so.colour = ColourMode::kHeight;
   EXPECT_GT(r.set_scene(view::build_scene(room(), so)), 0u);  // new colours are uploaded
 }
 
@@ -203,7 +203,8 @@ TEST(SceneBuilder, EveryStageHasSomethingToShowAndRespectsHiding) {
   so.stage = "final";
   for (const auto& it : view::build_scene(room(), so).items)
     if (it.segment.rfind("object-", 0) == 0) {
-      EXPECT_EQ(it.ghost, room().data().decisions.at(it.segment) == "discard") << it.segment;
+      EXPECT_EQ(it.ghost, room().get<FinalOut>().decisions.at(it.segment) == Decision::kDiscard)
+          << it.segment;
     }
 }
 

@@ -55,46 +55,48 @@ class RoomTest : public ::testing::TestWithParam<Case> {
 
 TEST_P(RoomTest, CleanRemovesHallucinationsAndKeepsTheRoom) {
   const auto& r = result();
-  const PipelineData& d = r.pipeline->data();
-  EXPECT_GE(d.clean.isolated_pieces, r.room.truth.hallucinations.size());
+  const Pipeline& d = *r.pipeline;
+  EXPECT_GE(d.get<CleanOut>().stats.isolated_pieces, r.room.truth.hallucinations.size());
   // No triangle is left near a fragment centre.
   for (const Vec3d& h : r.room.truth.hallucinations)
-    for (const Vec3& v : d.mesh.vertices)
+    for (const Vec3& v : d.get<CleanOut>().mesh.vertices)
       ASSERT_GT((v.cast<double>() - h).norm(), 0.1) << "fragment kept";
   // Welding joined the chunk seams and almost every real triangle survived.
-  EXPECT_LT(d.clean.vertices_out, d.clean.vertices_in);
-  EXPECT_GT(double(d.clean.triangles_out), 0.98 * double(d.clean.triangles_in));
+  EXPECT_LT(d.get<CleanOut>().stats.vertices_out, d.get<CleanOut>().stats.vertices_in);
+  EXPECT_GT(double(d.get<CleanOut>().stats.triangles_out),
+            0.98 * double(d.get<CleanOut>().stats.triangles_in));
 }
 
 TEST_P(RoomTest, AlignFindsUp) {
   const auto& r = result();
-  EXPECT_LT(angle_deg(r.pipeline->data().up, r.room.truth.up), 0.5);
+  EXPECT_LT(angle_deg(r.pipeline->get<AlignOut>().up, r.room.truth.up), 0.5);
 }
 
 TEST_P(RoomTest, DownsampleKeepsOnePointPerVoxel) {
-  const PipelineData& d = result().pipeline->data();
-  EXPECT_LT(d.down.size(), d.aligned.size());
-  EXPECT_GT(d.down.size(), d.aligned.size() / 20);
-  EXPECT_EQ(d.down.normals.size(), d.down.size());
+  const Pipeline& d = *result().pipeline;
+  EXPECT_LT(d.get<DownsampleOut>().cloud.size(), d.get<AlignOut>().cloud.size());
+  EXPECT_GT(d.get<DownsampleOut>().cloud.size(), d.get<AlignOut>().cloud.size() / 20);
+  EXPECT_EQ(d.get<DownsampleOut>().cloud.normals.size(), d.get<DownsampleOut>().cloud.size());
 }
 
 TEST_P(RoomTest, OutlineFootprintMatchesFloorArea) {
   const auto& r = result();
   const double truth = r.room.truth.floor_area;
   // The hull runs through cell centres along the walls: within 10 %.
-  EXPECT_NEAR(r.pipeline->data().outline.footprint_area, truth, 0.1 * truth);
-  EXPECT_GT(r.pipeline->data().outline.hull.triangle_count(), 10u);
+  EXPECT_NEAR(r.pipeline->get<OutlineOut>().footprint_area, truth, 0.1 * truth);
+  EXPECT_GT(r.pipeline->get<OutlineOut>().hull.triangle_count(), 10u);
 }
 
 TEST_P(RoomTest, FloorAndCeilingWithin1DegAnd2Cm) {
   const auto& r = result();
-  const PipelineData& d = r.pipeline->data();
+  const Pipeline& d = *r.pipeline;
   const GroundTruth& gt = r.room.truth;
-  ASSERT_TRUE(d.floor.has_value());
-  ASSERT_TRUE(d.ceiling.has_value());
-  for (const auto& [seg, truth] :
-       {std::pair{&*d.floor, gt.floor}, std::pair{&*d.ceiling, gt.ceiling}}) {
-    const PlaneError e = plane_error(d.to_scan(seg->plane), truth, on_plane(truth, Vec3d::Zero()));
+  ASSERT_TRUE(d.get<FloorOut>().floor.has_value());
+  ASSERT_TRUE(d.get<FloorOut>().ceiling.has_value());
+  for (const auto& [seg, truth] : {std::pair{&*d.get<FloorOut>().floor, gt.floor},
+                                   std::pair{&*d.get<FloorOut>().ceiling, gt.ceiling}}) {
+    const PlaneError e =
+        plane_error(d.get<AlignOut>().to_scan(seg->plane), truth, on_plane(truth, Vec3d::Zero()));
     EXPECT_LT(e.angle_deg, 1.0) << seg->id;
     EXPECT_LT(e.distance_m, 0.02) << seg->id;
   }
@@ -102,14 +104,14 @@ TEST_P(RoomTest, FloorAndCeilingWithin1DegAnd2Cm) {
 
 TEST_P(RoomTest, EveryWallFoundWithin2DegAnd3CmAndNothingElse) {
   const auto& r = result();
-  const PipelineData& d = r.pipeline->data();
+  const Pipeline& d = *r.pipeline;
   const GroundTruth& gt = r.room.truth;
   const double mid_h = gt.ceiling_height / 2;
   auto wall_point = [&](const GtWall& w) { return Vec3d((w.a + w.b) / 2 + mid_h * gt.up); };
   for (const GtWall& w : gt.walls) {
     double best_angle = 180, best_dist = 1e9;
-    for (const Segment& s : d.walls) {
-      const PlaneError e = plane_error(d.to_scan(s.plane), w.plane, wall_point(w));
+    for (const Segment& s : d.get<WallsOut>().walls) {
+      const PlaneError e = plane_error(d.get<AlignOut>().to_scan(s.plane), w.plane, wall_point(w));
       if (e.angle_deg < 10 && e.distance_m < best_dist) {
         best_dist = e.distance_m;
         best_angle = e.angle_deg;
@@ -119,8 +121,8 @@ TEST_P(RoomTest, EveryWallFoundWithin2DegAnd3CmAndNothingElse) {
     EXPECT_LT(best_dist, 0.03) << w.id << " (length " << w.length << " m)";
   }
   // Every reported wall is a true wall: no furniture side, no pillar face.
-  for (const Segment& s : d.walls) {
-    const Plane p = d.to_scan(s.plane);
+  for (const Segment& s : d.get<WallsOut>().walls) {
+    const Plane p = d.get<AlignOut>().to_scan(s.plane);
     bool matched = false;
     for (const GtWall& w : gt.walls) {
       const PlaneError e = plane_error(p, w.plane, wall_point(w));
@@ -129,14 +131,14 @@ TEST_P(RoomTest, EveryWallFoundWithin2DegAnd3CmAndNothingElse) {
     EXPECT_TRUE(matched) << s.id << " is not a wall: length " << s.length << ", height "
                          << s.height;
   }
-  EXPECT_EQ(d.walls.size(), gt.walls.size());
+  EXPECT_EQ(d.get<WallsOut>().walls.size(), gt.walls.size());
 }
 
 TEST_P(RoomTest, WallNormalsPointIntoTheRoom) {
   const auto& r = result();
-  const PipelineData& d = r.pipeline->data();
-  for (const Segment& s : d.walls) {
-    const Plane p = d.to_scan(s.plane);
+  const Pipeline& d = *r.pipeline;
+  for (const Segment& s : d.get<WallsOut>().walls) {
+    const Plane p = d.get<AlignOut>().to_scan(s.plane);
     double best = 1e9;
     const GtWall* match = nullptr;
     for (const GtWall& w : r.room.truth.walls) {

@@ -22,6 +22,7 @@ add_library(holorecon_viewer STATIC
   render/gl_api.cpp
   render/osmesa_context.cpp
   render/renderer.cpp
+  render/render_target.cpp
   render/png_io.cpp
   render/snapshot.cpp
   ${HOLORECON_SHADER_CPP}

@@ -4,13 +4,14 @@
 
 #include <Eigen/Core>
 
+#include "display.h"
 #include "geometry.h"
 
 namespace holo::view {
 
 class Camera {
  public:
-  enum class Preset { kIso, kTop, kFront, kSide };
+  using Preset = ViewPreset;
 
   // Angles in radians: yaw around +Y from +Z, pitch above the horizon.
   void orbit(float dyaw, float dpitch);

@@ -6,15 +6,11 @@
 #include <set>
 
 #include "error.h"
+#include "formats.h"
 #include "io/atomic_file.h"
 #include "io/ply_writer.h"
 
 namespace holo {
-
-const std::vector<std::string>& export_formats() {
-  static const std::vector<std::string> f = {"obj", "ply", "stl", "glb"};
-  return f;
-}
 
 std::string material_of(const std::string& g) {
   if (g == "floor" || g == "ceiling") return g;
@@ -99,28 +95,17 @@ std::string stl_bytes(const Mesh& m) {
 }
 
 std::vector<std::string> export_mesh(const Mesh& m, const std::string& path) {
-  namespace fs = std::filesystem;
-  std::string ext = fs::path(path).extension().string();
-  for (auto& c : ext) c = char(std::tolower(c));
-  std::vector<std::string> files;
-  if (ext == ".obj") {
-    const fs::path mtl = fs::path(path).replace_extension(".mtl");
+  const std::string ext = extension_of(path);
+  if (!is_model_file(path))
+    throw Error(path + ": unknown export format '." + ext + "' (use " + formats_list(false) + ")");
+  if (ext == "obj") {
+    const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
     write_file_atomic(mtl.string(), mtl_text(m));
     write_file_atomic(path, obj_text(m, mtl.filename().string()));
-    files = {path, mtl.string()};
-  } else if (ext == ".ply") {
-    write_file_atomic(path, ply_mesh(m));
-    files = {path};
-  } else if (ext == ".stl") {
-    write_file_atomic(path, stl_bytes(m));
-    files = {path};
-  } else if (ext == ".glb") {
-    write_file_atomic(path, glb_bytes(m));
-    files = {path};
-  } else {
-    throw Error(path + ": unknown export format '" + ext + "' (use .obj, .ply, .stl or .glb)");
+    return {path, mtl.string()};
   }
-  return files;
+  write_file_atomic(path, ext == "ply" ? ply_mesh(m) : ext == "stl" ? stl_bytes(m) : glb_bytes(m));
+  return {path};
 }
 
 }  // namespace holo

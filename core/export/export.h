@@ -1,6 +1,6 @@
 // Model export: OBJ (+ MTL), PLY, STL and glTF 2.0 binary, chosen by the file's
 // extension. One group per segment and object; one material per label
-// (floor, ceiling, wall, object). Written atomically.
+// (floor, ceiling, wall, object). Written atomically. The formats: core/formats.h.
 #pragma once
 
 #include <array>
@@ -11,8 +11,6 @@
 #include "geometry.h"
 
 namespace holo {
-
-const std::vector<std::string>& export_formats();  // "obj", "ply", "stl", "glb"
 
 // Throws holo::Error naming the file for an unknown extension or a write failure.
 // Returns the files written (an OBJ also writes its .mtl).

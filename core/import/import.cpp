@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "error.h"
+#include "formats.h"
 
 namespace holo {
 
@@ -25,28 +26,21 @@ std::string read_file_bytes(const std::string& path) {
 }
 
 Scan load_scan(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".ply" || ext == ".pcd") {
+  const std::string ext = extension_of(path);
+  if (!is_scan_file(path))
+    throw InputError(path, "",
+                     "unknown scan format '." + ext + "' (expected " + formats_list(true) + ")");
+  if (ext == "ply" || ext == "pcd") {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
     if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "", "empty file");
-    return load_with_pcl(path, ext.substr(1));
+    return load_with_pcl(path, ext);
   }
   Scan scan;
   scan.path = path;
+  scan.format = ext;
   const std::string bytes = read_file_bytes(path);
-  if (ext == ".obj") {
-    scan.format = "obj";
-    scan.mesh = parse_obj(bytes, path);
-  } else if (ext == ".room") {
-    scan.format = "room";
-    scan.mesh = parse_room(bytes, path);
-  } else {
-    throw InputError(path, "",
-                     "unknown scan format '" + ext + "' (expected .obj, .room, .ply, .pcd)");
-  }
+  scan.mesh = ext == "obj" ? parse_obj(bytes, path) : parse_room(bytes, path);
   return scan;
 }
 

@@ -1,4 +1,4 @@
-// Binary PLY output of point clouds (coloured by segment) and meshes.
+// Binary PLY output of point clouds (with a colour per point) and meshes.
 #pragma once
 
 #include <array>
@@ -10,11 +10,6 @@
 namespace holo {
 
 using Rgb = std::array<uint8_t, 3>;
-
-// A fixed colour per segment label (floor, ceiling, wall-1, ...); grey for none.
-Rgb segment_colour(int32_t label);
-// The same colours by segment id: floor, ceiling, wall-N, gap-N, object-N (grey for others).
-Rgb id_colour(const std::string& id);
 
 // Written by hand rather than with PCL's PLYWriter: it is a few lines, needs no
 // copy into PCL's types, and goes through write_file_atomic.

@@ -10,8 +10,9 @@
 
 namespace holo {
 
+// From ShellOptions; no defaults of their own.
 struct PolyfitWeights {
-  double fitting = 0.43, coverage = 0.27, complexity = 0.3;
+  double fitting, coverage, complexity;
 };
 
 // points/normals with plane[i] in [0, ids.size()) or -1; returns a closed mesh

@@ -15,11 +15,12 @@ struct WallLine {
   V2 point, dir;  // a point on the line and its unit direction, floor plane (x, z)
 };
 
+// From ShellOptions; no defaults of their own.
 struct RoomPolygonOptions {
-  double cell = 0.05;         // raster of the footprint used to measure cells' cover
-  double margin = 0.15;       // the footprint is grown by this much before measuring
-  double min_cover = 0.5;     // cells covered more than this are inside the room
-  double gap_distance = 0.3;  // footprint edges farther than this from every wall close gaps
+  double cell;          // raster of the footprint used to measure cells' cover
+  double margin;        // the footprint is grown by this much before measuring
+  double min_cover;     // cells covered more than this are inside the room
+  double gap_distance;  // footprint edges farther than this from every wall close gaps
 };
 
 struct RoomPolygon {

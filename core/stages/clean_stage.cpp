@@ -1,5 +1,3 @@
-// clean: weld duplicated seam vertices, drop degenerate triangles, remove small
-// disconnected pieces, isolated floating pieces and statistical outliers.
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_types.h>
 
@@ -7,6 +5,13 @@
 #include <numeric>
 #include <unordered_map>
 
+#include <nlohmann/json.hpp>
+
+#include "clean_stage.h"
+#include "display.h"
+#include "import_stage.h"
+#include "io/output_files.h"
+#include "io/ply_writer.h"
 #include "stage.h"
 #include "voxel_grid.h"
 
@@ -86,96 +91,115 @@ Mesh filter_triangles(const Mesh& in, const std::vector<char>& keep) {
   return out;
 }
 
-void remove_pieces(Mesh& m, double min_area, double isolation, double max_isolated_area,
-                   CleanStats& st) {
+// Connected pieces of the mesh: each vertex's piece, and each piece's area.
+struct Pieces {
+  std::vector<uint32_t> of_vertex;
+  std::vector<double> area;
+  size_t count() const { return area.size(); }
+};
+
+Pieces find_pieces(const Mesh& m) {
   UnionFind uf(m.vertices.size());
   for (const Tri& f : m.triangles) {
     uf.unite(f[0], f[1]);
     uf.unite(f[1], f[2]);
   }
-  std::vector<uint32_t> comp_of_vertex(m.vertices.size());
-  std::unordered_map<uint32_t, uint32_t> comp_id;
-  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
-    const uint32_t r = uf.find(v);
-    auto it = comp_id.emplace(r, uint32_t(comp_id.size())).first;
-    comp_of_vertex[v] = it->second;
-  }
-  const size_t nc = comp_id.size();
-  std::vector<double> area(nc, 0.0);
+  Pieces p;
+  p.of_vertex.resize(m.vertices.size());
+  std::unordered_map<uint32_t, uint32_t> id;
+  for (uint32_t v = 0; v < m.vertices.size(); ++v)
+    p.of_vertex[v] = id.emplace(uf.find(v), uint32_t(id.size())).first->second;
+  p.area.assign(id.size(), 0.0);
   for (size_t t = 0; t < m.triangles.size(); ++t)
-    area[comp_of_vertex[m.triangles[t][0]]] += 0.5 * m.face_cross(t).norm();
+    p.area[p.of_vertex[m.triangles[t][0]]] += 0.5 * m.face_cross(t).norm();
+  return p;
+}
 
-  std::vector<char> drop(nc, 0);
-  for (size_t c = 0; c < nc; ++c)
-    if (area[c] < min_area) {
+// For each small piece, the pieces that come within `isolation` of it (a voxel
+// apart at most).
+std::vector<std::vector<uint32_t>> near_pieces(const Mesh& m, const Pieces& pc,
+                                               const std::vector<char>& drop, double isolation,
+                                               double max_isolated_area) {
+  const float inv = float(1.0 / isolation);
+  std::unordered_map<uint64_t, std::vector<uint32_t>> pieces_in;  // voxel -> pieces
+  pieces_in.reserve(m.vertices.size() / 8);
+  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+    const uint32_t c = pc.of_vertex[v];
+    if (drop[c]) continue;
+    auto& list = pieces_in[voxel_key(m.vertices[v], inv)];
+    if (std::find(list.begin(), list.end(), c) == list.end()) list.push_back(c);
+  }
+  std::vector<std::vector<uint32_t>> near(pc.count());
+  for (const auto& [key, list] : pieces_in) {
+    bool small = false;
+    for (uint32_t c : list) small |= pc.area[c] < max_isolated_area;
+    if (!small) continue;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = pieces_in.find(voxel_neighbour(key, dx, dy, dz));
+          if (it == pieces_in.end()) continue;
+          for (uint32_t a : list)
+            for (uint32_t b : it->second)
+              if (a != b && pc.area[a] < max_isolated_area) near[a].push_back(b);
+        }
+  }
+  return near;
+}
+
+// Hallucinations float: a small piece is kept only if it is connected to a
+// large piece through a chain of pieces that come within `isolation` of each
+// other (a table leg touches the floor, clutter touches the table). Floating
+// fragments, alone or in clusters, are not. Marks them with drop = 2.
+void mark_isolated(const Mesh& m, const Pieces& pc, std::vector<char>& drop, double isolation,
+                   double max_isolated_area, CleanStats& st) {
+  const auto near = near_pieces(m, pc, drop, isolation, max_isolated_area);
+  const size_t nc = pc.count();
+  std::vector<char> anchored(nc, 0);
+  std::vector<uint32_t> queue;
+  for (uint32_t c = 0; c < nc; ++c)
+    if (!drop[c] && pc.area[c] >= max_isolated_area) {
+      anchored[c] = 1;
+      queue.push_back(c);
+    }
+  if (queue.empty() && nc > 0) {  // a scan of small pieces only: trust the largest
+    const uint32_t big =
+        uint32_t(std::max_element(pc.area.begin(), pc.area.end()) - pc.area.begin());
+    anchored[big] = 1;
+    queue.push_back(big);
+  }
+  // near[] holds small -> any edges; walk them backwards from the anchors.
+  std::vector<std::vector<uint32_t>> reached_by(nc);
+  for (uint32_t a = 0; a < nc; ++a)
+    for (uint32_t b : near[a]) reached_by[b].push_back(a);
+  while (!queue.empty()) {
+    const uint32_t c = queue.back();
+    queue.pop_back();
+    for (uint32_t s : reached_by[c])
+      if (!anchored[s]) {
+        anchored[s] = 1;
+        queue.push_back(s);
+      }
+  }
+  for (uint32_t c = 0; c < nc; ++c)
+    if (!drop[c] && !anchored[c]) {
+      drop[c] = 2;
+      ++st.isolated_pieces;
+    }
+}
+
+void remove_pieces(Mesh& m, const CleanOptions& o, CleanStats& st) {
+  const Pieces pc = find_pieces(m);
+  std::vector<char> drop(pc.count(), 0);  // 1: too small, 2: isolated
+  for (size_t c = 0; c < pc.count(); ++c)
+    if (pc.area[c] < o.min_piece_area) {
       drop[c] = 1;
       ++st.small_pieces;
     }
-
-  if (isolation > 0) {
-    // Hallucinations float: a small piece is kept only if it is connected to
-    // a large piece through a chain of pieces that come within `isolation` of
-    // each other (a table leg touches the floor, clutter touches the table).
-    // Floating fragments, alone or in clusters, are not.
-    const float inv = float(1.0 / isolation);
-    std::unordered_map<uint64_t, std::vector<uint32_t>> pieces_in;  // voxel -> pieces
-    pieces_in.reserve(m.vertices.size() / 8);
-    for (uint32_t v = 0; v < m.vertices.size(); ++v) {
-      const uint32_t c = comp_of_vertex[v];
-      if (drop[c]) continue;
-      auto& list = pieces_in[voxel_key(m.vertices[v], inv)];
-      if (std::find(list.begin(), list.end(), c) == list.end()) list.push_back(c);
-    }
-    std::vector<std::vector<uint32_t>> near(nc);
-    for (const auto& [key, list] : pieces_in) {
-      bool small = false;
-      for (uint32_t c : list) small |= area[c] < max_isolated_area;
-      if (!small) continue;
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) {
-            auto it = pieces_in.find(voxel_neighbour(key, dx, dy, dz));
-            if (it == pieces_in.end()) continue;
-            for (uint32_t a : list)
-              for (uint32_t b : it->second)
-                if (a != b && area[a] < max_isolated_area) near[a].push_back(b);
-          }
-    }
-    std::vector<char> anchored(nc, 0);
-    std::vector<uint32_t> queue;
-    for (uint32_t c = 0; c < nc; ++c)
-      if (!drop[c] && area[c] >= max_isolated_area) {
-        anchored[c] = 1;
-        queue.push_back(c);
-      }
-    if (queue.empty() && nc > 0) {  // a scan of small pieces only: trust the largest
-      const uint32_t big = uint32_t(std::max_element(area.begin(), area.end()) - area.begin());
-      anchored[big] = 1;
-      queue.push_back(big);
-    }
-    // near[] holds small -> any edges; walk them backwards from the anchors.
-    std::vector<std::vector<uint32_t>> reached_by(nc);
-    for (uint32_t a = 0; a < nc; ++a)
-      for (uint32_t b : near[a]) reached_by[b].push_back(a);
-    while (!queue.empty()) {
-      const uint32_t c = queue.back();
-      queue.pop_back();
-      for (uint32_t s : reached_by[c])
-        if (!anchored[s]) {
-          anchored[s] = 1;
-          queue.push_back(s);
-        }
-    }
-    for (uint32_t c = 0; c < nc; ++c)
-      if (!drop[c] && !anchored[c]) {
-        drop[c] = 2;
-        ++st.isolated_pieces;
-      }
-  }
-
+  if (o.isolation > 0) mark_isolated(m, pc, drop, o.isolation, o.max_isolated_area, st);
   std::vector<char> keep(m.triangles.size(), 1);
   for (size_t t = 0; t < m.triangles.size(); ++t) {
-    const char d = drop[comp_of_vertex[m.triangles[t][0]]];
+    const char d = drop[pc.of_vertex[m.triangles[t][0]]];
     if (d == 1) ++st.small_piece_triangles;
     if (d == 2) ++st.isolated_piece_triangles;
     keep[t] = d == 0;
@@ -226,52 +250,84 @@ void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st
   if (st.outlier_triangles) m = filter_triangles(m, keep);
 }
 
-void run_clean(PipelineData& d, const StageContext& ctx) {
-  d.clean = {};
-  CleanStats& st = d.clean;
-  if (d.scan.is_point_cloud()) {
-    d.mesh = {};
-    return;  // nothing to weld; the sample stage takes the points as they are
-  }
-  st.triangles_in = d.scan.mesh.triangle_count();
-  st.vertices_in = d.scan.mesh.vertex_count();
-  d.mesh = weld(d.scan.mesh, float(ctx.p("weld")), st);
-  st.vertices_out = d.mesh.vertex_count();
+void run_clean(const PipelineData& in, const CleanOptions& o, CleanOut& out,
+               const StageContext& ctx) {
+  const Scan& scan = in.get<ImportOut>().scan();
+  CleanStats& st = out.stats;
+  if (scan.is_point_cloud()) return;  // nothing to weld; sample takes the points as they are
+  st.triangles_in = scan.mesh.triangle_count();
+  st.vertices_in = scan.mesh.vertex_count();
+  out.mesh = weld(scan.mesh, float(o.weld), st);
+  st.vertices_out = out.mesh.vertex_count();
   ctx.step(0.3);
-  remove_pieces(d.mesh, ctx.p("min_piece_area"), ctx.p("isolation"), ctx.p("max_isolated_area"),
-                st);
+  remove_pieces(out.mesh, o, st);
   ctx.step(0.6);
-  if (ctx.p("sor_k") > 0 && !d.mesh.empty())
-    remove_outliers(d.mesh, ctx.params.get_int("clean.sor_k"), ctx.p("sor_std"),
-                    float(ctx.p("sor_voxel")), st);
-  st.triangles_out = d.mesh.triangle_count();
-  if (d.mesh.empty()) ctx.fail("nothing left after cleaning: every piece was removed");
+  if (o.sor_k > 0 && !out.mesh.empty())
+    remove_outliers(out.mesh, o.sor_k, o.sor_std, float(o.sor_voxel), st);
+  st.triangles_out = out.mesh.triangle_count();
+  if (out.mesh.empty()) ctx.fail("nothing left after cleaning: every piece was removed");
+}
+
+void report_clean(const Pipeline&, const CleanOut& out, nlohmann::json& j) {
+  const CleanStats& c = out.stats;
+  j["clean"] = {{"triangles_in", c.triangles_in},
+                {"triangles_out", c.triangles_out},
+                {"vertices_in", c.vertices_in},
+                {"vertices_welded", c.vertices_out},
+                {"degenerate_triangles", c.degenerate_triangles},
+                {"small_pieces", c.small_pieces},
+                {"isolated_pieces", c.isolated_pieces},
+                {"isolated_piece_triangles", c.isolated_piece_triangles},
+                {"outlier_triangles", c.outlier_triangles}};
+}
+
+void summarise_clean(const Pipeline&, const CleanOut& out, std::vector<SummaryLine>& lines) {
+  const CleanStats& c = out.stats;
+  lines.push_back({"clean", std::to_string(c.triangles_in) + " -> " +
+                                std::to_string(c.triangles_out) + " triangles (" +
+                                std::to_string(c.isolated_pieces) + " isolated pieces removed)"});
+}
+
+void write_clean(const Pipeline&, const CleanOut& out, OutputFiles& files) {
+  if (!out.mesh.empty()) files.write("clean.ply", ply_mesh(out.mesh));
+}
+
+void show_clean(const Pipeline&, const CleanOut& out, Display& d) {
+  d.mesh({.key = "clean", .mesh = &out.mesh, .scan_surface = true});
+}
+
+const OptionTable<CleanOptions>& clean_options() {
+  using O = CleanOptions;
+  static const OptionTable<O> t(
+      "clean",
+      {
+          opt::real(&O::weld, "weld", "Weld tolerance", "m", 0, 0.01,
+                    "vertices closer than this are merged (HoloLens duplicates chunk seams)"),
+          opt::real(&O::min_piece_area, "min_piece_area", "Min piece area", "m2", 0, 5,
+                    "connected pieces with less surface than this are removed"),
+          opt::real(&O::isolation, "isolation", "Isolation distance", "m", 0, 2,
+                    "a small piece not within this of a chain of pieces reaching a large one is "
+                    "a hallucination (0: off)"),
+          opt::real(&O::max_isolated_area, "max_isolated_area", "Max isolated area", "m2", 0, 20,
+                    "pieces larger than this are never removed as isolated"),
+          opt::integer(&O::sor_k, "sor_k", "Outlier neighbours", 0, 64,
+                       "neighbours for the statistical outlier filter (0: off)"),
+          opt::real(&O::sor_std, "sor_std", "Outlier std-dev factor", "", 0.5, 20,
+                    "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),
+          opt::real(&O::sor_voxel, "sor_voxel", "Outlier voxel", "m", 0.01, 0.5,
+                    "voxel size the outlier filter works on"),
+      });
+  return t;
 }
 
 }  // namespace
 
 StageDef clean_stage() {
-  return {
-      "clean",
-      "Clean",
-      {
-          real_param("clean.weld", "Weld tolerance", "m", 0, 0.01, 0.0005,
-                     "vertices closer than this are merged (HoloLens duplicates chunk seams)"),
-          real_param("clean.min_piece_area", "Min piece area", "m2", 0, 5, 0.01,
-                     "connected pieces with less surface than this are removed"),
-          real_param("clean.isolation", "Isolation distance", "m", 0, 2, 0.2,
-                     "a small piece not within this of a chain of pieces reaching a large one is a "
-                     "hallucination (0: off)"),
-          real_param("clean.max_isolated_area", "Max isolated area", "m2", 0, 20, 1.0,
-                     "pieces larger than this are never removed as isolated"),
-          int_param("clean.sor_k", "Outlier neighbours", 0, 64, 8,
-                    "neighbours for the statistical outlier filter (0: off)"),
-          real_param("clean.sor_std", "Outlier std-dev factor", "", 0.5, 20, 4.0,
-                     "voxels whose mean neighbour distance exceeds mean + this many std-devs go"),
-          real_param("clean.sor_voxel", "Outlier voxel", "m", 0.01, 0.5, 0.1,
-                     "voxel size the outlier filter works on"),
-      },
-      run_clean};
+  return Stage<CleanOptions, CleanOut>("clean", "Clean", clean_options(), run_clean)
+      .report(report_clean)
+      .summary(summarise_clean)
+      .files(write_clean)
+      .display(show_clean);
 }
 
 }  // namespace holo

@@ -1,20 +1,55 @@
+#include "downsample_stage.h"
+
+#include <nlohmann/json.hpp>
+
+#include "align_stage.h"
+#include "display.h"
+#include "io/output_files.h"
+#include "io/ply_writer.h"
 #include "stage.h"
 #include "voxel_grid.h"
 
 namespace holo {
+namespace {
+
+void run_downsample(const PipelineData& in, const DownsampleOptions& o, DownsampleOut& out,
+                    const StageContext& ctx) {
+  out.voxel = o.voxel;
+  out.cloud = voxel_downsample(in.get<AlignOut>().cloud, float(o.voxel));
+  if (out.cloud.size() < 50) ctx.fail("fewer than 50 points after downsampling");
+}
+
+void report_downsample(const Pipeline&, const DownsampleOut& out, nlohmann::json& j) {
+  j["downsampled_points"] = out.cloud.size();
+}
+
+void write_downsample(const Pipeline& p, const DownsampleOut& out, OutputFiles& files) {
+  files.write("downsample.ply", ply_points(p.get<AlignOut>().cloud_to_scan(out.cloud), {}));
+}
+
+void show_downsample(const Pipeline&, const DownsampleOut& out, Display& d) {
+  d.cloud({.key = "downsample",
+           .cloud = &out.cloud,
+           .frame = Frame::kAligned,
+           .unlabelled = PointColour::kHeight});
+}
+
+const OptionTable<DownsampleOptions>& downsample_options() {
+  static const OptionTable<DownsampleOptions> t(
+      "downsample",
+      {opt::real(&DownsampleOptions::voxel, "voxel", "Voxel size", "m", 0.005, 0.5,
+                 "one point per voxel of this size: the resolution every later stage works at")});
+  return t;
+}
+
+}  // namespace
 
 StageDef downsample_stage() {
-  return {
-      "downsample",
-      "Voxel downsample",
-      {real_param("downsample.voxel", "Voxel size", "m", 0.005, 0.5, 0.04,
-                  "one point per voxel of this size: the resolution every later stage works at")},
-      [](PipelineData& d, const StageContext& ctx) {
-        d.voxel = ctx.p("voxel");
-        d.down = voxel_downsample(d.aligned, float(d.voxel));
-        d.down.labels.assign(d.down.size(), PointCloud::kUnlabelled);
-        if (d.down.size() < 50) ctx.fail("fewer than 50 points after downsampling");
-      }};
+  return Stage<DownsampleOptions, DownsampleOut>("downsample", "Voxel downsample",
+                                                 downsample_options(), run_downsample)
+      .report(report_downsample)
+      .files(write_downsample)
+      .display(show_downsample);
 }
 
 }  // namespace holo

@@ -1,39 +1,79 @@
-// final: the shell plus the objects the user keeps (their decision where they
-// took one, the suggestion otherwise).
+#include "final_stage.h"
+
+#include <nlohmann/json.hpp>
+
+#include "align_stage.h"
+#include "decisions.h"
+#include "display.h"
+#include "export/export.h"
+#include "io/output_files.h"
+#include "mesh/mesh_ops.h"
+#include "meshes_stage.h"
+#include "objects_stage.h"
+#include "shell_stage.h"
 #include "stage.h"
 
 namespace holo {
 namespace {
 
-void append(Mesh& to, const Mesh& from) {
-  const uint32_t base = uint32_t(to.vertices.size()), gbase = uint32_t(to.group_names.size());
-  to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-  for (const Tri& t : from.triangles)
-    to.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-  to.group_names.insert(to.group_names.end(), from.group_names.begin(), from.group_names.end());
-  for (size_t i = 0; i < from.triangles.size(); ++i)
-    to.triangle_group.push_back(gbase + (from.triangle_group.empty() ? 0 : from.triangle_group[i]));
+void run_final(const PipelineData& in, const NoOptions&, FinalOut& out, const StageContext& ctx) {
+  out.model = in.get<ShellOut>().mesh;
+  const auto& objects = in.get<ObjectsOut>().objects;
+  const auto& meshes = in.get<MeshesOut>().meshes;
+  const auto& chosen = ctx.inputs.decisions;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    const RoomObject& o = objects[k];
+    const auto it = chosen.find(o.id);
+    const Decision d = it != chosen.end() ? it->second : o.suggestion;
+    out.decisions[o.id] = d;
+    if (d == Decision::kKeep && k < meshes.size()) append_mesh(out.model, meshes[k]);
+  }
+  for (const auto& [id, d] : chosen)
+    if (!out.decisions.count(id))
+      ctx.warn("decision for " + id + " (" + decision_name(d) +
+               ") matches no object found in this run");
 }
 
-void run_final(PipelineData& d, const StageContext& ctx) {
-  d.decisions.clear();
-  d.final_model = d.shell.mesh;
-  for (const RoomObject& o : d.objects) {
-    const auto it = ctx.decisions.find(o.id);
-    const std::string decision = it != ctx.decisions.end() ? it->second : o.suggestion;
-    d.decisions[o.id] = decision;
-    if (decision == "keep") append(d.final_model, o.mesh);
-  }
-  for (const auto& [id, dec] : ctx.decisions)
-    if (!d.decisions.count(id))
-      d.warnings["final"].push_back("decision for " + id + " (" + dec +
-                                    ") matches no object found in this run");
+void report_final(const Pipeline& p, const FinalOut& out, nlohmann::json& j) {
+  j["final"] = {{"triangles", out.model.triangle_count()},
+                {"object_method", p.get<MeshesOut>().method}};
+}
+
+void summarise_final(const Pipeline&, const FinalOut& out, std::vector<SummaryLine>& lines) {
+  size_t kept = 0;
+  for (const auto& [id, d] : out.decisions) kept += d == Decision::kKeep;
+  lines.push_back({"final", std::to_string(out.model.triangle_count()) + " triangles (shell + " +
+                                std::to_string(kept) + " kept objects)"});
+}
+
+void write_final(const Pipeline& p, const FinalOut& out, OutputFiles& files) {
+  files.export_mesh("final.obj", p.get<AlignOut>().mesh_to_scan(out.model));
+  files.write("decisions.json", decisions_json(p));
+}
+
+void show_final(const Pipeline& p, const FinalOut&, Display& d) {
+  d.mesh(
+      {.key = "shell", .mesh = &p.get<ShellOut>().mesh, .frame = Frame::kAligned, .edges = true});
+  show_object_meshes(p, p.get<MeshesOut>(), d);
 }
 
 }  // namespace
 
+std::vector<std::string> export_final_model(const Pipeline& p, const std::string& path) {
+  const FinalOut* f = p.find<FinalOut>();
+  if (!f)
+    throw Error(path + ": the final model is not built (run the pipeline to its final stage)");
+  return export_mesh(p.get<AlignOut>().mesh_to_scan(f->model), path);
+}
+
 StageDef final_stage() {
-  return {"final", "Final model", {}, run_final};
+  return Stage<NoOptions, FinalOut>("final", "Final model", no_options(), run_final)
+      .shows_inside()
+      .reads(kReadsDecisions)
+      .report(report_final)
+      .summary(summarise_final)
+      .files(write_final)
+      .display(show_final);
 }
 
 }  // namespace holo

@@ -1,10 +1,20 @@
-// meshes: one mesh per interior object, by the method the user picks: the
-// scan's own triangles of the object, its convex hull, an alpha shape, CGAL's
-// advancing front or Poisson.
+// The scan's own triangles of the object, its convex hull, an alpha shape,
+// CGAL's advancing front or Poisson.
+#include "meshes_stage.h"
+
+#include <nlohmann/json.hpp>
+
 #include <unordered_map>
 
+#include "align_stage.h"
+#include "clean_stage.h"
+#include "display.h"
+#include "downsample_stage.h"
 #include "mesh/concave_outline.h"
+#include "mesh/mesh_ops.h"
 #include "object_mesh_methods.h"
+#include "objects_stage.h"
+#include "shell_stage.h"
 #include "stage.h"
 #include "voxel_grid.h"
 
@@ -14,81 +24,113 @@ namespace {
 const std::vector<std::string> kMethods = {"convex", "scan", "alpha", "advancing", "poisson"};
 
 // The cleaned scan's triangles whose centre lies in one of the object's voxels.
-void scan_triangles(PipelineData& d) {
-  const float inv = float(1.0 / std::max(d.voxel, 1e-3));
+void scan_triangles(const PipelineData& in, MeshesOut& out) {
+  const DownsampleOut& ds = in.get<DownsampleOut>();
+  const auto& objects = in.get<ObjectsOut>().objects;
+  const Mesh& mesh = in.get<CleanOut>().mesh;
+  const float inv = float(1.0 / std::max(ds.voxel, 1e-3));
   std::unordered_map<uint64_t, uint32_t> owner;
-  for (uint32_t k = 0; k < d.objects.size(); ++k)
-    for (uint32_t i : d.objects[k].points) owner.emplace(voxel_key(d.down.positions[i], inv), k);
-  const Eigen::Matrix3f rot = d.to_aligned.cast<float>();
-  std::vector<std::unordered_map<uint32_t, uint32_t>> remap(d.objects.size());
-  for (size_t t = 0; t < d.mesh.triangles.size(); ++t) {
-    const Tri& f = d.mesh.triangles[t];
-    const Vec3 c =
-        rot * ((d.mesh.vertices[f[0]] + d.mesh.vertices[f[1]] + d.mesh.vertices[f[2]]) / 3);
+  for (uint32_t k = 0; k < objects.size(); ++k)
+    for (uint32_t i : objects[k].points) owner.emplace(voxel_key(ds.cloud.positions[i], inv), k);
+  const Eigen::Matrix3f rot = in.get<AlignOut>().to_aligned.cast<float>();
+  std::vector<std::unordered_map<uint32_t, uint32_t>> remap(objects.size());
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Tri& f = mesh.triangles[t];
+    const Vec3 c = rot * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3);
     const auto it = owner.find(voxel_key(c, inv));
     if (it == owner.end()) continue;
-    Mesh& m = d.objects[it->second].mesh;
+    Mesh& m = out.meshes[it->second];
     auto& rm = remap[it->second];
-    Tri out;
+    Tri tri;
     for (int k = 0; k < 3; ++k) {
       auto [pos, fresh] = rm.emplace(f[size_t(k)], uint32_t(m.vertices.size()));
-      if (fresh) m.vertices.push_back(rot * d.mesh.vertices[f[size_t(k)]]);
-      out[size_t(k)] = pos->second;
+      if (fresh) m.vertices.push_back(rot * mesh.vertices[f[size_t(k)]]);
+      tri[size_t(k)] = pos->second;
     }
-    m.triangles.push_back(out);
+    m.triangles.push_back(tri);
   }
 }
 
-void run_meshes(PipelineData& d, const StageContext& ctx) {
-  const std::string& method = ctx.params.get_choice("meshes.method");
-  d.object_method = method;
-  for (auto& o : d.objects) o.mesh = {};
-  if (method == "scan") {
-    scan_triangles(d);
+Mesh object_mesh(const PointCloud& down, const RoomObject& o, const MeshesOptions& opt) {
+  std::vector<Vec3> pts, nrm;
+  for (uint32_t i : o.points) {
+    pts.push_back(down.positions[i]);
+    nrm.push_back(down.normals[i]);
+  }
+  switch (opt.method) {
+    case MeshesOptions::Method::kAlpha:
+      return alpha_shape_3d(pts, opt.alpha);
+    case MeshesOptions::Method::kAdvancing:
+      return advancing_front_mesh(pts);
+    case MeshesOptions::Method::kPoisson:
+      return poisson_mesh(pts, nrm, opt.poisson_depth, opt.poisson_trim);
+    default:
+      return convex_hull_mesh(pts);
+  }
+}
+
+void run_meshes(const PipelineData& in, const MeshesOptions& o, MeshesOut& out,
+                const StageContext& ctx) {
+  const auto& objects = in.get<ObjectsOut>().objects;
+  out.method = kMethods[size_t(o.method)];
+  out.meshes.resize(objects.size());
+  if (o.method == MeshesOptions::Method::kScan) {
+    scan_triangles(in, out);
   } else {
-    for (size_t k = 0; k < d.objects.size(); ++k) {
-      ctx.step(double(k) / double(std::max<size_t>(1, d.objects.size())));
-      RoomObject& o = d.objects[k];
-      std::vector<Vec3> pts, nrm;
-      for (uint32_t i : o.points) {
-        pts.push_back(d.down.positions[i]);
-        nrm.push_back(d.down.normals[i]);
-      }
-      if (method == "convex")
-        o.mesh = convex_hull_mesh(pts);
-      else if (method == "alpha")
-        o.mesh = alpha_shape_3d(pts, ctx.p("alpha"));
-      else if (method == "advancing")
-        o.mesh = advancing_front_mesh(pts);
-      else
-        o.mesh = poisson_mesh(pts, nrm, ctx.params.get_int("meshes.poisson_depth"),
-                              ctx.p("poisson_trim"));
+    const PointCloud& down = in.get<DownsampleOut>().cloud;
+    for (size_t k = 0; k < objects.size(); ++k) {
+      ctx.step(double(k) / double(objects.size()));
+      out.meshes[k] = object_mesh(down, objects[k], o);
     }
   }
-  for (auto& o : d.objects) {
-    o.mesh.group_names = {o.id};
-    o.mesh.triangle_group.assign(o.mesh.triangles.size(), 0);
-    if (o.mesh.empty()) d.warnings["meshes"].push_back(o.id + ": no mesh (" + method + ")");
+  for (size_t k = 0; k < objects.size(); ++k) {
+    out.meshes[k] = single_group(std::move(out.meshes[k]), objects[k].id);
+    if (out.meshes[k].empty()) ctx.warn(objects[k].id + ": no mesh (" + out.method + ")");
   }
+}
+
+void report_meshes(const Pipeline&, const MeshesOut& out, nlohmann::json& j) {
+  for (size_t k = 0; k < out.meshes.size() && k < j["objects"].size(); ++k)
+    j["objects"][k]["mesh_triangles"] = out.meshes[k].triangle_count();
+}
+
+void show_meshes(const Pipeline& p, const MeshesOut& out, Display& d) {
+  show_shell_ghost(p, d);
+  show_object_meshes(p, out, d);
+}
+
+const OptionTable<MeshesOptions>& meshes_options() {
+  using O = MeshesOptions;
+  static const OptionTable<O> t(
+      "meshes",
+      {
+          opt::choice(&O::method, "method", "Method", kMethods,
+                      "convex hull, the scan's triangles, alpha shape, advancing front, Poisson"),
+          opt::real(&O::alpha, "alpha", "Alpha", "m", 0.02, 2, "alpha-shape radius (method alpha)"),
+          opt::integer(&O::poisson_depth, "poisson_depth", "Poisson depth", 4, 12,
+                       "octree depth of Poisson reconstruction (method poisson)"),
+          opt::real(&O::poisson_trim, "poisson_trim", "Poisson trim", "m", 0.01, 1,
+                    "Poisson triangles farther than this from the points are dropped"),
+      });
+  return t;
 }
 
 }  // namespace
 
+void show_object_meshes(const Pipeline& p, const MeshesOut& out, Display& d) {
+  const auto& objects = p.get<ObjectsOut>().objects;
+  for (size_t k = 0; k < objects.size() && k < out.meshes.size(); ++k)
+    d.mesh({.key = "object-mesh",
+            .mesh = &out.meshes[k],
+            .frame = Frame::kAligned,
+            .ghost = decision_of(p, objects[k]) == Decision::kDiscard});
+}
+
 StageDef meshes_stage() {
-  return {"meshes",
-          "Object meshes",
-          {
-              choice_param("meshes.method", "Method", kMethods, 0,
-                           "convex hull, the scan's triangles, alpha shape, advancing front, "
-                           "Poisson"),
-              real_param("meshes.alpha", "Alpha", "m", 0.02, 2, 0.15,
-                         "alpha-shape radius (method alpha)"),
-              int_param("meshes.poisson_depth", "Poisson depth", 4, 12, 7,
-                        "octree depth of Poisson reconstruction (method poisson)"),
-              real_param("meshes.poisson_trim", "Poisson trim", "m", 0.01, 1, 0.1,
-                         "Poisson triangles farther than this from the points are dropped"),
-          },
-          run_meshes};
+  return Stage<MeshesOptions, MeshesOut>("meshes", "Object meshes", meshes_options(), run_meshes)
+      .shows_inside()
+      .report(report_meshes)
+      .display(show_meshes);
 }
 
 }  // namespace holo

@@ -1,15 +1,27 @@
-// objects: the interior points clustered into objects (PCL's Euclidean cluster
-// extraction), each classified pillar, furniture or clutter with a suggested
-// decision. Ids follow objects across re-runs: a new cluster takes the id of
-// the earlier object (this pipeline's last run, or a decisions file's hints)
-// nearest to it, so a user's decisions survive parameter changes.
+// Clusters by PCL's Euclidean cluster extraction. A new cluster takes the id
+// of the earlier object (this pipeline's last run, or a decisions file's
+// hints) nearest to it, so a user's decisions survive parameter changes.
+#include "objects_stage.h"
+
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 
+#include "align_stage.h"
+#include "colours.h"
+#include "display.h"
+#include "downsample_stage.h"
+#include "final_stage.h"
+#include "interior_stage.h"
+#include "io/output_files.h"
+#include "io/ply_writer.h"
+#include "report_helpers.h"
+#include "shell_stage.h"
 #include "stage.h"
 
 namespace holo {
@@ -52,95 +64,222 @@ void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& be
     if (o.id.empty()) o.id = "object-" + std::to_string(next++);
 }
 
-void run_objects(PipelineData& d, const StageContext& ctx) {
-  // Where the objects were: this pipeline's last run, else the decisions file.
+// Where the objects were: this pipeline's last run, else the decisions file.
+std::vector<ObjectHint> earlier_objects(const PipelineData& in, const StageContext& ctx) {
   std::vector<ObjectHint> before;
-  for (const auto& o : d.objects)
-    before.push_back({o.id, o.centroid, Vec3d::Zero(), Vec3d::Zero()});
+  if (const ObjectsOut* last = in.find<ObjectsOut>())
+    for (const auto& o : last->objects)
+      before.push_back({o.id, o.centroid, Vec3d::Zero(), Vec3d::Zero()});
   if (before.empty())
-    for (ObjectHint h : d.object_hints) {
-      h.centroid = d.to_aligned_frame(h.centroid);
+    for (ObjectHint h : ctx.inputs.object_hints) {
+      h.centroid = in.get<AlignOut>().to_aligned_frame(h.centroid);
       before.push_back(h);
     }
-  d.objects.clear();
-  if (d.interior.empty()) return;
+  return before;
+}
 
+std::vector<pcl::PointIndices> clusters(const PointCloud& down, const std::vector<uint32_t>& in,
+                                        const ObjectsOptions& o) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(d.interior.size());
-  for (uint32_t i : d.interior) {
-    const Vec3& p = d.down.positions[i];
+  cloud->reserve(in.size());
+  for (uint32_t i : in) {
+    const Vec3& p = down.positions[i];
     cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
   pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
   tree->setInputCloud(cloud);
-  std::vector<pcl::PointIndices> clusters;
+  std::vector<pcl::PointIndices> out;
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(ctx.p("tolerance"));
-  ec.setMinClusterSize(ctx.params.get_int("objects.min_points"));
+  ec.setClusterTolerance(o.tolerance);
+  ec.setMinClusterSize(o.min_points);
   ec.setMaxClusterSize(int(cloud->size()));
   ec.setSearchMethod(tree);
   ec.setInputCloud(cloud);
-  ec.extract(clusters);
-  ctx.step(0.7);
+  ec.extract(out);
+  return out;
+}
 
-  const Shell& s = d.shell;
-  const double touch = ctx.p("touch"), pillar_w = ctx.p("pillar_width"),
-               clutter = ctx.p("clutter_size");
-  for (const auto& c : clusters) {
-    RoomObject o;
-    for (int k : c.indices) {
-      const uint32_t i = d.interior[size_t(k)];
-      o.points.push_back(i);
-      o.box.extend(d.down.positions[i]);
-      o.centroid += d.down.positions[i].cast<double>();
-    }
-    std::sort(o.points.begin(), o.points.end());
-    o.centroid /= double(o.points.size());
-    const Vec3 size = o.box.size();
-    o.height = size.y();
-    o.width = std::max(size.x(), size.z());
-    o.touches_floor = o.box.min.y() - s.floor_y < touch;
-    o.touches_ceiling = s.ceiling_y - o.box.max.y() < touch;
-    if (o.touches_floor && o.touches_ceiling && o.width < pillar_w)
-      o.kind = "pillar";
-    else if (std::max(o.width, o.height) < clutter)
-      o.kind = "clutter";
-    else
-      o.kind = "furniture";
-    o.suggestion = o.kind == "pillar" ? "keep" : "discard";
-    d.objects.push_back(std::move(o));
+RoomObject classify(const PointCloud& down, const std::vector<uint32_t>& interior,
+                    const pcl::PointIndices& c, const ShellOut& s, const ObjectsOptions& o) {
+  RoomObject ob;
+  for (int k : c.indices) {
+    const uint32_t i = interior[size_t(k)];
+    ob.points.push_back(i);
+    ob.box.extend(down.positions[i]);
+    ob.centroid += down.positions[i].cast<double>();
   }
+  std::sort(ob.points.begin(), ob.points.end());
+  ob.centroid /= double(ob.points.size());
+  const Vec3 size = ob.box.size();
+  ob.height = size.y();
+  ob.width = std::max(size.x(), size.z());
+  ob.touches_floor = ob.box.min.y() - s.floor_y < o.touch;
+  ob.touches_ceiling = s.ceiling_y - ob.box.max.y() < o.touch;
+  if (ob.touches_floor && ob.touches_ceiling && ob.width < o.pillar_width)
+    ob.kind = ObjectKind::kPillar;
+  else if (std::max(ob.width, ob.height) < o.clutter_size)
+    ob.kind = ObjectKind::kClutter;
+  else
+    ob.kind = ObjectKind::kFurniture;
+  ob.suggestion = ob.kind == ObjectKind::kPillar ? Decision::kKeep : Decision::kDiscard;
+  return ob;
+}
+
+void run_objects(const PipelineData& in, const ObjectsOptions& o, ObjectsOut& out,
+                 const StageContext& ctx) {
+  const std::vector<ObjectHint> before = earlier_objects(in, ctx);
+  const std::vector<uint32_t>& interior = in.get<InteriorOut>().points;
+  if (interior.empty()) return;
+  const PointCloud& down = in.get<DownsampleOut>().cloud;
+  const auto found = clusters(down, interior, o);
+  ctx.step(0.7);
+  for (const auto& c : found)
+    out.objects.push_back(classify(down, interior, c, in.get<ShellOut>(), o));
   // A fixed order for fresh ids: along x, then z, on a 10 cm grid.
-  std::sort(d.objects.begin(), d.objects.end(), [](const RoomObject& a, const RoomObject& b) {
+  std::sort(out.objects.begin(), out.objects.end(), [](const RoomObject& a, const RoomObject& b) {
     const auto ka =
         std::make_pair(std::lround(a.centroid.x() * 10), std::lround(a.centroid.z() * 10));
     const auto kb =
         std::make_pair(std::lround(b.centroid.x() * 10), std::lround(b.centroid.z() * 10));
     return ka != kb ? ka < kb : a.points < b.points;
   });
-  assign_ids(d.objects, before, ctx.p("match_distance"));
+  assign_ids(out.objects, before, o.match_distance);
+}
+
+void report_objects(const Pipeline& p, const ObjectsOut& out, nlohmann::json& j) {
+  j["objects"] = nlohmann::json::array();
+  for (const RoomObject& o : out.objects) {
+    nlohmann::json e = object_json(p, o);
+    e["height_m"] = o.height;
+    e["width_m"] = o.width;
+    e["touches_floor"] = o.touches_floor;
+    e["touches_ceiling"] = o.touches_ceiling;
+    j["objects"].push_back(e);
+  }
+}
+
+void summarise_objects(const Pipeline&, const ObjectsOut& out, std::vector<SummaryLine>& lines) {
+  size_t kinds[3] = {0, 0, 0};
+  for (const auto& ob : out.objects) ++kinds[size_t(ob.kind)];
+  lines.push_back({"objects", std::to_string(out.objects.size()) + " (" + std::to_string(kinds[0]) +
+                                  " pillars, " + std::to_string(kinds[1]) + " furniture, " +
+                                  std::to_string(kinds[2]) + " clutter)"});
+}
+
+void write_objects(const Pipeline& p, const ObjectsOut& out, OutputFiles& files) {
+  if (out.objects.empty()) return;
+  const PointCloud& down = p.get<DownsampleOut>().cloud;
+  PointCloud pc;
+  std::vector<Rgb> colours;
+  for (const RoomObject& o : out.objects)
+    for (uint32_t i : o.points) {
+      pc.push_back(down.positions[i], down.normals[i]);
+      colours.push_back(id_colour(o.id));
+    }
+  files.write("objects.ply", ply_points(p.get<AlignOut>().cloud_to_scan(pc), colours));
+}
+
+void show_objects(const Pipeline& p, const ObjectsOut& out, Display& d) {
+  show_shell_ghost(p, d);
+  const PointCloud& down = p.get<DownsampleOut>().cloud;
+  for (const RoomObject& o : out.objects)
+    d.cloud({.key = "objects",
+             .cloud = &down,
+             .frame = Frame::kAligned,
+             .segment = o.id,
+             .subset = &o.points,
+             .dimmed = decision_of(p, o) == Decision::kDiscard});
+}
+
+const OptionTable<ObjectsOptions>& objects_options() {
+  using O = ObjectsOptions;
+  static const OptionTable<O> t(
+      "objects",
+      {
+          opt::real(&O::tolerance, "tolerance", "Cluster distance", "m", 0.02, 1,
+                    "points closer than this belong to the same object"),
+          opt::integer(&O::min_points, "min_points", "Min points", 1, 100000,
+                       "smaller clusters are dropped as noise"),
+          opt::real(&O::touch, "touch", "Touch distance", "m", 0.05, 1,
+                    "an object this close to the floor (ceiling) touches it"),
+          opt::real(&O::pillar_width, "pillar_width", "Max pillar width", "m", 0.1, 5,
+                    "floor-to-ceiling objects narrower than this are pillars"),
+          opt::real(&O::clutter_size, "clutter_size", "Max clutter size", "m", 0.05, 2,
+                    "objects smaller than this in every direction are clutter"),
+          opt::real(&O::match_distance, "match_distance", "Id match distance", "m", 0.05, 5,
+                    "an object keeps the id of an earlier one whose centre is this close"),
+      });
+  return t;
 }
 
 }  // namespace
 
+const char* kind_name(ObjectKind k) {
+  switch (k) {
+    case ObjectKind::kPillar:
+      return "pillar";
+    case ObjectKind::kClutter:
+      return "clutter";
+    default:
+      return "furniture";
+  }
+}
+
+ObjectKind parse_object_kind(const std::string& word) {
+  for (ObjectKind k : {ObjectKind::kPillar, ObjectKind::kFurniture, ObjectKind::kClutter})
+    if (word == kind_name(k)) return k;
+  throw Error("an object kind is pillar, furniture or clutter, not '" + word + "'");
+}
+
+const RoomObject* ObjectsOut::find(const std::string& id) const {
+  for (const RoomObject& o : objects)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+
+Decision decision_of(const Pipeline& p, const RoomObject& o) {
+  if (const FinalOut* f = p.find<FinalOut>()) {
+    const auto it = f->decisions.find(o.id);
+    if (it != f->decisions.end()) return it->second;
+  }
+  const auto it = p.decisions().find(o.id);
+  return it != p.decisions().end() ? it->second : o.suggestion;
+}
+
+ObjectHint object_in_scan_frame(const Pipeline& p, const RoomObject& o) {
+  const AlignOut& a = p.get<AlignOut>();
+  const PointCloud& down = p.get<DownsampleOut>().cloud;
+  ObjectHint h;
+  h.id = o.id;
+  h.centroid = a.to_scan(o.centroid);
+  Box3 b;
+  for (uint32_t i : o.points) b.extend(a.to_scan(down.positions[i]));
+  h.bbox_min = b.min.cast<double>();
+  h.bbox_max = b.max.cast<double>();
+  return h;
+}
+
+nlohmann::json object_json(const Pipeline& p, const RoomObject& o) {
+  const ObjectHint h = object_in_scan_frame(p, o);
+  return {{"id", o.id},
+          {"kind", kind_name(o.kind)},
+          {"decision", decision_name(decision_of(p, o))},
+          {"suggested", decision_name(o.suggestion)},
+          {"centroid", vec_json(h.centroid)},
+          {"bbox_min", vec_json(h.bbox_min)},
+          {"bbox_max", vec_json(h.bbox_max)},
+          {"points", o.points.size()}};
+}
+
 StageDef objects_stage() {
-  return {"objects",
-          "Interior objects",
-          {
-              real_param("objects.tolerance", "Cluster distance", "m", 0.02, 1, 0.1,
-                         "points closer than this belong to the same object"),
-              int_param("objects.min_points", "Min points", 1, 100000, 30,
-                        "smaller clusters are dropped as noise"),
-              real_param("objects.touch", "Touch distance", "m", 0.05, 1, 0.25,
-                         "an object this close to the floor (ceiling) touches it"),
-              real_param("objects.pillar_width", "Max pillar width", "m", 0.1, 5, 1.2,
-                         "floor-to-ceiling objects narrower than this are pillars"),
-              real_param("objects.clutter_size", "Max clutter size", "m", 0.05, 2, 0.3,
-                         "objects smaller than this in every direction are clutter"),
-              real_param("objects.match_distance", "Id match distance", "m", 0.05, 5, 0.5,
-                         "an object keeps the id of an earlier one whose centre is this close"),
-          },
-          run_objects};
+  return Stage<ObjectsOptions, ObjectsOut>("objects", "Interior objects", objects_options(),
+                                           run_objects)
+      .shows_inside()
+      .reads(kReadsObjectHints)
+      .report(report_objects)
+      .summary(summarise_objects)
+      .files(write_objects)
+      .display(show_objects);
 }
 
 }  // namespace holo

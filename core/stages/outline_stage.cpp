@@ -1,7 +1,15 @@
-// outline: the concave hull (alpha shape) of the cloud, and of its projection
-// onto the floor: the room's footprint. Both through PCL's ConcaveHull (qhull).
+// Both hulls through PCL's ConcaveHull (qhull).
+#include "outline_stage.h"
+
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
+#include "align_stage.h"
+#include "display.h"
+#include "downsample_stage.h"
+#include "io/output_files.h"
+#include "io/ply_writer.h"
 #include "mesh/concave_outline.h"
 #include "stage.h"
 #include "voxel_grid.h"
@@ -9,51 +17,108 @@
 namespace holo {
 namespace {
 
-void footprint(PipelineData& d, double cell, double alpha) {
+void footprint(const PointCloud& down, const OutlineOptions& o, OutlineOut& out) {
   std::vector<V2> flat;
-  flat.reserve(d.down.size());
-  for (const Vec3& p : d.down.positions) flat.emplace_back(p.x(), p.z());
-  for (const Ring& r : concave_outline(flat, cell, alpha)) {  // largest first
+  flat.reserve(down.size());
+  for (const Vec3& p : down.positions) flat.emplace_back(p.x(), p.z());
+  for (const Ring& r : concave_outline(flat, o.cell, o.alpha)) {  // largest first
     std::vector<Eigen::Vector2f> ring;
     for (const V2& q : r) ring.emplace_back(float(q.x()), float(q.y()));
-    d.outline.footprint.push_back(std::move(ring));
+    out.footprint.push_back(std::move(ring));
   }
-  if (!d.outline.footprint.empty())
-    d.outline.footprint_area = std::abs(signed_area(to_ring(d.outline.footprint[0])));
+  if (!out.footprint.empty()) out.footprint_area = std::abs(signed_area(to_ring(out.footprint[0])));
 }
 
-void hull3d(PipelineData& d, double voxel, double alpha) {
-  const PointCloud coarse = voxel_downsample(d.down, float(voxel));
+void hull3d(const PointCloud& down, const OutlineOptions& o, OutlineOut& out) {
+  const PointCloud coarse = voxel_downsample(down, float(o.hull_voxel));
   if (coarse.size() < 8) return;
-  d.outline.hull = alpha_shape_3d(coarse.positions, alpha);
-  d.outline.hull.group_names = {"hull"};
-  d.outline.hull.triangle_group.assign(d.outline.hull.triangles.size(), 0);
+  out.hull = alpha_shape_3d(coarse.positions, o.hull_alpha);  // no groups: not a segment
 }
 
-void run_outline(PipelineData& d, const StageContext& ctx) {
-  d.outline = {};
-  footprint(d, ctx.p("cell"), ctx.p("alpha"));
+void run_outline(const PipelineData& in, const OutlineOptions& o, OutlineOut& out,
+                 const StageContext& ctx) {
+  const PointCloud& down = in.get<DownsampleOut>().cloud;
+  footprint(down, o, out);
   ctx.step(0.5);
-  if (d.outline.footprint.empty()) d.warnings["outline"].push_back("no footprint polygon found");
-  if (ctx.p("hull_voxel") > 0) hull3d(d, ctx.p("hull_voxel"), ctx.p("hull_alpha"));
+  if (out.footprint.empty()) ctx.warn("no footprint polygon found");
+  if (o.hull_voxel > 0) hull3d(down, o, out);
+}
+
+// The footprint as a loop at the bottom of the cloud (aligned frame).
+std::vector<Vec3> footprint_loop(const Pipeline& p, const OutlineOut& out) {
+  std::vector<Vec3> loop;
+  if (out.footprint.empty()) return loop;
+  const float y = bounds(p.get<DownsampleOut>().cloud.positions).min.y();
+  for (const auto& q : out.footprint[0]) loop.emplace_back(q.x(), y, q.y());
+  return loop;
+}
+
+void report_outline(const Pipeline&, const OutlineOut& out, nlohmann::json& j) {
+  j["outline"] = {{"footprint_area_m2", out.footprint_area},
+                  {"footprint_vertices", out.footprint.empty() ? 0 : out.footprint[0].size()},
+                  {"hull_triangles", out.hull.triangle_count()}};
+}
+
+void summarise_outline(const Pipeline&, const OutlineOut& out, std::vector<SummaryLine>& lines) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "footprint %.2f m2", out.footprint_area);
+  lines.push_back({"outline", buf});
+}
+
+void write_outline(const Pipeline& p, const OutlineOut& out, OutputFiles& files) {
+  const AlignOut& a = p.get<AlignOut>();
+  if (!out.hull.empty()) files.write("outline_hull.ply", ply_mesh(a.mesh_to_scan(out.hull)));
+  PointCloud ring;
+  for (const Vec3& q : footprint_loop(p, out)) ring.positions.push_back(a.to_scan(q));
+  if (!ring.empty()) files.write("outline_footprint.ply", ply_points(ring, {}));
+}
+
+void show_outline(const Pipeline& p, const OutlineOut& out, Display& d) {
+  d.cloud({.key = "outline",
+           .cloud = &p.get<DownsampleOut>().cloud,
+           .frame = Frame::kAligned,
+           .unlabelled = PointColour::kHeight});
+  show_footprint(p, d);
+  d.mesh({.key = "hull",
+          .mesh = &out.hull,
+          .frame = Frame::kAligned,
+          .segment = "",
+          .ghost = true,
+          .colour = Rgb{120, 160, 220}});
+}
+
+const OptionTable<OutlineOptions>& outline_options() {
+  using O = OutlineOptions;
+  static const OptionTable<O> t(
+      "outline",
+      {
+          opt::real(&O::cell, "cell", "Footprint cell", "m", 0.02, 0.5,
+                    "the cloud is projected onto floor cells of this size before the hull"),
+          opt::real(&O::alpha, "alpha", "Footprint alpha", "m", 0.05, 10,
+                    "alpha-shape radius of the footprint: smaller follows concavities closer"),
+          opt::real(&O::hull_voxel, "hull_voxel", "Hull voxel", "m", 0, 1,
+                    "voxel size of the cloud for the 3D hull (0: no 3D hull)"),
+          opt::real(&O::hull_alpha, "hull_alpha", "Hull alpha", "m", 0.05, 10,
+                    "alpha-shape radius of the 3D hull"),
+      });
+  return t;
 }
 
 }  // namespace
 
+void show_footprint(const Pipeline& p, Display& d) {
+  const OutlineOut& out = p.get<OutlineOut>();
+  std::vector<Vec3> loop = footprint_loop(p, out);
+  for (Vec3& q : loop) q.y() += 0.01f;  // just above the points it outlines
+  d.lines({.key = "outline/footprint", .loop = std::move(loop), .frame = Frame::kAligned});
+}
+
 StageDef outline_stage() {
-  return {"outline",
-          "Outline",
-          {
-              real_param("outline.cell", "Footprint cell", "m", 0.02, 0.5, 0.1,
-                         "the cloud is projected onto floor cells of this size before the hull"),
-              real_param("outline.alpha", "Footprint alpha", "m", 0.05, 10, 0.5,
-                         "alpha-shape radius of the footprint: smaller follows concavities closer"),
-              real_param("outline.hull_voxel", "Hull voxel", "m", 0, 1, 0.2,
-                         "voxel size of the cloud for the 3D hull (0: no 3D hull)"),
-              real_param("outline.hull_alpha", "Hull alpha", "m", 0.05, 10, 0.6,
-                         "alpha-shape radius of the 3D hull"),
-          },
-          run_outline};
+  return Stage<OutlineOptions, OutlineOut>("outline", "Outline", outline_options(), run_outline)
+      .report(report_outline)
+      .summary(summarise_outline)
+      .files(write_outline)
+      .display(show_outline);
 }
 
 }  // namespace holo

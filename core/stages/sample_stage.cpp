@@ -1,11 +1,19 @@
-// sample: a point cloud with normals from the cleaned mesh. HoloLens vertex
-// density is very uneven, so area-weighted sampling is the default; normals
-// come from the faces because the exported vertex normals are unreliable.
+// HoloLens vertex density is very uneven, so area-weighted sampling is the
+// default; normals come from the faces because the exported vertex normals are
+// unreliable.
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/point_types.h>
 
 #include <random>
 
+#include <nlohmann/json.hpp>
+
+#include "clean_stage.h"
+#include "display.h"
+#include "import_stage.h"
+#include "io/output_files.h"
+#include "io/ply_writer.h"
+#include "sample_stage.h"
 #include "stage.h"
 
 namespace holo {
@@ -65,37 +73,57 @@ void estimate_normals(PointCloud& pc, int k) {
   }
 }
 
-void run_sample(PipelineData& d, const StageContext& ctx) {
-  d.samples = {};
-  if (d.scan.is_point_cloud()) {
-    d.samples = d.scan.points;
-    if (!d.samples.has_normals())
-      estimate_normals(d.samples, ctx.params.get_int("sample.normal_k"));
-  } else if (ctx.params.get_choice("sample.mode") == "vertices") {
-    sample_vertices(d.mesh, d.samples);
+void run_sample(const PipelineData& in, const SampleOptions& o, SampleOut& out,
+                const StageContext& ctx) {
+  const Scan& scan = in.get<ImportOut>().scan();
+  if (scan.is_point_cloud()) {
+    out.cloud = scan.points;
+    if (!out.cloud.has_normals()) estimate_normals(out.cloud, o.normal_k);
+  } else if (o.mode == SampleOptions::Mode::kVertices) {
+    sample_vertices(in.get<CleanOut>().mesh, out.cloud);
   } else {
-    sample_area(d.mesh, ctx.p("density"), uint32_t(ctx.p("seed")), d.samples);
+    sample_area(in.get<CleanOut>().mesh, o.density, o.seed, out.cloud);
   }
-  if (d.samples.size() < 100)
-    ctx.fail("only " + std::to_string(d.samples.size()) +
+  if (out.cloud.size() < 100)
+    ctx.fail("only " + std::to_string(out.cloud.size()) +
              " points sampled: the scan is too small or sample.density too low");
+}
+
+void report_sample(const Pipeline&, const SampleOut& out, nlohmann::json& j) {
+  j["samples"] = out.cloud.size();
+}
+
+void write_sample(const Pipeline&, const SampleOut& out, OutputFiles& files) {
+  files.write("sample.ply", ply_points(out.cloud, {}));
+}
+
+void show_sample(const Pipeline&, const SampleOut& out, Display& d) {
+  d.cloud({.key = "samples", .cloud = &out.cloud, .unlabelled = PointColour::kNormal});
+}
+
+const OptionTable<SampleOptions>& sample_options() {
+  using O = SampleOptions;
+  static const OptionTable<O> t(
+      "sample",
+      {
+          opt::choice(&O::mode, "mode", "Mode", {"area", "vertices"},
+                      "area: uniform over the surface; vertices: the mesh vertices"),
+          opt::real(&O::density, "density", "Density", "pts/m2", 10, 40000,
+                    "points per square metre of surface (area mode)"),
+          opt::integer(&O::seed, "seed", "Seed", 0, 1000000, "random seed of area sampling"),
+          opt::integer(&O::normal_k, "normal_k", "Normal neighbours", 3, 100,
+                       "neighbours for normals of point-cloud inputs (they have no faces)"),
+      });
+  return t;
 }
 
 }  // namespace
 
 StageDef sample_stage() {
-  return {"sample",
-          "Sample points",
-          {
-              choice_param("sample.mode", "Mode", {"area", "vertices"}, 0,
-                           "area: uniform over the surface; vertices: the mesh vertices"),
-              real_param("sample.density", "Density", "pts/m2", 10, 40000, 1000,
-                         "points per square metre of surface (area mode)"),
-              int_param("sample.seed", "Seed", 0, 1000000, 1, "random seed of area sampling"),
-              int_param("sample.normal_k", "Normal neighbours", 3, 100, 16,
-                        "neighbours for normals of point-cloud inputs (they have no faces)"),
-          },
-          run_sample};
+  return Stage<SampleOptions, SampleOut>("sample", "Sample points", sample_options(), run_sample)
+      .report(report_sample)
+      .files(write_sample)
+      .display(show_sample);
 }
 
 }  // namespace holo

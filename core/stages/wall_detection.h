@@ -9,15 +9,17 @@
 
 namespace holo {
 
+// Built from WallsOptions by the walls stage only: no defaults of its own, so
+// it cannot disagree with the parameter declarations.
 struct WallDetectionParams {
-  double distance = 0.03;      // inlier distance, m
-  double max_tilt_rad = 0.05;  // how far from vertical a wall plane may be
-  double cos_normal = 0.9;     // inlier normals must agree with the plane's this much
-  int iterations = 300;        // PCL: RANSAC iterations per plane
-  int max_planes = 30;
-  size_t min_points = 40;
-  double cluster_epsilon = 0.3;  // CGAL: connectivity of a shape's points
-  double probability = 0.05;     // CGAL: chance of missing the largest shape
+  double distance;      // inlier distance, m
+  double max_tilt_rad;  // how far from vertical a wall plane may be
+  double cos_normal;    // inlier normals must agree with the plane's this much
+  int iterations;       // PCL: RANSAC iterations per plane
+  int max_planes;
+  size_t min_points;
+  double cluster_epsilon;  // CGAL: connectivity of a shape's points
+  double probability;      // CGAL: chance of missing the largest shape
 };
 
 using InlierSets = std::vector<std::vector<uint32_t>>;

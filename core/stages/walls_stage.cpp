@@ -1,15 +1,28 @@
-// walls: vertical planes among what the floor stage left. Candidates come from
-// repeated PCL RANSAC or CGAL's Efficient RANSAC (walls.method); each is split
-// into connected pieces, near-coplanar pieces are merged, and what does not
-// span most of the floor-to-ceiling height or is too short (furniture sides,
-// pillar faces) is rejected.
+// Candidates come from repeated PCL RANSAC or CGAL's Efficient RANSAC
+// (walls.method); each is split into connected pieces, near-coplanar pieces
+// are merged, and what does not span most of the floor-to-ceiling height or is
+// too short (furniture sides, pillar faces) is rejected.
+#include "walls_stage.h"
+
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <numeric>
 
+#include "align_stage.h"
+#include "colours.h"
+#include "display.h"
+#include "downsample_stage.h"
+#include "floor_stage.h"
+#include "io/output_files.h"
+#include "io/ply_writer.h"
+#include "outline_stage.h"
 #include "plane_fit.h"
+#include "polygon2d.h"
+#include "report_helpers.h"
 #include "stage.h"
 #include "wall_detection.h"
 
@@ -117,237 +130,330 @@ bool coplanar(const PointCloud& pc, const Piece& p, const Piece& q, double cos_a
   return gap_between(p, q) <= max_gap;
 }
 
-bool inside(const std::vector<Eigen::Vector2f>& poly, const V2& q) {
-  bool in = false;
-  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const V2 a = poly[i].cast<double>(), b = poly[j].cast<double>();
-    if ((a.y() > q.y()) != (b.y() > q.y()) &&
-        q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
+// The height band walls must span, aligned frame.
+struct Band {
+  double floor_y, ceil_y;
+  double height() const { return ceil_y - floor_y; }
+};
+
+Band wall_band(const PointCloud& down, const FloorOut& fl) {
+  std::vector<double> ys;
+  ys.reserve(down.size());
+  for (const Vec3& q : down.positions) ys.push_back(q.y());
+  return {fl.floor ? fl.floor->level() : percentile(ys, 0.01),
+          fl.ceiling ? fl.ceiling->level() : percentile(ys, 0.99)};
 }
 
-void run_walls(PipelineData& d, const StageContext& ctx) {
-  d.walls.clear();
-  d.wall_candidates = d.wall_rejected = 0;
-  d.rejected_walls.clear();
-  for (auto& l : d.down.labels)
-    if (l >= 2) l = PointCloud::kUnlabelled;
-  const double sin_n = std::sin(ctx.p("normal_angle") * kDeg);
-
-  // Height band the walls must span.
-  std::vector<double> ys;
-  for (const Vec3& q : d.down.positions) ys.push_back(q.y());
-  const double floor_y =
-      d.floor ? -d.floor->plane.d / d.floor->plane.normal.y() : percentile(ys, 0.01);
-  const double ceil_y =
-      d.ceiling ? -d.ceiling->plane.d / d.ceiling->plane.normal.y() : percentile(ys, 0.99);
-  const double room_h = ceil_y - floor_y;
-  if (room_h <= 0.3)
-    ctx.fail("room height " + std::to_string(room_h) + " m is too small for walls");
-
+// Points no horizontal segment took, facing sideways, within the band.
+std::vector<uint32_t> wall_candidates(const PointCloud& down, const SegmentLabels& taken,
+                                      const Band& band, const WallsOptions& o) {
+  const double sin_n = std::sin(o.normal_angle * kDeg);
   std::vector<uint32_t> cand;
-  for (uint32_t i = 0; i < d.down.size(); ++i)
-    if (d.down.labels[i] == PointCloud::kUnlabelled && std::abs(d.down.normals[i].y()) <= sin_n &&
-        d.down.positions[i].y() > floor_y - 0.1 && d.down.positions[i].y() < ceil_y + 0.1)
+  for (uint32_t i = 0; i < down.size(); ++i)
+    if (!taken.labelled(i) && std::abs(down.normals[i].y()) <= sin_n &&
+        down.positions[i].y() > band.floor_y - 0.1 && down.positions[i].y() < band.ceil_y + 0.1)
       cand.push_back(i);
+  return cand;
+}
 
-  WallDetectionParams wp;
-  wp.distance = ctx.p("distance");
-  wp.max_tilt_rad = ctx.p("angle") * kDeg;
-  wp.cos_normal = std::cos(ctx.p("inlier_normal_angle") * kDeg);
-  wp.iterations = ctx.params.get_int("walls.iterations");
-  wp.max_planes = ctx.params.get_int("walls.max_planes");
-  wp.min_points = size_t(ctx.p("min_points"));
-  wp.cluster_epsilon = ctx.p("cgal_cluster");
-  wp.probability = ctx.p("cgal_probability");
-  const bool cgal = ctx.params.get_choice("walls.method") == "cgal";
-  if (cgal) {
-    // Efficient RANSAC scores candidates on samples: it needs tighter normal
-    // agreement and denser shapes than the axis-constrained PCL loop.
-    wp.cos_normal = std::cos(ctx.p("cgal_normal_angle") * kDeg);
-    wp.min_points = size_t(ctx.p("cgal_min_points"));
-  }
-  const InlierSets sets =
-      cgal ? detect_walls_cgal(d.down, cand, wp) : detect_walls_pcl(d.down, cand, wp);
-  ctx.step(0.7);
+InlierSets detect(const PointCloud& down, const std::vector<uint32_t>& cand,
+                  const WallsOptions& o) {
+  const bool cgal = o.method == WallsOptions::Method::kCgal;
+  // Efficient RANSAC scores candidates on samples: it needs tighter normal
+  // agreement and denser shapes than the axis-constrained PCL loop.
+  const WallDetectionParams wp{
+      o.distance,
+      o.angle * kDeg,
+      std::cos((cgal ? o.cgal_normal_angle : o.inlier_normal_angle) * kDeg),
+      o.iterations,
+      o.max_planes,
+      size_t(cgal ? o.cgal_min_points : o.min_points),
+      o.cgal_cluster,
+      o.cgal_probability};
+  return cgal ? detect_walls_cgal(down, cand, wp) : detect_walls_pcl(down, cand, wp);
+}
 
+// Each plane's pieces, then near-coplanar pieces merged (one wall split by a
+// door, or found twice).
+std::vector<Piece> merged_pieces(const PointCloud& down, const InlierSets& sets,
+                                 const WallsOptions& o, size_t min_points, size_t& candidates) {
   std::vector<Piece> pieces;
-  for (const auto& s : sets) {
-    auto ps = split_pieces(d.down, s, ctx.p("piece_gap"), wp.min_points / 2);
-    for (auto& p : ps) {
-      measure(d.down, p);
+  for (const auto& s : sets)
+    for (auto& p : split_pieces(down, s, o.piece_gap, min_points / 2)) {
+      measure(down, p);
       pieces.push_back(std::move(p));
     }
-  }
-  d.wall_candidates = pieces.size();
-
-  // Merge near-coplanar pieces (one wall split by a door, or found twice).
+  candidates = pieces.size();
   std::vector<size_t> group(pieces.size());
   std::iota(group.begin(), group.end(), 0);
   std::function<size_t(size_t)> root = [&](size_t i) {
     return group[i] == i ? i : group[i] = root(group[i]);
   };
-  const double cos_merge = std::cos(ctx.p("merge_angle") * kDeg);
+  const double cos_merge = std::cos(o.merge_angle * kDeg);
   for (size_t i = 0; i < pieces.size(); ++i)
     for (size_t j = i + 1; j < pieces.size(); ++j)
-      if (coplanar(d.down, pieces[i], pieces[j], cos_merge, ctx.p("merge_distance"),
-                   ctx.p("merge_gap")))
+      if (coplanar(down, pieces[i], pieces[j], cos_merge, o.merge_distance, o.merge_gap))
         group[root(i)] = root(j);
   std::map<size_t, Piece> merged;
   for (size_t i = 0; i < pieces.size(); ++i) {
     Piece& m = merged[root(i)];
     m.inliers.insert(m.inliers.end(), pieces[i].inliers.begin(), pieces[i].inliers.end());
   }
-
-  const double min_h = ctx.p("min_height") * room_h, min_len = ctx.p("min_length");
-  const double min_h_edge = std::min(ctx.p("edge_min_height"), ctx.p("min_height")) * room_h;
-  const V2 centre = [&] {
-    V2 c = V2::Zero();
-    if (!d.outline.footprint.empty()) {
-      for (const auto& q : d.outline.footprint[0]) c += q.cast<double>();
-      return V2(c / double(d.outline.footprint[0].size()));
-    }
-    for (const Vec3& q : d.down.positions) c += V2(q.x(), q.z());
-    return V2(c / double(d.down.size()));
-  }();
-  const double cos_in = std::cos(ctx.p("inlier_normal_angle") * kDeg);
-  const double behind_min = ctx.p("behind_min"), behind_max = ctx.p("behind_max");
-  std::vector<std::pair<double, Segment>> walls;
+  std::vector<Piece> out;
   for (auto& [key, m] : merged) {
-    m.plane = vertical_plane(d.down.positions, m.inliers);
-    measure(d.down, m);
+    m.plane = vertical_plane(down.positions, m.inliers);
+    measure(down, m);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+// What validation needs besides the piece.
+struct RoomContext {
+  const PointCloud& down;
+  const std::vector<uint32_t>& cand;
+  const Ring* footprint;  // null without one
+  V2 centre;
+  Band band;
+};
+
+V2 room_centre(const PointCloud& down, const Ring* footprint) {
+  V2 c = V2::Zero();
+  if (footprint) {
+    for (const V2& q : *footprint) c += q;
+    return c / double(footprint->size());
+  }
+  for (const Vec3& q : down.positions) c += V2(q.x(), q.z());
+  return c / double(down.size());
+}
+
+// Turns the piece's normal into the room: towards the side of it that lies
+// inside the footprint. True when the room lies on one side only (the piece
+// is on the footprint's edge).
+bool face_the_room(Piece& m, const RoomContext& r) {
+  const V2 mid = (m.a + m.b) / 2, n2(m.plane.normal.x(), m.plane.normal.z());
+  bool flip = n2.dot(r.centre - mid) < 0, boundary = false;
+  if (r.footprint) {
+    const bool front = point_in_ring(*r.footprint, mid + 0.3 * n2),
+               back = point_in_ring(*r.footprint, mid - 0.3 * n2);
+    if (front != back) flip = back;
+    boundary = front != back;  // the room on one side, nothing scanned on the other
+  }
+  if (flip) {
+    m.plane.normal = -m.plane.normal;
+    m.plane.d = -m.plane.d;
+    std::swap(m.a, m.b);
+    std::swap(m.t0, m.t1);
+    m.t0 = -m.t0;
+    m.t1 = -m.t1;
+  }
+  return boundary;
+}
+
+// Candidate points facing like the piece, a little behind it and within its
+// extent, from its bottom up to the ceiling (behind a wardrobe only the wall
+// above it is seen).
+size_t points_behind(const Piece& m, const RoomContext& r, double y0, const WallsOptions& o) {
+  const double cos_in = std::cos(o.inlier_normal_angle * kDeg);
+  const V2 dir = along(m.plane);
+  size_t behind = 0;
+  for (uint32_t i : r.cand) {
+    const Vec3& q = r.down.positions[i];
+    const double sd = m.plane.signed_distance(q.cast<double>());
+    if (sd > -o.behind_min || sd < -o.behind_max || q.y() < y0 || q.y() > r.band.ceil_y) continue;
+    const double t = dir.dot(V2(q.x(), q.z()));
+    if (t < m.t0 || t > m.t1) continue;
+    if (std::abs(r.down.normals[i].cast<double>().dot(m.plane.normal)) >= cos_in) ++behind;
+  }
+  return behind;
+}
+
+// Why the piece is not a wall, or "" when it is one.
+std::string rejection(const Piece& m, bool boundary, double y0, double y1, const RoomContext& r,
+                      const WallsOptions& o) {
+  const double room_h = r.band.height();
+  const double min_h =
+      (boundary ? std::min(o.edge_min_height, o.min_height) : o.min_height) * room_h;
+  // On the footprint's edge a wall may be seen lower: wearers rarely look up.
+  if (y1 - y0 < min_h)
+    return "spans " + std::to_string(y1 - y0) + " m of the " + std::to_string(room_h) +
+           (boundary ? " m room height (walls.edge_min_height)"
+                     : " m room height (walls.min_height; inside the footprint)");
+  if (m.t1 - m.t0 < o.min_length)
+    return "length " + std::to_string(m.t1 - m.t0) + " m (walls.min_length)";
+  // A parallel surface a little behind it means it stands in front of a wall:
+  // a cabinet or wardrobe front, not the room's boundary.
+  if (o.behind_max > o.behind_min &&
+      double(points_behind(m, r, y0, o)) > o.behind_share * double(m.inliers.size()))
+    return "a parallel surface lies behind it: furniture in front of a wall (walls.behind_*)";
+  return "";
+}
+
+Segment to_segment(Piece& m, double y0, double y1, double voxel_area) {
+  Segment s;
+  s.kind = SegmentKind::kWall;
+  s.plane = m.plane;
+  s.inliers = std::move(m.inliers);
+  s.length = m.t1 - m.t0;
+  s.height = y1 - y0;
+  s.area = double(s.inliers.size()) * voxel_area;
+  s.start = m.a;
+  s.end = m.b;
+  return s;
+}
+
+void run_walls(const PipelineData& in, const WallsOptions& o, WallsOut& out,
+               const StageContext& ctx) {
+  const DownsampleOut& ds = in.get<DownsampleOut>();
+  const FloorOut& fl = in.get<FloorOut>();
+  const Band band = wall_band(ds.cloud, fl);
+  if (band.height() <= 0.3)
+    ctx.fail("room height " + std::to_string(band.height()) + " m is too small for walls");
+  const std::vector<uint32_t> cand = wall_candidates(ds.cloud, fl.labels(ds.cloud.size()), band, o);
+  const InlierSets sets = detect(ds.cloud, cand, o);
+  ctx.step(0.7);
+  const size_t min_points =
+      size_t(o.method == WallsOptions::Method::kCgal ? o.cgal_min_points : o.min_points);
+  std::vector<Piece> merged = merged_pieces(ds.cloud, sets, o, min_points, out.candidates);
+
+  const OutlineOut& ol = in.get<OutlineOut>();
+  const Ring fp = ol.footprint.empty() ? Ring() : to_ring(ol.footprint[0]);
+  const Ring* footprint = fp.empty() ? nullptr : &fp;
+  const RoomContext room{ds.cloud, cand, footprint, room_centre(ds.cloud, footprint), band};
+  std::vector<std::pair<double, Segment>> walls;
+  for (Piece& m : merged) {
     std::vector<double> wy;
-    for (uint32_t i : m.inliers) wy.push_back(d.down.positions[i].y());
+    for (uint32_t i : m.inliers) wy.push_back(ds.cloud.positions[i].y());
     const double y0 = percentile(wy, 0.02), y1 = percentile(wy, 0.98);
-    const double len = m.t1 - m.t0;
-
-    // Into the room: the side of the wall that lies inside the footprint.
-    const V2 mid = (m.a + m.b) / 2, n2(m.plane.normal.x(), m.plane.normal.z());
-    bool flip = false, boundary = false;
-    if (!d.outline.footprint.empty()) {
-      const auto& fp = d.outline.footprint[0];
-      const bool front = inside(fp, mid + 0.3 * n2), back = inside(fp, mid - 0.3 * n2);
-      flip = front == back ? n2.dot(centre - mid) < 0 : back;
-      boundary = front != back;  // the room on one side, nothing scanned on the other
-    } else {
-      flip = n2.dot(centre - mid) < 0;
-    }
-    if (flip) {
-      m.plane.normal = -m.plane.normal;
-      m.plane.d = -m.plane.d;
-      std::swap(m.a, m.b);
-      std::swap(m.t0, m.t1);
-      m.t0 = -m.t0;
-      m.t1 = -m.t1;
-    }
-
-    // A parallel surface a little behind it means it stands in front of a
-    // wall: a cabinet or wardrobe front, not the room's boundary.
-    size_t behind = 0;
-    if (behind_max > behind_min) {
-      const V2 dir = along(m.plane);
-      for (uint32_t i : cand) {
-        const Vec3& q = d.down.positions[i];
-        const double sd = m.plane.signed_distance(q.cast<double>());
-        // Up to the ceiling: behind a wardrobe only the wall above it is seen.
-        if (sd > -behind_min || sd < -behind_max || q.y() < y0 || q.y() > ceil_y) continue;
-        const double t = dir.dot(V2(q.x(), q.z()));
-        if (t < m.t0 || t > m.t1) continue;
-        if (std::abs(d.down.normals[i].cast<double>().dot(m.plane.normal)) >= cos_in) ++behind;
-      }
-    }
-    std::string reason;
-    // On the footprint's edge a wall may be seen lower: wearers rarely look up.
-    if (y1 - y0 < (boundary ? min_h_edge : min_h))
-      reason = "spans " + std::to_string(y1 - y0) + " m of the " + std::to_string(room_h) +
-               (boundary ? " m room height (walls.edge_min_height)"
-                         : " m room height (walls.min_height; inside the footprint)");
-    else if (len < min_len)
-      reason = "length " + std::to_string(len) + " m (walls.min_length)";
-    else if (double(behind) > ctx.p("behind_share") * double(m.inliers.size()))
-      reason = "a parallel surface lies behind it: furniture in front of a wall (walls.behind_*)";
-
-    Segment s;
-    s.kind = reason.empty() ? "wall" : "rejected";
-    s.plane = m.plane;
-    s.inliers = std::move(m.inliers);
-    s.length = len;
-    s.height = y1 - y0;
-    s.area = double(s.inliers.size()) * d.voxel * d.voxel;
-    s.start = m.a;
-    s.end = m.b;
-    if (!reason.empty()) {
-      ++d.wall_rejected;
-      d.rejected_walls.push_back({std::move(s), reason});
-      continue;
-    }
-    walls.emplace_back(std::atan2(mid.y() - centre.y(), mid.x() - centre.x()), std::move(s));
+    const bool boundary = face_the_room(m, room);
+    const std::string reason = rejection(m, boundary, y0, y1, room, o);
+    const V2 mid = (m.a + m.b) / 2;
+    Segment s = to_segment(m, y0, y1, ds.voxel_area());
+    if (!reason.empty())
+      out.rejected.push_back({std::move(s), reason});
+    else
+      walls.emplace_back(std::atan2(mid.y() - room.centre.y(), mid.x() - room.centre.x()),
+                         std::move(s));
   }
   // Ids by azimuth around the room centre: the same input gives the same ids.
   std::sort(walls.begin(), walls.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [az, s] : walls) {
-    s.id = "wall-" + std::to_string(d.walls.size() + 1);
-    for (uint32_t i : s.inliers) d.down.labels[i] = int32_t(2 + d.walls.size());
-    d.walls.push_back(std::move(s));
+    s.id = "wall-" + std::to_string(out.walls.size() + 1);
+    out.walls.push_back(std::move(s));
   }
-  if (d.walls.empty()) d.warnings["walls"].push_back("no walls found");
+  if (out.walls.empty()) ctx.warn("no walls found");
+}
+
+SegmentLabels all_labels(const Pipeline& p, const WallsOut& out) {
+  SegmentLabels l = p.get<FloorOut>().labels(p.get<DownsampleOut>().cloud.size());
+  for (const Segment& w : out.walls) l.add(w);
+  return l;
+}
+
+void report_walls(const Pipeline& p, const WallsOut& out, nlohmann::json& j) {
+  j["walls"] = nlohmann::json::array();
+  for (const auto& w : out.walls)
+    j["walls"].push_back(segment_json(p, w, p.excluded().count(w.id)));
+  j["wall_candidates"] = out.candidates;
+  j["wall_rejected"] = out.rejected.size();
+  j["rejected_walls"] = nlohmann::json::array();
+  for (const auto& r : out.rejected) {
+    nlohmann::json w = segment_json(p, r.piece, false);
+    w.erase("id");
+    w["reason"] = r.reason;
+    j["rejected_walls"].push_back(w);
+  }
+}
+
+void summarise_walls(const Pipeline& p, const WallsOut& out, std::vector<SummaryLine>& lines) {
+  lines.push_back({"walls", std::to_string(out.walls.size()) + " found (" +
+                                std::to_string(out.candidates) + " candidate pieces, " +
+                                std::to_string(out.rejected.size()) + " rejected)"});
+  for (const auto& w : out.walls) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "length %.2f m, height %.2f m%s", w.length, w.height,
+                  p.excluded().count(w.id) ? " (excluded)" : "");
+    lines.push_back({"  " + w.id, buf});
+  }
+}
+
+void write_walls(const Pipeline& p, const WallsOut& out, OutputFiles& files) {
+  files.write("segments.ply",
+              ply_points(p.get<AlignOut>().cloud_to_scan(p.get<DownsampleOut>().cloud),
+                         label_colours(all_labels(p, out))));
+}
+
+void show_walls(const Pipeline& p, const WallsOut& out, Display& d) {
+  const SegmentLabels labels = all_labels(p, out);
+  d.cloud({.key = "segments",
+           .cloud = &p.get<DownsampleOut>().cloud,
+           .frame = Frame::kAligned,
+           .labels = &labels});
+}
+
+const OptionTable<WallsOptions>& walls_options() {
+  using O = WallsOptions;
+  static const OptionTable<O> t(
+      "walls",
+      {
+          opt::choice(&O::method, "method", "Algorithm", {"pcl", "cgal"},
+                      "pcl: repeated SACSegmentation; cgal: Efficient RANSAC"),
+          opt::real(&O::normal_angle, "normal_angle", "Normal band", "deg", 5, 60,
+                    "points whose normal is within this of horizontal are candidates"),
+          opt::real(&O::inlier_normal_angle, "inlier_normal_angle", "Inlier normal cone", "deg", 5,
+                    90, "an inlier's normal must be within this of the plane's"),
+          opt::real(&O::distance, "distance", "Inlier distance", "m", 0.005, 0.2,
+                    "points within this of a plane are its inliers"),
+          opt::real(&O::angle, "angle", "Max plane tilt", "deg", 0.5, 20,
+                    "how far from vertical a wall plane may be"),
+          opt::integer(&O::iterations, "iterations", "RANSAC iterations", 10, 20000,
+                       "iterations per plane (pcl)"),
+          opt::integer(&O::max_planes, "max_planes", "Max planes", 1, 200,
+                       "candidate planes before validation"),
+          opt::integer(&O::min_points, "min_points", "Min points", 5, 100000,
+                       "smaller candidate planes end the search"),
+          opt::real(&O::cgal_probability, "cgal_probability", "CGAL miss probability", "", 0.001,
+                    0.5, "chance that Efficient RANSAC misses the largest plane (cgal)"),
+          opt::real(&O::cgal_normal_angle, "cgal_normal_angle", "CGAL normal cone", "deg", 1, 60,
+                    "an inlier's normal must be within this of the plane's (cgal)"),
+          opt::real(&O::cgal_cluster, "cgal_cluster", "CGAL cluster distance", "m", 0.02, 2,
+                    "points of one shape must connect within this (cgal)"),
+          opt::integer(&O::cgal_min_points, "cgal_min_points", "CGAL min points", 10, 100000,
+                       "smallest shape Efficient RANSAC reports (cgal)"),
+          opt::real(&O::piece_gap, "piece_gap", "Piece gap", "m", 0.05, 3,
+                    "inliers farther apart than this along a plane are separate pieces"),
+          opt::real(&O::merge_angle, "merge_angle", "Merge angle", "deg", 0.5, 30,
+                    "pieces closer in angle than this may be merged"),
+          opt::real(&O::merge_distance, "merge_distance", "Merge distance", "m", 0.005, 1,
+                    "pieces closer in offset than this may be merged"),
+          opt::real(&O::merge_gap, "merge_gap", "Merge gap", "m", 0, 10,
+                    "pieces on one plane with a gap below this (a door) are one wall"),
+          opt::real(&O::behind_min, "behind_min", "Behind from", "m", 0, 2,
+                    "furniture test: look for a parallel surface from this far behind..."),
+          opt::real(&O::behind_max, "behind_max", "Behind to", "m", 0, 3,
+                    "...to this far behind a candidate (equal to behind_min: test off)"),
+          opt::real(&O::behind_share, "behind_share", "Behind share", "ratio", 0, 5,
+                    "a candidate with more points than this share behind it is furniture"),
+          opt::real(&O::min_height, "min_height", "Min height", "ratio", 0.1, 1,
+                    "a wall spans at least this share of the floor-to-ceiling height"),
+          opt::real(&O::edge_min_height, "edge_min_height", "Min height at the edge", "ratio", 0.1,
+                    1, "the same, for candidates on the footprint's edge (walls seen low)"),
+          opt::real(&O::min_length, "min_length", "Min length", "m", 0.1, 20,
+                    "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
+      });
+  return t;
 }
 
 }  // namespace
 
 StageDef walls_stage() {
-  return {"walls",
-          "Walls",
-          {
-              choice_param("walls.method", "Algorithm", {"pcl", "cgal"}, 0,
-                           "pcl: repeated SACSegmentation; cgal: Efficient RANSAC"),
-              real_param("walls.normal_angle", "Normal band", "deg", 5, 60, 30,
-                         "points whose normal is within this of horizontal are candidates"),
-              real_param("walls.inlier_normal_angle", "Inlier normal cone", "deg", 5, 90, 35,
-                         "an inlier's normal must be within this of the plane's"),
-              real_param("walls.distance", "Inlier distance", "m", 0.005, 0.2, 0.03,
-                         "points within this of a plane are its inliers"),
-              real_param("walls.angle", "Max plane tilt", "deg", 0.5, 20, 3,
-                         "how far from vertical a wall plane may be"),
-              int_param("walls.iterations", "RANSAC iterations", 10, 20000, 300,
-                        "iterations per plane (pcl)"),
-              int_param("walls.max_planes", "Max planes", 1, 200, 40,
-                        "candidate planes before validation"),
-              int_param("walls.min_points", "Min points", 5, 100000, 40,
-                        "smaller candidate planes end the search"),
-              real_param("walls.cgal_probability", "CGAL miss probability", "", 0.001, 0.5, 0.05,
-                         "chance that Efficient RANSAC misses the largest plane (cgal)"),
-              real_param("walls.cgal_normal_angle", "CGAL normal cone", "deg", 1, 60, 15,
-                         "an inlier's normal must be within this of the plane's (cgal)"),
-              real_param("walls.cgal_cluster", "CGAL cluster distance", "m", 0.02, 2, 0.12,
-                         "points of one shape must connect within this (cgal)"),
-              int_param("walls.cgal_min_points", "CGAL min points", 10, 100000, 150,
-                        "smallest shape Efficient RANSAC reports (cgal)"),
-              real_param("walls.piece_gap", "Piece gap", "m", 0.05, 3, 0.3,
-                         "inliers farther apart than this along a plane are separate pieces"),
-              real_param("walls.merge_angle", "Merge angle", "deg", 0.5, 30, 5,
-                         "pieces closer in angle than this may be merged"),
-              real_param("walls.merge_distance", "Merge distance", "m", 0.005, 1, 0.08,
-                         "pieces closer in offset than this may be merged"),
-              real_param("walls.merge_gap", "Merge gap", "m", 0, 10, 1.5,
-                         "pieces on one plane with a gap below this (a door) are one wall"),
-              real_param("walls.behind_min", "Behind from", "m", 0, 2, 0.3,
-                         "furniture test: look for a parallel surface from this far behind..."),
-              real_param("walls.behind_max", "Behind to", "m", 0, 3, 1.0,
-                         "...to this far behind a candidate (equal to behind_min: test off)"),
-              real_param("walls.behind_share", "Behind share", "ratio", 0, 5, 0.15,
-                         "a candidate with more points than this share behind it is furniture"),
-              real_param("walls.min_height", "Min height", "ratio", 0.1, 1, 0.6,
-                         "a wall spans at least this share of the floor-to-ceiling height"),
-              real_param("walls.edge_min_height", "Min height at the edge", "ratio", 0.1, 1, 0.4,
-                         "the same, for candidates on the footprint's edge (walls seen low)"),
-              real_param("walls.min_length", "Min length", "m", 0.1, 20, 0.6,
-                         "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
-          },
-          run_walls};
+  return Stage<WallsOptions, WallsOut>("walls", "Walls", walls_options(), run_walls)
+      .shows_inside()
+      .report(report_walls)
+      .summary(summarise_walls)
+      .files(write_walls)
+      .display(show_walls);
 }
 
 }  // namespace holo

@@ -1,13 +1,42 @@
 #include "editor.h"
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "error.h"
 #include "io/atomic_file.h"
 #include "session.h"
+#include "stages/objects_stage.h"
+#include "state_dir.h"
 
 namespace holo::panels {
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+void toggle(std::set<std::string>& s, const std::string& id, bool in) {
+  if (in)
+    s.insert(id);
+  else
+    s.erase(id);
+}
+
+// The objects of a kind the pipeline found so far (bulk decisions from scripts).
+std::vector<std::string> objects_of_kind(PipelineWorker& w, ObjectKind kind) {
+  std::vector<std::string> ids;
+  w.with([&](const Pipeline& p) {
+    if (const ObjectsOut* o = p.find<ObjectsOut>())
+      for (const auto& ob : o->objects)
+        if (ob.kind == kind) ids.push_back(ob.id);
+  });
+  return ids;
+}
+
+}  // namespace
 
 Editor::Editor() = default;
 
@@ -34,97 +63,60 @@ void Editor::commit(EditorState next) {
 void Editor::apply(const Action& a) {
   // A slider drag is one undo step: the first change of the drag records it.
   // The release that ends the drag belongs to the same step.
-  coalescing_ = a.kind == Action::Kind::kSetParam && dragging_ == a.id;
-  dragging_ = a.kind == Action::Kind::kSetParam && a.coalesce ? a.id : "";
+  const auto* param = std::get_if<action::SetParam>(&a);
+  coalescing_ = param && dragging_ == param->id;
+  dragging_ = param && param->dragging ? param->id : "";
   EditorState s = state_;
-  using K = Action::Kind;
-  switch (a.kind) {
-    case K::kSetParam:
-      s.params.set(a.id, a.number);
-      break;
-    case K::kResetParam:
-      s.params.reset(a.id);
-      break;
-    case K::kSelectStage:
-      s.stage = Pipeline::stage_index(a.id);
-      break;
-    case K::kSetHidden:
-      if (a.flag)
-        s.hidden.insert(a.id);
-      else
-        s.hidden.erase(a.id);
-      break;
-    case K::kSolo:
-      s.solo = a.id;
-      break;
-    case K::kSetExcluded:
-      if (a.flag)
-        s.excluded.insert(a.id);
-      else
-        s.excluded.erase(a.id);
-      break;
-    case K::kSetDecision:
-      if (a.text != "keep" && a.text != "discard")
-        throw Error("decision must be keep or discard, not '" + a.text + "'");
-      s.decisions[a.id] = a.text;
-      break;
-    case K::kDecideAllKind:
-      if (a.text != "keep" && a.text != "discard")
-        throw Error("decision must be keep or discard, not '" + a.text + "'");
-      if (!a.ids.empty()) {
-        for (const auto& id : a.ids) s.decisions[id] = a.text;
-      } else {
-        for (const auto& [id, kind] : objects())
-          if (kind == a.kind_filter) s.decisions[id] = a.text;
-      }
-      break;
-    case K::kSetView:
-      if (a.text != "iso" && a.text != "top" && a.text != "front" && a.text != "side")
-        throw Error("unknown view '" + a.text + "'");
-      s.view = a.text;
-      break;
-    case K::kSetDisplay:
-      if (a.id == "shading") {
-        if (a.text != "flat" && a.text != "smooth") throw Error("shading is flat or smooth");
-        s.flat = a.text == "flat";
-      } else if (a.id == "wireframe") {
-        s.wireframe = a.flag;
-      } else if (a.id == "colour") {
-        if (a.text != "segment" && a.text != "normal" && a.text != "height")
-          throw Error("colour is segment, normal or height");
-        s.colour = a.text;
-      } else if (a.id == "point-size") {
-        if (a.number < 1 || a.number > 20) throw Error("point size is 1 .. 20 pixels");
-        s.point_size = float(a.number);
-      } else {
-        throw Error("unknown display setting '" + a.id + "'");
-      }
-      break;
-    case K::kSetCutaway:
-      s.cutaway = a.flag;
-      if (a.flag && a.number > 0) s.cutaway_height = float(a.number);
-      break;
-  }
+  std::visit(Overloaded{
+                 [&](const action::SetParam& x) { s.params.set(x.id, x.value); },
+                 [&](const action::ResetParam& x) { s.params.reset(x.id); },
+                 [&](const action::SelectStage& x) { s.stage = Pipeline::stage_index(x.id); },
+                 [&](const action::SetHidden& x) { toggle(s.hidden, x.id, x.hidden); },
+                 [&](const action::Solo& x) { s.solo = x.id; },
+                 [&](const action::SetExcluded& x) { toggle(s.excluded, x.id, x.excluded); },
+                 [&](const action::SetDecision& x) { s.decisions[x.object] = x.decision; },
+                 [&](const action::DecideKind& x) {
+                   for (const auto& id : x.ids.empty() ? objects_of_kind(worker_, x.kind) : x.ids)
+                     s.decisions[id] = x.decision;
+                 },
+                 [&](const action::SetView& x) { s.view = x.view; },
+                 [&](const action::SetCutaway& x) {
+                   s.cutaway = x.on;
+                   if (x.on && x.height > 0) s.cutaway_height = x.height;
+                 },
+                 [&](const action::SetShading& x) { s.flat = x.flat; },
+                 [&](const action::SetWireframe& x) { s.wireframe = x.on; },
+                 [&](const action::SetColour& x) { s.colour = x.mode; },
+                 [&](const action::SetPointSize& x) {
+                   if (x.pixels < 1 || x.pixels > 20) throw Error("point size is 1 .. 20 pixels");
+                   s.point_size = x.pixels;
+                 },
+             },
+             a);
   commit(std::move(s));
+}
+
+void Editor::restore(EditorState s) {
+  state_ = std::move(s);
+  worker_.post(state_);
+  autosave();
 }
 
 bool Editor::undo() {
   if (undo_.empty()) return false;
   redo_.push_back(state_);
-  state_ = undo_.back();
+  EditorState s = std::move(undo_.back());
   undo_.pop_back();
-  worker_.post(state_);
-  autosave();
+  restore(std::move(s));
   return true;
 }
 
 bool Editor::redo() {
   if (redo_.empty()) return false;
   undo_.push_back(state_);
-  state_ = redo_.back();
+  EditorState s = std::move(redo_.back());
   redo_.pop_back();
-  worker_.post(state_);
-  autosave();
+  restore(std::move(s));
   return true;
 }
 
@@ -148,13 +140,7 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
 
 std::string Editor::autosave_path() const {
   if (!session_path_.empty()) return session_path_ + ".autosave";
-  const char* xdg = std::getenv("XDG_STATE_HOME");
-  const char* home = std::getenv("HOME");
-  const std::filesystem::path base = xdg && *xdg ? std::filesystem::path(xdg) / "holorecon"
-                                     : home && *home
-                                         ? std::filesystem::path(home) / ".local/state/holorecon"
-                                         : std::filesystem::temp_directory_path() / "holorecon";
-  return (base / "autosave.holorecon.json").string();
+  return (state_dir() / "autosave.holorecon.json").string();
 }
 
 void Editor::autosave() {
@@ -166,14 +152,6 @@ void Editor::autosave() {
   } catch (const std::exception&) {
     // Autosave is a safety net; a read-only home must not stop editing.
   }
-}
-
-std::vector<std::pair<std::string, std::string>> Editor::objects() {
-  std::vector<std::pair<std::string, std::string>> out;
-  worker_.with([&](const Pipeline& p) {
-    for (const auto& o : p.data().objects) out.emplace_back(o.id, o.kind);
-  });
-  return out;
 }
 
 }  // namespace holo::panels

@@ -7,46 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "actions.h"
 #include "editor_state.h"
 #include "pipeline_worker.h"
 
 namespace holo::panels {
-
-struct Action {
-  enum class Kind {
-    kSetParam,       // id, number
-    kResetParam,     // id
-    kSelectStage,    // id (stage id)
-    kSetHidden,      // id, flag (true: hide)
-    kSolo,           // id ("" ends solo)
-    kSetExcluded,    // id, flag (true: exclude from the shell)
-    kSetDecision,    // id (object), text keep | discard
-    kDecideAllKind,  // text keep | discard, kind (pillar | furniture | clutter)
-    kSetView,        // text iso | top | front | side
-    kSetCutaway,     // flag, number (height)
-    kSetDisplay,  // id: shading (text flat | smooth), wireframe (flag), colour (text), point-size
-                  // (number)
-  };
-  Kind kind = Kind::kSelectStage;
-  std::string id, text, kind_filter;
-  double number = 0;
-  bool flag = false;
-  std::vector<std::string>
-      ids;                // kDecideAllKind: the objects of that kind (else asked of the pipeline)
-  bool coalesce = false;  // kSetParam while a slider is dragged: one undo step per drag
-};
-
-inline Action act(Action::Kind k, std::string id = "", std::string text = "",
-                  std::string kind_filter = "", double number = 0, bool flag = false) {
-  Action a;
-  a.kind = k;
-  a.id = std::move(id);
-  a.text = std::move(text);
-  a.kind_filter = std::move(kind_filter);
-  a.number = number;
-  a.flag = flag;
-  return a;
-}
 
 class Editor {
  public:
@@ -69,11 +34,10 @@ class Editor {
 
   const EditorState& state() const { return state_; }
   PipelineWorker& worker() { return worker_; }
-  // The objects found so far (id, kind), for bulk decisions.
-  std::vector<std::pair<std::string, std::string>> objects();
 
  private:
   void commit(EditorState next);
+  void restore(EditorState s);  // undo, redo: no new undo step
   void autosave();
   EditorState state_;
   std::vector<EditorState> undo_, redo_;

@@ -7,15 +7,6 @@
 
 namespace holo::panels {
 
-bool EditorState::operator==(const EditorState& o) const {
-  for (const auto& d : params.decls())
-    if (params.get(d.id) != o.params.get(d.id)) return false;
-  return scan_path == o.scan_path && excluded == o.excluded && hidden == o.hidden &&
-         solo == o.solo && decisions == o.decisions && stage == o.stage && view == o.view &&
-         cutaway == o.cutaway && cutaway_height == o.cutaway_height && flat == o.flat &&
-         wireframe == o.wireframe && colour == o.colour && point_size == o.point_size;
-}
-
 PipelineWorker::PipelineWorker() : status_(size_t(Pipeline::stage_count())) {
   thread_ = std::thread([this] { loop(); });
 }
@@ -63,10 +54,8 @@ void PipelineWorker::with(const std::function<void(const Pipeline&)>& fn) {
 }
 
 void PipelineWorker::apply(const EditorState& s) {
-  // Only what changed: set_param invalidates from the owning stage, nothing before.
-  for (const auto& d : s.params.decls())
-    if (pipeline_.params().get(d.id) != s.params.get(d.id))
-      pipeline_.set_param(d.id, s.params.get(d.id));
+  // Only what changed: set_params invalidates from the owning stage, nothing before.
+  pipeline_.set_params(s.params);
   pipeline_.set_excluded(s.excluded);
   pipeline_.set_decisions(s.decisions);
   if (s.scan_path != scan_applied_) {

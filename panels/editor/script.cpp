@@ -4,21 +4,148 @@
 #include <sstream>
 
 #include "error.h"
-#include "export/export.h"
+#include "stages/final_stage.h"
 
 namespace holo::panels {
 namespace {
 
-// Command -> number of arguments.
-const std::map<std::string, size_t>& commands() {
-  static const std::map<std::string, size_t> c = {
-      {"stage", 1},       {"set", 2},        {"reset", 1},        {"hide", 1},
-      {"show", 1},        {"solo", 1},       {"unsolo", 0},       {"exclude", 1},
-      {"include", 1},     {"keep", 1},       {"discard", 1},      {"keep-all", 1},
-      {"discard-all", 1}, {"view", 1},       {"cutaway", 1},      {"undo", 0},
-      {"redo", 0},        {"wait", 0},       {"save-session", 1}, {"open-session", 1},
-      {"shading", 1},     {"wireframe", 1},  {"colour", 1},       {"point-size", 1},
-      {"export", 1},      {"screenshot", 1}, {"quit", 0}};
+using Words = std::vector<std::string>;
+struct Command {
+  size_t args;
+  // Returns false to stop the script (quit).
+  std::function<bool(Editor&, const Words&, const ScriptHost&)> run;
+};
+
+// An edit: applied, the script goes on.
+Command edit(size_t args, std::function<Action(const Words&)> make) {
+  return {args, [make](Editor& e, const Words& w, const ScriptHost&) {
+            e.apply(make(w));
+            return true;
+          }};
+}
+
+// An edit of what the pipeline found (objects): it waits for the pipeline first.
+Command edit_found(size_t args, std::function<Action(const Words&)> make) {
+  return {args, [make](Editor& e, const Words& w, const ScriptHost&) {
+            e.worker().wait_idle();
+            e.apply(make(w));
+            return true;
+          }};
+}
+
+Command act(size_t args, std::function<void(Editor&, const Words&, const ScriptHost&)> f) {
+  return {args, [f](Editor& e, const Words& w, const ScriptHost& h) {
+            f(e, w, h);
+            return true;
+          }};
+}
+
+bool on_off(const std::string& w) {
+  if (w != "on" && w != "off") throw Error("expected on or off, not '" + w + "'");
+  return w == "on";
+}
+
+double number(const std::string& w) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(w, &used);
+  } catch (const std::exception&) {
+  }
+  if (used == 0 || used != w.size()) throw Error("'" + w + "' is not a number");
+  return v;
+}
+
+void export_model(Editor& e, const Words& w, const ScriptHost&) {
+  e.worker().wait_idle();
+  e.worker().with([&](const Pipeline& p) { export_final_model(p, w[1]); });
+}
+
+void screenshot(Editor& e, const Words& w, const ScriptHost& host) {
+  e.worker().wait_idle();
+  if (host.frame) host.frame();
+  if (!host.screenshot) throw Error("screenshots need a window or an offscreen context");
+  host.screenshot(w[1]);
+}
+
+const std::map<std::string, Command>& commands() {
+  namespace a = action;
+  static const std::map<std::string, Command> c = {
+      {"stage", edit(1, [](const Words& w) { return a::SelectStage{w[1]}; })},
+      {"set",
+       {2,
+        [](Editor& e, const Words& w, const ScriptHost&) {
+          ParamSet ps = e.state().params;
+          ps.set_from_string(w[1], w[2]);
+          e.apply(a::SetParam{w[1], ps.get(w[1])});
+          return true;
+        }}},
+      {"reset", edit(1, [](const Words& w) { return a::ResetParam{w[1]}; })},
+      {"hide", edit(1,
+                    [](const Words& w) {
+                      return a::SetHidden{w[1], true};
+                    })},
+      {"show", edit(1,
+                    [](const Words& w) {
+                      return a::SetHidden{w[1], false};
+                    })},
+      {"solo", edit(1, [](const Words& w) { return a::Solo{w[1]}; })},
+      {"unsolo", edit(0, [](const Words&) { return a::Solo{""}; })},
+      {"exclude", edit(1,
+                       [](const Words& w) {
+                         return a::SetExcluded{w[1], true};
+                       })},
+      {"include", edit(1,
+                       [](const Words& w) {
+                         return a::SetExcluded{w[1], false};
+                       })},
+      {"keep", edit_found(1,
+                          [](const Words& w) {
+                            return a::SetDecision{w[1], Decision::kKeep};
+                          })},
+      {"discard", edit_found(1,
+                             [](const Words& w) {
+                               return a::SetDecision{w[1], Decision::kDiscard};
+                             })},
+      {"keep-all", edit_found(1,
+                              [](const Words& w) {
+                                return a::DecideKind{parse_object_kind(w[1]), Decision::kKeep, {}};
+                              })},
+      {"discard-all",
+       edit_found(1,
+                  [](const Words& w) {
+                    return a::DecideKind{parse_object_kind(w[1]), Decision::kDiscard, {}};
+                  })},
+      {"view", edit(1, [](const Words& w) { return a::SetView{parse_view(w[1])}; })},
+      {"cutaway", edit(1,
+                       [](const Words& w) {
+                         return w[1] == "off" ? a::SetCutaway{false, 0}
+                                              : a::SetCutaway{true, float(number(w[1]))};
+                       })},
+      {"shading", edit(1,
+                       [](const Words& w) {
+                         if (w[1] != "flat" && w[1] != "smooth")
+                           throw Error("shading is flat or smooth");
+                         return a::SetShading{w[1] == "flat"};
+                       })},
+      {"wireframe", edit(1, [](const Words& w) { return a::SetWireframe{on_off(w[1])}; })},
+      {"colour", edit(1, [](const Words& w) { return a::SetColour{parse_colour(w[1])}; })},
+      {"point-size", edit(1, [](const Words& w) { return a::SetPointSize{float(number(w[1]))}; })},
+      {"undo", act(0, [](Editor& e, const Words&, const ScriptHost&) { e.undo(); })},
+      {"redo", act(0, [](Editor& e, const Words&, const ScriptHost&) { e.redo(); })},
+      {"wait", act(0,
+                   [](Editor& e, const Words&, const ScriptHost& h) {
+                     e.worker().wait_idle();
+                     if (h.frame) h.frame();
+                   })},
+      {"save-session",
+       act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.save_session(w[1]); })},
+      {"open-session",
+       act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.open_session(w[1]); })},
+      {"export", act(1, export_model)},
+      {"screenshot", act(1, screenshot)},
+      {"quit", {0, [](Editor&, const Words&, const ScriptHost&) { return false; }}},
+  };
   return c;
 }
 
@@ -39,9 +166,10 @@ std::vector<ScriptLine> parse_script(const std::string& text, const std::string&
     const auto it = commands().find(l.words[0]);
     if (it == commands().end())
       throw InputError(path, "line " + std::to_string(n), "unknown command '" + l.words[0] + "'");
-    if (l.words.size() - 1 != it->second)
-      throw InputError(path, "line " + std::to_string(n),
-                       "'" + l.words[0] + "' takes " + std::to_string(it->second) + " argument(s)");
+    if (l.words.size() - 1 != it->second.args)
+      throw InputError(
+          path, "line " + std::to_string(n),
+          "'" + l.words[0] + "' takes " + std::to_string(it->second.args) + " argument(s)");
     out.push_back(std::move(l));
   }
   return out;
@@ -49,80 +177,13 @@ std::vector<ScriptLine> parse_script(const std::string& text, const std::string&
 
 bool run_script_line(Editor& e, const ScriptLine& l, const ScriptHost& host,
                      const std::string& path) {
-  const auto& w = l.words;
-  const std::string& c = w[0];
-  using K = Action::Kind;
   try {
-    if (c == "quit") return false;
-    if (c == "stage")
-      e.apply(act(K::kSelectStage, w[1], "", "", 0, false));
-    else if (c == "set") {
-      ParamSet ps = e.state().params;
-      ps.set_from_string(w[1], w[2]);
-      e.apply(act(K::kSetParam, w[1], "", "", ps.get(w[1]), false));
-    } else if (c == "reset")
-      e.apply(act(K::kResetParam, w[1], "", "", 0, false));
-    else if (c == "hide" || c == "show")
-      e.apply(act(K::kSetHidden, w[1], "", "", 0, c == "hide"));
-    else if (c == "solo")
-      e.apply(act(K::kSolo, w[1], "", "", 0, false));
-    else if (c == "unsolo")
-      e.apply(act(K::kSolo, "", "", "", 0, false));
-    else if (c == "exclude" || c == "include")
-      e.apply(act(K::kSetExcluded, w[1], "", "", 0, c == "exclude"));
-    else if (c == "keep" || c == "discard") {
-      e.worker().wait_idle();
-      e.apply(act(K::kSetDecision, w[1], c, "", 0, false));
-    } else if (c == "keep-all" || c == "discard-all") {
-      e.worker().wait_idle();
-      e.apply(act(K::kDecideAllKind, "", c.substr(0, c.find('-')), w[1], 0, false));
-    } else if (c == "view")
-      e.apply(act(K::kSetView, "", w[1], "", 0, false));
-    else if (c == "cutaway") {
-      if (w[1] == "off")
-        e.apply(act(K::kSetCutaway, "", "", "", 0, false));
-      else
-        e.apply(act(K::kSetCutaway, "", "", "", std::stod(w[1]), true));
-    } else if (c == "shading" || c == "colour")
-      e.apply(act(K::kSetDisplay, c, w[1]));
-    else if (c == "wireframe")
-      e.apply(act(K::kSetDisplay, c, "", "", 0, w[1] == "on"));
-    else if (c == "point-size")
-      e.apply(act(K::kSetDisplay, c, "", "", std::stod(w[1])));
-    else if (c == "undo")
-      e.undo();
-    else if (c == "redo")
-      e.redo();
-    else if (c == "wait") {
-      e.worker().wait_idle();
-      if (host.frame) host.frame();
-    } else if (c == "save-session")
-      e.save_session(w[1]);
-    else if (c == "open-session")
-      e.open_session(w[1]);
-    else if (c == "export") {
-      e.worker().wait_idle();
-      bool ok = false;
-      e.worker().with([&](const Pipeline& p) {
-        if (!p.done(Pipeline::stage_index("final"))) return;
-        export_mesh(p.data().mesh_to_scan(p.data().final_model), w[1]);
-        ok = true;
-      });
-      if (!ok)
-        throw Error(
-            "the final model is not built (select the final stage, or see the pipeline panel)");
-    } else if (c == "screenshot") {
-      e.worker().wait_idle();
-      if (host.frame) host.frame();
-      if (!host.screenshot) throw Error("screenshots need a window or an offscreen context");
-      host.screenshot(w[1]);
-    }
+    return commands().at(l.words[0]).run(e, l.words, host);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {
     throw InputError(path, "line " + std::to_string(l.line), ex.what());
   }
-  return true;
 }
 
 }  // namespace holo::panels

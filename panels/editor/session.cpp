@@ -4,9 +4,11 @@
 
 #include <cstdio>
 
+#include "decisions.h"
 #include "error.h"
 #include "import/import.h"
 #include "io/json_file.h"
+#include "params_json.h"
 
 namespace holo::panels {
 
@@ -27,42 +29,51 @@ std::string file_hash(const std::string& path) {
 }
 
 std::string session_json(const EditorState& s) {
-  json params = json::object();
-  for (const auto& [id, v] : s.params.changed()) {
-    const ParamDecl& d = s.params.decl(id);
-    params[id] = d.is_choice() ? json(d.choices[size_t(v)]) : json(v);
-  }
   json objects = json::array();
-  for (const auto& [id, d] : s.decisions) objects.push_back({{"id", id}, {"decision", d}});
+  for (const auto& [id, d] : s.decisions)
+    objects.push_back({{"id", id}, {"decision", decision_name(d)}});
   json j = {{"holorecon_session", 1},
             {"scan", s.scan_path},
             {"scan_hash", file_hash(s.scan_path)},
-            {"params", params},
+            {"params", changed_params_json(s.params)},
             {"exclude", std::vector<std::string>(s.excluded.begin(), s.excluded.end())},
             {"hidden", std::vector<std::string>(s.hidden.begin(), s.hidden.end())},
             {"solo", s.solo},
             {"objects", objects},
             {"stage", Pipeline::stage_id(s.stage)}};
-  j["camera"] = {{"view", s.view}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
+  j["camera"] = {
+      {"view", view_name(s.view)}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
   j["display"] = {{"flat", s.flat},
                   {"wireframe", s.wireframe},
-                  {"colour", s.colour},
+                  {"colour", colour_name(s.colour)},
                   {"point_size", s.point_size}};
   return j.dump(2) + "\n";
 }
+
+namespace {
+
+void read_view(const json& j, EditorState& s) {
+  if (j.contains("display")) {
+    s.flat = j["display"].value("flat", true);
+    s.wireframe = j["display"].value("wireframe", false);
+    s.colour = parse_colour(j["display"].value("colour", "segment"));
+    s.point_size = j["display"].value("point_size", 2.0f);
+  }
+  if (j.contains("camera")) {
+    s.view = parse_view(j["camera"].value("view", "iso"));
+    s.cutaway = j["camera"].value("cutaway", true);
+    s.cutaway_height = j["camera"].value("cutaway_height", 2.0f);
+  }
+}
+
+}  // namespace
 
 EditorState parse_session(const std::string& path, std::vector<std::string>& warnings) {
   json j = read_json_object(path);
   EditorState s;
   try {
     s.scan_path = j.value("scan", "");
-    if (j.contains("params"))
-      for (const auto& [id, v] : j["params"].items()) {
-        if (v.is_string())
-          s.params.set_from_string(id, v.get<std::string>());
-        else
-          s.params.set(id, v.get<double>());
-      }
+    if (j.contains("params")) read_params_json(j["params"], path, s.params);
     for (const auto& e : j.value("exclude", json::array())) s.excluded.insert(e.get<std::string>());
     for (const auto& e : j.value("hidden", json::array())) s.hidden.insert(e.get<std::string>());
     s.solo = j.value("solo", "");
@@ -72,24 +83,9 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
       warnings.push_back(s.scan_path + " changed on disk since the session was saved: its " +
                          "object decisions were not applied");
     if (same_scan && j.contains("objects"))
-      for (const auto& o : j["objects"]) {
-        const std::string d = o.value("decision", "");
-        if (d != "keep" && d != "discard")
-          throw InputError(path, "objects", "decision must be keep or discard");
-        s.decisions[o.at("id").get<std::string>()] = d;
-      }
+      s.decisions = parse_object_decisions(j["objects"], path).decisions;
     if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
-    if (j.contains("display")) {
-      s.flat = j["display"].value("flat", true);
-      s.wireframe = j["display"].value("wireframe", false);
-      s.colour = j["display"].value("colour", "segment");
-      s.point_size = j["display"].value("point_size", 2.0f);
-    }
-    if (j.contains("camera")) {
-      s.view = j["camera"].value("view", "iso");
-      s.cutaway = j["camera"].value("cutaway", true);
-      s.cutaway_height = j["camera"].value("cutaway_height", 2.0f);
-    }
+    read_view(j, s);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -13,6 +13,8 @@
 #include <cmath>
 
 #include "bench_rooms.h"
+#include "stages/align_stage.h"
+#include "stages/downsample_stage.h"
 
 namespace holo::bench {
 namespace {
@@ -43,17 +45,17 @@ void BM_Import_VTK(benchmark::State& st) {
 }
 
 pcl::PointCloud<pcl::PointNormal>::Ptr aligned_cloud(size_t n) {
-  const PipelineData& d = room_pipeline(n, "align").data();
+  const Pipeline& d = room_pipeline(n, "align");
   pcl::PointCloud<pcl::PointNormal>::Ptr c(new pcl::PointCloud<pcl::PointNormal>);
-  c->resize(d.aligned.size());
-  for (size_t i = 0; i < d.aligned.size(); ++i) {
+  c->resize(d.get<AlignOut>().cloud.size());
+  for (size_t i = 0; i < d.get<AlignOut>().cloud.size(); ++i) {
     auto& p = (*c)[i];
-    p.x = d.aligned.positions[i].x();
-    p.y = d.aligned.positions[i].y();
-    p.z = d.aligned.positions[i].z();
-    p.normal_x = d.aligned.normals[i].x();
-    p.normal_y = d.aligned.normals[i].y();
-    p.normal_z = d.aligned.normals[i].z();
+    p.x = d.get<AlignOut>().cloud.positions[i].x();
+    p.y = d.get<AlignOut>().cloud.positions[i].y();
+    p.z = d.get<AlignOut>().cloud.positions[i].z();
+    p.normal_x = d.get<AlignOut>().cloud.normals[i].x();
+    p.normal_y = d.get<AlignOut>().cloud.normals[i].y();
+    p.normal_z = d.get<AlignOut>().cloud.normals[i].z();
   }
   return c;
 }
@@ -74,9 +76,10 @@ void BM_Downsample_PCL(benchmark::State& st) {
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr down_cloud(size_t n) {
-  const PipelineData& d = room_pipeline(n, "downsample").data();
+  const Pipeline& d = room_pipeline(n, "downsample");
   pcl::PointCloud<pcl::PointXYZ>::Ptr c(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const Vec3& p : d.down.positions) c->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  for (const Vec3& p : d.get<DownsampleOut>().cloud.positions)
+    c->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   return c;
 }
 

@@ -18,7 +18,7 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
   auto ctx = view::create_offscreen_context(1280, 800);
   view::EditorApp app(1280, 800);
   app.open(room_file(size_t(st.range(0))));
-  app.editor().apply(panels::act(panels::Action::Kind::kSelectStage, "walls"));
+  app.editor().apply(panels::action::SelectStage{"walls"});
   app.editor().worker().wait_idle();
   app.frame(1.0 / 60);
   double worst_frame = 0;
@@ -27,8 +27,7 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
     flip = !flip;
     const uint64_t gen = app.editor().worker().generation();  // before the edit: no race
     const auto t0 = std::chrono::steady_clock::now();
-    app.editor().apply(panels::act(panels::Action::Kind::kSetParam, "walls.distance", "", "",
-                                   flip ? 0.032 : 0.03));
+    app.editor().apply(panels::action::SetParam{"walls.distance", flip ? 0.032 : 0.03});
     // Frames go on while the worker runs; the walls show once it is done.
     while (app.editor().worker().busy() || app.editor().worker().generation() == gen) {
       const auto f0 = std::chrono::steady_clock::now();

@@ -4,6 +4,7 @@
 #include "bench_rooms.h"
 #include "import/import.h"
 #include "stages/stage.h"
+#include "stages/walls_stage.h"
 
 namespace holo::bench {
 namespace {
@@ -44,7 +45,7 @@ void BM_RunThroughWalls(benchmark::State& st) {
     Pipeline p;
     p.set_scan_path(f);
     p.run_until(Pipeline::stage_index("walls"));
-    benchmark::DoNotOptimize(p.data().walls.size());
+    benchmark::DoNotOptimize(p.get<WallsOut>().walls.size());
   }
 }
 

@@ -1,4 +1,7 @@
 #include "bench_rooms.h"
+#include "stages/downsample_stage.h"
+#include "stages/import_stage.h"
+#include "stages/objects_stage.h"
 
 #include <filesystem>
 #include <map>
@@ -65,10 +68,10 @@ void stage_bench(benchmark::State& st, const std::string& stage,
     p.invalidate_from(idx);
     p.run_until(idx);
   }
-  st.counters["triangles"] = double(p.data().scan.mesh.triangle_count());
-  st.counters["points"] = double(p.data().down.size());
+  st.counters["triangles"] = double(p.get<ImportOut>().scan().mesh.triangle_count());
+  st.counters["points"] = double(p.get<DownsampleOut>().cloud.size());
   if (p.done(Pipeline::stage_index("objects")))
-    st.counters["objects"] = double(p.data().objects.size());
+    st.counters["objects"] = double(p.get<ObjectsOut>().objects.size());
   for (const auto& [id, v] : saved) p.set_param(id, v);
 }
 

@@ -16,6 +16,12 @@
 
 #include "bench_rooms.h"
 #include "polygon2d.h"
+#include "stages/align_stage.h"
+#include "stages/downsample_stage.h"
+#include "stages/final_stage.h"
+#include "stages/interior_stage.h"
+#include "stages/objects_stage.h"
+#include "stages/shell_stage.h"
 #include "stages/stage.h"
 
 namespace holo::bench {
@@ -52,37 +58,37 @@ void BM_Interior_CGALAabb(benchmark::State& st) {
   using SM = CGAL::Surface_mesh<K::Point_3>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<SM>>>;
   Pipeline& p = room_pipeline(size_t(st.range(0)), "final");
-  const PipelineData& d = p.data();
+  const Pipeline& d = p;
   const double dist = p.params().get("interior.distance");
   SM sm;
   std::vector<SM::Vertex_index> vs;
-  for (const Vec3& v : d.shell.mesh.vertices)
+  for (const Vec3& v : d.get<ShellOut>().mesh.vertices)
     vs.push_back(sm.add_vertex(K::Point_3(v.x(), v.y(), v.z())));
-  for (const Tri& t : d.shell.mesh.triangles) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
+  for (const Tri& t : d.get<ShellOut>().mesh.triangles) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
   size_t kept = 0;
   for (auto _ : st) {
     Tree tree(faces(sm).first, faces(sm).second, sm);
     tree.accelerate_distance_queries();
     CGAL::Side_of_triangle_mesh<SM, K> inside(tree);
     kept = 0;
-    for (const Vec3& q : d.down.positions) {
+    for (const Vec3& q : d.get<DownsampleOut>().cloud.positions) {
       const K::Point_3 pt(q.x(), q.y(), q.z());
       if (inside(pt) == CGAL::ON_BOUNDED_SIDE && tree.squared_distance(pt) > dist * dist) ++kept;
     }
     benchmark::DoNotOptimize(kept);
   }
   st.counters["kept"] = double(kept);
-  st.counters["ours_kept"] = double(d.interior.size());
+  st.counters["ours_kept"] = double(d.get<InteriorOut>().points.size());
 }
 
 // Baseline: clustering the full-resolution samples instead of the voxel grid.
 void BM_Objects_PCLOnSamples(benchmark::State& st) {
   Pipeline& p = room_pipeline(size_t(st.range(0)), "final");
-  const PipelineData& d = p.data();
-  const Shell& s = d.shell;
+  const Pipeline& d = p;
+  const ShellOut& s = d.get<ShellOut>();
   const double dist = p.params().get("interior.distance");
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const Vec3& q : d.aligned.positions)
+  for (const Vec3& q : d.get<AlignOut>().cloud.positions)
     if (q.y() > s.floor_y + dist && q.y() < s.ceiling_y - dist &&
         point_in_ring(s.polygon, V2(q.x(), q.z())) &&
         distance_to_ring(s.polygon, V2(q.x(), q.z())) > dist)
@@ -107,14 +113,15 @@ void BM_Objects_PCLOnSamples(benchmark::State& st) {
 // Baseline: the object hulls through PCL's ConvexHull (qhull).
 void BM_Meshes_Convex_PCL(benchmark::State& st) {
   Pipeline& p = room_pipeline(size_t(st.range(0)), "final");
-  const PipelineData& d = p.data();
+  const Pipeline& d = p;
   for (auto _ : st) {
     size_t tris = 0;
-    for (const auto& o : d.objects) {
+    for (const auto& o : d.get<ObjectsOut>().objects) {
       pcl::PointCloud<pcl::PointXYZ>::Ptr c(new pcl::PointCloud<pcl::PointXYZ>);
       for (uint32_t i : o.points)
-        c->push_back(pcl::PointXYZ(d.down.positions[i].x(), d.down.positions[i].y(),
-                                   d.down.positions[i].z()));
+        c->push_back(pcl::PointXYZ(d.get<DownsampleOut>().cloud.positions[i].x(),
+                                   d.get<DownsampleOut>().cloud.positions[i].y(),
+                                   d.get<DownsampleOut>().cloud.positions[i].z()));
       pcl::ConvexHull<pcl::PointXYZ> hull;
       hull.setInputCloud(c);
       hull.setDimension(3);
@@ -134,7 +141,7 @@ void BM_RunAll(benchmark::State& st) {
     Pipeline p;
     p.set_scan_path(f);
     p.run_all();
-    benchmark::DoNotOptimize(p.data().final_model.triangle_count());
+    benchmark::DoNotOptimize(p.get<FinalOut>().model.triangle_count());
   }
 }
 

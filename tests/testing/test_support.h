@@ -9,6 +9,20 @@
 
 #include "geometry.h"
 #include "pipeline.h"
+#include "stages/align_stage.h"
+#include "stages/clean_stage.h"
+#include "stages/downsample_stage.h"
+#include "stages/final_stage.h"
+#include "stages/floor_stage.h"
+#include "stages/import_stage.h"
+#include "stages/interior_stage.h"
+#include "stages/meshes_stage.h"
+#include "stages/objects_stage.h"
+#include "stages/outline_stage.h"
+#include "stages/patches_stage.h"
+#include "stages/sample_stage.h"
+#include "stages/shell_stage.h"
+#include "stages/walls_stage.h"
 #include "synth/synth_room.h"
 
 namespace holo::testing {

@@ -9,13 +9,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "editor/state_dir.h"
 #include "error.h"
-#include "export/export.h"
 #include "io/atomic_file.h"
 #include "render/gl_api.h"
 #include "render/png_io.h"
 #include "render/snapshot.h"
 #include "scene/scene_builder.h"
+#include "stages/final_stage.h"
 
 namespace holo::view {
 
@@ -23,16 +24,15 @@ using namespace holo::gl;
 
 namespace {
 std::filesystem::path recent_file() {
-  const char* xdg = std::getenv("XDG_STATE_HOME");
-  const char* home = std::getenv("HOME");
-  if (xdg && *xdg) return std::filesystem::path(xdg) / "holorecon" / "recent.txt";
-  if (home && *home) return std::filesystem::path(home) / ".local/state/holorecon/recent.txt";
-  return std::filesystem::temp_directory_path() / "holorecon" / "recent.txt";
+  return panels::state_dir() / "recent.txt";
 }
 }  // namespace
 
 EditorApp::EditorApp(int w, int h)
-    : renderer_(std::make_unique<Renderer>()), width_(w), height_(h) {
+    : renderer_(std::make_unique<Renderer>()),
+      width_(w),
+      height_(h),
+      target_(std::make_unique<RenderTarget>()) {
   IMGUI_CHECKVERSION();
   imgui_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(imgui_);
@@ -52,9 +52,7 @@ EditorApp::~EditorApp() {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext(imgui_);
   renderer_.reset();
-  if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  if (colour_) glDeleteRenderbuffers(1, &colour_);
-  if (depth_) glDeleteRenderbuffers(1, &depth_);
+  target_.reset();
 }
 
 void EditorApp::open(const std::string& scan) {
@@ -82,26 +80,6 @@ void EditorApp::resize(int w, int h) {
   height_ = std::max(h, 16);
 }
 
-void EditorApp::ensure_target() {
-  if (fbo_ && fbo_w_ == width_ && fbo_h_ == height_) return;
-  if (!fbo_) {
-    glGenFramebuffers(1, &fbo_);
-    glGenRenderbuffers(1, &colour_);
-    glGenRenderbuffers(1, &depth_);
-  }
-  glBindRenderbuffer(GL_RENDERBUFFER, colour_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("editor: framebuffer incomplete");
-  fbo_w_ = width_;
-  fbo_h_ = height_;
-}
-
 void EditorApp::rebuild_scene() {
   const panels::EditorState& s = editor_.state();
   // Only when the pipeline is not mid-stage: the UI never waits for it.
@@ -114,9 +92,7 @@ void EditorApp::rebuild_scene() {
     so.flat = s.flat;
     so.wireframe = s.wireframe;
     so.point_size = s.point_size;
-    so.colour = s.colour == "normal"   ? SceneOptions::Colour::kNormal
-                : s.colour == "height" ? SceneOptions::Colour::kHeight
-                                       : SceneOptions::Colour::kSegment;
+    so.colour = s.colour;
     Scene scene = build_scene(p, so);
     if (!s.solo.empty()) {
       std::vector<DrawItem> keep;
@@ -125,7 +101,7 @@ void EditorApp::rebuild_scene() {
       scene.items = std::move(keep);
     }
     if (!camera_fitted_ || last_view_ != s.view) {
-      camera_.set_preset(parse_view(s.view));
+      camera_.set_preset(s.view);
       camera_.fit(scene.bounds, float(width_) / float(height_));
       camera_fitted_ = true;
       last_view_ = s.view;
@@ -148,8 +124,7 @@ bool EditorApp::frame(double dt) {
       !scene_ready_)
     rebuild_scene();
   if (editor_.worker().busy()) model_.stages = editor_.worker().status();
-  ensure_target();
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  target_->bind(width_, height_);
   ViewState v;
   v.view = camera_.view();
   v.projection = camera_.projection(float(width_) / float(height_));
@@ -190,47 +165,38 @@ void EditorApp::apply(const panels::UiRequests& r) {
       flags_.message = warnings.empty() ? "opened " + r.open_session : warnings[0];
       camera_fitted_ = false;
     }
-    if (!r.export_path.empty()) {
-      bool ok = false;
-      editor_.worker().try_with([&](const Pipeline& p) {
-        if (!p.done(Pipeline::stage_index("final"))) return;
-        export_mesh(p.data().mesh_to_scan(p.data().final_model), r.export_path);
-        ok = true;
-      });
-      flags_.message =
-          ok ? "exported " + r.export_path : "export: the final model is not ready yet";
-    }
-    if (!r.screenshot_path.empty()) {
-      // The viewport alone, at the window's size.
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      const Image img = renderer_->render_image();
-      write_png(r.screenshot_path, img);
-      flags_.message = "wrote " + r.screenshot_path;
-    }
+    if (!r.export_path.empty()) export_model(r.export_path);
+    if (!r.screenshot_path.empty()) screenshot(r.screenshot_path);
     if (r.quit) quit_ = true;
   } catch (const std::exception& e) {
     flags_.message = e.what();
   }
 }
 
-Image EditorApp::read_window() {
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  std::vector<uint8_t> px(size_t(width_) * size_t(height_) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+void EditorApp::export_model(const std::string& path) {
+  // Only when the pipeline is not mid-stage: the UI never waits for it.
+  const bool idle =
+      editor_.worker().try_with([&](const Pipeline& p) { export_final_model(p, path); });
+  flags_.message = idle ? "exported " + path : "export: the pipeline is still running";
+}
+
+void EditorApp::screenshot(const std::string& path) {
+  // The viewport alone, at the window's size.
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  Image img{width_, height_, std::vector<uint8_t>(px.size())};
-  const size_t row = size_t(width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::copy_n(px.begin() + long(size_t(height_ - 1 - y) * row), row,
-                img.rgba.begin() + long(size_t(y) * row));
+  write_png(path, renderer_->render_image());
+  flags_.message = "wrote " + path;
+}
+
+Image EditorApp::read_window() {
+  target_->bind(width_, height_);
+  Image img{width_, height_, target_->read_rgba()};
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
   return img;
 }
 
 void EditorApp::present(int fbw, int fbh) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target_->framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, fbw, fbh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -253,47 +219,67 @@ void EditorApp::click(int x, int y) {
     if (!id.empty()) flags_.message = id;
     return;
   }
-  std::string current = "discard";
+  Decision current = Decision::kDiscard;
   for (const auto& o : model_.objects)
     if (o.id == id) current = o.decision;
-  editor_.apply(
-      panels::act(panels::Action::Kind::kSetDecision, id, current == "keep" ? "discard" : "keep"));
-  flags_.message = id + ": " + (current == "keep" ? "discard" : "keep");
+  const Decision next = current == Decision::kKeep ? Decision::kDiscard : Decision::kKeep;
+  editor_.apply(panels::action::SetDecision{id, next});
+  flags_.message = id + ": " + decision_name(next);
 }
 
-void EditorApp::key(int key, bool ctrl, bool shift) {
-  using K = panels::Action::Kind;
+void EditorApp::key(const KeyPress& k) {
+  namespace a = panels::action;
   const auto& s = editor_.state();
   try {
-    if (ctrl && key == 'Z') {
-      shift ? editor_.redo() : editor_.undo();
-    } else if (ctrl && key == 'S') {
-      const std::string path =
-          editor_.session_path().empty() ? "room.holorecon.json" : editor_.session_path();
-      editor_.save_session(path);
-      flags_.message = "saved " + path;
-    } else if (ctrl && key == 'O') {
-      flags_.show_open = true;
-    } else if (key >= '1' && key <= '4') {
-      const char* views[] = {"iso", "top", "front", "side"};
-      editor_.apply(panels::act(K::kSetView, "", views[key - '1']));
-    } else if (key == 'F') {
-      camera_fitted_ = false;
-      scene_ready_ = false;
-    } else if (key == 'C') {
-      editor_.apply(panels::act(K::kSetCutaway, "", "", "", s.cutaway_height, !s.cutaway));
-    } else if (key == 266 /* page up */ && s.stage > 0) {
-      editor_.apply(panels::act(K::kSelectStage, Pipeline::stage_id(s.stage - 1)));
-    } else if (key == 267 /* page down */ && s.stage + 1 < Pipeline::stage_count()) {
-      editor_.apply(panels::act(K::kSelectStage, Pipeline::stage_id(s.stage + 1)));
-    } else if (key == 290 /* F1 */) {
-      flags_.show_help = !flags_.show_help;
-    } else if (key == 256 /* escape */) {
-      quit_ = true;
+    switch (k.key) {
+      case Key::kZ:
+        if (k.ctrl) k.shift ? editor_.redo() : editor_.undo();
+        break;
+      case Key::kS:
+        if (k.ctrl) save_session();
+        break;
+      case Key::kO:
+        if (k.ctrl) flags_.show_open = true;
+        break;
+      case Key::k1:
+      case Key::k2:
+      case Key::k3:
+      case Key::k4:
+        editor_.apply(a::SetView{ViewPreset(int(k.key) - int(Key::k1))});
+        break;
+      case Key::kF:
+        camera_fitted_ = false;
+        scene_ready_ = false;
+        break;
+      case Key::kC:
+        editor_.apply(a::SetCutaway{!s.cutaway, s.cutaway_height});
+        break;
+      case Key::kPageUp:
+        if (s.stage > 0) editor_.apply(a::SelectStage{Pipeline::stage_id(s.stage - 1)});
+        break;
+      case Key::kPageDown:
+        if (s.stage + 1 < Pipeline::stage_count())
+          editor_.apply(a::SelectStage{Pipeline::stage_id(s.stage + 1)});
+        break;
+      case Key::kF1:
+        flags_.show_help = !flags_.show_help;
+        break;
+      case Key::kEscape:
+        quit_ = true;
+        break;
+      default:
+        break;
     }
   } catch (const std::exception& e) {
     flags_.message = e.what();
   }
+}
+
+void EditorApp::save_session() {
+  const std::string path =
+      editor_.session_path().empty() ? "room.holorecon.json" : editor_.session_path();
+  editor_.save_session(path);
+  flags_.message = "saved " + path;
 }
 
 }  // namespace holo::view

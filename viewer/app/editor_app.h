@@ -10,6 +10,7 @@
 #include "camera.h"
 #include "editor/editor.h"
 #include "editor_panels.h"
+#include "keys.h"
 #include "render/renderer.h"
 
 struct ImGuiContext;
@@ -39,7 +40,7 @@ class EditorApp {
   void drag(int button, float dx, float dy);
   void scroll(float dy);
   void click(int x, int y);  // picks: an object flips keep / discard
-  void key(int key, bool ctrl, bool shift);
+  void key(const KeyPress& k);
   bool quit_requested() const { return quit_; }
   std::string message() const { return flags_.message; }
   void set_message(const std::string& m) { flags_.message = m; }
@@ -49,20 +50,22 @@ class EditorApp {
   void apply(const panels::UiRequests& r);
   void rebuild_scene();
   void ensure_target();
+  void export_model(const std::string& path);
+  void save_session();
+  void screenshot(const std::string& path);
   panels::Editor editor_;
   std::unique_ptr<Renderer> renderer_;
   ImGuiContext* imgui_ = nullptr;
   Camera camera_;
   bool camera_fitted_ = false;
-  std::string last_view_;
+  ViewPreset last_view_ = ViewPreset::kIso;
   int width_, height_;
-  unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
-  int fbo_w_ = 0, fbo_h_ = 0;
+  std::unique_ptr<RenderTarget> target_;
   uint64_t seen_generation_ = ~0ull;
   panels::EditorState seen_state_;
   bool scene_ready_ = false;
   panels::PanelModel model_;
-  panels::PanelFlags flags_;
+  panels::PanelState flags_;
   bool quit_ = false;
   double longest_frame_ms_ = 0;
 };

@@ -53,20 +53,127 @@ int run_offscreen(const GuiOptions& o, int w, int h) {
   return 0;
 }
 
-struct Mouse {
-  bool down[3] = {false, false, false};
+Key translate(int glfw_key) {
+  switch (glfw_key) {
+    case GLFW_KEY_Z:
+      return Key::kZ;
+    case GLFW_KEY_S:
+      return Key::kS;
+    case GLFW_KEY_O:
+      return Key::kO;
+    case GLFW_KEY_1:
+      return Key::k1;
+    case GLFW_KEY_2:
+      return Key::k2;
+    case GLFW_KEY_3:
+      return Key::k3;
+    case GLFW_KEY_4:
+      return Key::k4;
+    case GLFW_KEY_F:
+      return Key::kF;
+    case GLFW_KEY_C:
+      return Key::kC;
+    case GLFW_KEY_PAGE_UP:
+      return Key::kPageUp;
+    case GLFW_KEY_PAGE_DOWN:
+      return Key::kPageDown;
+    case GLFW_KEY_F1:
+      return Key::kF1;
+    case GLFW_KEY_ESCAPE:
+      return Key::kEscape;
+    default:
+      return Key::kOther;
+  }
+}
+
+// What the window's callbacks share, reached through the window's user pointer.
+struct WindowHost {
+  EditorApp& app;
+  bool down[2] = {false, false};
   double x = 0, y = 0, press_x = 0, press_y = 0;
   bool moved = false;
+  // Draw only when something changed: input (a few frames, for ImGui's hover
+  // and focus), news from the worker, or a script line.
+  int pending = 3;
 };
 
-int run_window(const GuiOptions& o, int w, int h) {
+WindowHost& host_of(GLFWwindow* w) {
+  return *static_cast<WindowHost*>(glfwGetWindowUserPointer(w));
+}
+
+void on_cursor(GLFWwindow* w, double x, double y) {
+  WindowHost& h = host_of(w);
+  if (!ImGui::GetIO().WantCaptureMouse)
+    for (int b = 0; b < 2; ++b)
+      if (h.down[b]) h.app.drag(b, float(x - h.x), float(y - h.y));
+  if (std::abs(x - h.press_x) + std::abs(y - h.press_y) > 3) h.moved = true;
+  h.pending = 3;
+  h.x = x;
+  h.y = y;
+}
+
+void on_button(GLFWwindow* w, int button, int action, int) {
+  WindowHost& h = host_of(w);
+  h.pending = 3;
+  if (button > 1) return;
+  if (action == GLFW_PRESS) {
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    h.down[button] = true;
+    h.press_x = h.x;
+    h.press_y = h.y;
+    h.moved = false;
+  } else {
+    if (h.down[button] && !h.moved && button == 0) h.app.click(int(h.x), int(h.y));
+    h.down[button] = false;
+  }
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) {
+  WindowHost& h = host_of(w);
+  h.pending = 3;
+  if (!ImGui::GetIO().WantCaptureMouse) h.app.scroll(float(dy));
+}
+
+void on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  WindowHost& h = host_of(w);
+  h.pending = 3;
+  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+  h.app.key({translate(key), (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
+void on_drop(GLFWwindow* w, int n, const char** paths) {
+  WindowHost& h = host_of(w);
+  h.pending = 3;
+  if (n <= 0) return;
+  try {
+    h.app.open(paths[0]);
+  } catch (const std::exception& e) {
+    h.app.set_message(e.what());
+  }
+}
+
+// Our callbacks first; ImGui's backend, installed after, chains to them.
+void install_callbacks(GLFWwindow* win, WindowHost& host) {
+  glfwSetWindowUserPointer(win, &host);
+  glfwSetCursorPosCallback(win, on_cursor);
+  glfwSetMouseButtonCallback(win, on_button);
+  glfwSetScrollCallback(win, on_scroll);
+  glfwSetKeyCallback(win, on_key);
+  glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { host_of(w).pending = 3; });
+  glfwSetFramebufferSizeCallback(win, [](GLFWwindow* w, int, int) { host_of(w).pending = 3; });
+  glfwSetDropCallback(win, on_drop);
+  ImGui_ImplGlfw_InitForOpenGL(win, true);
+}
+
+// A GL 3.3 core window with the functions loaded, or null (said why on stderr).
+GLFWwindow* open_window(int w, int h) {
   if (!glfwInit()) {
     std::fprintf(
         stderr,
         "holorecon: no display (GLFW could not start): use `holorecon run SCAN --out DIR`, "
         "`holorecon snapshot SCAN --out FILE.png`, `holorecon SCAN --offscreen --script FILE`, "
         "or run the editor under `xvfb-run`\n");
-    return kNoDisplay;
+    return nullptr;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -78,7 +185,7 @@ int run_window(const GuiOptions& o, int w, int h) {
     std::fprintf(stderr,
                  "holorecon: could not open an OpenGL 3.3 window; see `holorecon run` and "
                  "`holorecon snapshot`\n");
-    return kNoDisplay;
+    return nullptr;
   }
   glfwMakeContextCurrent(win);
   glfwSwapInterval(1);
@@ -86,109 +193,72 @@ int run_window(const GuiOptions& o, int w, int h) {
       gl::load([](const char* n) { return reinterpret_cast<void*>(glfwGetProcAddress(n)); });
   if (!missing.empty()) {
     std::fprintf(stderr, "holorecon: OpenGL functions missing: %s\n", missing.c_str());
-    return kNoDisplay;
+    glfwDestroyWindow(win);
+    glfwTerminate();
+    return nullptr;
   }
+  return win;
+}
+
+// The event loop: script lines one per frame, then input until the window closes.
+int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
+  EditorApp& app = host.app;
+  const auto lines = load_script(o.script);
+  size_t next = 0;
+  auto draw = [&] {
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(win, &fw, &fh);
+    app.resize(fw, fh);
+    ImGui_ImplGlfw_NewFrame();
+    app.frame(1.0 / 60);
+    app.present(fw, fh);
+    glfwSwapBuffers(win);
+  };
+  panels::ScriptHost script;
+  script.frame = [&] {
+    app.editor().worker().wait_idle();
+    for (int i = 0; i < 3; ++i) {
+      glfwPollEvents();
+      draw();
+    }
+  };
+  script.screenshot = [&](const std::string& path) { write_png(path, app.read_window()); };
+  uint64_t drawn_generation = ~0ull;
+  while (!glfwWindowShouldClose(win) && !app.quit_requested()) {
+    // Idle: sleep until input or until the worker has news; busy: keep drawing progress.
+    const bool busy = app.editor().worker().busy();
+    if (next < lines.size() || busy)
+      glfwPollEvents();
+    else
+      glfwWaitEventsTimeout(0.25);
+    const uint64_t gen = app.editor().worker().generation();
+    if (host.pending > 0 || busy || gen != drawn_generation || next < lines.size()) {
+      draw();
+      drawn_generation = gen;
+      if (host.pending > 0) --host.pending;
+    }
+    if (next < lines.size()) {
+      try {
+        if (!panels::run_script_line(app.editor(), lines[next++], script, o.script)) break;
+      } catch (const Error& e) {
+        std::fprintf(stderr, "holorecon: %s\n", e.what());
+        return 2;
+      }
+    }
+  }
+  return 0;
+}
+
+int run_window(const GuiOptions& o, int w, int h) {
+  GLFWwindow* win = open_window(w, h);
+  if (!win) return kNoDisplay;
   int status = 0;
   {
     EditorApp app(w, h);
-    static EditorApp* current = nullptr;
-    static Mouse mouse;
-    // Draw only when something changed: input (a few frames, for ImGui's
-    // hover and focus), news from the worker, or a script line.
-    static int pending = 3;
-    current = &app;
-    // Our callbacks first; ImGui's backend chains to them.
-    glfwSetCursorPosCallback(win, [](GLFWwindow*, double x, double y) {
-      if (!ImGui::GetIO().WantCaptureMouse)
-        for (int b = 0; b < 2; ++b)
-          if (mouse.down[b]) current->drag(b, float(x - mouse.x), float(y - mouse.y));
-      if (std::abs(x - mouse.press_x) + std::abs(y - mouse.press_y) > 3) mouse.moved = true;
-      pending = 3;
-      mouse.x = x;
-      mouse.y = y;
-    });
-    glfwSetMouseButtonCallback(win, [](GLFWwindow*, int button, int action, int) {
-      pending = 3;
-      if (button > 1) return;
-      if (action == GLFW_PRESS) {
-        if (ImGui::GetIO().WantCaptureMouse) return;
-        mouse.down[button] = true;
-        mouse.press_x = mouse.x;
-        mouse.press_y = mouse.y;
-        mouse.moved = false;
-      } else {
-        if (mouse.down[button] && !mouse.moved && button == 0)
-          current->click(int(mouse.x), int(mouse.y));
-        mouse.down[button] = false;
-      }
-    });
-    glfwSetScrollCallback(win, [](GLFWwindow*, double, double dy) {
-      pending = 3;
-      if (!ImGui::GetIO().WantCaptureMouse) current->scroll(float(dy));
-    });
-    glfwSetKeyCallback(win, [](GLFWwindow*, int key, int, int action, int mods) {
-      pending = 3;
-      if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
-      current->key(key, mods & GLFW_MOD_CONTROL, mods & GLFW_MOD_SHIFT);
-    });
-    glfwSetWindowRefreshCallback(win, [](GLFWwindow*) { pending = 3; });
-    glfwSetFramebufferSizeCallback(win, [](GLFWwindow*, int, int) { pending = 3; });
-    glfwSetDropCallback(win, [](GLFWwindow*, int n, const char** paths) {
-      pending = 3;
-      if (n > 0) {
-        try {
-          current->open(paths[0]);
-        } catch (const std::exception& e) {
-          current->set_message(e.what());
-        }
-      }
-    });
-    ImGui_ImplGlfw_InitForOpenGL(win, true);
+    WindowHost host{app};
+    install_callbacks(win, host);
     if (!o.scan.empty()) app.open(o.scan);
-    const auto lines = load_script(o.script);
-    size_t next = 0;
-    panels::ScriptHost host;
-    auto draw = [&] {
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(win, &fw, &fh);
-      app.resize(fw, fh);
-      ImGui_ImplGlfw_NewFrame();
-      app.frame(1.0 / 60);
-      app.present(fw, fh);
-      glfwSwapBuffers(win);
-    };
-    host.frame = [&] {
-      app.editor().worker().wait_idle();
-      for (int i = 0; i < 3; ++i) {
-        glfwPollEvents();
-        draw();
-      }
-    };
-    host.screenshot = [&](const std::string& path) { write_png(path, app.read_window()); };
-    uint64_t drawn_generation = ~0ull;
-    while (!glfwWindowShouldClose(win) && !app.quit_requested()) {
-      // Idle: sleep until input or until the worker has news; busy: keep drawing progress.
-      const bool busy = app.editor().worker().busy();
-      if (next < lines.size() || busy)
-        glfwPollEvents();
-      else
-        glfwWaitEventsTimeout(0.25);
-      const uint64_t gen = app.editor().worker().generation();
-      if (pending > 0 || busy || gen != drawn_generation || next < lines.size()) {
-        draw();
-        drawn_generation = gen;
-        if (pending > 0) --pending;
-      }
-      if (next < lines.size()) {
-        try {
-          if (!panels::run_script_line(app.editor(), lines[next++], host, o.script)) break;
-        } catch (const Error& e) {
-          std::fprintf(stderr, "holorecon: %s\n", e.what());
-          status = 2;
-          break;
-        }
-      }
-    }
+    status = event_loop(win, host, o);
     ImGui_ImplGlfw_Shutdown();
   }
   glfwDestroyWindow(win);

@@ -6,10 +6,10 @@
 #include "commands.h"
 #include "decisions.h"
 #include "error.h"
-#include "export/export.h"
 #include "io/atomic_file.h"
 #include "pipeline.h"
 #include "report.h"
+#include "stages/final_stage.h"
 #include "stages/stage.h"
 
 namespace holo::cli {
@@ -21,38 +21,43 @@ struct RunOptions {
   bool quiet = false, snapshots = false;
 };
 
-int run(const RunOptions& o) {
-  Pipeline p;
-  int last = int(Pipeline::stages().size()) - 1;
-  try {
-    if (!o.until.empty()) last = Pipeline::stage_index(o.until);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kUsage;
-  }
-  if (const int rc = configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude}); rc != kOk)
-    return rc;
-  p.set_scan_path(o.scan);
-
-  int status = kOk;
+// Runs up to `last`, printing each stage as it starts; the exit status.
+int run_stages(Pipeline& p, int last, bool quiet) {
   try {
     int shown = -1;
     p.run_until(last, [&](int stage, double) {
-      if (o.quiet || stage == shown) return;
+      if (quiet || stage == shown) return;
       shown = stage;
-      std::fprintf(stderr, "  %-11s ...\n", Pipeline::stages()[size_t(stage)].id.c_str());
+      std::fprintf(stderr, "  %-11s ...\n", Pipeline::stage_id(stage).c_str());
     });
   } catch (const InputError& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
-    status = kBadInput;
+    return kBadInput;
   } catch (const Error& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
-    status = kStageFailed;
+    return kStageFailed;
   }
-  if (status == kBadInput && !p.done(0)) return status;
+  return kOk;
+}
 
+void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std::string>& files,
+                   const std::string& report) {
+  std::printf("holorecon: %s\n", o.scan.c_str());
+  for (const SummaryLine& l : summary_lines(p))
+    std::printf("  %-10s %s\n", l.label.c_str(), l.text.c_str());
+  for (const auto& w : warning_lines(p)) std::printf("  warning    %s\n", w.c_str());
+  double total = 0;
+  for (int i = 0; i < p.valid_count(); ++i) total += p.time_ms(i);
+  std::string names;
+  for (const auto& f : files)
+    if (f != report) names += ", " + std::filesystem::path(f).filename().string();
+  std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json%s)\n", total,
+              o.out.c_str(), files.size(), names.c_str());
+}
+
+// Every output: the stages' files, snapshots, report.json, the export.
+int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
   try {
-    std::filesystem::create_directories(o.out);
     auto files = write_stage_outputs(p, o.out);
     if (o.snapshots) {
       try {
@@ -65,75 +70,31 @@ int run(const RunOptions& o) {
     const std::string report = (std::filesystem::path(o.out) / "report.json").string();
     write_file_atomic(report, report_json(p));
     files.push_back(report);
-    const auto& d = p.data();
-    auto done = [&](const char* id) { return p.done(Pipeline::stage_index(id)); };
-    if (!o.export_file.empty()) {
-      if (!done("final"))
-        throw Error("--export " + o.export_file + ": the final model was not built");
-      for (const auto& f : export_mesh(d.mesh_to_scan(d.final_model), o.export_file))
-        files.push_back(f);
-    }
-    if (!o.quiet) {
-      std::printf("holorecon: %s\n", o.scan.c_str());
-      if (p.done(0))
-        std::printf("  input      %zu vertices, %zu triangles, %zu groups\n",
-                    d.scan.is_point_cloud() ? d.scan.points.size() : d.scan.mesh.vertex_count(),
-                    d.scan.mesh.triangle_count(), d.scan.mesh.group_names.size());
-      if (p.done(1))
-        std::printf("  clean      %zu -> %zu triangles (%zu isolated pieces removed)\n",
-                    d.clean.triangles_in, d.clean.triangles_out, d.clean.isolated_pieces);
-      if (p.done(3)) std::printf("  align      tilt %.2f deg\n", d.tilt_deg);
-      if (p.done(5)) std::printf("  outline    footprint %.2f m2\n", d.outline.footprint_area);
-      if (p.done(6)) {
-        auto h = [](const Segment& s) { return -s.plane.d / s.plane.normal.y(); };
-        if (d.floor)
-          std::printf("  floor      found (%zu inliers)\n", d.floor->inliers.size());
-        else
-          std::printf("  floor      NOT FOUND\n");
-        if (d.ceiling && d.floor)
-          std::printf("  ceiling    %.3f m above the floor\n", h(*d.ceiling) - h(*d.floor));
-        else
-          std::printf("  ceiling    not found\n");
-      }
-      if (p.done(7)) {
-        std::printf("  walls      %zu found (%zu candidate pieces, %zu rejected)\n", d.walls.size(),
-                    d.wall_candidates, d.wall_rejected);
-        for (const auto& w : d.walls)
-          std::printf("    %-8s length %.2f m, height %.2f m%s\n", w.id.c_str(), w.length, w.height,
-                      p.excluded().count(w.id) ? " (excluded)" : "");
-      }
-      if (done("shell"))
-        std::printf("  shell      %s, %zu corners, floor %.2f m2, height %.3f m, volume %.2f m3\n",
-                    d.shell.watertight ? "watertight" : d.shell.check.c_str(),
-                    d.shell.polygon.size(), d.shell.floor_area, d.shell.height, d.shell.volume);
-      if (done("objects")) {
-        size_t kinds[3] = {0, 0, 0};
-        for (const auto& ob : d.objects)
-          ++kinds[ob.kind == "pillar" ? 0 : ob.kind == "furniture" ? 1 : 2];
-        std::printf("  objects    %zu (%zu pillars, %zu furniture, %zu clutter)\n",
-                    d.objects.size(), kinds[0], kinds[1], kinds[2]);
-      }
-      if (done("final")) {
-        size_t kept = 0;
-        for (const auto& [id, dec] : d.decisions) kept += dec == "keep";
-        std::printf("  final      %zu triangles (shell + %zu kept objects)\n",
-                    d.final_model.triangle_count(), kept);
-      }
-      for (const auto& [stage, list] : d.warnings)
-        for (const auto& w : list) std::printf("  warning    %s: %s\n", stage.c_str(), w.c_str());
-      double total = 0;
-      for (int i = 0; i < p.valid_count(); ++i) total += p.time_ms(i);
-      std::string names;
-      for (const auto& f : files)
-        if (f != report) names += ", " + std::filesystem::path(f).filename().string();
-      std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json%s)\n", total,
-                  o.out.c_str(), files.size(), names.c_str());
-    }
+    if (!o.export_file.empty())
+      for (const auto& f : export_final_model(p, o.export_file)) files.push_back(f);
+    if (!o.quiet) print_summary(p, o, files, report);
   } catch (const Error& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
     return kBadInput;
   }
   return status;
+}
+
+int run(const RunOptions& o) {
+  Pipeline p;
+  int last = Pipeline::stage_count() - 1;
+  try {
+    if (!o.until.empty()) last = Pipeline::stage_index(o.until);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kUsage;
+  }
+  if (const int rc = configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude}); rc != kOk)
+    return rc;
+  p.set_scan_path(o.scan);
+  const int status = run_stages(p, last, o.quiet);
+  if (status == kBadInput && !p.done(0)) return status;
+  return write_outputs(p, o, status);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ int snapshot(const SnapshotCli& o) {
   int last = 0;
   try {
     last = Pipeline::stage_index(o.stage);
-    so.view = view::parse_view(o.view);
+    so.view = parse_view(o.view);
     int w = 0, h = 0;
     char x = 0;
     std::istringstream in(o.size);
@@ -44,9 +44,7 @@ int snapshot(const SnapshotCli& o) {
   so.scene.flat = o.shading != "smooth";
   so.scene.wireframe = o.wireframe;
   so.scene.point_size = float(o.point_size);
-  so.scene.colour = o.colour == "normal"   ? view::SceneOptions::Colour::kNormal
-                    : o.colour == "height" ? view::SceneOptions::Colour::kHeight
-                                           : view::SceneOptions::Colour::kSegment;
+  so.scene.colour = parse_colour(o.colour);
   so.scene.hidden = std::set<std::string>(o.hide.begin(), o.hide.end());
   so.cutaway = o.cutaway >= 0;
   so.cutaway_height = float(o.cutaway);
@@ -86,7 +84,7 @@ std::vector<std::string> write_stage_snapshots(const Pipeline& p, const std::str
     view::SnapshotOptions so;
     so.scene.stage = stages[i].id;
     // The room's inside is hidden by its ceiling from above: cut it away.
-    so.cutaway = int(i) >= Pipeline::stage_index("floor");
+    so.cutaway = stages[i].shows_inside;
     so.cutaway_height = 2.0f;
     char name[64];
     std::snprintf(name, sizeof name, "%02zu-%s.png", i + 1, stages[i].id.c_str());

@@ -106,14 +106,13 @@ struct Renderer::Gpu {
   }
 };
 
-Renderer::Renderer() : programs_(std::make_unique<Programs>()) {}
+Renderer::Renderer()
+    : programs_(std::make_unique<Programs>()), target_(std::make_unique<RenderTarget>()) {}
 
 Renderer::~Renderer() {
   gpu_.clear();
   programs_.reset();
-  if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  if (colour_rb_) glDeleteRenderbuffers(1, &colour_rb_);
-  if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
+  target_.reset();
 }
 
 size_t Renderer::set_scene(Scene scene) {
@@ -240,47 +239,13 @@ bool Renderer::draw(bool force) {
 }
 
 void Renderer::bind_target() {
-  if (!fbo_ || fbo_w_ != view_.width || fbo_h_ != view_.height) {
-    if (!fbo_) {
-      glGenFramebuffers(1, &fbo_);
-      glGenRenderbuffers(1, &colour_rb_);
-      glGenRenderbuffers(1, &depth_rb_);
-    }
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_rb_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, view_.width, view_.height);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, view_.width, view_.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("renderer: offscreen framebuffer incomplete");
-    fbo_w_ = view_.width;
-    fbo_h_ = view_.height;
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  target_->bind(view_.width, view_.height);
 }
-
-namespace {
-std::vector<uint8_t> read_rgba(int w, int h) {
-  std::vector<uint8_t> px(size_t(w) * size_t(h) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-  // GL's first row is the bottom one.
-  std::vector<uint8_t> flipped(px.size());
-  const size_t row = size_t(w) * 4;
-  for (int y = 0; y < h; ++y)
-    std::copy_n(px.begin() + long(size_t(h - 1 - y) * row), row,
-                flipped.begin() + long(size_t(y) * row));
-  return flipped;
-}
-}  // namespace
 
 Image Renderer::render_image() {
   bind_target();
   draw(true);
-  Image img{view_.width, view_.height, read_rgba(view_.width, view_.height)};
+  Image img{view_.width, view_.height, target_->read_rgba()};
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return img;
 }
@@ -291,7 +256,7 @@ std::vector<uint32_t> Renderer::render_ids() {
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_items(true);
-  const std::vector<uint8_t> px = read_rgba(view_.width, view_.height);
+  const std::vector<uint8_t> px = target_->read_rgba();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   dirty_ = true;  // the id pass overwrote what was on screen
   std::vector<uint32_t> ids(px.size() / 4);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "camera.h"
+#include "render_target.h"
 #include "scene/scene.h"
 
 namespace holo::view {
@@ -68,8 +69,7 @@ class Renderer {
   ViewState view_;
   bool dirty_ = true;
   size_t uploads_ = 0;
-  unsigned fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
-  int fbo_w_ = 0, fbo_h_ = 0;
+  std::unique_ptr<RenderTarget> target_;
 };
 
 // The view for a camera preset framing the scene (iso, top, front, side).

@@ -4,14 +4,6 @@
 
 namespace holo::view {
 
-Camera::Preset parse_view(const std::string& name) {
-  if (name == "iso") return Camera::Preset::kIso;
-  if (name == "top") return Camera::Preset::kTop;
-  if (name == "front") return Camera::Preset::kFront;
-  if (name == "side") return Camera::Preset::kSide;
-  throw Error("unknown view '" + name + "' (iso, top, front, side)");
-}
-
 Snapshotter::Snapshotter(int w, int h)
     : context_(create_offscreen_context(w, h)), renderer_(std::make_unique<Renderer>()) {}
 

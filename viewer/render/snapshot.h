@@ -20,8 +20,6 @@ struct SnapshotOptions {
   float cutaway_height = 0;  // m above the floor
 };
 
-Camera::Preset parse_view(const std::string& name);  // iso | top | front | side; throws Error
-
 // An offscreen context and renderer kept for several snapshots.
 class Snapshotter {
  public:

@@ -2,19 +2,12 @@
 
 #include <cstring>
 
-#include "io/ply_writer.h"
-
 namespace holo::view {
 
 int Scene::pick_index(const std::string& id) const {
   for (size_t i = 0; i < ids.size(); ++i)
     if (ids[i] == id) return int(i);
   return -1;
-}
-
-Rgba colour_for_id(const std::string& id) {
-  const Rgb c = id_colour(id);
-  return {c[0], c[1], c[2], 255};
 }
 
 void stamp(DrawItem& it) {

@@ -37,9 +37,6 @@ struct Scene {
   int pick_index(const std::string& id) const;  // -1 if absent
 };
 
-// A fixed colour per segment id (floor, ceiling, wall-N, gap-N, object-N).
-Rgba colour_for_id(const std::string& id);
-
 // Fills `version` from the item's contents.
 void stamp(DrawItem& item);
 

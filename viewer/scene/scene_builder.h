@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "display.h"
 #include "pipeline.h"
 #include "scene.h"
 
@@ -12,7 +13,7 @@ namespace holo::view {
 struct SceneOptions {
   std::string stage;             // a stage id; "" = the last finished stage
   std::set<std::string> hidden;  // segment and object ids not drawn
-  enum class Colour { kSegment, kNormal, kHeight } colour = Colour::kSegment;
+  ColourMode colour = ColourMode::kSegment;
   bool flat = true;        // flat or smooth shading of meshes
   bool wireframe = false;  // edges over the scan mesh
   bool grid = true, axes = true;

@@ -1,0 +1,44 @@
+#include "colours.h"
+
+#include "segment.h"
+
+namespace holo {
+namespace {
+
+const Rgb kPalette[] = {{214, 39, 40},   {31, 119, 180},  {44, 160, 44},   {255, 127, 14},
+                        {148, 103, 189}, {140, 86, 75},   {227, 119, 194}, {188, 189, 34},
+                        {23, 190, 207},  {255, 187, 120}, {152, 223, 138}, {197, 176, 213}};
+constexpr size_t kPaletteSize = sizeof kPalette / sizeof kPalette[0];
+
+int number_after(const std::string& id, size_t at) {
+  try {
+    return std::stoi(id.substr(at));
+  } catch (...) {
+    return 0;
+  }
+}
+
+}  // namespace
+
+Rgb id_colour(const std::string& id) {
+  if (id == "floor") return {200, 180, 120};
+  if (id == "ceiling") return {120, 170, 220};
+  if (id.rfind("wall-", 0) == 0)
+    return kPalette[size_t(std::max(0, number_after(id, 5) - 1)) % kPaletteSize];
+  if (id.rfind("gap-", 0) == 0) return {230, 160, 60};
+  if (id.rfind("object-", 0) == 0)
+    return kPalette[size_t(2 + 3 * std::max(0, number_after(id, 7))) % kPaletteSize];
+  return kNoSegmentColour;
+}
+
+std::vector<Rgb> label_colours(const SegmentLabels& labels) {
+  std::vector<Rgb> by_label;
+  for (const auto& id : labels.ids) by_label.push_back(id_colour(id));
+  std::vector<Rgb> out;
+  out.reserve(labels.of_point.size());
+  for (int32_t l : labels.of_point)
+    out.push_back(l == SegmentLabels::kNone ? kNoSegmentColour : by_label[size_t(l)]);
+  return out;
+}
+
+}  // namespace holo

@@ -1,0 +1,22 @@
+// The one colour table: a fixed colour per segment and object id, the same in
+// the viewport, the panels and the files written.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace holo {
+
+struct SegmentLabels;
+using Rgb = std::array<uint8_t, 3>;
+
+constexpr Rgb kNoSegmentColour{150, 150, 150};
+
+// floor, ceiling, wall-N, gap-N, object-N; grey for any other id.
+Rgb id_colour(const std::string& id);
+// Per point, its segment's colour (grey for none).
+std::vector<Rgb> label_colours(const SegmentLabels& labels);
+
+}  // namespace holo

@@ -1,0 +1,48 @@
+// What the user gives the pipeline besides parameter values: the scan, the
+// segments left out of the shell, keep / discard per object, and where objects
+// were in an earlier run. Stages say which of these they read (StageDef::reads),
+// so a change re-runs from the first stage that reads it.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+
+namespace holo {
+
+struct Scan;
+
+enum class Decision { kKeep, kDiscard };
+const char* decision_name(Decision d);  // "keep" | "discard"
+// "keep" or "discard"; throws holo::Error naming the bad word otherwise.
+Decision parse_decision(const std::string& word);
+
+// Where an object was in an earlier run (scan frame): lets a new run give the
+// same object the same id, so that decisions survive parameter changes.
+struct ObjectHint {
+  std::string id;
+  Vec3d centroid{0, 0, 0}, bbox_min{0, 0, 0}, bbox_max{0, 0, 0};
+};
+
+struct PipelineInputs {
+  std::string scan_path;                      // empty when the scan is held in memory
+  std::shared_ptr<const Scan> scan;           // in memory (tests, generated rooms), else null
+  std::set<std::string> excluded;             // segment ids the user turned off
+  std::map<std::string, Decision> decisions;  // object id -> the user's decision
+  std::vector<ObjectHint> object_hints;       // from a decisions file
+};
+
+// The inputs a stage may read, as bits of StageDef::reads.
+enum Reads : unsigned {
+  kReadsNothing = 0,
+  kReadsScan = 1,
+  kReadsExclusions = 2,
+  kReadsDecisions = 4,
+  kReadsObjectHints = 8,
+};
+
+}  // namespace holo

@@ -1,0 +1,24 @@
+// downsample: one point per voxel of the aligned samples: the resolution every
+// later stage works at.
+#pragma once
+
+#include "geometry.h"
+
+namespace holo {
+
+struct StageDef;
+
+struct DownsampleOptions {
+  double voxel = 0.04;  // m
+};
+
+struct DownsampleOut {
+  static constexpr const char* kStage = "downsample";
+  PointCloud cloud;  // aligned frame
+  double voxel = 0;
+  double voxel_area() const { return voxel * voxel; }  // m2 one point stands for
+};
+
+StageDef downsample_stage();
+
+}  // namespace holo

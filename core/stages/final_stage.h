@@ -1,0 +1,30 @@
+// final: the shell plus the objects the user keeps (their decision where they
+// took one, the suggestion otherwise).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+#include "pipeline_inputs.h"
+
+namespace holo {
+
+class Pipeline;
+struct StageDef;
+
+struct FinalOut {
+  static constexpr const char* kStage = "final";
+  Mesh model;                                 // aligned frame, one group per segment and object
+  std::map<std::string, Decision> decisions;  // object id -> the decision used
+};
+
+StageDef final_stage();
+
+// Writes the final model in the scan's frame, the format by the extension;
+// returns the files written. Throws holo::Error when the final stage has not
+// run, or naming the file when it cannot be written.
+std::vector<std::string> export_final_model(const Pipeline& p, const std::string& path);
+
+}  // namespace holo

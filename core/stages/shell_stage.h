@@ -1,0 +1,59 @@
+// shell: the watertight room. The walls become lines in the floor plane,
+// extended until they meet (CGAL arrangement); the cells the footprint covers
+// make up the floor polygon, closed between the floor and the ceiling.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+#include "polygon2d.h"
+
+namespace holo {
+
+class Display;
+class Pipeline;
+struct StageDef;
+
+struct ShellOptions {
+  double cell = 0.05;      // m: raster measuring how much of a cell the footprint covers
+  double margin = 0.15;    // m: the footprint is grown by this much
+  double min_cover = 0.5;  // cells covered more than this are the room
+  enum class Method { kPrism, kPolyfit } method = Method::kPrism;
+  double polyfit_fitting = 0.43, polyfit_coverage = 0.27, polyfit_complexity = 0.3;
+  enum class OpenTop { kClose, kFail } open_top = OpenTop::kClose;
+  double gap_distance = 0.3;  // m: footprint edges farther from every wall close a gap
+};
+
+// How much of a segment's extent in the shell its patch covers.
+struct SegmentCover {
+  double shell_area = 0;  // m2 of the segment in the shell
+  double coverage = 0;    // patch area over shell_area, at most 1
+};
+
+struct ShellOut {
+  static constexpr const char* kStage = "shell";
+  Mesh mesh;     // aligned frame; groups: floor, ceiling, wall ids (gap-N where no wall was seen)
+  Ring polygon;  // floor polygon, counter-clockwise in (x, z)
+  std::vector<std::string> edge_labels;  // per polygon edge i -> i+1
+  double floor_y = 0, ceiling_y = 0;     // aligned frame
+  double floor_area = 0, height = 0, volume = 0, wall_area = 0;
+  bool watertight = false;
+  bool ceiling_from_scan_top = false;         // no ceiling plane: closed at the scan's top
+  std::string check;                          // the watertightness check's words
+  size_t cells = 0, cells_kept = 0;           // arrangement cells and those chosen as the room
+  std::map<std::string, SegmentCover> cover;  // by segment id
+
+  double edge_length(size_t i) const {
+    return (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  }
+};
+
+StageDef shell_stage();
+
+// The shell see-through in grey: what the later stages show their points and
+// objects in.
+void show_shell_ghost(const Pipeline& p, Display& d);
+
+}  // namespace holo

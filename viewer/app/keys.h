@@ -1,0 +1,29 @@
+// The keys the editor reacts to, whatever the host (the GLFW window
+// translates its codes; scripts and tests name them directly).
+#pragma once
+
+namespace holo::view {
+
+enum class Key {
+  kOther,
+  kZ,
+  kS,
+  kO,
+  k1,
+  k2,
+  k3,
+  k4,
+  kF,
+  kC,
+  kPageUp,
+  kPageDown,
+  kF1,
+  kEscape,
+};
+
+struct KeyPress {
+  Key key = Key::kOther;
+  bool ctrl = false, shift = false;
+};
+
+}  // namespace holo::view

@@ -1,0 +1,54 @@
+#include "render_target.h"
+
+#include <algorithm>
+
+#include "error.h"
+#include "gl_api.h"
+
+namespace holo::view {
+
+using namespace holo::gl;
+
+RenderTarget::~RenderTarget() {
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (colour_) glDeleteRenderbuffers(1, &colour_);
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
+}
+
+void RenderTarget::bind(int w, int h) {
+  if (!fbo_ || w_ != w || h_ != h) {
+    if (!fbo_) {
+      glGenFramebuffers(1, &fbo_);
+      glGenRenderbuffers(1, &colour_);
+      glGenRenderbuffers(1, &depth_);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("renderer: offscreen framebuffer incomplete");
+    w_ = w;
+    h_ = h;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+}
+
+std::vector<uint8_t> RenderTarget::read_rgba() const {
+  std::vector<uint8_t> px(size_t(w_) * size_t(h_) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  // GL's first row is the bottom one.
+  std::vector<uint8_t> flipped(px.size());
+  const size_t row = size_t(w_) * 4;
+  for (int y = 0; y < h_; ++y)
+    std::copy_n(px.begin() + long(size_t(h_ - 1 - y) * row), row,
+                flipped.begin() + long(size_t(y) * row));
+  return flipped;
+}
+
+}  // namespace holo::view
