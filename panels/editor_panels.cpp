@@ -32,11 +32,7 @@ const char* state_name(StageStatus::State s) {
   }
 }
 
-void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
-                    bool can_undo, bool can_redo) {
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
-  ImGui::Begin("Pipeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+void toolbar(const EditorState& s, PanelState& f, UiRequests& r, bool can_undo, bool can_redo) {
   ImGui::TextUnformatted(s.scan_path.empty()
                              ? "(no scan: open one, or drop a file here)"
                              : std::filesystem::path(s.scan_path).filename().c_str());
@@ -51,28 +47,32 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Help")) f.show_help = !f.show_help;
-  ImGui::Separator();
-  for (int i = 0; i < Pipeline::stage_count() && i < int(m.stages.size()); ++i) {
-    const StageStatus& st = m.stages[size_t(i)];
-    ImGui::PushID(i);
-    char label[96];
-    std::snprintf(label, sizeof label, "%2d %-10s", i + 1, Pipeline::stage_id(i).c_str());
-    if (ImGui::Selectable(label, s.stage == i, 0, ImVec2(150, 0)))
-      r.actions.push_back(a::SelectStage{Pipeline::stage_id(i)});
-    ImGui::SameLine(160);
-    if (st.state == StageStatus::State::kRunning) {
-      ImGui::ProgressBar(float(st.progress), ImVec2(120, 0));
-    } else if (st.state == StageStatus::State::kDone) {
-      ImGui::Text("done %6.0f ms", st.time_ms);
-    } else {
-      ImGui::TextColored(st.state == StageStatus::State::kFailed ? ImVec4(0.9f, 0.2f, 0.2f, 1)
-                                                                 : ImVec4(0.5f, 0.5f, 0.5f, 1),
-                         "%s", state_name(st.state));
-    }
-    if (st.state == StageStatus::State::kFailed && ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s", st.message.c_str());
-    ImGui::PopID();
+}
+
+void stage_row(const EditorState& s, const StageStatus& st, int i, UiRequests& r) {
+  ImGui::PushID(i);
+  char label[96];
+  std::snprintf(label, sizeof label, "%2d %-10s", i + 1, Pipeline::stage_id(i).c_str());
+  if (ImGui::Selectable(label, s.stage == i, 0, ImVec2(150, 0)))
+    r.actions.push_back(a::SelectStage{Pipeline::stage_id(i)});
+  ImGui::SameLine(160);
+  if (st.state == StageStatus::State::kRunning) {
+    ImGui::ProgressBar(float(st.progress), ImVec2(120, 0));
+  } else if (st.state == StageStatus::State::kDone) {
+    ImGui::Text("done %6.0f ms", st.time_ms);
+  } else {
+    ImGui::TextColored(st.state == StageStatus::State::kFailed ? ImVec4(0.9f, 0.2f, 0.2f, 1)
+                                                               : ImVec4(0.5f, 0.5f, 0.5f, 1),
+                       "%s", state_name(st.state));
   }
+  if (st.state == StageStatus::State::kFailed && ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", st.message.c_str());
+  ImGui::PopID();
+}
+
+void stage_list(const EditorState& s, const PanelModel& m, UiRequests& r) {
+  for (int i = 0; i < Pipeline::stage_count() && i < int(m.stages.size()); ++i)
+    stage_row(s, m.stages[size_t(i)], i, r);
   for (const auto& st : m.stages)
     if (st.state == StageStatus::State::kFailed) ImGui::TextWrapped("%s", st.message.c_str());
   if (ImGui::Button("< Back") && s.stage > 0)
@@ -80,7 +80,9 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   ImGui::SameLine();
   if (ImGui::Button("Next >") && s.stage + 1 < Pipeline::stage_count())
     r.actions.push_back(a::SelectStage{Pipeline::stage_id(s.stage + 1)});
-  ImGui::Separator();
+}
+
+void view_options(const EditorState& s, UiRequests& r) {
   ImGui::TextUnformatted("View");
   for (ViewPreset v : {ViewPreset::kIso, ViewPreset::kTop, ViewPreset::kFront, ViewPreset::kSide}) {
     ImGui::SameLine();
@@ -109,6 +111,18 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("Point size", &ps, 1, 8, "%.0f px");
   if (ImGui::IsItemDeactivatedAfterEdit()) r.actions.push_back(a::SetPointSize{ps});
+}
+
+void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
+                    bool can_undo, bool can_redo) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_Always);
+  ImGui::Begin("Pipeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+  toolbar(s, f, r, can_undo, can_redo);
+  ImGui::Separator();
+  stage_list(s, m, r);
+  ImGui::Separator();
+  view_options(s, r);
   if (!f.message.empty()) ImGui::TextWrapped("%s", f.message.c_str());
   ImGui::End();
 }

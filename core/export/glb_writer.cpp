@@ -13,91 +13,122 @@
 
 namespace holo {
 
-std::string glb_bytes(const Mesh& m) {
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "holorecon";
-  tinygltf::Buffer buffer;
-  std::map<std::string, int> material_index;
-  tinygltf::Scene scene;
-  for (const auto& [g, tris] : triangles_by_group(m)) {
-    // Each group gets its own vertices: the file stays simple to read back.
-    std::vector<float> pos;
-    std::vector<uint32_t> idx;
-    std::map<uint32_t, uint32_t> remap;
-    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
-    for (size_t t : tris)
-      for (uint32_t v : m.triangles[t]) {
-        auto [it, fresh] = remap.emplace(v, uint32_t(remap.size()));
-        if (fresh)
-          for (int c = 0; c < 3; ++c) {
-            const float x = m.vertices[v][c];
-            pos.push_back(x);
-            lo[c] = std::min(lo[c], x);
-            hi[c] = std::max(hi[c], x);
-          }
-        idx.push_back(it->second);
-      }
-    auto add_view = [&](const void* data, size_t bytes, int target) {
-      while (buffer.data.size() % 4) buffer.data.push_back(0);
-      tinygltf::BufferView view;
-      view.buffer = 0;
-      view.byteOffset = buffer.data.size();
-      view.byteLength = bytes;
-      view.target = target;
-      const auto* p = static_cast<const unsigned char*>(data);
-      buffer.data.insert(buffer.data.end(), p, p + bytes);
-      model.bufferViews.push_back(view);
-      return int(model.bufferViews.size() - 1);
-    };
-    tinygltf::Accessor pa;
-    pa.bufferView = add_view(pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
-    pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    pa.count = pos.size() / 3;
-    pa.type = TINYGLTF_TYPE_VEC3;
-    pa.minValues = {lo[0], lo[1], lo[2]};
-    pa.maxValues = {hi[0], hi[1], hi[2]};
-    model.accessors.push_back(pa);
-    tinygltf::Accessor ia;
-    ia.bufferView = add_view(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    ia.count = idx.size();
-    ia.type = TINYGLTF_TYPE_SCALAR;
-    model.accessors.push_back(ia);
+namespace {
 
-    const std::string mat = material_of(g);
-    if (!material_index.count(mat)) {
+// One group's own vertices (the file stays simple to read back) and indices.
+struct GroupArrays {
+  std::vector<float> pos;
+  std::vector<uint32_t> idx;
+  float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+};
+
+GroupArrays group_arrays(const Mesh& m, const std::vector<size_t>& tris) {
+  GroupArrays a;
+  std::map<uint32_t, uint32_t> remap;
+  for (size_t t : tris)
+    for (uint32_t v : m.triangles[t]) {
+      auto [it, fresh] = remap.emplace(v, uint32_t(remap.size()));
+      if (fresh)
+        for (int c = 0; c < 3; ++c) {
+          const float x = m.vertices[v][c];
+          a.pos.push_back(x);
+          a.lo[c] = std::min(a.lo[c], x);
+          a.hi[c] = std::max(a.hi[c], x);
+        }
+      a.idx.push_back(it->second);
+    }
+  return a;
+}
+
+class GlbBuilder {
+ public:
+  GlbBuilder() {
+    model_.asset.version = "2.0";
+    model_.asset.generator = "holorecon";
+  }
+
+  void add_group(const std::string& name, const GroupArrays& a) {
+    tinygltf::Accessor pa;
+    pa.bufferView = add_view(a.pos.data(), a.pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
+    pa.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    pa.count = a.pos.size() / 3;
+    pa.type = TINYGLTF_TYPE_VEC3;
+    pa.minValues = {a.lo[0], a.lo[1], a.lo[2]};
+    pa.maxValues = {a.hi[0], a.hi[1], a.hi[2]};
+    model_.accessors.push_back(pa);
+    tinygltf::Accessor ia;
+    ia.bufferView = add_view(a.idx.data(), a.idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    ia.count = a.idx.size();
+    ia.type = TINYGLTF_TYPE_SCALAR;
+    model_.accessors.push_back(ia);
+    tinygltf::Primitive prim;
+    prim.attributes["POSITION"] = int(model_.accessors.size() - 2);
+    prim.indices = int(model_.accessors.size() - 1);
+    prim.material = material(material_of(name));
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Mesh mesh;
+    mesh.name = name;
+    mesh.primitives.push_back(prim);
+    model_.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.name = name;
+    node.mesh = int(model_.meshes.size() - 1);
+    model_.nodes.push_back(node);
+    scene_.nodes.push_back(int(model_.nodes.size() - 1));
+  }
+
+  std::string bytes() {
+    model_.buffers.push_back(buffer_);
+    model_.scenes.push_back(scene_);
+    model_.defaultScene = 0;
+    std::ostringstream out;
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToStream(&model_, out, false, true)) throw Error("glTF export failed");
+    return out.str();
+  }
+
+ private:
+  int add_view(const void* data, size_t bytes, int target) {
+    while (buffer_.data.size() % 4) buffer_.data.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = buffer_.data.size();
+    view.byteLength = bytes;
+    view.target = target;
+    const auto* p = static_cast<const unsigned char*>(data);
+    buffer_.data.insert(buffer_.data.end(), p, p + bytes);
+    model_.bufferViews.push_back(view);
+    return int(model_.bufferViews.size() - 1);
+  }
+
+  // One material per label.
+  int material(const std::string& mat) {
+    if (!material_index_.count(mat)) {
       tinygltf::Material mt;
       mt.name = mat;
       const auto c = material_colour(mat);
       mt.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], 1.0};
       mt.pbrMetallicRoughness.metallicFactor = 0;
       mt.doubleSided = false;
-      model.materials.push_back(mt);
-      material_index[mat] = int(model.materials.size() - 1);
+      model_.materials.push_back(mt);
+      material_index_[mat] = int(model_.materials.size() - 1);
     }
-    tinygltf::Primitive prim;
-    prim.attributes["POSITION"] = int(model.accessors.size() - 2);
-    prim.indices = int(model.accessors.size() - 1);
-    prim.material = material_index[mat];
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.name = g;
-    mesh.primitives.push_back(prim);
-    model.meshes.push_back(mesh);
-    tinygltf::Node node;
-    node.name = g;
-    node.mesh = int(model.meshes.size() - 1);
-    model.nodes.push_back(node);
-    scene.nodes.push_back(int(model.nodes.size() - 1));
+    return material_index_[mat];
   }
-  model.buffers.push_back(buffer);
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-  std::ostringstream out;
-  tinygltf::TinyGLTF gltf;
-  if (!gltf.WriteGltfSceneToStream(&model, out, false, true)) throw Error("glTF export failed");
-  return out.str();
+
+  tinygltf::Model model_;
+  tinygltf::Buffer buffer_;
+  tinygltf::Scene scene_;
+  std::map<std::string, int> material_index_;
+};
+
+}  // namespace
+
+std::string glb_bytes(const Mesh& m) {
+  GlbBuilder b;
+  for (const auto& [g, tris] : triangles_by_group(m)) b.add_group(g, group_arrays(m, tris));
+  return b.bytes();
 }
 
 }  // namespace holo

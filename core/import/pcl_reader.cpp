@@ -91,6 +91,45 @@ void preflight_ply(const std::string& path) {
     throw InputError(path, "", "no end_header in the first 4 KiB (not a PLY file?)");
 }
 
+// A point cloud: NaN entries are how organised clouds mark "no return".
+void take_points(const pcl::PointCloud<pcl::PointXYZ>& xyz, const std::string& path, Scan& scan) {
+  scan.points.positions.reserve(xyz.size());
+  for (const auto& p : xyz) {
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      scan.points.positions.emplace_back(p.x, p.y, p.z);
+    else
+      ++scan.dropped_nonfinite_points;
+  }
+  if (scan.points.empty()) throw InputError(path, "", "every point is NaN or infinite");
+}
+
+// A mesh: polygons fanned into triangles, every index checked.
+void take_mesh(const pcl::PolygonMesh& pm, const pcl::PointCloud<pcl::PointXYZ>& xyz,
+               const std::string& path, Scan& scan) {
+  Mesh& m = scan.mesh;
+  m.vertices.reserve(xyz.size());
+  for (size_t i = 0; i < xyz.size(); ++i) {
+    const auto& p = xyz[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw InputError(path, "vertex " + std::to_string(i), "coordinate is NaN or infinite");
+    m.vertices.emplace_back(p.x, p.y, p.z);
+  }
+  m.group_names.push_back("mesh");
+  for (size_t f = 0; f < pm.polygons.size(); ++f) {
+    const auto& idx = pm.polygons[f].vertices;
+    if (idx.size() < 3) continue;
+    for (const auto v : idx)
+      if (v < 0 || size_t(v) >= m.vertices.size())
+        throw InputError(path, "face " + std::to_string(f),
+                         "index " + std::to_string(v) + " out of range");
+    for (size_t i = 1; i + 1 < idx.size(); ++i) {
+      m.triangles.push_back({uint32_t(idx[0]), uint32_t(idx[i]), uint32_t(idx[i + 1])});
+      m.triangle_group.push_back(0);
+    }
+  }
+  if (m.triangles.empty()) throw InputError(path, "", "no triangles in file");
+}
+
 }  // namespace
 
 Scan load_with_pcl(const std::string& path, const std::string& format) {
@@ -116,46 +155,13 @@ Scan load_with_pcl(const std::string& path, const std::string& format) {
     throw InputError(path, "", "cannot parse " + format + " file (malformed or truncated)");
   if (!has_field(pm.cloud, "x") || !has_field(pm.cloud, "y") || !has_field(pm.cloud, "z"))
     throw InputError(path, "", "no x, y, z fields");
-
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2(pm.cloud, xyz);
   if (xyz.empty()) throw InputError(path, "", "no points in file");
-
-  if (pm.polygons.empty()) {
-    // A point cloud: NaN entries are how organised clouds mark "no return".
-    scan.points.positions.reserve(xyz.size());
-    for (const auto& p : xyz) {
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-        scan.points.positions.emplace_back(p.x, p.y, p.z);
-      else
-        ++scan.dropped_nonfinite_points;
-    }
-    if (scan.points.empty()) throw InputError(path, "", "every point is NaN or infinite");
-    return scan;
-  }
-
-  Mesh& m = scan.mesh;
-  m.vertices.reserve(xyz.size());
-  for (size_t i = 0; i < xyz.size(); ++i) {
-    const auto& p = xyz[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw InputError(path, "vertex " + std::to_string(i), "coordinate is NaN or infinite");
-    m.vertices.emplace_back(p.x, p.y, p.z);
-  }
-  m.group_names.push_back("mesh");
-  for (size_t f = 0; f < pm.polygons.size(); ++f) {
-    const auto& idx = pm.polygons[f].vertices;
-    if (idx.size() < 3) continue;
-    for (const auto v : idx)
-      if (v < 0 || size_t(v) >= m.vertices.size())
-        throw InputError(path, "face " + std::to_string(f),
-                         "index " + std::to_string(v) + " out of range");
-    for (size_t i = 1; i + 1 < idx.size(); ++i) {
-      m.triangles.push_back({uint32_t(idx[0]), uint32_t(idx[i]), uint32_t(idx[i + 1])});
-      m.triangle_group.push_back(0);
-    }
-  }
-  if (m.triangles.empty()) throw InputError(path, "", "no triangles in file");
+  if (pm.polygons.empty())
+    take_points(xyz, path, scan);
+  else
+    take_mesh(pm, xyz, path, scan);
   return scan;
 }
 

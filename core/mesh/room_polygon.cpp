@@ -93,29 +93,27 @@ bool cuts_corner(const std::vector<WallLine>& walls, const V2& a, const V2& b, d
   return false;
 }
 
-}  // namespace
+using Faces = std::unordered_map<const void*, double>;  // face -> area
 
-RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footprint,
-                         const RoomPolygonOptions& o) {
-  if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
+struct Box2 {
+  V2 lo, hi;
+};
+
+// The footprint's box, a metre larger on every side: it closes every cell near the room.
+Box2 room_box(const Ring& footprint) {
   V2 lo = footprint[0], hi = footprint[0];
   for (const V2& p : footprint) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  lo -= V2(1, 1);
-  hi += V2(1, 1);
-  const double reach = (hi - lo).norm();
+  return {lo - V2(1, 1), hi + V2(1, 1)};
+}
 
-  RoomPolygon out;
-  std::vector<Traits::Segment_2> segs;
-  // The box closes every cell near the room.
-  const V2 box[4] = {lo, V2(hi.x(), lo.y()), hi, V2(lo.x(), hi.y())};
-  for (int k = 0; k < 4; ++k) segs.emplace_back(to_point(box[k]), to_point(box[(k + 1) % 4]));
-  for (const WallLine& w : walls)
-    segs.emplace_back(to_point(w.point - reach * w.dir), to_point(w.point + reach * w.dir));
-  // Footprint edges that no wall explains: a wall the scan barely saw. Each
-  // becomes a gap wall, extended a little so it meets its neighbours.
-  const Ring fp = simplify_ring(footprint, 0.1);
+// Footprint edges that no wall explains: a wall the scan barely saw. Each
+// becomes a gap wall, extended a little so it meets its neighbours. Returns
+// the gap lines; is_gap[i] marks fp's edge i -> i+1.
+std::vector<WallLine> gap_walls(const std::vector<WallLine>& walls, const Ring& fp,
+                                const RoomPolygonOptions& o, std::vector<bool>& is_gap,
+                                RoomPolygon& out, std::vector<Traits::Segment_2>& segs) {
   std::vector<WallLine> gap_lines;
-  std::vector<bool> is_gap(fp.size(), false);  // edge i -> i+1
+  is_gap.assign(fp.size(), false);
   for (size_t i = 0; i < fp.size(); ++i) {
     const V2 a = fp[i], b = fp[(i + 1) % fp.size()];
     // Explained when every point along it lies near some wall's line: along a
@@ -136,9 +134,15 @@ RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footpri
     is_gap[i] = true;
     segs.emplace_back(to_point(a - o.gap_distance * dir), to_point(b + o.gap_distance * dir));
   }
-  // Where the footprint passes from a gap to a stretch a wall explains, tie
-  // the vertex to the nearby wall lines, so the gap walls and the walls close
-  // the room between them even when they meet at a shallow angle.
+  return gap_lines;
+}
+
+// Where the footprint passes from a gap to a stretch a wall explains, ties the
+// vertex to the nearby wall lines, so the gap walls and the walls close the
+// room between them even when they meet at a shallow angle.
+void tie_gap_ends(const std::vector<WallLine>& walls, const Ring& fp,
+                  const std::vector<bool>& is_gap, const RoomPolygonOptions& o,
+                  std::vector<Traits::Segment_2>& segs) {
   for (size_t i = 0; i < fp.size(); ++i) {
     const bool in_gap = is_gap[(i + fp.size() - 1) % fp.size()], out_gap = is_gap[i];
     if (in_gap == out_gap) continue;
@@ -150,43 +154,51 @@ RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footpri
       segs.emplace_back(to_point(v), to_point(foot + 0.05 * (foot - v) / dist));
     }
   }
-  Arr arr;
-  CGAL::insert(arr, segs.begin(), segs.end());
+}
 
-  // Each bounded cell's share covered by the grown footprint.
-  const Raster ras = rasterize(footprint, lo, hi, o.cell, o.margin);
-  std::unordered_map<const void*, double> area;
+// The share of a cell the grown footprint covers, measured on its raster.
+double cover_of(const Ring& ring, const Raster& ras) {
+  V2 flo = ring[0], fhi = ring[0];
+  for (const V2& p : ring) flo = flo.cwiseMin(p), fhi = fhi.cwiseMax(p);
+  size_t total = 0, covered = 0;
+  const int i0 = std::max(0, int((flo.x() - ras.origin.x()) / ras.cell)),
+            i1 = std::min(ras.nx - 1, int((fhi.x() - ras.origin.x()) / ras.cell));
+  const int j0 = std::max(0, int((flo.y() - ras.origin.y()) / ras.cell)),
+            j1 = std::min(ras.ny - 1, int((fhi.y() - ras.origin.y()) / ras.cell));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i)
+      if (point_in_ring(ring, ras.centre(i, j))) {
+        ++total;
+        covered += ras.at(i, j);
+      }
+  if (total == 0) {  // thinner than a raster cell: its centroid decides
+    V2 c = V2::Zero();
+    for (const V2& p : ring) c += p;
+    c /= double(ring.size());
+    return ras.at(int((c.x() - ras.origin.x()) / ras.cell),
+                  int((c.y() - ras.origin.y()) / ras.cell))
+               ? 1.0
+               : 0.0;
+  }
+  return double(covered) / double(total);
+}
+
+// Marks (data 1) the bounded cells covered more than min_cover; their areas.
+Faces mark_room_cells(Arr& arr, const Raster& ras, double min_cover, RoomPolygon& out) {
+  Faces area;
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     f->set_data(0);
     if (f->is_unbounded()) continue;
     ++out.cells;
     const Ring ring = face_ring(f);
-    V2 flo = ring[0], fhi = ring[0];
-    for (const V2& p : ring) flo = flo.cwiseMin(p), fhi = fhi.cwiseMax(p);
-    size_t total = 0, covered = 0;
-    const int i0 = std::max(0, int((flo.x() - lo.x()) / o.cell)),
-              i1 = std::min(ras.nx - 1, int((fhi.x() - lo.x()) / o.cell));
-    const int j0 = std::max(0, int((flo.y() - lo.y()) / o.cell)),
-              j1 = std::min(ras.ny - 1, int((fhi.y() - lo.y()) / o.cell));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        if (point_in_ring(ring, ras.centre(i, j))) {
-          ++total;
-          covered += ras.at(i, j);
-        }
-    if (total == 0) {  // thinner than a raster cell: its centroid decides
-      V2 c = V2::Zero();
-      for (const V2& p : ring) c += p;
-      c /= double(ring.size());
-      const int i = int((c.x() - lo.x()) / o.cell), j = int((c.y() - lo.y()) / o.cell);
-      total = 1;
-      covered = ras.at(i, j);
-    }
     area[&*f] = std::abs(signed_area(ring));
-    if (double(covered) > o.min_cover * double(total)) f->set_data(1);
+    if (cover_of(ring, ras) > min_cover) f->set_data(1);
   }
+  return area;
+}
 
-  // Keep the largest connected group of room cells.
+// Keeps only the largest connected group of room cells.
+void keep_largest_group(Arr& arr, const Faces& area, RoomPolygon& out) {
   std::unordered_map<const void*, int> comp;
   std::vector<double> comp_area;
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
@@ -198,7 +210,7 @@ RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footpri
     while (!q.empty()) {
       auto g = q.front();
       q.pop_front();
-      comp_area[size_t(id)] += area[&*g];
+      comp_area[size_t(id)] += area.at(&*g);
       auto c = g->outer_ccb(), e = c;
       do {
         auto n = e->twin()->face();
@@ -215,8 +227,11 @@ RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footpri
     if (f->data() == 1 && comp[&*f] != best) f->set_data(0);
     out.cells_kept += f->data() == 1;
   }
+}
 
-  // Boundary: halfedges with the room on their side and not on the other.
+// The room's boundary: loops of halfedges with the room on their side and not
+// on the other. The largest loop, counter-clockwise, without collinear corners.
+Ring boundary(Arr& arr) {
   std::unordered_map<const void*, std::vector<Arr::Halfedge_handle>> from;
   for (auto h = arr.halfedges_begin(); h != arr.halfedges_end(); ++h)
     if (h->face()->data() == 1 && h->twin()->face()->data() != 1) from[&*h->source()].push_back(h);
@@ -232,38 +247,66 @@ RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footpri
         loop.push_back(to_v2(h->source()->point()));
         auto it = from.find(&*h->target());
         if (it == from.end()) break;
-        Arr::Halfedge_handle next = h0;
-        bool found = false;
-        for (auto c : it->second)
-          if (!used[&*c]) {
-            next = c, found = true;
-            break;
-          }
-        if (!found) break;
-        h = next;
+        auto next = std::find_if(it->second.begin(), it->second.end(),
+                                 [&](const Arr::Halfedge_handle& c) { return !used[&*c]; });
+        if (next == it->second.end()) break;
+        h = *next;
       }
       if (loop.size() >= 3) loops.push_back(std::move(loop));
     }
   if (loops.empty()) throw Error("the room's cells have no closed boundary");
-  std::sort(loops.begin(), loops.end(), [](const Ring& a, const Ring& b) {
-    return std::abs(signed_area(a)) > std::abs(signed_area(b));
-  });
-  out.polygon = remove_collinear(loops[0], 1e-6);
-  if (signed_area(out.polygon) < 0) std::reverse(out.polygon.begin(), out.polygon.end());
+  const auto largest =
+      std::max_element(loops.begin(), loops.end(), [](const Ring& a, const Ring& b) {
+        return std::abs(signed_area(a)) < std::abs(signed_area(b));
+      });
+  Ring polygon = remove_collinear(*largest, 1e-6);
+  if (signed_area(polygon) < 0) std::reverse(polygon.begin(), polygon.end());
+  return polygon;
+}
 
-  // Each edge's label: the wall (or gap) line it lies on.
-  for (size_t i = 0; i < out.polygon.size(); ++i) {
-    const V2 a = out.polygon[i], b = out.polygon[(i + 1) % out.polygon.size()];
+// Each edge's label: the wall (or gap) line it lies on.
+std::vector<std::string> edge_labels(const Ring& polygon, const std::vector<WallLine>& walls,
+                                     const std::vector<WallLine>& gaps) {
+  std::vector<std::string> labels;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const V2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
     std::string label = "boundary";
     double best_d = 1e-4;
-    auto consider = [&](const WallLine& w) {
-      const double dd = std::max(line_distance(w, a), line_distance(w, b));
-      if (dd < best_d) best_d = dd, label = w.id;
-    };
-    for (const WallLine& w : walls) consider(w);
-    for (const WallLine& w : gap_lines) consider(w);
-    out.labels.push_back(label);
+    for (const auto* lines : {&walls, &gaps})
+      for (const WallLine& w : *lines) {
+        const double dd = std::max(line_distance(w, a), line_distance(w, b));
+        if (dd < best_d) best_d = dd, label = w.id;
+      }
+    labels.push_back(label);
   }
+  return labels;
+}
+
+}  // namespace
+
+RoomPolygon room_polygon(const std::vector<WallLine>& walls, const Ring& footprint,
+                         const RoomPolygonOptions& o) {
+  if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
+  const Box2 box = room_box(footprint);
+  const double reach = (box.hi - box.lo).norm();
+  RoomPolygon out;
+  std::vector<Traits::Segment_2> segs;
+  const V2 corners[4] = {box.lo, V2(box.hi.x(), box.lo.y()), box.hi, V2(box.lo.x(), box.hi.y())};
+  for (int k = 0; k < 4; ++k)
+    segs.emplace_back(to_point(corners[k]), to_point(corners[(k + 1) % 4]));
+  for (const WallLine& w : walls)
+    segs.emplace_back(to_point(w.point - reach * w.dir), to_point(w.point + reach * w.dir));
+  const Ring fp = simplify_ring(footprint, 0.1);
+  std::vector<bool> is_gap;
+  const std::vector<WallLine> gap_lines = gap_walls(walls, fp, o, is_gap, out, segs);
+  tie_gap_ends(walls, fp, is_gap, o, segs);
+  Arr arr;
+  CGAL::insert(arr, segs.begin(), segs.end());
+  const Raster ras = rasterize(footprint, box.lo, box.hi, o.cell, o.margin);
+  const Faces area = mark_room_cells(arr, ras, o.min_cover, out);
+  keep_largest_group(arr, area, out);
+  out.polygon = boundary(arr);
+  out.labels = edge_labels(out.polygon, walls, gap_lines);
   return out;
 }
 

@@ -12,45 +12,23 @@
 #include <random>
 #include <stdexcept>
 
+#include "polygon2d.h"
+
 namespace holo {
 namespace {
 
-using V2 = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 
 double polygon_area(const std::vector<V2>& p) {
-  double a = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const V2& u = p[i];
-    const V2& v = p[(i + 1) % p.size()];
-    a += u.x() * v.y() - v.x() * u.y();
-  }
-  return 0.5 * std::abs(a);
+  return std::abs(signed_area(p));
 }
 
 bool inside_polygon(const std::vector<V2>& poly, const V2& q) {
-  bool in = false;
-  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const V2& a = poly[i];
-    const V2& b = poly[j];
-    if ((a.y() > q.y()) != (b.y() > q.y()) &&
-        q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
-  return in;
-}
-
-double distance_to_segment(const V2& q, const V2& a, const V2& b) {
-  const V2 ab = b - a;
-  const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (a + t * ab - q).norm();
+  return point_in_ring(poly, q);
 }
 
 double distance_to_boundary(const std::vector<V2>& poly, const V2& q) {
-  double d = 1e30;
-  for (size_t i = 0; i < poly.size(); ++i)
-    d = std::min(d, distance_to_segment(q, poly[i], poly[(i + 1) % poly.size()]));
-  return d;
+  return distance_to_ring(poly, q);
 }
 
 // A box turned by `yaw` about the vertical, from y0 to y1.
@@ -482,16 +460,15 @@ Plane to_scan(const Vec3d& n_room, double d_room, const Eigen::Matrix3d& R, cons
   return p;
 }
 
-SynthRoom build(const SynthOptions& opt, double step) {
-  std::mt19937_64 layout_rng(opt.seed * 7919ull + 17);
-  std::mt19937_64 surface_rng(opt.seed * 104729ull + 3);
-  LayoutBuilder lb(opt, layout_rng);
-  const Layout L = lb.build();
-  auto U = [&](double a, double b) {
-    return std::uniform_real_distribution<double>(a, b)(layout_rng);
-  };
+// Where the wearer's head was: somewhere inside the room at 1.5-1.7 m, with a
+// random yaw and a slight tilt. The rotation takes room axes to the scan's.
+struct HeadPose {
+  Vec3d head;
+  Eigen::Matrix3d R;
+};
 
-  // The wearer's head: somewhere inside the room at 1.5-1.7 m; random yaw; slight tilt.
+HeadPose head_pose(const Layout& L, const SynthOptions& opt, std::mt19937_64& rng) {
+  auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   V2 c = V2::Zero();
   for (const V2& p : L.footprint) c += p;
   c /= double(L.footprint.size());
@@ -503,29 +480,18 @@ SynthRoom build(const SynthOptions& opt, double step) {
       break;
     }
   }
-  const Vec3d head(h2.x(), U(1.5, 1.7), h2.y());
+  HeadPose hp;
+  hp.head = Vec3d(h2.x(), U(1.5, 1.7), h2.y());
   const double yaw = U(0, 2 * kPi);
   const double tilt = U(0, opt.max_tilt_deg) * kPi / 180, tilt_dir = U(0, 2 * kPi);
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(tilt, Vec3d(std::cos(tilt_dir), 0, std::sin(tilt_dir))) *
-       Eigen::AngleAxisd(yaw, Vec3d::UnitY()))
-          .toRotationMatrix();
+  hp.R = (Eigen::AngleAxisd(tilt, Vec3d(std::cos(tilt_dir), 0, std::sin(tilt_dir))) *
+          Eigen::AngleAxisd(yaw, Vec3d::UnitY()))
+             .toRotationMatrix();
+  return hp;
+}
 
-  SurfaceEmitter em(opt, step, surface_rng);
-  emit_room(L, opt, step, em);
-
-  SynthRoom out;
-  out.mesh = chunk_mesh(em.verts_, em.tris_, opt.chunk_size, R, head);
-
-  GroundTruth& gt = out.truth;
-  gt.layout = opt.layout;
-  gt.seed = opt.seed;
-  gt.rotation = R;
-  gt.head = head;
-  gt.footprint = L.footprint;
-  gt.up = R * Vec3d::UnitY();
-  gt.floor = to_scan(Vec3d::UnitY(), 0, R, head);
-  gt.ceiling = to_scan(-Vec3d::UnitY(), L.height, R, head);
+// One true wall per footprint edge, normal into the room; returns the perimeter.
+double truth_walls(const Layout& L, const HeadPose& hp, GroundTruth& gt) {
   const auto& fp = L.footprint;
   double perimeter = 0;
   for (size_t e = 0; e < fp.size(); ++e) {
@@ -536,13 +502,18 @@ SynthRoom build(const SynthOptions& opt, double step) {
     const Vec3d n(n2.x(), 0, n2.y());
     GtWall w;
     w.id = "wall-" + std::to_string(e + 1);
-    w.plane = to_scan(n, -n.dot(Vec3d(a.x(), 0, a.y())), R, head);
-    w.a = R * (Vec3d(a.x(), 0, a.y()) - head);
-    w.b = R * (Vec3d(b.x(), 0, b.y()) - head);
+    w.plane = to_scan(n, -n.dot(Vec3d(a.x(), 0, a.y())), hp.R, hp.head);
+    w.a = hp.R * (Vec3d(a.x(), 0, a.y()) - hp.head);
+    w.b = hp.R * (Vec3d(b.x(), 0, b.y()) - hp.head);
     w.length = (b - a).norm();
     perimeter += w.length;
     gt.walls.push_back(w);
   }
+  return perimeter;
+}
+
+// The furniture and pillars; returns the pillars' floor area.
+double truth_objects(const Layout& L, const HeadPose& hp, GroundTruth& gt) {
   double pillar_area = 0;
   int obj = 0;
   for (const auto& it : L.items) {
@@ -554,18 +525,43 @@ SynthRoom build(const SynthOptions& opt, double step) {
     Box3 box;
     for (const V2& q : it.bounds.corners())
       for (double y : {it.bounds.y0, it.bounds.y1})
-        box.extend((R * (Vec3d(q.x(), y, q.y()) - head)).cast<float>());
+        box.extend((hp.R * (Vec3d(q.x(), y, q.y()) - hp.head)).cast<float>());
     o.bbox_min = box.min.cast<double>();
     o.bbox_max = box.max.cast<double>();
-    o.centroid =
-        R * (Vec3d(it.bounds.centre.x(), (it.bounds.y0 + it.bounds.y1) / 2, it.bounds.centre.y()) -
-             head);
+    const Vec3d centre(it.bounds.centre.x(), (it.bounds.y0 + it.bounds.y1) / 2,
+                       it.bounds.centre.y());
+    o.centroid = hp.R * (centre - hp.head);
     if (it.what == "pillar") pillar_area += 4 * it.bounds.half.x() * it.bounds.half.y();
     gt.objects.push_back(o);
   }
-  for (const auto& f : L.fragments) gt.hallucinations.push_back(R * (f.centre - head));
+  return pillar_area;
+}
+
+SynthRoom build(const SynthOptions& opt, double step) {
+  std::mt19937_64 layout_rng(opt.seed * 7919ull + 17);
+  std::mt19937_64 surface_rng(opt.seed * 104729ull + 3);
+  LayoutBuilder lb(opt, layout_rng);
+  const Layout L = lb.build();
+  const HeadPose hp = head_pose(L, opt, layout_rng);
+  SurfaceEmitter em(opt, step, surface_rng);
+  emit_room(L, opt, step, em);
+
+  SynthRoom out;
+  out.mesh = chunk_mesh(em.verts_, em.tris_, opt.chunk_size, hp.R, hp.head);
+  GroundTruth& gt = out.truth;
+  gt.layout = opt.layout;
+  gt.seed = opt.seed;
+  gt.rotation = hp.R;
+  gt.head = hp.head;
+  gt.footprint = L.footprint;
+  gt.up = hp.R * Vec3d::UnitY();
+  gt.floor = to_scan(Vec3d::UnitY(), 0, hp.R, hp.head);
+  gt.ceiling = to_scan(-Vec3d::UnitY(), L.height, hp.R, hp.head);
+  const double perimeter = truth_walls(L, hp, gt);
+  const double pillar_area = truth_objects(L, hp, gt);
+  for (const auto& f : L.fragments) gt.hallucinations.push_back(hp.R * (f.centre - hp.head));
   gt.ceiling_height = L.height;
-  gt.floor_area = polygon_area(fp) - pillar_area;
+  gt.floor_area = polygon_area(L.footprint) - pillar_area;
   gt.volume = gt.floor_area * L.height;
   gt.wall_area = perimeter * L.height;
   return out;

@@ -64,6 +64,55 @@ void PipelineWorker::apply(const EditorState& s) {
   }
 }
 
+void PipelineWorker::refresh_status() {
+  std::lock_guard<std::mutex> l(m_);
+  std::lock_guard<std::mutex> pl(pipeline_mutex_);
+  for (int i = 0; i < Pipeline::stage_count(); ++i) {
+    if (pipeline_.done(i)) {
+      status_[size_t(i)].state = StageStatus::State::kDone;
+      status_[size_t(i)].time_ms = pipeline_.time_ms(i);
+    } else {
+      status_[size_t(i)] = {};
+    }
+  }
+}
+
+bool PipelineWorker::run_stage(int i) {
+  std::unique_lock<std::mutex> pl(pipeline_mutex_);
+  if (pipeline_.done(i)) return true;
+  set_status(i, {StageStatus::State::kRunning, 0, 0, ""});
+  const auto t0 = std::chrono::steady_clock::now();
+  bool go_on = true;
+  try {
+    pipeline_.run_until(
+        i,
+        [&](int stage, double f) {
+          std::lock_guard<std::mutex> l(m_);
+          status_[size_t(stage)].progress = f;
+        },
+        &cancel_);
+    set_status(i, {StageStatus::State::kDone, pipeline_.time_ms(i), 1, ""});
+  } catch (const Cancelled&) {
+    set_status(i, {});
+    go_on = false;
+  } catch (const std::exception& e) {
+    set_status(i, {StageStatus::State::kFailed, 0, 0, e.what()});
+    for (int k = i + 1; k < Pipeline::stage_count(); ++k) set_status(k, {});
+    go_on = false;  // nothing after a failed stage can run
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (ms > longest_ms_) longest_ms_ = ms;
+  pl.unlock();
+  ++generation_;
+  return go_on;
+}
+
+void PipelineWorker::set_status(int stage, StageStatus s) {
+  std::lock_guard<std::mutex> l(m_);
+  status_[size_t(stage)] = std::move(s);
+}
+
 void PipelineWorker::loop() {
   for (;;) {
     EditorState want;
@@ -77,61 +126,15 @@ void PipelineWorker::loop() {
       cancel_ = false;
       busy_ = true;
     }
-    bool cancelled = false;
     {
       std::lock_guard<std::mutex> pl(pipeline_mutex_);
       apply(want);
     }
-    const int n = Pipeline::stage_count();
-    {
-      std::lock_guard<std::mutex> l(m_);
-      for (int i = 0; i < n; ++i) {
-        std::lock_guard<std::mutex> pl(pipeline_mutex_);
-        if (pipeline_.done(i)) {
-          status_[size_t(i)].state = StageStatus::State::kDone;
-          status_[size_t(i)].time_ms = pipeline_.time_ms(i);
-        } else {
-          status_[size_t(i)] = {};
-        }
+    refresh_status();
+    // One stage at a time, so each finished stage shows at once.
+    if (!want.scan_path.empty())
+      for (int i = 0; i <= want.stage && i < Pipeline::stage_count() && run_stage(i); ++i) {
       }
-    }
-    if (!want.scan_path.empty()) {
-      for (int i = 0; i <= want.stage && i < n && !cancelled; ++i) {
-        std::unique_lock<std::mutex> pl(pipeline_mutex_);
-        if (pipeline_.done(i)) continue;
-        {
-          std::lock_guard<std::mutex> l(m_);
-          status_[size_t(i)] = {StageStatus::State::kRunning, 0, 0, ""};
-        }
-        const auto t0 = std::chrono::steady_clock::now();
-        try {
-          pipeline_.run_until(
-              i,
-              [&](int stage, double f) {
-                std::lock_guard<std::mutex> l(m_);
-                status_[size_t(stage)].progress = f;
-              },
-              &cancel_);
-          std::lock_guard<std::mutex> l(m_);
-          status_[size_t(i)] = {StageStatus::State::kDone, pipeline_.time_ms(i), 1, ""};
-        } catch (const Cancelled&) {
-          std::lock_guard<std::mutex> l(m_);
-          status_[size_t(i)] = {};
-          cancelled = true;
-        } catch (const std::exception& e) {
-          std::lock_guard<std::mutex> l(m_);
-          status_[size_t(i)] = {StageStatus::State::kFailed, 0, 0, e.what()};
-          for (int k = i + 1; k < n; ++k) status_[size_t(k)] = {};
-          cancelled = true;  // nothing after a failed stage can run
-        }
-        const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
-        if (ms > longest_ms_) longest_ms_ = ms;
-        pl.unlock();
-        ++generation_;
-      }
-    }
     {
       std::lock_guard<std::mutex> l(m_);
       if (done_ < ticket) done_ = ticket;

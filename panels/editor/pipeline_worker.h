@@ -47,6 +47,10 @@ class PipelineWorker {
  private:
   void loop();
   void apply(const EditorState& s);
+  void refresh_status();  // from the pipeline, after the state was applied
+  // Runs stage i if stale; false when it was cancelled or failed (stop there).
+  bool run_stage(int i);
+  void set_status(int stage, StageStatus s);
   Pipeline pipeline_;
   std::mutex pipeline_mutex_;
   mutable std::mutex m_;

@@ -68,84 +68,76 @@ void screenshot(Editor& e, const Words& w, const ScriptHost& host) {
   host.screenshot(w[1]);
 }
 
-const std::map<std::string, Command>& commands() {
+// The edits, one per action of the action layer.
+void add_edits(std::map<std::string, Command>& c) {
   namespace a = action;
-  static const std::map<std::string, Command> c = {
-      {"stage", edit(1, [](const Words& w) { return a::SelectStage{w[1]}; })},
-      {"set",
-       {2,
-        [](Editor& e, const Words& w, const ScriptHost&) {
-          ParamSet ps = e.state().params;
-          ps.set_from_string(w[1], w[2]);
-          e.apply(a::SetParam{w[1], ps.get(w[1])});
-          return true;
-        }}},
-      {"reset", edit(1, [](const Words& w) { return a::ResetParam{w[1]}; })},
-      {"hide", edit(1,
-                    [](const Words& w) {
-                      return a::SetHidden{w[1], true};
-                    })},
-      {"show", edit(1,
-                    [](const Words& w) {
-                      return a::SetHidden{w[1], false};
-                    })},
-      {"solo", edit(1, [](const Words& w) { return a::Solo{w[1]}; })},
-      {"unsolo", edit(0, [](const Words&) { return a::Solo{""}; })},
-      {"exclude", edit(1,
-                       [](const Words& w) {
-                         return a::SetExcluded{w[1], true};
-                       })},
-      {"include", edit(1,
-                       [](const Words& w) {
-                         return a::SetExcluded{w[1], false};
-                       })},
-      {"keep", edit_found(1,
-                          [](const Words& w) {
-                            return a::SetDecision{w[1], Decision::kKeep};
-                          })},
-      {"discard", edit_found(1,
-                             [](const Words& w) {
-                               return a::SetDecision{w[1], Decision::kDiscard};
-                             })},
-      {"keep-all", edit_found(1,
-                              [](const Words& w) {
-                                return a::DecideKind{parse_object_kind(w[1]), Decision::kKeep, {}};
-                              })},
-      {"discard-all",
-       edit_found(1,
-                  [](const Words& w) {
-                    return a::DecideKind{parse_object_kind(w[1]), Decision::kDiscard, {}};
-                  })},
-      {"view", edit(1, [](const Words& w) { return a::SetView{parse_view(w[1])}; })},
-      {"cutaway", edit(1,
-                       [](const Words& w) {
-                         return w[1] == "off" ? a::SetCutaway{false, 0}
-                                              : a::SetCutaway{true, float(number(w[1]))};
-                       })},
-      {"shading", edit(1,
-                       [](const Words& w) {
-                         if (w[1] != "flat" && w[1] != "smooth")
-                           throw Error("shading is flat or smooth");
-                         return a::SetShading{w[1] == "flat"};
-                       })},
-      {"wireframe", edit(1, [](const Words& w) { return a::SetWireframe{on_off(w[1])}; })},
-      {"colour", edit(1, [](const Words& w) { return a::SetColour{parse_colour(w[1])}; })},
-      {"point-size", edit(1, [](const Words& w) { return a::SetPointSize{float(number(w[1]))}; })},
-      {"undo", act(0, [](Editor& e, const Words&, const ScriptHost&) { e.undo(); })},
-      {"redo", act(0, [](Editor& e, const Words&, const ScriptHost&) { e.redo(); })},
-      {"wait", act(0,
-                   [](Editor& e, const Words&, const ScriptHost& h) {
-                     e.worker().wait_idle();
-                     if (h.frame) h.frame();
-                   })},
-      {"save-session",
-       act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.save_session(w[1]); })},
-      {"open-session",
-       act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.open_session(w[1]); })},
-      {"export", act(1, export_model)},
-      {"screenshot", act(1, screenshot)},
-      {"quit", {0, [](Editor&, const Words&, const ScriptHost&) { return false; }}},
-  };
+  c["stage"] = edit(1, [](const Words& w) { return a::SelectStage{w[1]}; });
+  c["set"] = {2, [](Editor& e, const Words& w, const ScriptHost&) {
+                ParamSet ps = e.state().params;
+                ps.set_from_string(w[1], w[2]);
+                e.apply(a::SetParam{w[1], ps.get(w[1])});
+                return true;
+              }};
+  c["reset"] = edit(1, [](const Words& w) { return a::ResetParam{w[1]}; });
+  c["hide"] = edit(1, [](const Words& w) { return a::SetHidden{w[1], true}; });
+  c["show"] = edit(1, [](const Words& w) { return a::SetHidden{w[1], false}; });
+  c["solo"] = edit(1, [](const Words& w) { return a::Solo{w[1]}; });
+  c["unsolo"] = edit(0, [](const Words&) { return a::Solo{""}; });
+  c["exclude"] = edit(1, [](const Words& w) { return a::SetExcluded{w[1], true}; });
+  c["include"] = edit(1, [](const Words& w) { return a::SetExcluded{w[1], false}; });
+  c["keep"] = edit_found(1, [](const Words& w) { return a::SetDecision{w[1], Decision::kKeep}; });
+  c["discard"] = edit_found(1, [](const Words& w) {
+    return a::SetDecision{w[1], Decision::kDiscard};
+  });
+  c["keep-all"] = edit_found(1, [](const Words& w) {
+    return a::DecideKind{parse_object_kind(w[1]), Decision::kKeep, {}};
+  });
+  c["discard-all"] = edit_found(1, [](const Words& w) {
+    return a::DecideKind{parse_object_kind(w[1]), Decision::kDiscard, {}};
+  });
+}
+
+// The display settings.
+void add_display(std::map<std::string, Command>& c) {
+  namespace a = action;
+  c["view"] = edit(1, [](const Words& w) { return a::SetView{parse_view(w[1])}; });
+  c["cutaway"] = edit(1, [](const Words& w) {
+    return w[1] == "off" ? a::SetCutaway{false, 0} : a::SetCutaway{true, float(number(w[1]))};
+  });
+  c["shading"] = edit(1, [](const Words& w) {
+    if (w[1] != "flat" && w[1] != "smooth") throw Error("shading is flat or smooth");
+    return a::SetShading{w[1] == "flat"};
+  });
+  c["wireframe"] = edit(1, [](const Words& w) { return a::SetWireframe{on_off(w[1])}; });
+  c["colour"] = edit(1, [](const Words& w) { return a::SetColour{parse_colour(w[1])}; });
+  c["point-size"] = edit(1, [](const Words& w) { return a::SetPointSize{float(number(w[1]))}; });
+}
+
+// Undo, waiting, files and quitting.
+void add_controls(std::map<std::string, Command>& c) {
+  c["undo"] = act(0, [](Editor& e, const Words&, const ScriptHost&) { e.undo(); });
+  c["redo"] = act(0, [](Editor& e, const Words&, const ScriptHost&) { e.redo(); });
+  c["wait"] = act(0, [](Editor& e, const Words&, const ScriptHost& h) {
+    e.worker().wait_idle();
+    if (h.frame) h.frame();
+  });
+  c["save-session"] =
+      act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.save_session(w[1]); });
+  c["open-session"] =
+      act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.open_session(w[1]); });
+  c["export"] = act(1, export_model);
+  c["screenshot"] = act(1, screenshot);
+  c["quit"] = {0, [](Editor&, const Words&, const ScriptHost&) { return false; }};
+}
+
+const std::map<std::string, Command>& commands() {
+  static const std::map<std::string, Command> c = [] {
+    std::map<std::string, Command> all;
+    add_edits(all);
+    add_display(all);
+    add_controls(all);
+    return all;
+  }();
   return c;
 }
 

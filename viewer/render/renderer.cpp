@@ -160,6 +160,52 @@ void set_common(GLuint prog, const ViewState& v, const Scene& s) {
 }
 }  // namespace
 
+void Renderer::draw_item(const DrawItem& it, bool ids) {
+  const auto found = gpu_.find(it.key);
+  if (found == gpu_.end() || found->second->count == 0) return;
+  if (ids && it.segment.empty()) return;  // grid, axes and outlines are not pickable
+  const Gpu& g = *found->second;
+  const GLenum mode = it.kind == DrawItem::Kind::kTriangles ? GL_TRIANGLES
+                      : it.kind == DrawItem::Kind::kLines   ? GL_LINES
+                                                            : GL_POINTS;
+  const GLuint prog =
+      ids ? programs_->pick
+          : (it.kind == DrawItem::Kind::kTriangles ? programs_->mesh : programs_->unlit);
+  glUseProgram(prog);
+  set_common(prog, view_, scene_);
+  glUniform1f(glGetUniformLocation(prog, "u_point_size"), it.point_size);
+  if (ids) {
+    const uint32_t id = uint32_t(scene_.pick_index(it.segment) + 1);
+    glUniform4f(glGetUniformLocation(prog, "u_id_color"), float(id & 255) / 255.0f,
+                float((id >> 8) & 255) / 255.0f, float((id >> 16) & 255) / 255.0f, 1.0f);
+  } else {
+    glUniform1f(glGetUniformLocation(prog, "u_alpha"), 1.0f);
+    if (prog == programs_->mesh) {
+      glUniform4f(glGetUniformLocation(prog, "u_tint"), 1, 1, 1, 0);
+      glUniform1i(glGetUniformLocation(prog, "u_flat"), it.flat ? 1 : 0);
+      const GLint eye = glGetUniformLocation(prog, "u_eye");
+      glUniform3f(eye, view_.eye.x(), view_.eye.y(), view_.eye.z());
+    }
+  }
+  glBindVertexArray(g.vao);
+  const bool edges = mode == GL_TRIANGLES && it.wireframe && !ids;
+  if (edges) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+  }
+  if (!it.indices.empty())
+    glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
+  else
+    glDrawArrays(mode, 0, g.count);
+  if (edges) {
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glUniform4f(glGetUniformLocation(prog, "u_tint"), 0.35f, 0.35f, 0.35f, 1);
+    glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+}
+
 void Renderer::draw_items(bool ids) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -173,52 +219,8 @@ void Renderer::draw_items(bool ids) {
       glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
     }
-    for (const DrawItem& it : scene_.items) {
-      if (it.ghost != ghosts) continue;
-      const auto found = gpu_.find(it.key);
-      if (found == gpu_.end() || found->second->count == 0) continue;
-      const Gpu& g = *found->second;
-      const GLenum mode = it.kind == DrawItem::Kind::kTriangles ? GL_TRIANGLES
-                          : it.kind == DrawItem::Kind::kLines   ? GL_LINES
-                                                                : GL_POINTS;
-      GLuint prog =
-          ids ? programs_->pick
-              : (it.kind == DrawItem::Kind::kTriangles ? programs_->mesh : programs_->unlit);
-      if (ids && it.segment.empty()) continue;  // grid, axes and outlines are not pickable
-      glUseProgram(prog);
-      set_common(prog, view_, scene_);
-      glUniform1f(glGetUniformLocation(prog, "u_point_size"), it.point_size);
-      if (ids) {
-        const uint32_t id = uint32_t(scene_.pick_index(it.segment) + 1);
-        glUniform4f(glGetUniformLocation(prog, "u_id_color"), float(id & 255) / 255.0f,
-                    float((id >> 8) & 255) / 255.0f, float((id >> 16) & 255) / 255.0f, 1.0f);
-      } else {
-        glUniform1f(glGetUniformLocation(prog, "u_alpha"), 1.0f);
-        if (prog == programs_->mesh) {
-          glUniform4f(glGetUniformLocation(prog, "u_tint"), 1, 1, 1, 0);
-          glUniform1i(glGetUniformLocation(prog, "u_flat"), it.flat ? 1 : 0);
-          const GLint eye = glGetUniformLocation(prog, "u_eye");
-          glUniform3f(eye, view_.eye.x(), view_.eye.y(), view_.eye.z());
-        }
-      }
-      glBindVertexArray(g.vao);
-      const bool indexed = !it.indices.empty();
-      if (mode == GL_TRIANGLES && it.wireframe && !ids) {
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);
-      }
-      if (indexed)
-        glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
-      else
-        glDrawArrays(mode, 0, g.count);
-      if (mode == GL_TRIANGLES && it.wireframe && !ids) {
-        glDisable(GL_POLYGON_OFFSET_FILL);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glUniform4f(glGetUniformLocation(prog, "u_tint"), 0.35f, 0.35f, 0.35f, 1);
-        glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-      }
-    }
+    for (const DrawItem& it : scene_.items)
+      if (it.ghost == ghosts) draw_item(it, ids);
     if (ghosts && !ids) {
       glDisable(GL_BLEND);
       glDepthMask(GL_TRUE);

@@ -62,6 +62,7 @@ class Renderer {
   struct Gpu;
   struct Programs;
   void draw_items(bool ids);
+  void draw_item(const DrawItem& it, bool ids);
   void bind_target();  // the offscreen framebuffer, (re)made at the view's size
   std::unique_ptr<Programs> programs_;
   std::map<std::string, std::unique_ptr<Gpu>> gpu_;  // by item key
