@@ -1,43 +1,29 @@
 #include "display.h"
 
-#include "error.h"
+#include "enum_names.h"
 
 namespace holo {
+namespace {
+constexpr EnumName<ColourMode> kColours[] = {{ColourMode::kSegment, "segment"},
+                                             {ColourMode::kNormal, "normal"},
+                                             {ColourMode::kHeight, "height"}};
+constexpr EnumName<ViewPreset> kViews[] = {{ViewPreset::kIso, "iso"},
+                                           {ViewPreset::kTop, "top"},
+                                           {ViewPreset::kFront, "front"},
+                                           {ViewPreset::kSide, "side"}};
+}  // namespace
 
 const char* colour_name(ColourMode c) {
-  switch (c) {
-    case ColourMode::kNormal:
-      return "normal";
-    case ColourMode::kHeight:
-      return "height";
-    default:
-      return "segment";
-  }
+  return name_in(kColours, c);
 }
-
 ColourMode parse_colour(const std::string& name) {
-  for (ColourMode c : {ColourMode::kSegment, ColourMode::kNormal, ColourMode::kHeight})
-    if (name == colour_name(c)) return c;
-  throw Error("colour is segment, normal or height, not '" + name + "'");
+  return parse_in(kColours, name, "colour");
 }
-
 const char* view_name(ViewPreset v) {
-  switch (v) {
-    case ViewPreset::kTop:
-      return "top";
-    case ViewPreset::kFront:
-      return "front";
-    case ViewPreset::kSide:
-      return "side";
-    default:
-      return "iso";
-  }
+  return name_in(kViews, v);
 }
-
 ViewPreset parse_view(const std::string& name) {
-  for (ViewPreset v : {ViewPreset::kIso, ViewPreset::kTop, ViewPreset::kFront, ViewPreset::kSide})
-    if (name == view_name(v)) return v;
-  throw Error("unknown view '" + name + "' (iso, top, front, side)");
+  return parse_in(kViews, name, "view");
 }
 
 }  // namespace holo

@@ -1,17 +1,19 @@
 #include "pipeline_inputs.h"
 
-#include "error.h"
+#include "enum_names.h"
 
 namespace holo {
+namespace {
+constexpr EnumName<Decision> kDecisions[] = {{Decision::kKeep, "keep"},
+                                             {Decision::kDiscard, "discard"}};
+}  // namespace
 
 const char* decision_name(Decision d) {
-  return d == Decision::kKeep ? "keep" : "discard";
+  return name_in(kDecisions, d);
 }
 
 Decision parse_decision(const std::string& word) {
-  if (word == "keep") return Decision::kKeep;
-  if (word == "discard") return Decision::kDiscard;
-  throw Error("a decision is keep or discard, not '" + word + "'");
+  return parse_in(kDecisions, word, "a decision");
 }
 
 }  // namespace holo

@@ -8,6 +8,19 @@
 #include <unordered_set>
 
 namespace holo {
+namespace {
+
+// PCL's ConcaveHull of the points in 2 or 3 dimensions: its points and polygons.
+void concave_hull(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, double alpha, int dimension,
+                  pcl::PointCloud<pcl::PointXYZ>& pts, std::vector<pcl::Vertices>& polys) {
+  pcl::ConcaveHull<pcl::PointXYZ> hull;
+  hull.setInputCloud(cloud);
+  hull.setAlpha(alpha);
+  hull.setDimension(dimension);
+  hull.reconstruct(pts, polys);
+}
+
+}  // namespace
 
 std::vector<Ring> concave_outline(const std::vector<V2>& points, double cell, double alpha) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr flat(new pcl::PointCloud<pcl::PointXYZ>);
@@ -20,13 +33,9 @@ std::vector<Ring> concave_outline(const std::vector<V2>& points, double cell, do
   }
   std::vector<Ring> rings;
   if (flat->size() < 4) return rings;
-  pcl::ConcaveHull<pcl::PointXYZ> hull;
-  hull.setInputCloud(flat);
-  hull.setAlpha(alpha);
-  hull.setDimension(2);
   pcl::PointCloud<pcl::PointXYZ> pts;
   std::vector<pcl::Vertices> polys;
-  hull.reconstruct(pts, polys);
+  concave_hull(flat, alpha, 2, pts, polys);
   for (const auto& poly : polys) {
     Ring r;
     for (auto i : poly.vertices) r.emplace_back(pts[i].x, pts[i].z);
@@ -43,13 +52,9 @@ Mesh alpha_shape_3d(const std::vector<Vec3>& pts, double alpha) {
   if (pts.size() < 5) return m;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   for (const Vec3& p : pts) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  pcl::ConcaveHull<pcl::PointXYZ> hull;
-  hull.setInputCloud(cloud);
-  hull.setAlpha(alpha);
-  hull.setDimension(3);
   pcl::PointCloud<pcl::PointXYZ> out;
   std::vector<pcl::Vertices> polys;
-  hull.reconstruct(out, polys);
+  concave_hull(cloud, alpha, 3, out, polys);
   for (const auto& p : out) m.vertices.emplace_back(p.x, p.y, p.z);
   for (const auto& poly : polys)
     for (size_t i = 1; i + 1 < poly.vertices.size(); ++i)

@@ -16,6 +16,7 @@
 #include "colours.h"
 #include "display.h"
 #include "downsample_stage.h"
+#include "enum_names.h"
 #include "final_stage.h"
 #include "interior_stage.h"
 #include "io/output_files.h"
@@ -214,21 +215,18 @@ const OptionTable<ObjectsOptions>& objects_options() {
 
 }  // namespace
 
+namespace {
+constexpr EnumName<ObjectKind> kKinds[] = {{ObjectKind::kPillar, "pillar"},
+                                           {ObjectKind::kFurniture, "furniture"},
+                                           {ObjectKind::kClutter, "clutter"}};
+}  // namespace
+
 const char* kind_name(ObjectKind k) {
-  switch (k) {
-    case ObjectKind::kPillar:
-      return "pillar";
-    case ObjectKind::kClutter:
-      return "clutter";
-    default:
-      return "furniture";
-  }
+  return name_in(kKinds, k);
 }
 
 ObjectKind parse_object_kind(const std::string& word) {
-  for (ObjectKind k : {ObjectKind::kPillar, ObjectKind::kFurniture, ObjectKind::kClutter})
-    if (word == kind_name(k)) return k;
-  throw Error("an object kind is pillar, furniture or clutter, not '" + word + "'");
+  return parse_in(kKinds, word, "an object kind");
 }
 
 const RoomObject* ObjectsOut::find(const std::string& id) const {

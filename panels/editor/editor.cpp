@@ -96,28 +96,23 @@ void Editor::apply(const Action& a) {
   commit(std::move(s));
 }
 
-void Editor::restore(EditorState s) {
-  state_ = std::move(s);
+// Undo and redo: the state moves from one stack to the other, no new step.
+bool Editor::step(std::vector<EditorState>& from, std::vector<EditorState>& to) {
+  if (from.empty()) return false;
+  to.push_back(state_);
+  state_ = std::move(from.back());
+  from.pop_back();
   worker_.post(state_);
   autosave();
+  return true;
 }
 
 bool Editor::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(state_);
-  EditorState s = std::move(undo_.back());
-  undo_.pop_back();
-  restore(std::move(s));
-  return true;
+  return step(undo_, redo_);
 }
 
 bool Editor::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(state_);
-  EditorState s = std::move(redo_.back());
-  redo_.pop_back();
-  restore(std::move(s));
-  return true;
+  return step(redo_, undo_);
 }
 
 void Editor::save_session(const std::string& path) {

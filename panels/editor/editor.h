@@ -37,7 +37,7 @@ class Editor {
 
  private:
   void commit(EditorState next);
-  void restore(EditorState s);  // undo, redo: no new undo step
+  bool step(std::vector<EditorState>& from, std::vector<EditorState>& to);
   void autosave();
   EditorState state_;
   std::vector<EditorState> undo_, redo_;

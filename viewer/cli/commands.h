@@ -27,6 +27,10 @@ struct Settings {
 // Applies them; prints the problem and returns a non-zero exit status on error.
 int configure(Pipeline& p, const Settings& s);
 
+// Runs the pipeline up to `last`, naming each stage on stderr unless quiet;
+// prints the error and returns the exit status.
+int run_stages(Pipeline& p, int last, bool quiet);
+
 // Writes DIR/snapshots/NN-stage.png for every finished stage; returns the paths.
 std::vector<std::string> write_stage_snapshots(const Pipeline& p, const std::string& dir);
 

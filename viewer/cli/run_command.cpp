@@ -21,25 +21,6 @@ struct RunOptions {
   bool quiet = false, snapshots = false;
 };
 
-// Runs up to `last`, printing each stage as it starts; the exit status.
-int run_stages(Pipeline& p, int last, bool quiet) {
-  try {
-    int shown = -1;
-    p.run_until(last, [&](int stage, double) {
-      if (quiet || stage == shown) return;
-      shown = stage;
-      std::fprintf(stderr, "  %-11s ...\n", Pipeline::stage_id(stage).c_str());
-    });
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kBadInput;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kStageFailed;
-  }
-  return kOk;
-}
-
 void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std::string>& files,
                    const std::string& report) {
   std::printf("holorecon: %s\n", o.scan.c_str());
@@ -98,6 +79,24 @@ int run(const RunOptions& o) {
 }
 
 }  // namespace
+
+int run_stages(Pipeline& p, int last, bool quiet) {
+  try {
+    int shown = -1;
+    p.run_until(last, [&](int stage, double) {
+      if (quiet || stage == shown) return;
+      shown = stage;
+      std::fprintf(stderr, "  %-11s ...\n", Pipeline::stage_id(stage).c_str());
+    });
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kBadInput;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kStageFailed;
+  }
+  return kOk;
+}
 
 int configure(Pipeline& p, const Settings& s) {
   try {

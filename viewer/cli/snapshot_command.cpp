@@ -50,15 +50,7 @@ int snapshot(const SnapshotCli& o) {
   so.cutaway_height = float(o.cutaway);
   if (const int rc = configure(p, o.settings); rc != kOk) return rc;
   p.set_scan_path(o.scan);
-  try {
-    p.run_until(last);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kBadInput;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kStageFailed;
-  }
+  if (const int rc = run_stages(p, last, true); rc != kOk) return rc;
   try {
     view::Snapshotter shot(so.width, so.height);
     view::write_png(o.out, shot.render(p, so));
