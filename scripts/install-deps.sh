@@ -5,7 +5,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config clang-format
+  build-essential cmake pkg-config clang-format python3
   libpcl-dev libvtk9-dev libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libglpk-dev libboost-dev
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev

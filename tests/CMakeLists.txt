@@ -34,6 +34,7 @@ endfunction()
 
 holorecon_test(test_import)
 holorecon_test(test_params)
+holorecon_test(test_geometry)
 holorecon_test(test_pipeline)
 holorecon_test(test_synth)
 holorecon_suite(test_stages)
@@ -55,3 +56,9 @@ holorecon_test(test_cli)
 add_dependencies(test_cli holorecon)
 
 add_subdirectory(bench)
+
+# The code rule "short functions with one job": none over 60 lines in core,
+# panels and viewer (scripts/check-function-length.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME FunctionLength
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-function-length.py 60)

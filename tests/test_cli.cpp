@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "import/import.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -45,8 +46,11 @@ TEST(Cli, SynthThenRunWritesReportAndStageOutputs) {
   EXPECT_NE(r.output.find("walls"), std::string::npos);
   const auto rep = read_json(t.path("out/report.json"));
   EXPECT_EQ(rep["input"]["path"], scan);
-  EXPECT_GT(rep["input"]["triangles"].get<int>(), 1000);
-  EXPECT_GT(rep["input"]["groups"].get<int>(), 1);
+  const Scan written = load_scan(scan);
+  EXPECT_EQ(rep["input"]["triangles"].get<size_t>(), written.mesh.triangle_count());
+  EXPECT_EQ(rep["input"]["vertices"].get<size_t>(), written.mesh.vertex_count());
+  EXPECT_EQ(rep["input"]["groups"].get<size_t>(), written.mesh.group_names.size());
+  EXPECT_GT(written.mesh.group_names.size(), 1u);  // HoloLens-like chunks
   EXPECT_EQ(rep["up"].size(), 3u);
   EXPECT_EQ(rep["floor"]["plane"].size(), 4u);
   EXPECT_EQ(rep["ceiling"]["plane"].size(), 4u);

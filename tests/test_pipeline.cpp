@@ -6,6 +6,7 @@
 
 #include <atomic>
 
+#include "display.h"
 #include "error.h"
 #include "report.h"
 #include "stages/stage.h"
@@ -31,6 +32,61 @@ TEST(Pipeline, StagesAreInTheDesignedOrder) {
                                            "outline", "floor", "walls", "patches", "shell",
                                            "interior", "objects", "meshes", "final"}));
   EXPECT_THROW(Pipeline::stage_index("shell-of-the-future"), Error);
+}
+
+// What each stage shows, as a count of non-empty layers.
+class CountingDisplay : public Display {
+ public:
+  int layers = 0;
+  void cloud(const CloudLayer& l) override { layers += l.cloud && !l.cloud->empty(); }
+  void mesh(const MeshLayer& l) override { layers += l.mesh && !l.mesh->empty(); }
+  void lines(const LineLayer& l) override { layers += !l.loop.empty(); }
+};
+
+TEST(Pipeline, EveryStageHasADisplayAndAReportSection) {
+  SynthOptions o;
+  o.layout = "pillars";
+  auto r = run_synthetic(o);
+  const Pipeline& p = *r.pipeline;
+  nlohmann::json report = nlohmann::json::object();
+  for (const StageDef& s : Pipeline::stages()) {
+    ASSERT_TRUE(s.display) << s.id;
+    ASSERT_TRUE(s.report) << s.id;
+    CountingDisplay d;
+    s.display(p, d);
+    EXPECT_GE(d.layers, 1) << s.id << " shows nothing";
+    const std::string before = report.dump();
+    s.report(p, report);
+    EXPECT_NE(report.dump(), before) << s.id << " reports nothing";
+  }
+  // The parameters each stage declares are its own.
+  for (const StageDef& s : Pipeline::stages())
+    for (const ParamDecl& d : s.params) EXPECT_EQ(d.stage(), s.id) << d.id;
+}
+
+TEST(Pipeline, InputsInvalidateFromTheFirstStageThatReadsThem) {
+  EXPECT_EQ(Pipeline::first_reader(kReadsScan), 0);
+  EXPECT_EQ(Pipeline::first_reader(kReadsExclusions), Pipeline::stage_index("shell"));
+  EXPECT_EQ(Pipeline::first_reader(kReadsObjectHints), Pipeline::stage_index("objects"));
+  EXPECT_EQ(Pipeline::first_reader(kReadsDecisions), Pipeline::stage_index("final"));
+}
+
+TEST(Pipeline, AStageWritesOnlyItsOwnOutput) {
+  Pipeline p;
+  p.set_scan(synthetic_scan());
+  p.run_until(Pipeline::stage_index("walls"));
+  const FloorOut* floor = &p.get<FloorOut>();
+  const size_t floor_inliers = floor->floor->inliers.size();
+  p.set_param("walls.distance", 0.04);
+  p.run_until(Pipeline::stage_index("walls"));
+  EXPECT_EQ(&p.get<FloorOut>(), floor);  // the floor's output is the same object, untouched
+  EXPECT_EQ(p.get<FloorOut>().floor->inliers.size(), floor_inliers);
+  // A stale stage's output is not handed out.
+  p.set_param("floor.distance", 0.04);
+  EXPECT_EQ(p.find<FloorOut>(), nullptr);
+  EXPECT_EQ(p.find<WallsOut>(), nullptr);
+  EXPECT_THROW(p.get<WallsOut>(), Error);
+  EXPECT_NE(p.find<DownsampleOut>(), nullptr);
 }
 
 TEST(Pipeline, ParameterChangeRecomputesThatStageAndLaterOnly) {

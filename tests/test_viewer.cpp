@@ -62,15 +62,22 @@ TEST(ParamPanel, DrawsOneWidgetPerParameterAndReturnsNoEditWithoutInput) {
   int w, h;
   io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);
   Pipeline p;
+  size_t walls_params = 0;
+  for (const auto& d : p.params().decls()) walls_params += d.stage() == "walls";
+  ASSERT_GT(walls_params, 10u);
   for (int frame = 0; frame < 2; ++frame) {
     ImGui::NewFrame();
+    ImGui::SetNextWindowSize(ImVec2(400, 2000));
     ImGui::Begin("Parameters");
+    const float top = ImGui::GetCursorPosY();
     const auto edit = panels::param_panel(p.params(), "walls");
     EXPECT_FALSE(edit.has_value());
+    // One row per parameter: the cursor moved down by exactly that many rows.
+    const float rows = (ImGui::GetCursorPosY() - top) / ImGui::GetFrameHeightWithSpacing();
+    EXPECT_NEAR(rows, float(walls_params), 0.01f);
     ImGui::End();
     ImGui::Render();
   }
-  EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 1000);
   ImGui::DestroyContext();
 }
 
