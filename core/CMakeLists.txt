@@ -1,7 +1,10 @@
 # holorecon_core: data, import, synthetic rooms, the stage framework and the
 # stages. No GL and no UI library. PCL and CGAL are private: their headers are
 # included only by the .cpp files that need them.
+# Every stage is its own files in stages/: adding one does not touch this list.
+file(GLOB HOLORECON_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp)
 add_library(holorecon_core STATIC
+  ${HOLORECON_STAGE_SOURCES}
   geometry.cpp
   params.cpp
   pipeline.cpp
@@ -25,25 +28,6 @@ add_library(holorecon_core STATIC
   io/output_files.cpp
   synth/synth_room.cpp
   synth/synth_io.cpp
-  stages/stage_list.cpp
-  stages/import_stage.cpp
-  stages/clean_stage.cpp
-  stages/sample_stage.cpp
-  stages/align_stage.cpp
-  stages/downsample_stage.cpp
-  stages/outline_stage.cpp
-  stages/floor_stage.cpp
-  stages/plane_ransac.cpp
-  stages/walls_stage.cpp
-  stages/wall_detection_pcl.cpp
-  stages/wall_detection_cgal.cpp
-  stages/patches_stage.cpp
-  stages/shell_stage.cpp
-  stages/interior_stage.cpp
-  stages/objects_stage.cpp
-  stages/meshes_stage.cpp
-  stages/object_mesh_methods.cpp
-  stages/final_stage.cpp
   polygon2d.cpp
   mesh/triangulate.cpp
   mesh/concave_outline.cpp

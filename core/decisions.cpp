@@ -20,9 +20,11 @@ Vec3d vec3(const json& j, const std::string& path, const std::string& what) {
 }
 
 Decision decision(const std::string& path, const std::string& id, const json& v) {
-  if (!v.is_string() || (v != "keep" && v != "discard"))
-    throw InputError(path, "object " + id, "decision must be \"keep\" or \"discard\"");
-  return parse_decision(v.get<std::string>());
+  try {
+    if (v.is_string()) return parse_decision(v.get<std::string>());
+  } catch (const Error&) {
+  }
+  throw InputError(path, "object " + id, "decision must be \"keep\" or \"discard\"");
 }
 
 void parse_entry(const json& e, const std::string& path, const std::string& where,

@@ -6,6 +6,7 @@
 
 #include "app/gui.h"
 #include "cli/commands.h"
+#include "formats.h"
 
 namespace {
 
@@ -20,7 +21,7 @@ int gui(int argc, char** argv) {
       "holorecon - the room-scan editor (a window; `holorecon --help` lists the headless "
       "commands)"};
   holo::view::GuiOptions o;
-  app.add_option("scan", o.scan, "scan to open: .obj, .room, .ply or .pcd");
+  app.add_option("scan", o.scan, "scan to open: " + holo::formats_list(true));
   app.add_option("--script", o.script,
                  "run editor commands from this file (stage, set, hide, keep, discard, undo, redo, "
                  "save-session, export, screenshot, quit ...)");
@@ -41,7 +42,9 @@ int main(int argc, char** argv) {
   if (argc < 2 || !is_subcommand(argv[1])) return gui(argc, argv);
   CLI::App app{
       "holorecon - turns a HoloLens spatial-mapping scan into a clean, watertight room model.\n"
-      "Reads .obj (Device Portal), .room (HoloToolkit/MRTK), .ply and .pcd.\n"
+      "Reads " +
+      holo::formats_list(true) + "; writes models as " + holo::formats_list(false) +
+      ".\n"
       "`holorecon [SCAN]` opens the editor; these subcommands need no display."};
   app.require_subcommand(1);
   holo::cli::add_run_command(app);

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "decisions.h"
 #include "error.h"
+#include "formats.h"
 #include "io/atomic_file.h"
 #include "pipeline.h"
 #include "report.h"
@@ -125,7 +126,7 @@ int configure(Pipeline& p, const Settings& s) {
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "Run the pipeline on a scan without any display");
-  cmd->add_option("scan", o->scan, "scan file: .obj, .room, .ply or .pcd")->required();
+  cmd->add_option("scan", o->scan, "scan file: " + formats_list(true))->required();
   cmd->add_option("--out", o->out, "output folder (report.json and one file per stage)")
       ->required();
   cmd->add_option(
@@ -137,7 +138,7 @@ void add_run_command(CLI::App& app) {
                   "decisions JSON: per-object keep/discard and excluded segments (as written to "
                   "DIR/decisions.json)");
   cmd->add_option("--export", o->export_file,
-                  "also write the final model here: .obj (+ .mtl), .ply, .stl or .glb");
+                  "also write the final model here: " + formats_list(false));
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")
       ->delimiter(',');
   cmd->add_flag("--snapshots", o->snapshots,

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "error.h"
+#include "formats.h"
 #include "pipeline.h"
 #include "render/png_io.h"
 #include "render/snapshot.h"
@@ -91,7 +92,7 @@ void add_snapshot_command(CLI::App& app) {
   auto o = std::make_shared<SnapshotCli>();
   auto* cmd =
       app.add_subcommand("snapshot", "Render one stage offscreen to a PNG (no display needed)");
-  cmd->add_option("scan", o->scan, "scan file: .obj, .room, .ply or .pcd")->required();
+  cmd->add_option("scan", o->scan, "scan file: " + formats_list(true))->required();
   cmd->add_option("--stage", o->stage, "stage to show (default final)");
   cmd->add_option("--view", o->view, "iso | top | front | side (default iso)");
   cmd->add_option("--size", o->size, "image size WxH (default 960x540)");
