@@ -5,7 +5,9 @@
 // `o.distance`, never a parameter name as a string.
 #pragma once
 
+#include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -61,6 +63,16 @@ requires std::is_integral_v<I> OptionField<T> integer(I T::*field, std::string n
   return {
       int_param(std::move(name), std::move(label), min, max, double(T{}.*field), std::move(help)),
       [field](T& o, double v) { o.*field = static_cast<I>(v); }};
+}
+
+// A real that may be "auto": empty while auto.
+template <class T>
+OptionField<T> real_or_auto(std::optional<double> T::*field, std::string name, std::string label,
+                            std::string unit, double min, double max, std::string help) {
+  return {auto_param(std::move(name), std::move(label), std::move(unit), min, max, std::move(help)),
+          [field](T& o, double v) {
+            o.*field = std::isnan(v) ? std::nullopt : std::optional<double>(v);
+          }};
 }
 
 // An enumeration: `choices` names the enum's values in order (0, 1, ...).

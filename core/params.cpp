@@ -8,6 +8,7 @@
 namespace holo {
 
 std::string ParamDecl::format(double value) const {
+  if (std::isnan(value)) return "auto";
   if (is_choice()) {
     const size_t i = static_cast<size_t>(value);
     return i < choices.size() ? choices[i] : "?";
@@ -27,7 +28,7 @@ std::string ParamDecl::describe_range() const {
     return s + " (default " + format(def) + ")";
   }
   return format(def) + (unit.empty() ? "" : " " + unit) + " [" + format(min) + " .. " +
-         format(max) + "]";
+         format(max) + "]" + (allows_auto ? " or auto" : "");
 }
 
 ParamDecl real_param(std::string id, std::string label, std::string unit, double min, double max,
@@ -47,6 +48,14 @@ ParamDecl int_param(std::string id, std::string label, double min, double max, d
                     std::string help) {
   ParamDecl d = real_param(std::move(id), std::move(label), "", min, max, def, std::move(help));
   d.integer = true;
+  return d;
+}
+
+ParamDecl auto_param(std::string id, std::string label, std::string unit, double min, double max,
+                     std::string help) {
+  ParamDecl d =
+      real_param(std::move(id), std::move(label), std::move(unit), min, max, NAN, std::move(help));
+  d.allows_auto = true;
   return d;
 }
 
@@ -88,7 +97,13 @@ const std::string& ParamSet::get_choice(const std::string& id) const {
 
 void ParamSet::set(const std::string& id, double value) {
   const ParamDecl& d = decl(id);
-  if (!std::isfinite(value)) throw Error("parameter '" + id + "': value is not a finite number");
+  if (std::isnan(value) && d.allows_auto) {
+    values_[index_of(id)] = value;
+    return;
+  }
+  if (!std::isfinite(value))
+    throw Error("parameter '" + id + "': value is not a finite number" +
+                (d.allows_auto ? " (or auto)" : ""));
   if (d.is_choice()) {
     if (value < 0 || value >= double(d.choices.size()) || value != std::floor(value))
       throw Error("parameter '" + id + "': expected one of " + d.describe_range());
@@ -105,6 +120,7 @@ void ParamSet::set_from_string(const std::string& id, const std::string& text) {
   const ParamDecl& d = decl(id);
   for (size_t i = 0; i < d.choices.size(); ++i)
     if (d.choices[i] == text) return set(id, double(i));
+  if (text == "auto" && d.allows_auto) return set(id, NAN);
   size_t used = 0;
   double v = 0;
   try {
@@ -125,8 +141,15 @@ void ParamSet::reset(const std::string& id) {
 std::map<std::string, double> ParamSet::changed() const {
   std::map<std::string, double> out;
   for (size_t i = 0; i < decls().size(); ++i)
-    if (values_[i] != decls()[i].def) out[decls()[i].id] = values_[i];
+    if (!same_value(values_[i], decls()[i].def)) out[decls()[i].id] = values_[i];
   return out;
+}
+
+bool ParamSet::operator==(const ParamSet& o) const {
+  if (values_.size() != o.values_.size()) return false;
+  for (size_t i = 0; i < values_.size(); ++i)
+    if (!same_value(values_[i], o.values_[i])) return false;
+  return true;
 }
 
 }  // namespace holo

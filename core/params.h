@@ -2,6 +2,7 @@
 // declarations drive the command line, the params JSON file and the GUI sliders.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@ struct ParamDecl {
   std::string help;                  // one line
   std::vector<std::string> choices;  // non-empty: an enumeration, the value is the index
   bool integer = false;
+  bool allows_auto = false;  // NaN means "auto": the stage decides (written "auto")
 
   std::string stage() const { return id.substr(0, id.find('.')); }
   bool is_choice() const { return !choices.empty(); }
@@ -30,8 +32,16 @@ ParamDecl real_param(std::string id, std::string label, std::string unit, double
                      double def, std::string help);
 ParamDecl int_param(std::string id, std::string label, double min, double max, double def,
                     std::string help);
+// A real parameter that may also be "auto" (NaN), its default.
+ParamDecl auto_param(std::string id, std::string label, std::string unit, double min, double max,
+                     std::string help);
 ParamDecl choice_param(std::string id, std::string label, std::vector<std::string> choices, int def,
                        std::string help);
+
+// Equal values, "auto" (NaN) included.
+inline bool same_value(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
 
 // Current values for a set of declarations, validated on every change. The
 // declarations are shared between copies: an undo step copies only the values.
@@ -56,7 +66,7 @@ class ParamSet {
   // Values that differ from the defaults.
   std::map<std::string, double> changed() const;
 
-  bool operator==(const ParamSet& o) const { return values_ == o.values_; }
+  bool operator==(const ParamSet& o) const;
 
  private:
   struct Table {

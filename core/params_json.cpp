@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "error.h"
 
 namespace holo {
@@ -10,7 +12,7 @@ using nlohmann::json;
 
 namespace {
 json value_json(const ParamDecl& d, double v) {
-  return d.is_choice() ? json(d.format(v)) : json(v);
+  return d.is_choice() || std::isnan(v) ? json(d.format(v)) : json(v);
 }
 }  // namespace
 

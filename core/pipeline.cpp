@@ -72,18 +72,18 @@ void Pipeline::set_scan(Scan scan) {
 void Pipeline::set_param(const std::string& id, double value) {
   const double old = params_.get(id);
   params_.set(id, value);
-  if (old != value) invalidate_from(stage_index(params_.decl(id).stage()));
+  if (!same_value(old, value)) invalidate_from(stage_index(params_.decl(id).stage()));
 }
 
 void Pipeline::set_param(const std::string& id, const std::string& text) {
   const double old = params_.get(id);
   params_.set_from_string(id, text);
-  if (old != params_.get(id)) invalidate_from(stage_index(params_.decl(id).stage()));
+  if (!same_value(old, params_.get(id))) invalidate_from(stage_index(params_.decl(id).stage()));
 }
 
 void Pipeline::set_params(const ParamSet& ps) {
   for (const auto& d : ps.decls())
-    if (params_.get(d.id) != ps.get(d.id)) set_param(d.id, ps.get(d.id));
+    if (!same_value(params_.get(d.id), ps.get(d.id))) set_param(d.id, ps.get(d.id));
 }
 
 void Pipeline::set_excluded(std::set<std::string> ids) {

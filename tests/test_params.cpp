@@ -1,6 +1,8 @@
 // Parameter declarations, validation and the params file.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "error.h"
 #include "params.h"
 #include "pipeline.h"
@@ -17,10 +19,25 @@ TEST(Params, EveryStageDeclaresCompleteParameters) {
       EXPECT_EQ(p.stage(), st.id) << p.id;
       EXPECT_FALSE(p.label.empty()) << p.id;
       EXPECT_FALSE(p.help.empty()) << p.id;
+      if (p.allows_auto && std::isnan(p.def)) continue;  // "auto" by default
       EXPECT_LE(p.min, p.def) << p.id;
       EXPECT_LE(p.def, p.max) << p.id;
     }
   EXPECT_GT(Pipeline::all_params().size(), 30u);
+}
+
+TEST(Params, AutoValuesRoundTrip) {
+  ParamSet ps(Pipeline::all_params());
+  EXPECT_TRUE(std::isnan(ps.get("floor.floor_at")));
+  EXPECT_EQ(ps.decl("floor.floor_at").format(ps.get("floor.floor_at")), "auto");
+  ps.set_from_string("floor.floor_at", "-1.2");
+  EXPECT_DOUBLE_EQ(ps.get("floor.floor_at"), -1.2);
+  EXPECT_EQ(ps.changed().size(), 1u);
+  ps.set_from_string("floor.floor_at", "auto");
+  EXPECT_TRUE(ps.changed().empty());  // auto is the default: NaN equals NaN here
+  EXPECT_TRUE(ps == ParamSet(Pipeline::all_params()));
+  EXPECT_THROW(ps.set_from_string("walls.distance", "auto"), Error);  // not an auto parameter
+  EXPECT_THROW(ps.set("walls.distance", NAN), Error);
 }
 
 TEST(Params, RangesChoicesAndIntegersAreEnforced) {

@@ -10,6 +10,7 @@
 #include "colours.h"
 #include "display.h"
 #include "downsample_stage.h"
+#include "import_stage.h"
 #include "io/output_files.h"
 #include "io/ply_writer.h"
 #include "plane_fit.h"
@@ -29,6 +30,12 @@ SegmentLabels FloorOut::labels(size_t points) const {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
 
 // Horizontal planes of at least min_area, largest first (as RANSAC finds them).
 std::vector<Segment> horizontal_planes(const DownsampleOut& down, const FloorOptions& o,
@@ -73,55 +80,137 @@ Segment named(Segment s, const char* id, SegmentKind kind, bool facing_up) {
   return s;
 }
 
-// The floor is the lowest plane that is large next to the largest one:
-// HoloLens scans often hold smaller false levels below the floor. `found` is
-// sorted by height.
-size_t choose_floor(const std::vector<Segment>& found, const FloorOptions& o) {
-  double largest = 0;
-  for (const Segment& c : found) largest = std::max(largest, c.area);
-  size_t fi = 0;
-  while (found[fi].area < o.min_share * largest) ++fi;
-  return fi;
+// How much of the scan lies more than 15 cm below and above each plane.
+void measure_sides(const PointCloud& pc, const std::vector<Segment>& found,
+                   std::vector<HorizontalCandidate>& out) {
+  std::vector<float> ys;
+  ys.reserve(pc.size());
+  for (const Vec3& q : pc.positions) ys.push_back(q.y());
+  std::sort(ys.begin(), ys.end());
+  const double n = double(std::max<size_t>(1, ys.size()));
+  for (const Segment& c : found) {
+    HorizontalCandidate h;
+    h.level = c.level();
+    h.area = c.area;
+    h.below =
+        double(std::lower_bound(ys.begin(), ys.end(), float(h.level - 0.15)) - ys.begin()) / n;
+    h.above = double(ys.end() - std::upper_bound(ys.begin(), ys.end(), float(h.level + 0.15))) / n;
+    out.push_back(h);
+  }
 }
 
-// The ceiling: the highest plane far enough above the floor that is large
-// next to the largest such plane (a warped ceiling also yields small parallel
-// slivers a few cm off). found.size() when there is none.
-size_t choose_ceiling(const std::vector<Segment>& found, size_t fi, const FloorOptions& o) {
-  auto high_enough = [&](size_t i) { return found[i].level() - found[fi].level() >= o.min_height; };
-  double largest_top = 0;
-  for (size_t i = fi + 1; i < found.size(); ++i)
-    if (high_enough(i)) largest_top = std::max(largest_top, found[i].area);
-  for (size_t i = found.size(); i-- > fi + 1;)
-    if (high_enough(i) && found[i].area >= o.min_share * largest_top) return i;
-  return found.size();
+// The candidate at the user's height (within 15 cm), or none.
+std::optional<size_t> at_height(const std::vector<HorizontalCandidate>& c, double level) {
+  std::optional<size_t> best;
+  for (size_t i = 0; i < c.size(); ++i)
+    if (std::abs(c[i].level - level) < 0.15 &&
+        (!best || std::abs(c[i].level - level) < std::abs(c[*best].level - level)))
+      best = i;
+  return best;
+}
+
+// The floor: the largest candidate with (almost) nothing below it; below the
+// head when the scan started there.
+std::optional<size_t> choose_floor(std::vector<HorizontalCandidate>& c, const FloorOptions& o,
+                                   bool head, const StageContext& ctx) {
+  if (o.floor_at) {
+    if (auto i = at_height(c, *o.floor_at)) {
+      c[*i].why = "the user's choice (floor.floor_at)";
+      return i;
+    }
+    ctx.warn("no horizontal plane within 15 cm of floor.floor_at = " + fmt(*o.floor_at) +
+             " m: chose the floor automatically");
+  }
+  std::optional<size_t> best;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (head && c[i].level > -0.3) {
+      c[i].why = "not below the wearer's head: not the floor";
+    } else if (c[i].below > o.max_outside) {
+      c[i].why = fmt(100 * c[i].below) + " % of the scan lies below it: not the floor";
+    } else if (!best || c[i].area > c[*best].area) {
+      best = i;
+    }
+  }
+  if (!best) {  // nothing has the room above it: the one with the least below it, if below the head
+    for (size_t i = 0; i < c.size(); ++i)
+      if ((!head || c[i].level <= -0.3) && (!best || c[i].below < c[*best].below)) best = i;
+    if (best)
+      ctx.warn("no plane has at most floor.max_outside of the scan below it: took the one at " +
+               fmt(c[*best].level) + " m (" + fmt(100 * c[*best].below) + " % below)");
+  }
+  if (best) c[*best].why = "the largest plane with the room above it";
+  for (size_t i = 0; i < c.size(); ++i)
+    if (best && i != *best && c[i].why.empty())
+      c[i].why = "the room lies above it too, but it is smaller than the floor";
+  return best;
+}
+
+// The ceiling: the largest candidate with (almost) nothing above it, far
+// enough above the floor; above the head when the scan started there.
+std::optional<size_t> choose_ceiling(std::vector<HorizontalCandidate>& c, size_t fi,
+                                     const FloorOptions& o, bool head, const StageContext& ctx) {
+  if (o.ceiling_at) {
+    if (auto i = at_height(c, *o.ceiling_at); i && *i != fi) {
+      c[*i].why = "the user's choice (floor.ceiling_at)";
+      return i;
+    }
+    ctx.warn("no horizontal plane within 15 cm of floor.ceiling_at = " + fmt(*o.ceiling_at) +
+             " m: chose the ceiling automatically");
+  }
+  std::optional<size_t> best;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (i == fi || c[i].level < c[fi].level) continue;  // below the floor: said why already
+    c[i].why.clear();
+    if (c[i].level - c[fi].level < o.min_height) {
+      c[i].why = "less than floor.min_height above the floor: furniture or clutter";
+    } else if (head && c[i].level < 0) {
+      c[i].why = "below the wearer's head: not the ceiling";
+    } else if (c[i].above > o.max_outside) {
+      c[i].why = fmt(100 * c[i].above) + " % of the scan lies above it: not the ceiling";
+    } else if (!best || c[i].area > c[*best].area) {
+      best = i;
+    }
+  }
+  if (best) c[*best].why = "the largest plane with the room below it";
+  for (size_t i = 0; i < c.size(); ++i)
+    if (best && i != *best && c[i].why.empty())
+      c[i].why = "the room lies below it too, but it is smaller than the ceiling";
+  return best;
+}
+
+bool head_prior(const PipelineData& in, const FloorOptions& o) {
+  if (o.origin != FloorOptions::Origin::kAuto) return o.origin == FloorOptions::Origin::kHead;
+  const std::string& f = in.get<ImportOut>().scan().format;
+  return f == "obj" || f == "room";  // HoloLens exports; PLY and PCD come from anywhere
 }
 
 void run_floor(const PipelineData& in, const FloorOptions& o, FloorOut& out,
                const StageContext& ctx) {
-  std::vector<Segment> found = horizontal_planes(in.get<DownsampleOut>(), o, ctx);
+  const DownsampleOut& down = in.get<DownsampleOut>();
+  std::vector<Segment> found = horizontal_planes(down, o, ctx);
   if (found.empty()) {
-    ctx.warn("no floor found: no horizontal plane of at least " + std::to_string(o.min_area) +
+    ctx.warn("no floor found: no horizontal plane of at least " + fmt(o.min_area) +
              " m2 (floor.min_area)");
     return;
   }
   std::sort(found.begin(), found.end(),
             [](const Segment& a, const Segment& b) { return a.level() < b.level(); });
-  for (const Segment& c : found) {
-    Segment h;
-    h.id = "horizontal";
-    h.kind = SegmentKind::kFloor;
-    h.plane = c.plane;
-    h.area = c.area;
-    out.horizontal.push_back(h);
+  measure_sides(down.cloud, found, out.candidates);
+  out.head_at_origin = head_prior(in, o);
+  const auto fi = choose_floor(out.candidates, o, out.head_at_origin, ctx);
+  if (!fi) {
+    ctx.warn("no floor found: no horizontal plane has the scan above it (floor.max_outside)");
+    return;
   }
-  const size_t fi = choose_floor(found, o), ci = choose_ceiling(found, fi, o);
-  out.floor = named(found[fi], "floor", SegmentKind::kFloor, true);
-  if (ci < found.size())
-    out.ceiling = named(found[ci], "ceiling", SegmentKind::kCeiling, false);
-  else
-    ctx.warn("no ceiling found at least " + std::to_string(o.min_height) +
-             " m above the floor (open top?)");
+  out.candidates[*fi].role = "floor";
+  out.floor = named(found[*fi], "floor", SegmentKind::kFloor, true);
+  const auto ci = choose_ceiling(out.candidates, *fi, o, out.head_at_origin, ctx);
+  if (ci) {
+    out.candidates[*ci].role = "ceiling";
+    out.ceiling = named(found[*ci], "ceiling", SegmentKind::kCeiling, false);
+  } else {
+    ctx.warn("no ceiling found at least " + fmt(o.min_height) + " m above the floor (open top?)");
+  }
 }
 
 void report_floor(const Pipeline& p, const FloorOut& out, nlohmann::json& j) {
@@ -130,8 +219,14 @@ void report_floor(const Pipeline& p, const FloorOut& out, nlohmann::json& j) {
   j["ceiling"] =
       out.ceiling ? segment_json(p, *out.ceiling, ex.count("ceiling") > 0) : nlohmann::json();
   j["horizontal_planes"] = nlohmann::json::array();
-  for (const auto& h : out.horizontal)
-    j["horizontal_planes"].push_back({{"height_m", h.level()}, {"area_seen_m2", h.area}});
+  for (const auto& h : out.candidates)
+    j["horizontal_planes"].push_back({{"height_m", h.level},
+                                      {"area_seen_m2", h.area},
+                                      {"below_share", h.below},
+                                      {"above_share", h.above},
+                                      {"role", h.role},
+                                      {"why", h.why}});
+  j["floor_prior"] = out.head_at_origin ? "head at the origin (HoloLens)" : "none";
   if (out.floor && out.ceiling) j["ceiling_height_m"] = out.ceiling->level() - out.floor->level();
 }
 
@@ -161,27 +256,35 @@ void show_floor(const Pipeline& p, const FloorOut& out, Display& d) {
 const OptionTable<FloorOptions>& floor_options() {
   using O = FloorOptions;
   static const OptionTable<O> t(
-      "floor", {
-                   opt::real(&O::normal_angle, "normal_angle", "Normal cone", "deg", 5, 60,
-                             "points whose normal is within this of up are candidates"),
-                   opt::real(&O::inlier_normal_angle, "inlier_normal_angle", "Inlier normal cone",
-                             "deg", 5, 90, "an inlier's normal must be within this of the plane's"),
-                   opt::real(&O::distance, "distance", "Inlier distance", "m", 0.005, 0.2,
-                             "points within this of a plane are its inliers"),
-                   opt::real(&O::angle, "angle", "Max plane tilt", "deg", 0.5, 20,
-                             "how far from horizontal a floor or ceiling plane may be"),
-                   opt::integer(&O::iterations, "iterations", "RANSAC iterations", 10, 20000,
-                                "iterations per plane"),
-                   opt::integer(&O::max_planes, "max_planes", "Max planes", 1, 50,
-                                "horizontal planes tried before choosing floor and ceiling"),
-                   opt::real(&O::min_area, "min_area", "Min area", "m2", 0.05, 100,
-                             "smaller horizontal planes are furniture tops, not floor or ceiling"),
-                   opt::real(&O::min_share, "min_share", "Min floor share", "ratio", 0, 1,
-                             "floor (ceiling): the lowest (highest) plane with this share of the "
-                             "largest one's area"),
-                   opt::real(&O::min_height, "min_height", "Min room height", "m", 0.5, 10,
-                             "the ceiling must be at least this far above the floor"),
-               });
+      "floor",
+      {
+          opt::real(&O::normal_angle, "normal_angle", "Normal cone", "deg", 5, 60,
+                    "points whose normal is within this of up are candidates"),
+          opt::real(&O::inlier_normal_angle, "inlier_normal_angle", "Inlier normal cone", "deg", 5,
+                    90, "an inlier's normal must be within this of the plane's"),
+          opt::real(&O::distance, "distance", "Inlier distance", "m", 0.005, 0.2,
+                    "points within this of a plane are its inliers"),
+          opt::real(&O::angle, "angle", "Max plane tilt", "deg", 0.5, 20,
+                    "how far from horizontal a floor or ceiling plane may be"),
+          opt::integer(&O::iterations, "iterations", "RANSAC iterations", 10, 20000,
+                       "iterations per plane"),
+          opt::integer(&O::max_planes, "max_planes", "Max planes", 1, 50,
+                       "horizontal planes tried before choosing floor and ceiling"),
+          opt::real(&O::min_area, "min_area", "Min area", "m2", 0.05, 100,
+                    "smaller horizontal planes are not floor or ceiling candidates"),
+          opt::real(&O::max_outside, "max_outside", "Max scan outside", "ratio", 0, 0.5,
+                    "a floor (ceiling) has at most this share of the scan below (above) it"),
+          opt::real(&O::min_height, "min_height", "Min room height", "m", 0.5, 10,
+                    "the ceiling must be at least this far above the floor"),
+          opt::choice(&O::origin, "origin", "Scan origin", {"auto", "head", "unknown"},
+                      "head: the scan starts at the wearer's head (floor below, ceiling above); "
+                      "auto: head for .obj and .room (HoloLens), unknown otherwise"),
+          opt::real_or_auto(&O::floor_at, "floor_at", "Floor at", "m", -10, 10,
+                            "make the horizontal candidate at this height the floor (auto: "
+                            "chosen by area and position)"),
+          opt::real_or_auto(&O::ceiling_at, "ceiling_at", "Ceiling at", "m", -10, 10,
+                            "make the horizontal candidate at this height the ceiling"),
+      });
   return t;
 }
 

@@ -1,8 +1,11 @@
-// floor: horizontal planes found by RANSAC; the floor is the lowest large one,
-// the ceiling the highest one far enough above it.
+// floor: horizontal planes found by RANSAC, each judged as floor or ceiling by
+// its seen area and by where the rest of the scan lies (the room is above the
+// floor and below the ceiling). HoloLens scans start at the wearer's head, so
+// their floor lies below the origin and their ceiling above it.
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "segment.h"
@@ -18,15 +21,27 @@ struct FloorOptions {
   double angle = 3;                 // deg: how far from horizontal a plane may be
   int iterations = 500;             // RANSAC iterations per plane
   int max_planes = 8;               // horizontal planes tried
-  double min_area = 1.0;            // m2: smaller planes are furniture tops
-  double min_share = 0.3;           // of the largest plane's area
+  double min_area = 0.5;            // m2: smaller planes are not candidates
+  double max_outside = 0.12;        // share of the scan allowed below a floor (above a ceiling)
   double min_height = 1.8;          // m: the ceiling at least this above the floor
+  // Where the scan started: the wearer's head (HoloLens: .obj and .room), or unknown.
+  enum class Origin { kAuto, kHead, kUnknown } origin = Origin::kAuto;
+  std::optional<double> floor_at, ceiling_at;  // the user's choice: the candidate at this height
+};
+
+// A horizontal plane and what the stage made of it.
+struct HorizontalCandidate {
+  double level = 0, area = 0;   // height in the aligned frame (m), seen area (m2)
+  double below = 0, above = 0;  // share of the scan more than 15 cm below / above it
+  std::string role;             // "floor", "ceiling" or ""
+  std::string why;              // why it was chosen, or not
 };
 
 struct FloorOut {
   static constexpr const char* kStage = "floor";
   std::optional<Segment> floor, ceiling;
-  std::vector<Segment> horizontal;  // every horizontal plane found, lowest first (no inliers)
+  std::vector<HorizontalCandidate> candidates;  // every horizontal plane found, lowest first
+  bool head_at_origin = false;                  // the HoloLens prior was used
   // The floor and ceiling as segment labels of the downsampled cloud.
   SegmentLabels labels(size_t points) const;
 };

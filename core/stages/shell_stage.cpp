@@ -129,8 +129,8 @@ void set_heights(const PipelineData& in, const ShellOptions& o, bool open_top, S
       !fl.ceiling ? "no ceiling was found (an open top?)" : "the ceiling is excluded";
   if (open_top && o.open_top == ShellOptions::OpenTop::kFail)
     ctx.fail(why +
-             ": the room cannot be closed (shell.open_top=fail); lower floor.min_share or "
-             "floor.min_area if the scan saw part of it");
+             ": the room cannot be closed (shell.open_top=fail); lower floor.min_area or set "
+             "floor.ceiling_at if the scan saw part of it");
   s.floor_y = fl.floor->level();
   if (!open_top) {
     s.ceiling_y = fl.ceiling->level();
