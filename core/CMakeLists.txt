@@ -31,7 +31,11 @@ add_library(holorecon_core STATIC
   polygon2d.cpp
   mesh/triangulate.cpp
   mesh/concave_outline.cpp
-  mesh/room_polygon.cpp
+  mesh/room_prism.cpp
+  layout/layout_lines.cpp
+  layout/min_cut.cpp
+  layout/room_cells.cpp
+  layout/openings.cpp
   mesh/mesh_ops.cpp
   mesh/mesh_check.cpp
   mesh/polyfit_shell.cpp

@@ -7,8 +7,9 @@
 #include <cmath>
 
 #include "error.h"
+#include "layout/layout_lines.h"
+#include "layout/room_cells.h"
 #include "mesh/concave_outline.h"
-#include "mesh/room_polygon.h"
 #include "mesh/triangulate.h"
 #include "polygon2d.h"
 
@@ -100,17 +101,25 @@ TEST(ConcaveOutline, TwoIslandsLargestFirst) {
   EXPECT_NEAR(std::abs(signed_area(rings[1])), 1.0, 0.3);
 }
 
-const RoomPolygonOptions kOptions{0.05, 0.15, 0.5, 0.3};
-
-// Wall lines along the edges of a ring (id wall-1 ... in order).
-std::vector<WallLine> walls_along(const Ring& r, std::vector<size_t> skip = {}) {
-  std::vector<WallLine> w;
+// Lines along the edges of a ring, seen over their whole length (wall-1 ...).
+std::vector<LayoutLine> walls_along(const Ring& r, std::vector<size_t> skip = {},
+                                    bool high = true) {
+  std::vector<LayoutLine> out;
   for (size_t i = 0; i < r.size(); ++i) {
     if (std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
     const V2 a = r[i], b = r[(i + 1) % r.size()];
-    w.push_back({"wall-" + std::to_string(i + 1), (a + b) / 2, (b - a).normalized()});
+    LayoutLine l;
+    l.source = LayoutLine::Source::kWall;
+    l.wall = "wall-" + std::to_string(i + 1);
+    l.point = a;
+    l.dir = (b - a).normalized();
+    l.t0 = 0;
+    const size_t n = size_t(std::round((b - a).norm() / l.step));
+    l.seen.assign(n, 1);
+    l.high.assign(n, high ? 1 : 0);
+    out.push_back(l);
   }
-  return w;
+  return out;
 }
 
 // The footprint as a scan sees it: a few centimetres inside the walls.
@@ -126,40 +135,108 @@ Ring shrunk(const Ring& r, double by) {
   return out;
 }
 
-TEST(RoomPolygon, FourWallsMakeTheRectangle) {
+const CellOptions kCells;
+
+TEST(RoomCells, FourSeenWallsMakeTheRectangle) {
   const Ring room = rect(0, 0, 4, 3);
-  const RoomPolygon rp = room_polygon(walls_along(room), shrunk(room, 0.05), kOptions);
-  ASSERT_EQ(rp.polygon.size(), 4u);
-  EXPECT_NEAR(signed_area(rp.polygon), 12.0, 1e-6);  // counter-clockwise, on the wall lines
-  for (const V2& c : rp.polygon) EXPECT_NEAR(distance_to_ring(room, c), 0.0, 1e-6);
-  std::vector<std::string> labels = rp.labels;
-  std::sort(labels.begin(), labels.end());
-  EXPECT_EQ(labels, (std::vector<std::string>{"wall-1", "wall-2", "wall-3", "wall-4"}));
-  EXPECT_TRUE(rp.gaps.empty());
-  EXPECT_GE(rp.cells, rp.cells_kept);
-  EXPECT_EQ(rp.cells_kept, 1u);
+  const CellRooms cr = choose_rooms(walls_along(room), shrunk(room, 0.05), kCells);
+  ASSERT_EQ(cr.rooms.size(), 1u);
+  const RoomShape& s = cr.rooms[0];
+  ASSERT_EQ(s.polygon.size(), 4u);
+  EXPECT_NEAR(signed_area(s.polygon), 12.0, 1e-6);  // counter-clockwise, on the wall lines
+  for (const V2& c : s.polygon) EXPECT_NEAR(distance_to_ring(room, c), 0.0, 1e-6);
+  for (int l : s.line) EXPECT_GE(l, 0);  // every edge on a wall line
+  EXPECT_EQ(cr.inside, 1u);
 }
 
-TEST(RoomPolygon, TheLShapeKeepsItsSixCorners) {
+TEST(RoomCells, TheLShapeKeepsItsSixCorners) {
   const Ring room = l_shape();
-  const RoomPolygon rp = room_polygon(walls_along(room), shrunk(room, 0.05), kOptions);
-  EXPECT_EQ(rp.polygon.size(), 6u);
-  EXPECT_NEAR(signed_area(rp.polygon), 12.0, 1e-6);
-  EXPECT_FALSE(point_in_ring(rp.polygon, V2(3, 3)));
+  const CellRooms cr = choose_rooms(walls_along(room), shrunk(room, 0.05), kCells);
+  ASSERT_EQ(cr.rooms.size(), 1u);
+  EXPECT_EQ(cr.rooms[0].polygon.size(), 6u);
+  EXPECT_NEAR(cr.rooms[0].area, 12.0, 1e-6);
+  EXPECT_FALSE(point_in_ring(cr.rooms[0].polygon, V2(3, 3)));
 }
 
-TEST(RoomPolygon, AMissingWallBecomesAGapWallAlongTheFootprint) {
+TEST(RoomCells, AWallNeverSeenIsTheStraightContinuationNotAZigzag) {
+  // The right wall was never seen: only the footprint (jagged, 5-20 cm inside
+  // it) says where the room ends. The outline stays a rectangle.
   const Ring room = rect(0, 0, 4, 3);
-  const RoomPolygon rp = room_polygon(walls_along(room, {1}), shrunk(room, 0.05), kOptions);
-  EXPECT_EQ(rp.gaps.size(), 1u);
-  EXPECT_NE(std::find(rp.labels.begin(), rp.labels.end(), "gap-1"), rp.labels.end());
-  EXPECT_EQ(std::find(rp.labels.begin(), rp.labels.end(), "wall-2"), rp.labels.end());
-  // The gap wall follows the footprint, 5 cm inside the true wall.
-  EXPECT_NEAR(signed_area(rp.polygon), 12.0 - 0.05 * 3, 0.05);
+  std::vector<LayoutLine> lines = walls_along(room, {1});
+  const Ring fp = {V2(0.05, 0.05), V2(3.9, 0.05),  V2(3.8, 1.0),
+                   V2(3.95, 1.6),  V2(3.85, 2.95), V2(0.05, 2.95)};
+  for (double x : {3.8, 3.85, 3.9, 3.95}) {  // a line along each jag of the footprint
+    LayoutLine l;
+    l.point = V2(x, 0);
+    l.dir = V2(0, 1);
+    lines.push_back(l);
+  }
+  const CellRooms cr = choose_rooms(lines, fp, kCells);
+  ASSERT_EQ(cr.rooms.size(), 1u);
+  EXPECT_EQ(cr.rooms[0].polygon.size(), 4u);
+  EXPECT_NEAR(cr.rooms[0].area, 12.0, 0.6);
 }
 
-TEST(RoomPolygon, NoFootprintIsAnError) {
-  EXPECT_THROW(room_polygon(walls_along(rect(0, 0, 1, 1)), {}, kOptions), Error);
+TEST(RoomCells, AWallSeenUpToTheCeilingPartsTwoRoomsACounterFrontDoesNot) {
+  // Two 3 x 3 rooms side by side, the wall between them seen up to the ceiling.
+  std::vector<LayoutLine> lines = walls_along(rect(0, 0, 6, 3));
+  LayoutLine mid = walls_along(rect(3, 0, 3.1, 3))[3];  // x = 3, seen along its length
+  lines.push_back(mid);
+  const Ring both = shrunk(rect(0, 0, 6, 3), 0.05);
+  const CellRooms parted = choose_rooms(lines, both, kCells);
+  ASSERT_EQ(parted.rooms.size(), 2u);
+  EXPECT_NEAR(parted.rooms[0].area, 9.0, 1e-6);
+  EXPECT_NEAR(parted.rooms[1].area, 9.0, 1e-6);
+  // Seen only low (a counter front): one room.
+  lines.back().high.assign(lines.back().high.size(), 0);
+  const CellRooms one = choose_rooms(lines, both, kCells);
+  ASSERT_EQ(one.rooms.size(), 1u);
+  EXPECT_NEAR(one.rooms[0].area, 18.0, 1e-6);
+  EXPECT_EQ(one.rooms[0].polygon.size(), 4u);
+}
+
+TEST(RoomCells, NoFootprintIsAnError) {
+  EXPECT_THROW(choose_rooms(walls_along(rect(0, 0, 1, 1)), {}, kCells), Error);
+}
+
+TEST(LayoutLines, DominantDirectionsAndEvidenceLines) {
+  // Vertical points along two walls of a room turned by 30 degrees, the
+  // second seen only in a band above furniture.
+  const double a = 30 * 3.14159265358979323846 / 180;
+  const V2 u(std::cos(a), std::sin(a)), v(-std::sin(a), std::cos(a));
+  std::vector<WallPoint> pts;
+  for (double t = 0; t < 4; t += 0.04)
+    for (double h = 0.1; h < 2.5; h += 0.1) pts.push_back({t * u, v, h});
+  for (double t = 0; t < 3; t += 0.04)
+    for (double h = 1.9; h < 2.5; h += 0.1) pts.push_back({4 * u + t * v, -u, h});
+  const auto dirs = dominant_directions({}, pts);
+  ASSERT_GE(dirs.size(), 2u);
+  EXPECT_GT(std::abs(dirs[0].dot(u)), 0.9999);
+  EXPECT_GT(std::abs(dirs[1].dot(v)), 0.9999);
+  LineOptions o;
+  const auto lines = regularize(evidence_lines(pts, dirs, o), dirs, pts, o);
+  ASSERT_EQ(lines.size(), 2u);
+  for (const LayoutLine& l : lines) {
+    const bool first = std::abs(l.dir.dot(u)) > 0.99;
+    EXPECT_NEAR(std::abs(l.offset_of(first ? V2(0, 0) : 4 * u)), 0.0, 0.01);
+    EXPECT_GT(l.support, first ? 3.5 : 2.5);
+  }
+}
+
+TEST(LayoutLines, ADoorWidthGapIsFilledAWiderOneIsNot) {
+  LayoutLine l;
+  l.point = V2(0, 0);
+  l.dir = V2(1, 0);
+  l.t0 = 0;
+  l.seen.assign(100, 1);  // 5 m
+  std::vector<WallPoint> pts;
+  for (double t = 0; t < 5; t += 0.03)
+    if (t < 1 || (t > 2 && t < 2.5) || t > 4) pts.push_back({V2(t, 0), V2(0, 1), 1.0});
+  LineOptions o;
+  const auto lines = regularize({l}, {V2(1, 0)}, pts, o);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NEAR(lines[0].seen_share(1.05, 1.95), 1.0, 1e-9);  // 1 m: a door, filled
+  EXPECT_NEAR(lines[0].seen_share(2.55, 3.95), 0.0, 1e-9);  // 1.5 m: an opening, not
 }
 
 }  // namespace

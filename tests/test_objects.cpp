@@ -127,7 +127,7 @@ TEST(Exclusion, ExcludingAWallClosesTheGapAlongTheFootprint) {
   const double area = p.get<ShellOut>().floor_area;
   const std::string wall = p.get<WallsOut>().walls.at(1).id;
   p.set_excluded({wall});
-  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("shell"));
+  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("layout"));
   p.run_all();
   const ShellOut& s = p.get<ShellOut>();
   EXPECT_TRUE(s.watertight) << s.check;
@@ -185,27 +185,23 @@ TEST(ShellMethods, PolyFitGivesAWatertightLabelledRoomToo) {
 }
 
 // Bad input: the stage is named, earlier results stay, nothing crashes.
-TEST(BadInput, NoWallsFailsTheShellStageAndKeepsTheRest) {
+// Walls the 3D detection rejects are still seen from above: the layout closes
+// the room from the vertical surfaces alone.
+TEST(Layout, WithNoDetectedWallTheRoomComesFromTheVerticalSurfaces) {
   SynthOptions o;
   o.layout = "rect";
-  auto room = synth_room(o);
-  Pipeline p;
-  p.set_param("walls.min_length", 19.0);  // nothing is long enough
-  Scan scan;
-  scan.mesh = room.mesh;
-  p.set_scan(std::move(scan));
-  try {
-    p.run_all();
-    FAIL() << "expected the shell stage to fail";
-  } catch (const StageError& e) {
-    EXPECT_NE(std::string(e.what()).find("shell"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("no walls"), std::string::npos);
+  auto r = run_synthetic(o, {{"walls.min_length", "19"}});  // nothing is long enough
+  const Pipeline& p = *r.pipeline;
+  EXPECT_TRUE(p.get<WallsOut>().walls.empty());
+  const LayoutOut& lay = p.get<LayoutOut>();
+  EXPECT_EQ(lay.polygon.size(), 4u);
+  EXPECT_NEAR(p.get<ShellOut>().floor_area, r.room.truth.floor_area,
+              0.03 * r.room.truth.floor_area);
+  for (size_t i = 0; i < lay.polygon.size(); ++i) {
+    EXPECT_EQ(lay.edge_labels[i].rfind("wall-", 0), 0u) << lay.edge_labels[i];
+    EXPECT_GT(lay.edge_seen[i], 0.8);
   }
-  EXPECT_EQ(p.valid_count(), Pipeline::stage_index("shell"));
-  EXPECT_TRUE(p.get<FloorOut>().floor.has_value());
-  const auto j = nlohmann::json::parse(report_json(p));
-  EXPECT_TRUE(j.contains("walls"));
-  EXPECT_FALSE(j.contains("shell"));
+  EXPECT_TRUE(p.get<ShellOut>().watertight);
 }
 
 Mesh without_ceiling(const SynthRoom& room) {

@@ -29,8 +29,8 @@ TEST(Pipeline, StagesAreInTheDesignedOrder) {
   std::vector<std::string> ids;
   for (const auto& s : Pipeline::stages()) ids.push_back(s.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"import", "clean", "sample", "align", "downsample",
-                                           "outline", "floor", "walls", "patches", "shell",
-                                           "interior", "objects", "meshes", "final"}));
+                                           "outline", "floor", "walls", "patches", "layout",
+                                           "shell", "interior", "objects", "meshes", "final"}));
   EXPECT_THROW(Pipeline::stage_index("shell-of-the-future"), Error);
 }
 
@@ -66,7 +66,7 @@ TEST(Pipeline, EveryStageHasADisplayAndAReportSection) {
 
 TEST(Pipeline, InputsInvalidateFromTheFirstStageThatReadsThem) {
   EXPECT_EQ(Pipeline::first_reader(kReadsScan), 0);
-  EXPECT_EQ(Pipeline::first_reader(kReadsExclusions), Pipeline::stage_index("shell"));
+  EXPECT_EQ(Pipeline::first_reader(kReadsExclusions), Pipeline::stage_index("layout"));
   EXPECT_EQ(Pipeline::first_reader(kReadsObjectHints), Pipeline::stage_index("objects"));
   EXPECT_EQ(Pipeline::first_reader(kReadsDecisions), Pipeline::stage_index("final"));
 }
@@ -225,11 +225,12 @@ TEST(Pipeline, NoFloorIsReportedNotFatal) {
   p.set_scan(s);
   p.run_until(Pipeline::stage_index("walls"));  // no floor is not an error yet...
   EXPECT_FALSE(p.get<FloorOut>().floor.has_value());
-  try {  // ...but the shell cannot be closed without one
+  try {  // ...but the room has no outline without one
     p.run_all();
     FAIL();
   } catch (const StageError& e) {
-    EXPECT_EQ(e.stage(), "shell");
+    EXPECT_EQ(e.stage(), "layout");
+    EXPECT_NE(std::string(e.what()).find("no floor"), std::string::npos);
   }
   const std::string r = report_json(p);
   EXPECT_NE(r.find("\"floor\": null"), std::string::npos);

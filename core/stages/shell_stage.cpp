@@ -1,5 +1,6 @@
-// Every face is labelled floor, ceiling or its wall's id (mesh/room_polygon
-// chooses the polygon; shell.method=polyfit asks CGAL's PolyFit instead).
+// The layout's outline extruded from the floor to the ceiling (mesh/room_prism),
+// or CGAL's PolyFit over the same planes (shell.method=polyfit). Every face is
+// labelled floor, ceiling, its wall's id, gap-N, door-N or window-N.
 #include "shell_stage.h"
 
 #include <nlohmann/json.hpp>
@@ -13,11 +14,10 @@
 #include "downsample_stage.h"
 #include "floor_stage.h"
 #include "io/output_files.h"
+#include "layout_stage.h"
 #include "mesh/mesh_check.h"
 #include "mesh/polyfit_shell.h"
-#include "mesh/room_polygon.h"
-#include "mesh/triangulate.h"
-#include "outline_stage.h"
+#include "mesh/room_prism.h"
 #include "patches_stage.h"
 #include "report_helpers.h"
 #include "stage.h"
@@ -25,61 +25,6 @@
 
 namespace holo {
 namespace {
-
-// The floor polygon extruded from floor_y to ceiling_y, faces outward.
-Mesh extrude(const Ring& poly, const std::vector<std::string>& labels, double y0, double y1,
-             const std::string& stage) {
-  const Triangulation2 t = triangulate_rings({poly});
-  if (t.points.size() != poly.size()) throw StageError(stage, "the floor polygon crosses itself");
-  // Triangulation points back to polygon corners: the coordinates are exact.
-  std::map<std::pair<double, double>, uint32_t> corner;
-  for (size_t i = 0; i < poly.size(); ++i) corner[{poly[i].x(), poly[i].y()}] = uint32_t(i);
-  std::vector<uint32_t> to_corner;
-  for (const V2& p : t.points) {
-    const auto it = corner.find({p.x(), p.y()});
-    if (it == corner.end()) throw StageError(stage, "the floor polygon crosses itself");
-    to_corner.push_back(it->second);
-  }
-  Mesh m;
-  const uint32_t n = uint32_t(poly.size());
-  for (const V2& p : poly) m.vertices.emplace_back(float(p.x()), float(y0), float(p.y()));
-  for (const V2& p : poly) m.vertices.emplace_back(float(p.x()), float(y1), float(p.y()));
-  auto group = [&](const std::string& name) {
-    auto it = std::find(m.group_names.begin(), m.group_names.end(), name);
-    if (it != m.group_names.end()) return uint32_t(it - m.group_names.begin());
-    m.group_names.push_back(name);
-    return uint32_t(m.group_names.size() - 1);
-  };
-  // Counter-clockwise in (x, z) faces down (-y): right for the floor seen from outside.
-  const uint32_t gf = group("floor"), gc = group("ceiling");
-  for (const auto& t3 : t.triangles) {
-    const Tri tr = {to_corner[t3[0]], to_corner[t3[1]], to_corner[t3[2]]};
-    m.triangles.push_back({tr[0], tr[1], tr[2]});
-    m.triangle_group.push_back(gf);
-    m.triangles.push_back({n + tr[0], n + tr[2], n + tr[1]});
-    m.triangle_group.push_back(gc);
-  }
-  for (uint32_t i = 0; i < n; ++i) {
-    const uint32_t j = (i + 1) % n, g = group(labels[i]);
-    m.triangles.push_back({i, n + j, j});
-    m.triangles.push_back({i, n + i, n + j});
-    m.triangle_group.push_back(g);
-    m.triangle_group.push_back(g);
-  }
-  return m;
-}
-
-// The walls kept in the shell as lines in the floor plane.
-std::vector<WallLine> wall_lines(const std::vector<Segment>& walls,
-                                 const std::set<std::string>& ex) {
-  std::vector<WallLine> lines;
-  for (const Segment& w : walls) {
-    if (ex.count(w.id)) continue;
-    const V2 dir(-w.plane.normal.z(), w.plane.normal.x());
-    lines.push_back({w.id, 0.5 * (w.start + w.end), dir.normalized()});
-  }
-  return lines;
-}
 
 // Without a ceiling (never seen, or excluded) the room is closed at the top of
 // the scan: its 99.5th height percentile.
@@ -91,11 +36,13 @@ double scan_top(const PointCloud& down) {
   return ys[k];
 }
 
-// PolyFit over the floor, the ceiling (unless open) and the walls kept in the
-// shell; the prism stays when PolyFit fails or is not watertight.
+// PolyFit over the floor, the ceiling (unless open) and the outline's walls,
+// each point given to the plane it lies on; the prism stays when PolyFit
+// fails or is not watertight.
 void try_polyfit(const PipelineData& in, const ShellOptions& o, bool open_top, ShellOut& s,
                  const StageContext& ctx) {
   const FloorOut& fl = in.get<FloorOut>();
+  const LayoutOut& lay = in.get<LayoutOut>();
   const PointCloud& down = in.get<DownsampleOut>().cloud;
   SegmentLabels labels(down.size());
   std::vector<Plane> planes;
@@ -105,8 +52,20 @@ void try_polyfit(const PipelineData& in, const ShellOptions& o, bool open_top, S
   };
   use(*fl.floor);
   if (!open_top) use(*fl.ceiling);
-  for (const Segment& w : in.get<WallsOut>().walls)
-    if (!ctx.inputs.excluded.count(w.id)) use(w);
+  for (size_t i = 0; i < lay.polygon.size(); ++i) {
+    const V2 a = lay.polygon[i], b = lay.polygon[(i + 1) % lay.polygon.size()];
+    const V2 in2 = V2(-(b - a).y(), (b - a).x()).normalized();  // left of a CCW edge: inside
+    Segment w;
+    w.id = lay.edge_labels[i];
+    w.plane.normal = Vec3d(in2.x(), 0, in2.y());
+    w.plane.d = -w.plane.normal.dot(Vec3d(a.x(), 0, a.y()));
+    for (uint32_t k = 0; k < down.size(); ++k)
+      if (!labels.labelled(k) &&
+          std::abs(w.plane.signed_distance(down.positions[k].cast<double>())) < 0.05 &&
+          std::abs(down.normals[k].cast<double>().dot(w.plane.normal)) > 0.8)
+        w.inliers.push_back(k);
+    use(w);
+  }
   try {
     Mesh pf = polyfit_shell(down.positions, down.normals, labels.of_point, labels.ids, planes,
                             {o.polyfit_fitting, o.polyfit_coverage, o.polyfit_complexity});
@@ -160,7 +119,7 @@ void measure_cover(const PatchesOut& patches, ShellOut& s) {
   }
 }
 
-void measure(const RoomPolygon& rp, ShellOut& s, const StageContext& ctx) {
+void measure(ShellOut& s, const StageContext& ctx) {
   const MeshCheck c = check_mesh(s.mesh);
   s.watertight = c.watertight();
   s.check = c.describe();
@@ -168,25 +127,13 @@ void measure(const RoomPolygon& rp, ShellOut& s, const StageContext& ctx) {
   s.volume = c.volume;
   for (size_t i = 0; i < s.polygon.size(); ++i) s.wall_area += s.edge_length(i) * s.height;
   if (!s.watertight) ctx.warn("the shell is not watertight: " + s.check);
-  if (!rp.gaps.empty()) {
-    double len = 0;
-    for (const auto& g : rp.gaps) len += (g[1] - g[0]).norm();
-    ctx.warn("closed " + std::to_string(rp.gaps.size()) +
-             " gap(s) along the footprint where no wall was found (" +
-             std::to_string(len).substr(0, 5) + " m in all: gap-N)");
-  }
 }
 
-RoomPolygon choose_polygon(const std::vector<WallLine>& lines, const OutlineOut& ol,
-                           const ShellOptions& o, const StageContext& ctx) {
-  try {
-    return room_polygon(lines, to_ring(ol.footprint[0]),
-                        {o.cell, o.margin, o.min_cover, o.gap_distance});
-  } catch (const StageError&) {
-    throw;
-  } catch (const Error& e) {
-    ctx.fail(e.what());
-  }
+std::vector<PrismOpening> prism_openings(const LayoutOut& lay) {
+  std::vector<PrismOpening> ops;
+  for (const Opening& o : lay.openings)
+    ops.push_back({o.id, o.edge, o.offset, o.width, o.sill, o.head});
+  return ops;
 }
 
 void run_shell(const PipelineData& in, const ShellOptions& o, ShellOut& s,
@@ -196,25 +143,23 @@ void run_shell(const PipelineData& in, const ShellOptions& o, ShellOut& s,
   if (!fl.floor) ctx.fail("no floor was found, so the room cannot be closed (see floor.min_area)");
   if (ex.count("floor")) ctx.fail("the floor is excluded, so the room cannot be closed");
   const bool open_top = !fl.ceiling || ex.count("ceiling");
-  const std::vector<Segment>& walls = in.get<WallsOut>().walls;
-  const std::vector<WallLine> lines = wall_lines(walls, ex);
-  if (lines.empty()) ctx.fail("no walls (none found, or all excluded): the room cannot be closed");
-  const OutlineOut& ol = in.get<OutlineOut>();
-  if (ol.footprint.empty()) ctx.fail("no footprint (outline stage) to close the room");
+  const LayoutOut& lay = in.get<LayoutOut>();
+  if (lay.polygon.size() < 3) ctx.fail("the layout has no outline: the room cannot be closed");
   set_heights(in, o, open_top, s, ctx);
-  ctx.step(0.1);
-  const RoomPolygon rp = choose_polygon(lines, ol, o, ctx);
+  s.polygon = lay.polygon;
+  s.edge_labels = lay.edge_labels;
+  try {
+    s.mesh = room_prism(s.polygon, s.edge_labels, s.floor_y, s.ceiling_y, prism_openings(lay));
+  } catch (const Error& e) {
+    ctx.fail(e.what());
+  }
   ctx.step(0.6);
-  s.polygon = rp.polygon;
-  s.edge_labels = rp.labels;
-  s.cells = rp.cells;
-  s.cells_kept = rp.cells_kept;
-  s.mesh = extrude(rp.polygon, rp.labels, s.floor_y, s.ceiling_y, ctx.stage);
   if (o.method == ShellOptions::Method::kPolyfit) try_polyfit(in, o, open_top, s, ctx);
-  measure(rp, s, ctx);
+  measure(s, ctx);
   measure_cover(in.get<PatchesOut>(), s);
-  for (const Segment& w : walls)
-    if (!ex.count(w.id) && std::find(rp.labels.begin(), rp.labels.end(), w.id) == rp.labels.end())
+  for (const Segment& w : in.get<WallsOut>().walls)
+    if (!ex.count(w.id) &&
+        std::find(s.edge_labels.begin(), s.edge_labels.end(), w.id) == s.edge_labels.end())
       ctx.warn(w.id + " is not part of the room's outline");
 }
 
@@ -227,8 +172,6 @@ void report_shell(const Pipeline& p, const ShellOut& s, nlohmann::json& j) {
                 {"wall_area_m2", s.wall_area},
                 {"triangles", s.mesh.triangle_count()},
                 {"corners", s.polygon.size()},
-                {"cells", s.cells},
-                {"cells_kept", s.cells_kept},
                 {"ceiling_from", s.ceiling_from_scan_top ? "scan top" : "ceiling plane"}};
   nlohmann::json edges = nlohmann::json::array();
   for (size_t i = 0; i < s.polygon.size(); ++i)
@@ -268,12 +211,6 @@ const OptionTable<ShellOptions>& shell_options() {
   static const OptionTable<O> t(
       "shell",
       {
-          opt::real(&O::cell, "cell", "Cover raster", "m", 0.01, 0.5,
-                    "raster size used to measure how much of a cell the footprint covers"),
-          opt::real(&O::margin, "margin", "Footprint margin", "m", 0, 1,
-                    "the footprint is grown by this much: walls a little outside it count"),
-          opt::real(&O::min_cover, "min_cover", "Min cell cover", "ratio", 0.05, 0.95,
-                    "cells of the wall arrangement covered more than this are the room"),
           opt::choice(&O::method, "method", "Method", {"prism", "polyfit"},
                       "prism: the floor polygon extruded; polyfit: CGAL PolyFit over the planes "
                       "(rooms that are not prisms)"),
@@ -285,8 +222,6 @@ const OptionTable<ShellOptions>& shell_options() {
                     "weight of the model complexity term (method polyfit)"),
           opt::choice(&O::open_top, "open_top", "Without a ceiling", {"close", "fail"},
                       "close the room at the top of the scan, or stop with an error"),
-          opt::real(&O::gap_distance, "gap_distance", "Gap distance", "m", 0.05, 2,
-                    "footprint edges farther than this from every wall close a gap"),
       });
   return t;
 }

@@ -1,6 +1,5 @@
-// shell: the watertight room. The walls become lines in the floor plane,
-// extended until they meet (CGAL arrangement); the cells the footprint covers
-// make up the floor polygon, closed between the floor and the ceiling.
+// shell: the watertight room: the layout's outline closed between the floor
+// and the ceiling.
 #pragma once
 
 #include <map>
@@ -17,13 +16,9 @@ class Pipeline;
 struct StageDef;
 
 struct ShellOptions {
-  double cell = 0.05;      // m: raster measuring how much of a cell the footprint covers
-  double margin = 0.15;    // m: the footprint is grown by this much
-  double min_cover = 0.5;  // cells covered more than this are the room
   enum class Method { kPrism, kPolyfit } method = Method::kPrism;
   double polyfit_fitting = 0.43, polyfit_coverage = 0.27, polyfit_complexity = 0.3;
   enum class OpenTop { kClose, kFail } open_top = OpenTop::kClose;
-  double gap_distance = 0.3;  // m: footprint edges farther from every wall close a gap
 };
 
 // How much of a segment's extent in the shell its patch covers.

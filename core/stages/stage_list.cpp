@@ -7,6 +7,7 @@
 #include "floor_stage.h"
 #include "import_stage.h"
 #include "interior_stage.h"
+#include "layout_stage.h"
 #include "meshes_stage.h"
 #include "objects_stage.h"
 #include "outline_stage.h"
@@ -18,9 +19,9 @@
 namespace holo {
 
 std::vector<StageDef> stage_list() {
-  return {import_stage(),   clean_stage(),   sample_stage(), align_stage(),   downsample_stage(),
-          outline_stage(),  floor_stage(),   walls_stage(),  patches_stage(), shell_stage(),
-          interior_stage(), objects_stage(), meshes_stage(), final_stage()};
+  return {import_stage(),  clean_stage(),    sample_stage(),  align_stage(),   downsample_stage(),
+          outline_stage(), floor_stage(),    walls_stage(),   patches_stage(), layout_stage(),
+          shell_stage(),   interior_stage(), objects_stage(), meshes_stage(),  final_stage()};
 }
 
 }  // namespace holo

@@ -64,9 +64,24 @@ struct FurnitureItem {
   bool hides_floor = false;        // floor under it was never seen
 };
 
+// A door in wall `wall` onto a corridor running along the wall outside.
+struct Door {
+  size_t wall = 0;
+  double t = 0, width = 0.9, height = 2.05;  // along the wall from its first corner
+  double thickness = 0.15, corridor = 1.5;   // wall thickness, corridor width
+  double before = 2, after = 2;              // corridor length on each side of the door
+};
+
+struct Window {
+  size_t wall = 0;
+  double t = 0, width = 1.2, sill = 0.9, head = 2.0;
+};
+
 struct Layout {
   std::vector<V2> footprint;
   double height = 2.7;
+  std::vector<Door> doors;
+  std::vector<Window> windows;
   std::vector<FurnitureItem> items;
   std::vector<std::vector<Circle>> wall_holes;  // per wall, in (u, v) of the wall
   std::vector<Circle> floor_holes, ceiling_holes;
@@ -98,8 +113,26 @@ std::vector<V2> make_footprint(const std::string& layout, std::mt19937_64& rng) 
     const double w = U(7.0, 9.0), d = U(5.5, 7.0);
     return {{0, 0}, {w, 0}, {w, d}, {0, d}};
   }
+  // The hard rooms: one wall drifts 1-2 degrees off parallel (its far corner moves).
+  const double drift = std::tan(U(1.0, 2.0) * kPi / 180) * (U(0, 1) < 0.5 ? -1 : 1);
+  if (layout == "office") {
+    const double w = U(3.2, 4.4), d = U(2.7, 3.5);
+    return {{0, 0}, {w, 0}, {w + drift * d, d}, {0, d}};
+  }
+  if (layout == "corridor") {
+    const double w = U(4.5, 6.0), d = U(3.6, 4.8);
+    return {{0, 0}, {w, 0}, {w + drift * d, d}, {0, d}};
+  }
+  if (layout == "alcove") {
+    // An alcove joined to the room by a wide opening in the far wall.
+    const double w = U(5.0, 6.5), d = U(3.8, 5.0);
+    const double aw = U(1.8, 2.6), ad = U(1.1, 1.7), ax = U(0.8, w - aw - 0.8);
+    return {{0, 0},  {w, 0}, {w + drift * d, d}, {ax + aw, d}, {ax + aw, d + ad}, {ax, d + ad},
+            {ax, d}, {0, d}};
+  }
   throw std::invalid_argument("unknown layout '" + layout +
-                              "' (expected rect, l-shape, angled, pillars)");
+                              "' (expected rect, l-shape, angled, pillars, office, corridor, "
+                              "alcove)");
 }
 
 class LayoutBuilder {
@@ -115,15 +148,21 @@ class LayoutBuilder {
       const int n = 3 + int(U(0, 2));
       for (int i = 0; i < n; ++i) place_pillar();
     }
-    if (opt_.furniture) {
+    if (hard()) L.height = U(2.5, 2.8);
+    if (opt_.furniture && !hard()) {
       const int tables = 1 + int(U(0, 2));
       for (int i = 0; i < tables; ++i) place_table(i % 2 ? "desk" : "table");
       const int cabinets = 1 + int(U(0, 2));
       for (int i = 0; i < cabinets; ++i) place_cabinet();
     }
+    if (hard()) build_hard();
     if (opt_.holes) make_holes();
     if (opt_.hallucinations) make_fragments();
     return L;
+  }
+
+  bool hard() const {
+    return opt_.layout == "office" || opt_.layout == "corridor" || opt_.layout == "alcove";
   }
 
  private:
@@ -221,6 +260,81 @@ class LayoutBuilder {
       layout_->items.push_back({"cabinet", box, {box}, {back}, true});
       return;
     }
+  }
+
+  // The difficulties of real scans: furniture runs against the walls (one wall
+  // hidden up to 1.8-2.0 m over its whole length: seen only in an upper band),
+  // desks, a door onto a corridor, a window, and floors seen only in part.
+  void build_hard() {
+    const auto& fp = layout_->footprint;
+    const size_t n = fp.size();
+    const size_t band = size_t(U(0, double(n)));  // seen only above its furniture
+    const size_t door = opt_.layout == "corridor" ? (band + 2) % n : n;
+    if (door < n) place_door(door);
+    if (opt_.layout == "alcove") place_window((band + 2) % n);
+    for (size_t e = 0; e < n; ++e) {
+      const double len = (fp[(e + 1) % n] - fp[e]).norm();
+      if (len < 1.5 || e == door) continue;
+      if (e == band)
+        place_run(e, 0.05, len - 0.05, U(1.8, 2.0), "wardrobe");
+      else if (U(0, 1) < 0.6)
+        place_run(e, U(0.1, 0.4), len * U(0.55, 0.85), U(0.8, 2.3), "cabinet");
+    }
+    const int desks = opt_.layout == "office" ? 2 : 1 + int(U(0, 2));
+    for (int i = 0; i < desks; ++i) place_table(i % 2 ? "desk" : "table");
+    // Floors seen only in part: large unseen patches (under rugs, clutter, never looked at).
+    const int patches = opt_.layout == "office" ? 4 : 2;
+    for (int i = 0; i < patches; ++i) layout_->floor_holes.push_back({random_point(), U(0.4, 0.8)});
+  }
+
+  // Cabinets or wardrobes along wall e from t0 to t1 (m along it), one box per
+  // 0.6-1.2 m: their fronts are seen, the wall behind them is not.
+  void place_run(size_t e, double t0, double t1, double height, const std::string& what) {
+    const auto& fp = layout_->footprint;
+    const V2 a = fp[e], b = fp[(e + 1) % fp.size()];
+    const double len = (b - a).norm();
+    const V2 u = (b - a) / len;
+    V2 nrm(-u.y(), u.x());
+    if (!inside_polygon(fp, (a + b) / 2 + nrm * 0.05)) nrm = -nrm;
+    const double depth = what == "wardrobe" ? U(0.5, 0.65) : U(0.45, 0.6);
+    for (double t = t0; t < t1 - 0.3;) {
+      const double w = std::min(U(0.6, 1.2), t1 - t);
+      OrientedBox box;
+      box.centre = a + u * (t + w / 2) + nrm * (depth / 2 + 0.01);
+      box.half = {w / 2, depth / 2};
+      box.yaw = std::atan2(u.y(), u.x());
+      box.y1 = height;
+      t += w;
+      if (!free_spot(box, 0.0, -0.3)) continue;  // runs touch each other, not other furniture
+      const int back = nrm.dot(box.axis_v()) > 0 ? 5 : 4;
+      layout_->items.push_back({"cabinet", box, {box}, {back}, true});
+    }
+  }
+
+  void place_door(size_t e) {
+    const auto& fp = layout_->footprint;
+    const double len = (fp[(e + 1) % fp.size()] - fp[e]).norm();
+    Door d;
+    d.wall = e;
+    d.width = U(0.8, 1.0);
+    d.height = U(2.0, 2.1);
+    d.t = U(0.7, len - 0.7 - d.width);
+    d.corridor = U(1.3, 1.8);
+    d.before = U(1.5, 3.0);
+    d.after = U(1.5, 3.0);
+    layout_->doors.push_back(d);
+  }
+
+  void place_window(size_t e) {
+    const auto& fp = layout_->footprint;
+    const double len = (fp[(e + 1) % fp.size()] - fp[e]).norm();
+    Window w;
+    w.wall = e;
+    w.width = std::min(U(1.0, 1.6), len - 1.0);
+    w.t = U(0.5, len - 0.5 - w.width);
+    w.sill = U(0.8, 1.0);
+    w.head = U(1.9, 2.1);
+    layout_->windows.push_back(w);
   }
 
   void make_holes() {
@@ -356,7 +470,77 @@ class SurfaceEmitter {
   std::mt19937_64& rng_;
 };
 
-void emit_room(const Layout& L, const SynthOptions& opt, double step, SurfaceEmitter& em) {
+// True when the point (room frame) is seen from the head through the door:
+// the sight line crosses the wall's plane inside the door opening.
+bool through_door(const Layout& L, const Door& d, const Vec3d& head, const Vec3d& p) {
+  const auto& fp = L.footprint;
+  const V2 a = fp[d.wall], b = fp[(d.wall + 1) % fp.size()];
+  const V2 u = (b - a).normalized();
+  const V2 n(-u.y(), u.x());
+  const double sh = n.dot(V2(head.x(), head.z()) - a), sp = n.dot(V2(p.x(), p.z()) - a);
+  if (sh * sp >= 0) return false;  // both on the same side of the wall
+  const double f = sh / (sh - sp);
+  const Vec3d q = head + f * (p - head);
+  const double t = u.dot(V2(q.x(), q.z()) - a);
+  return t > d.t && t < d.t + d.width && q.y() > 0 && q.y() < d.height;
+}
+
+// The corridor behind a door: its floor and far wall where seen through the
+// door, and the door's jambs and lintel.
+void emit_corridor(const Layout& L, const Door& d, const Vec3d& head, SurfaceEmitter& em) {
+  const auto& fp = L.footprint;
+  const V2 a = fp[d.wall], b = fp[(d.wall + 1) % fp.size()];
+  const V2 u2 = (b - a).normalized();
+  V2 n2(-u2.y(), u2.x());
+  if (inside_polygon(fp, (a + b) / 2 + n2 * 0.05)) n2 = -n2;  // outward
+  const Vec3d u(u2.x(), 0, u2.y()), n(n2.x(), 0, n2.y()), up(0, 1, 0);
+  const Vec3d door0 = Vec3d(a.x(), 0, a.y()) + d.t * u;
+  const Vec3d start = door0 - d.before * u + d.thickness * n;
+  const double length = d.before + d.width + d.after;
+  auto seen = [&](const Vec3d& c, double, double) { return through_door(L, d, head, c); };
+  em.rect(start, u, n, length, d.corridor, up, seen);                  // floor
+  em.rect(start + d.corridor * n, u, up, length, L.height, -n, seen);  // far wall
+  em.rect(door0, n, up, d.thickness, d.height, u);                     // jambs
+  em.rect(door0 + d.width * u, n, up, d.thickness, d.height, -u);
+  em.rect(door0 + d.height * up, u, n, d.width, d.thickness, -up);  // lintel
+}
+
+// The walls, less what furniture hides, doors, windows and holes.
+void emit_walls(const Layout& L, SurfaceEmitter& em) {
+  const auto& fp = L.footprint;
+  const double H = L.height;
+  const Vec3d up(0, 1, 0);
+  auto in_holes = [](const std::vector<Circle>& holes, const V2& q) {
+    for (const auto& h : holes)
+      if ((h.c - q).norm() < h.r) return true;
+    return false;
+  };
+  for (size_t e = 0; e < fp.size(); ++e) {
+    const V2 a = fp[e], b = fp[(e + 1) % fp.size()];
+    const double len = (b - a).norm();
+    const V2 u2 = (b - a) / len;
+    V2 n2(-u2.y(), u2.x());
+    if (!inside_polygon(fp, (a + b) / 2 + n2 * 0.01)) n2 = -n2;
+    const auto& holes = e < L.wall_holes.size() ? L.wall_holes[e] : std::vector<Circle>{};
+    em.rect(Vec3d(a.x(), 0, a.y()), Vec3d(u2.x(), 0, u2.y()), up, len, H, Vec3d(n2.x(), 0, n2.y()),
+            [&](const Vec3d& c, double u, double v) {
+              // The wall behind a cabinet was never seen (only above it).
+              for (const auto& it : L.items)
+                if (it.what == "cabinet" && c.y() < it.bounds.y1 &&
+                    it.bounds.contains(V2(c.x(), c.z()), 0.05))
+                  return false;
+              for (const Door& d : L.doors)
+                if (d.wall == e && u > d.t && u < d.t + d.width && v < d.height) return false;
+              for (const Window& w : L.windows)
+                if (w.wall == e && u > w.t && u < w.t + w.width && v > w.sill && v < w.head)
+                  return false;
+              return !in_holes(holes, V2(u, v));
+            });
+  }
+}
+
+void emit_room(const Layout& L, const SynthOptions& opt, double step, SurfaceEmitter& em,
+               const Vec3d& head) {
   const auto& fp = L.footprint;
   const double H = L.height;
   V2 mn(1e30, 1e30), mx(-1e30, -1e30);
@@ -389,23 +573,8 @@ void emit_room(const Layout& L, const SynthOptions& opt, double step, SurfaceEmi
               if (it.what == "pillar" && it.bounds.contains(q)) pillar = true;
             return inside_polygon(fp, q) && !pillar && !in_holes(L.ceiling_holes, q);
           });
-  for (size_t e = 0; e < fp.size(); ++e) {
-    const V2 a = fp[e], b = fp[(e + 1) % fp.size()];
-    const double len = (b - a).norm();
-    const V2 u2 = (b - a) / len;
-    V2 n2(-u2.y(), u2.x());
-    if (!inside_polygon(fp, (a + b) / 2 + n2 * 0.01)) n2 = -n2;
-    const auto& holes = e < L.wall_holes.size() ? L.wall_holes[e] : std::vector<Circle>{};
-    em.rect(Vec3d(a.x(), 0, a.y()), Vec3d(u2.x(), 0, u2.y()), up, len, H, Vec3d(n2.x(), 0, n2.y()),
-            [&](const Vec3d& c, double u, double v) {
-              // The wall behind a cabinet was never seen (only above it).
-              for (const auto& it : L.items)
-                if (it.what == "cabinet" && c.y() < it.bounds.y1 &&
-                    it.bounds.contains(V2(c.x(), c.z()), 0.05))
-                  return false;
-              return !in_holes(holes, V2(u, v));
-            });
-  }
+  emit_walls(L, em);
+  for (const Door& d : L.doors) emit_corridor(L, d, head, em);
   for (const auto& it : L.items)
     for (size_t k = 0; k < it.boxes.size(); ++k) em.box(it.boxes[k], it.hidden_face[k]);
   for (const auto& f : L.fragments) {
@@ -544,7 +713,7 @@ SynthRoom build(const SynthOptions& opt, double step) {
   const Layout L = lb.build();
   const HeadPose hp = head_pose(L, opt, layout_rng);
   SurfaceEmitter em(opt, step, surface_rng);
-  emit_room(L, opt, step, em);
+  emit_room(L, opt, step, em, hp.head);
 
   SynthRoom out;
   out.mesh = chunk_mesh(em.verts_, em.tris_, opt.chunk_size, hp.R, hp.head);
@@ -560,6 +729,9 @@ SynthRoom build(const SynthOptions& opt, double step) {
   const double perimeter = truth_walls(L, hp, gt);
   const double pillar_area = truth_objects(L, hp, gt);
   for (const auto& f : L.fragments) gt.hallucinations.push_back(hp.R * (f.centre - hp.head));
+  for (const Door& d : L.doors) gt.openings.push_back({"door", d.wall, d.t, d.width, 0, d.height});
+  for (const Window& w : L.windows)
+    gt.openings.push_back({"window", w.wall, w.t, w.width, w.sill, w.head});
   gt.ceiling_height = L.height;
   gt.floor_area = polygon_area(L.footprint) - pillar_area;
   gt.volume = gt.floor_area * L.height;
@@ -571,6 +743,16 @@ SynthRoom build(const SynthOptions& opt, double step) {
 
 std::vector<std::string> synth_layouts() {
   return {"rect", "l-shape", "angled", "pillars"};
+}
+
+std::vector<std::string> synth_hard_layouts() {
+  return {"office", "corridor", "alcove"};
+}
+
+std::vector<Vec3d> GroundTruth::footprint_in_scan() const {
+  std::vector<Vec3d> out;
+  for (const auto& p : footprint) out.push_back(rotation * (Vec3d(p.x(), 0, p.y()) - head));
+  return out;
 }
 
 SynthRoom synth_room(const SynthOptions& options) {

@@ -10,7 +10,7 @@
 namespace holo {
 
 struct SynthOptions {
-  std::string layout = "rect";  // rect | l-shape | angled | pillars
+  std::string layout = "rect";  // rect | l-shape | angled | pillars | office | corridor | alcove
   uint32_t seed = 1;
   double triangle_size = 0.07;  // m, edge of the grid the surfaces are cut into
   size_t target_triangles = 0;  // if > 0, triangle_size is chosen to get about this many
@@ -38,6 +38,14 @@ struct GtObject {
   Vec3d centroid, bbox_min, bbox_max;  // scan frame, box axis-aligned in the scan frame
 };
 
+// A door or window in a wall of the footprint.
+struct GtOpening {
+  std::string kind;              // door | window
+  size_t wall = 0;               // index into walls (footprint edge)
+  double offset = 0, width = 0;  // m along the wall from its first corner
+  double sill = 0, head = 0;     // m above the floor
+};
+
 struct GroundTruth {
   std::string layout;
   uint32_t seed = 0;
@@ -51,6 +59,9 @@ struct GroundTruth {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3d head = Vec3d::Zero();
   std::vector<Eigen::Vector2d> footprint;  // room frame (x, z)
+  std::vector<GtOpening> openings;
+  // The footprint's corners on the floor, in the scan frame.
+  std::vector<Vec3d> footprint_in_scan() const;
 };
 
 struct SynthRoom {
@@ -59,7 +70,12 @@ struct SynthRoom {
 };
 
 SynthRoom synth_room(const SynthOptions& options);
+// rect, l-shape, angled, pillars: fully seen rooms (every wall found, every object).
 std::vector<std::string> synth_layouts();
+// office, corridor, alcove: rooms as real scans show them: furniture runs hiding
+// walls, a wall seen only above furniture, a door onto a corridor seen through
+// it, a wall a degree or two off, floors seen in part, an alcove, a window.
+std::vector<std::string> synth_hard_layouts();
 
 // Ground truth as JSON text (the room.gt.json written beside a synthetic scan).
 std::string ground_truth_json(const GroundTruth& gt);

@@ -16,6 +16,7 @@
 #include "stages/floor_stage.h"
 #include "stages/import_stage.h"
 #include "stages/interior_stage.h"
+#include "stages/layout_stage.h"
 #include "stages/meshes_stage.h"
 #include "stages/objects_stage.h"
 #include "stages/outline_stage.h"

@@ -14,8 +14,14 @@ void add_synth_command(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto* cmd =
       app.add_subcommand("synth", "Write a synthetic HoloLens-like room scan and room.gt.json");
-  cmd->add_option("--layout", o->layout, "rect | l-shape | angled | pillars")
-      ->check(CLI::IsMember(synth_layouts()))
+  cmd->add_option("--layout", o->layout,
+                  "rect | l-shape | angled | pillars (fully seen); office | corridor | alcove "
+                  "(as real scans show rooms)")
+      ->check(CLI::IsMember([] {
+        auto all = holo::synth_layouts();
+        for (const auto& l : holo::synth_hard_layouts()) all.push_back(l);
+        return all;
+      }()))
       ->default_val("rect");
   cmd->add_option("--seed", o->seed, "random seed")->default_val(1);
   cmd->add_option("--triangles", o->target_triangles,

@@ -1,0 +1,258 @@
+// Written by hand: the dominant directions, the 1D offset histograms and the
+// gap filling are a few loops each over plain points. CGAL's
+// Shape_regularization needs a QP solver (OSQP) Debian does not ship for its
+// angle and offset regularization, and its grouping functions would still
+// leave the snapping and merging to us.
+#include "layout_lines.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace holo {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+
+// Angle of a direction, folded into [0, pi).
+double fold(const V2& d) {
+  double a = std::atan2(d.y(), d.x());
+  if (a < 0) a += kPi;
+  if (a >= kPi) a -= kPi;
+  return a;
+}
+
+// Smallest angle between two undirected directions, radians.
+double angle_between(const V2& a, const V2& b) {
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized()))));
+}
+
+V2 from_angle(double a) {
+  return V2(std::cos(a), std::sin(a));
+}
+
+// A weighted histogram of folded angles in 1 degree bins, smoothed over +-3.
+std::vector<double> angle_histogram(const std::vector<std::pair<double, double>>& aw) {
+  std::vector<double> h(180, 0.0), s(180, 0.0);
+  for (const auto& [a, w] : aw) h[size_t(std::floor(a / kDeg)) % 180] += w;
+  for (int i = 0; i < 180; ++i)
+    for (int k = -3; k <= 3; ++k) s[size_t(i)] += h[size_t((i + k + 180) % 180)];
+  return s;
+}
+
+// The weighted circular mean of the angles within 5 degrees of `around`.
+double refine_angle(const std::vector<std::pair<double, double>>& aw, double around) {
+  double sx = 0, sy = 0;
+  for (const auto& [a, w] : aw) {
+    double d = a - around;
+    if (d > kPi / 2) d -= kPi;
+    if (d < -kPi / 2) d += kPi;
+    if (std::abs(d) > 5 * kDeg) continue;
+    sx += w * std::cos(2 * a);
+    sy += w * std::sin(2 * a);
+  }
+  if (sx == 0 && sy == 0) return around;
+  double a = 0.5 * std::atan2(sy, sx);
+  return a < 0 ? a + kPi : a;
+}
+
+void fill_gaps(std::vector<uint8_t>& f, size_t max_gap) {
+  size_t i = 0;
+  while (i < f.size() && !f[i]) ++i;
+  while (i < f.size()) {
+    size_t j = i;
+    while (j < f.size() && f[j]) ++j;
+    size_t k = j;
+    while (k < f.size() && !f[k]) ++k;
+    if (k < f.size() && k - j <= max_gap) std::fill(f.begin() + long(j), f.begin() + long(k), 1);
+    i = k;
+  }
+}
+
+// Where along the line vertical points were seen (any height, and high).
+void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions& o, double tmin,
+             double tmax) {
+  l.t0 = tmin;
+  const size_t n = size_t(std::max(1.0, std::ceil((tmax - tmin) / l.step)));
+  l.seen.assign(n, 0);
+  l.high.assign(n, 0);
+  if (l.excluded) return;
+  const V2 nrm = l.normal();
+  const double cos_n = std::cos(20 * kDeg);
+  for (const WallPoint& w : pts) {
+    if (std::abs(l.offset_of(w.p)) > o.near || std::abs(w.n.dot(nrm)) < cos_n) continue;
+    const double k = std::floor((l.t_of(w.p) - tmin) / l.step);
+    if (k < 0 || k >= double(n)) continue;
+    l.seen[size_t(k)] = 1;
+    if (w.h >= o.high_from) l.high[size_t(k)] = 1;
+  }
+  size_t seen = 0;
+  for (uint8_t s : l.seen) seen += s;
+  l.support = double(seen) * l.step;
+  const size_t gap = size_t(std::round(o.max_gap / l.step));
+  fill_gaps(l.seen, gap);
+  fill_gaps(l.high, gap);
+}
+
+bool same_line(const LayoutLine& a, const LayoutLine& b, double max_angle, double max_offset) {
+  if (angle_between(a.dir, b.dir) > max_angle) return false;
+  return std::abs(a.offset_of(b.point)) < max_offset && std::abs(b.offset_of(a.point)) < max_offset;
+}
+
+int priority(LayoutLine::Source s) {
+  return s == LayoutLine::Source::kWall ? 0 : s == LayoutLine::Source::kEvidence ? 1 : 2;
+}
+
+}  // namespace
+
+double LayoutLine::seen_share(double ta, double tb, bool high_only) const {
+  const auto& f = high_only ? high : seen;
+  if (f.empty() || tb <= ta) return 0;
+  const long k0 = long(std::floor((ta - t0) / step)), k1 = long(std::ceil((tb - t0) / step));
+  long total = 0, on = 0;
+  for (long k = k0; k < k1; ++k) {
+    ++total;
+    if (k >= 0 && k < long(f.size()) && f[size_t(k)]) ++on;
+  }
+  return total > 0 ? double(on) / double(total) : 0;
+}
+
+std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& weighted_dirs,
+                                    const std::vector<WallPoint>& pts) {
+  std::vector<std::pair<double, double>> aw;
+  for (const auto& [d, w] : weighted_dirs) aw.emplace_back(fold(d), w);
+  if (aw.empty())
+    for (const WallPoint& p : pts) aw.emplace_back(fold(V2(-p.n.y(), p.n.x())), 1.0);
+  std::vector<V2> dirs;
+  if (aw.empty()) return {V2(1, 0), V2(0, 1)};
+  std::vector<double> h = angle_histogram(aw);
+  const double top = *std::max_element(h.begin(), h.end());
+  for (int k = 0; k < 4; ++k) {
+    const size_t i = size_t(std::max_element(h.begin(), h.end()) - h.begin());
+    if (h[i] <= 0.15 * top) break;
+    const double a = refine_angle(aw, (double(i) + 0.5) * kDeg);
+    dirs.push_back(from_angle(a));
+    for (int j = -8; j <= 8; ++j) h[size_t((int(i) + j + 180) % 180)] = 0;
+  }
+  const V2 perp(-dirs[0].y(), dirs[0].x());
+  bool have = false;
+  for (const V2& d : dirs) have |= angle_between(d, perp) < 5 * kDeg;
+  if (!have) dirs.push_back(perp);
+  return dirs;
+}
+
+std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
+                                       const std::vector<V2>& directions, const LineOptions& o) {
+  std::vector<LayoutLine> out;
+  const double bin = 0.02, cos_n = std::cos(25 * kDeg);
+  for (const V2& d : directions) {
+    const V2 nrm(-d.y(), d.x());
+    std::map<long, std::vector<const WallPoint*>> bins;  // offset bin -> points
+    for (const WallPoint& w : pts)
+      if (std::abs(w.n.dot(nrm)) >= cos_n) bins[long(std::floor(w.p.dot(nrm) / bin))].push_back(&w);
+    auto count = [&](long b) {
+      const auto it = bins.find(b);
+      return it == bins.end() ? 0.0 : double(it->second.size());
+    };
+    std::vector<std::pair<double, LayoutLine>> found;  // (strength, line)
+    for (const auto& [b, list] : bins) {
+      const double c = count(b - 1) + 2 * count(b) + count(b + 1);
+      if (c < 2 * count(b - 1) + count(b - 2) + count(b) ||
+          c < count(b) + 2 * count(b + 1) + count(b + 2))
+        continue;  // not a local maximum of the smoothed histogram
+      double sum = 0;
+      std::set<long> along;
+      size_t n = 0;
+      for (long k = b - 2; k <= b + 2; ++k) {
+        const auto it = bins.find(k);
+        if (it == bins.end()) continue;
+        for (const WallPoint* w : it->second) {
+          sum += w->p.dot(nrm);
+          along.insert(long(std::floor(w->p.dot(d) / 0.1)));
+          ++n;
+        }
+      }
+      if (double(n) < o.evidence_points || double(along.size()) * 0.1 < o.evidence_support)
+        continue;
+      LayoutLine l;
+      l.source = LayoutLine::Source::kEvidence;
+      l.dir = d;
+      l.point = nrm * (sum / double(n));
+      l.support = double(along.size()) * 0.1;
+      found.emplace_back(l.support, l);
+    }
+    // The strongest first; weaker ones within 12 cm of a stronger are its echo.
+    std::sort(found.begin(), found.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<LayoutLine> kept;
+    for (const auto& [s, l] : found) {
+      bool echo = false;
+      for (const LayoutLine& k : kept) echo |= std::abs(k.offset_of(l.point)) < 0.12;
+      if (!echo && kept.size() < 12) kept.push_back(l);
+    }
+    out.insert(out.end(), kept.begin(), kept.end());
+  }
+  return out;
+}
+
+std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector<V2>& directions,
+                                        const LineOptions& o) {
+  std::vector<LayoutLine> out;
+  const Ring r = simplify_ring(footprint, 0.1);
+  for (size_t i = 0; i < r.size(); ++i) {
+    const V2 a = r[i], b = r[(i + 1) % r.size()];
+    if ((b - a).norm() < 0.5) continue;
+    LayoutLine l;
+    l.source = LayoutLine::Source::kFootprint;
+    l.point = (a + b) / 2;
+    l.dir = (b - a).normalized();
+    bool snapped = false;
+    for (const V2& d : directions)
+      if (angle_between(l.dir, d) < o.footprint_snap * kDeg) {
+        l.dir = d;
+        snapped = true;
+      }
+    // Short edges off every direction are where the alpha shape cut a corner.
+    if (snapped || (b - a).norm() >= 1.5) out.push_back(l);
+  }
+  return out;
+}
+
+std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vector<V2>& directions,
+                                   const std::vector<WallPoint>& pts, const LineOptions& o) {
+  for (LayoutLine& l : lines)
+    if (l.source == LayoutLine::Source::kWall)
+      for (const V2& d : directions)
+        if (angle_between(l.dir, d) < o.snap_angle * kDeg) l.dir = d;
+  std::stable_sort(lines.begin(), lines.end(), [](const LayoutLine& a, const LayoutLine& b) {
+    return priority(a.source) != priority(b.source) ? priority(a.source) < priority(b.source)
+                                                    : a.support > b.support;
+  });
+  std::vector<LayoutLine> kept;
+  for (LayoutLine& l : lines) {
+    // The footprint runs a cell or two inside the walls it follows.
+    const double dist = l.source == LayoutLine::Source::kFootprint ? 0.2 : o.merge_distance;
+    const double angle = (l.source == LayoutLine::Source::kFootprint ? 8 : o.merge_angle) * kDeg;
+    bool merged = false;
+    for (LayoutLine& k : kept)
+      if (same_line(k, l, angle, dist)) {
+        merged = true;
+        break;
+      }
+    if (!merged) kept.push_back(std::move(l));
+  }
+  // Where each was seen, over the extent of the vertical points around the room.
+  for (LayoutLine& l : kept) {
+    double lo = 1e30, hi = -1e30;
+    for (const WallPoint& w : pts) {
+      lo = std::min(lo, l.t_of(w.p));
+      hi = std::max(hi, l.t_of(w.p));
+    }
+    measure(l, pts, o, lo - 1, hi + 1);
+  }
+  return kept;
+}
+
+}  // namespace holo

@@ -1,0 +1,75 @@
+// The candidate lines a room outline may run along, in the floor plane (x, z
+// of the aligned frame): the walls the 3D detection validated, lines where the
+// scan's vertical surfaces pile up when seen from above (walls seen only above
+// furniture, or only in pieces), and the footprint's edges (where nothing was
+// seen beyond: the stand-ins for walls never seen). Regularized to the room's
+// dominant directions and merged when collinear; each carries where along it
+// vertical surfaces were seen, with gaps up to a door's width filled.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "polygon2d.h"
+
+namespace holo {
+
+// A point of a vertical surface seen from above.
+struct WallPoint {
+  V2 p;      // floor-plane position
+  V2 n;      // unit normal in the floor plane
+  double h;  // height above the floor, m
+};
+
+struct LayoutLine {
+  enum class Source { kWall, kEvidence, kFootprint };
+  V2 point{0, 0}, dir{1, 0};  // a point on it and its unit direction
+  Source source = Source::kFootprint;
+  std::string wall;       // the detected wall it comes from ("" for others)
+  double support = 0;     // m along it that the scan saw
+  bool excluded = false;  // along a wall the user excluded: its evidence is not counted
+  // Samples every `step` m from t0 (t = (q - point) . dir): a vertical surface
+  // seen there (any height, and near the ceiling), door-width gaps filled.
+  double t0 = 0, step = 0.05;
+  std::vector<uint8_t> seen, high;
+
+  V2 normal() const { return V2(-dir.y(), dir.x()); }
+  double offset_of(const V2& q) const { return (q - point).dot(normal()); }
+  double t_of(const V2& q) const { return (q - point).dot(dir); }
+  // Share of [ta, tb] seen (high: seen near the ceiling).
+  double seen_share(double ta, double tb, bool high_only = false) const;
+};
+
+struct LineOptions {
+  double snap_angle = 1.0;     // deg: detected walls this close to a dominant direction snap to it
+  double footprint_snap = 12;  // deg: footprint edges this close snap
+  double merge_angle = 2;      // deg: lines this close in angle and...
+  double merge_distance = 0.08;   // m: ...offset are one line
+  double evidence_points = 8;     // points a line from the vertical surfaces needs...
+  double evidence_support = 0.6;  // ...over at least this length, m
+  double near = 0.06;             // m: a vertical point this close to a line is on it
+  double max_gap = 1.2;           // m: a gap up to this wide (a door) continues the wall
+  double high_from = 2.3;         // m above the floor: points this high are near the ceiling
+};
+
+// Dominant directions (unit, angle mod 180 deg) from wall directions weighted by
+// length, else from the vertical points' normals; the strongest's perpendicular
+// is added when missing (rooms are mostly rectangular).
+std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& weighted_dirs,
+                                    const std::vector<WallPoint>& pts);
+
+// Lines where vertical points pile up, for each dominant direction.
+std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
+                                       const std::vector<V2>& directions, const LineOptions& o);
+
+// The footprint's edges longer than 0.5 m, snapped to a dominant direction when close.
+std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector<V2>& directions,
+                                        const LineOptions& o);
+
+// Snaps detected walls that are nearly along a dominant direction; merges
+// collinear lines (a detected wall over evidence over the footprint); then
+// measures where each line was seen, over [tmin, tmax] around the room.
+std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vector<V2>& directions,
+                                   const std::vector<WallPoint>& pts, const LineOptions& o);
+
+}  // namespace holo

@@ -1,0 +1,147 @@
+// Written by hand: a small occupancy grid per wall (along x height) and runs
+// of empty columns in it; no library does this.
+#include "openings.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stages/layout_stage.h"
+
+namespace holo {
+namespace {
+
+constexpr double kStep = 0.05;
+
+// Where one wall was seen: cells of 5 x 5 cm along it and up it.
+struct WallGrid {
+  int nt = 0, nh = 0;
+  std::vector<uint8_t> seen;
+  bool at(int t, int h) const {
+    return t >= 0 && h >= 0 && t < nt && h < nh && seen[size_t(h * nt + t)];
+  }
+  // Any seen cell in column t between heights h0 and h1 (m).
+  bool any(int t, double h0, double h1) const {
+    for (int h = int(h0 / kStep); h < int(h1 / kStep); ++h)
+      if (at(t, h)) return true;
+    return false;
+  }
+};
+
+struct EdgeFrame {
+  V2 a, dir, inward;
+  double length;
+};
+
+EdgeFrame frame(const Ring& poly, size_t i) {
+  const V2 a = poly[i], b = poly[(i + 1) % poly.size()];
+  const V2 dir = (b - a).normalized();
+  return {a, dir, V2(-dir.y(), dir.x()), (b - a).norm()};  // counter-clockwise: left is in
+}
+
+WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double height,
+                 double near) {
+  WallGrid g;
+  g.nt = int(std::ceil(f.length / kStep));
+  g.nh = int(std::ceil(height / kStep));
+  g.seen.assign(size_t(g.nt) * size_t(g.nh), 0);
+  for (const WallPoint& w : pts) {
+    if (std::abs((w.p - f.a).dot(f.inward)) > near || std::abs(w.n.dot(f.inward)) < 0.85) continue;
+    const int t = int(std::floor((w.p - f.a).dot(f.dir) / kStep)), h = int(std::floor(w.h / kStep));
+    if (t >= 0 && h >= 0 && t < g.nt && h < g.nh) g.seen[size_t(h * g.nt + t)] = 1;
+  }
+  return g;
+}
+
+// Something standing in front of the wall over [t0, t1] (a wardrobe): vertical
+// points 0.2-1.0 m inside the room, facing like the wall.
+bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, double t1) {
+  size_t n = 0;
+  for (const WallPoint& w : pts) {
+    const double d = (w.p - f.a).dot(f.inward), t = (w.p - f.a).dot(f.dir);
+    if (d > 0.2 && d < 1.0 && t > t0 && t < t1 && w.h > 0.3 && w.h < 1.8 &&
+        std::abs(w.n.dot(f.inward)) > 0.85)
+      ++n;
+  }
+  return n > 5;
+}
+
+// Doors: runs of columns empty from the floor to 1.8 m, 0.6-1.5 m wide, with
+// the wall seen beside them.
+void find_doors(const EdgeFrame& f, const WallGrid& g, const std::vector<WallPoint>& pts,
+                double height, size_t edge, const std::string& wall, std::vector<Opening>& out) {
+  for (int t = 0; t < g.nt;) {
+    if (g.any(t, 0.1, 1.8)) {
+      ++t;
+      continue;
+    }
+    int e = t;
+    while (e < g.nt && !g.any(e, 0.1, 1.8)) ++e;
+    const double w = (e - t) * kStep;
+    const bool jambs =
+        g.any(std::max(0, t - 3), 0.1, 1.8) && g.any(std::min(g.nt - 1, e + 2), 0.1, 1.8);
+    if (w >= 0.6 && w <= 1.5 && jambs && !occluded(f, pts, t * kStep, e * kStep)) {
+      // The head: the lowest wall seen above the gap (the lintel), else the ceiling.
+      double head = height;
+      for (int c = t; c < e; ++c)
+        for (int h = int(1.8 / kStep); h < g.nh; ++h)
+          if (g.at(c, h)) {
+            head = std::min(head, h * kStep);
+            break;
+          }
+      out.push_back({"door-", wall, edge, t * kStep, w, 0.0, head});
+    }
+    t = e;
+  }
+}
+
+// The empty run in column t between the lowest and highest seen cells above
+// 0.3 m, as (sill, head) heights; false when there is none.
+bool hole_in(const WallGrid& g, int t, double& sill, double& head) {
+  int h = int(0.3 / kStep);
+  while (h < g.nh && !g.at(t, h)) ++h;  // the wall below the hole
+  while (h < g.nh && g.at(t, h)) ++h;
+  const int s = h;
+  while (h < g.nh && !g.at(t, h)) ++h;
+  if (h >= g.nh || h - s < int(0.4 / kStep)) return false;
+  sill = s * kStep;
+  head = h * kStep;
+  return true;
+}
+
+// Windows: columns whose holes share sill and head (within 10 cm), 0.4 m wide at least.
+void find_windows(const WallGrid& g, size_t edge, const std::string& wall,
+                  std::vector<Opening>& out) {
+  for (int t = 0; t < g.nt;) {
+    double s0, h0;
+    if (!hole_in(g, t, s0, h0) || s0 < 0.3) {
+      ++t;
+      continue;
+    }
+    int e = t + 1;
+    double s, h;
+    while (e < g.nt && hole_in(g, e, s, h) && std::abs(s - s0) < 0.1 && std::abs(h - h0) < 0.1) ++e;
+    if ((e - t) * kStep >= 0.4)
+      out.push_back({"window-", wall, edge, t * kStep, (e - t) * kStep, s0, h0});
+    t = e;
+  }
+}
+
+}  // namespace
+
+std::vector<Opening> find_openings(const Ring& polygon, const std::vector<std::string>& labels,
+                                   const std::vector<WallPoint>& pts, double room_height,
+                                   double near) {
+  std::vector<Opening> out;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    if (labels[i].rfind("gap-", 0) == 0) continue;
+    const EdgeFrame f = frame(polygon, i);
+    const WallGrid g = grid_of(f, pts, room_height, near);
+    find_doors(f, g, pts, room_height, i, labels[i], out);
+    find_windows(g, i, labels[i], out);
+  }
+  size_t doors = 0, windows = 0;
+  for (Opening& o : out) o.id += std::to_string(o.door() ? ++doors : ++windows);
+  return out;
+}
+
+}  // namespace holo

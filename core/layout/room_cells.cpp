@@ -1,0 +1,399 @@
+#include "room_cells.h"
+
+#include <CGAL/Arr_extended_dcel.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <set>
+
+#include "error.h"
+#include "min_cut.h"
+
+namespace holo {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using Traits = CGAL::Arr_segment_traits_2<K>;
+// Halfedges carry their line's index (box edges -2 .. -5); faces their cell's (-1 outside the box).
+using Dcel = CGAL::Arr_extended_dcel<Traits, int, int, int>;
+using Arr = CGAL::Arrangement_2<Traits, Dcel>;
+
+V2 to_v2(const K::Point_2& p) {
+  return V2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+}
+K::Point_2 to_point(const V2& p) {
+  return K::Point_2(p.x(), p.y());
+}
+
+// The footprint on a raster, grown by the margin: what "covered" means.
+struct Raster {
+  V2 origin;
+  double cell;
+  int nx, ny;
+  std::vector<uint8_t> in;
+  bool at(int i, int j) const {
+    return i >= 0 && j >= 0 && i < nx && j < ny && in[size_t(j * nx + i)];
+  }
+  V2 centre(int i, int j) const { return origin + cell * V2(i + 0.5, j + 0.5); }
+};
+
+Raster rasterize(const Ring& fp, const V2& lo, const V2& hi, double cell, double margin) {
+  Raster r{lo,
+           cell,
+           int(std::ceil((hi.x() - lo.x()) / cell)),
+           int(std::ceil((hi.y() - lo.y()) / cell)),
+           {}};
+  r.in.assign(size_t(r.nx) * size_t(r.ny), 0);
+  for (int j = 0; j < r.ny; ++j)
+    for (int i = 0; i < r.nx; ++i) r.in[size_t(j * r.nx + i)] = point_in_ring(fp, r.centre(i, j));
+  // Square dilation, separable: rows, then columns.
+  const int k = int(std::ceil(margin / cell));
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<uint8_t> out(r.in.size(), 0);
+    for (int j = 0; j < r.ny; ++j)
+      for (int i = 0; i < r.nx; ++i) {
+        bool any = false;
+        for (int s = -k; s <= k && !any; ++s) any = pass == 0 ? r.at(i + s, j) : r.at(i, j + s);
+        out[size_t(j * r.nx + i)] = any;
+      }
+    r.in.swap(out);
+  }
+  return r;
+}
+
+Ring face_ring(Arr::Face_const_handle f) {
+  Ring ring;
+  auto c = f->outer_ccb(), e = c;
+  do ring.push_back(to_v2(e->source()->point()));
+  while (++e != c);
+  return ring;
+}
+
+// The share of a cell the grown footprint covers, measured on its raster.
+double cover_of(const Ring& ring, const Raster& ras) {
+  V2 lo = ring[0], hi = ring[0];
+  for (const V2& p : ring) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  size_t total = 0, covered = 0;
+  const int i0 = std::max(0, int((lo.x() - ras.origin.x()) / ras.cell)),
+            i1 = std::min(ras.nx - 1, int((hi.x() - ras.origin.x()) / ras.cell));
+  const int j0 = std::max(0, int((lo.y() - ras.origin.y()) / ras.cell)),
+            j1 = std::min(ras.ny - 1, int((hi.y() - ras.origin.y()) / ras.cell));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i)
+      if (point_in_ring(ring, ras.centre(i, j))) {
+        ++total;
+        covered += ras.at(i, j);
+      }
+  if (total > 0) return double(covered) / double(total);
+  V2 c = V2::Zero();  // thinner than a raster cell: its centroid decides
+  for (const V2& p : ring) c += p;
+  c /= double(ring.size());
+  return ras.at(int((c.x() - ras.origin.x()) / ras.cell), int((c.y() - ras.origin.y()) / ras.cell));
+}
+
+// The part of a line inside the box [lo, hi], or false.
+bool clip(const LayoutLine& l, const V2& lo, const V2& hi, V2& a, V2& b) {
+  double t0 = -1e9, t1 = 1e9;
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(l.dir[k]) < 1e-12) {
+      if (l.point[k] < lo[k] || l.point[k] > hi[k]) return false;
+      continue;
+    }
+    double ta = (lo[k] - l.point[k]) / l.dir[k], tb = (hi[k] - l.point[k]) / l.dir[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t1 - t0 < 1e-6) return false;
+  a = l.point + t0 * l.dir;
+  b = l.point + t1 * l.dir;
+  return true;
+}
+
+// An arrangement edge between two cells (-1: outside the box).
+struct Edge {
+  int a = -1, b = -1, line = -1;
+  double length = 0, w = 0;  // w: what a boundary along it costs
+  V2 p, q;                   // its ends
+};
+
+class Cells {
+ public:
+  Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o)
+      : lines_(lines), o_(o) {
+    V2 lo = footprint[0], hi = footprint[0];
+    for (const V2& p : footprint) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    lo_ = lo - V2(1, 1);
+    hi_ = hi + V2(1, 1);
+    build_arrangement();
+    measure_cells(rasterize(footprint, lo_, hi_, o.cell, o.margin));
+    measure_edges();
+  }
+
+  size_t count() const { return area_.size(); }
+
+  // The minimum cut, then single-cell flips that lower the energy with corners.
+  std::vector<bool> label(size_t& flips) {
+    std::vector<double> cin(count()), cout(count());
+    for (size_t i = 0; i < count(); ++i) {
+      cin[i] = area_[i] * (1 - cover_[i]);
+      cout[i] = area_[i] * cover_[i];
+    }
+    std::vector<Pair> pairs;
+    for (const Edge& e : edges_) {
+      if (e.a >= 0 && e.b >= 0) pairs.push_back({e.a, e.b, e.w});
+      if (e.a >= 0 && e.b < 0) cin[size_t(e.a)] += e.w;
+      if (e.b >= 0 && e.a < 0) cin[size_t(e.b)] += e.w;
+    }
+    std::vector<bool> in = min_cut_labels(cin, cout, pairs);
+    flips = reduce_corners(in);
+    return in;
+  }
+
+  // Inside cells grouped into rooms, parted along walls seen up to the ceiling.
+  std::vector<std::vector<int>> rooms(const std::vector<bool>& in) const {
+    std::vector<int> room(count(), -1);
+    std::vector<std::vector<int>> out;
+    for (size_t s = 0; s < count(); ++s) {
+      if (!in[s] || room[s] >= 0) continue;
+      out.emplace_back();
+      std::deque<int> q{int(s)};
+      room[s] = int(out.size() - 1);
+      while (!q.empty()) {
+        const int c = q.front();
+        q.pop_front();
+        out.back().push_back(c);
+        for (int e : cell_edges_[size_t(c)]) {
+          const Edge& ed = edges_[size_t(e)];
+          const int n = ed.a == c ? ed.b : ed.a;
+          if (n < 0 || !in[size_t(n)] || room[size_t(n)] >= 0 || parts(ed)) continue;
+          room[size_t(n)] = room[s];
+          q.push_back(n);
+        }
+      }
+    }
+    return out;
+  }
+
+  RoomShape shape(const std::vector<int>& cells) const;
+
+ private:
+  void build_arrangement();
+  void measure_cells(const Raster& ras);
+  void measure_edges();
+  size_t reduce_corners(std::vector<bool>& in) const;
+  int corners_at(Arr::Vertex_const_handle v, const std::vector<bool>& in) const;
+
+  bool inside(int cell, const std::vector<bool>& in) const { return cell >= 0 && in[size_t(cell)]; }
+  // A wall seen up to the ceiling along most of the edge parts two rooms.
+  bool parts(const Edge& e) const {
+    if (e.line < 0) return false;
+    const LayoutLine& l = lines_[size_t(e.line)];
+    const double ta = l.t_of(e.p), tb = l.t_of(e.q);
+    return l.seen_share(std::min(ta, tb), std::max(ta, tb), true) >= 0.5;
+  }
+
+  const std::vector<LayoutLine>& lines_;
+  CellOptions o_;
+  V2 lo_, hi_;
+  Arr arr_;
+  std::vector<Arr::Face_const_handle> face_;  // by cell
+  std::vector<double> area_, cover_;
+  std::vector<Edge> edges_;
+  std::vector<std::vector<int>> cell_edges_;
+  std::map<const void*, int> edge_of_;  // halfedge -> edges_ index
+};
+
+void Cells::build_arrangement() {
+  std::vector<Traits::X_monotone_curve_2> segs;
+  const V2 box[4] = {lo_, V2(hi_.x(), lo_.y()), hi_, V2(lo_.x(), hi_.y())};
+  for (int k = 0; k < 4; ++k) segs.emplace_back(to_point(box[k]), to_point(box[(k + 1) % 4]));
+  for (const LayoutLine& l : lines_) {
+    V2 a, b;
+    if (clip(l, lo_, hi_, a, b)) segs.emplace_back(to_point(a), to_point(b));
+  }
+  CGAL::insert(arr_, segs.begin(), segs.end());
+  // Each edge's line: the one it lies on (box edges have their own ids).
+  for (auto e = arr_.edges_begin(); e != arr_.edges_end(); ++e) {
+    const V2 p = to_v2(e->source()->point()), q = to_v2(e->target()->point());
+    const V2 m = (p + q) / 2, d = (q - p).normalized();
+    int id = -1;
+    for (size_t i = 0; i < lines_.size() && id < 0; ++i)
+      if (std::abs(lines_[i].offset_of(m)) < 1e-6 && std::abs(lines_[i].dir.dot(d)) > 1 - 1e-9)
+        id = int(i);
+    if (id < 0) {
+      for (int k = 0; k < 4 && id < 0; ++k) {
+        const V2 a = box[k], b = box[(k + 1) % 4];
+        if (distance_to_segment(m, a, b) < 1e-9) id = -2 - k;
+      }
+    }
+    e->set_data(id);
+    e->twin()->set_data(id);
+  }
+}
+
+void Cells::measure_cells(const Raster& ras) {
+  for (auto f = arr_.faces_begin(); f != arr_.faces_end(); ++f) {
+    f->set_data(-1);
+    if (f->is_unbounded()) continue;
+    f->set_data(int(face_.size()));
+    face_.push_back(f);
+    const Ring ring = face_ring(f);
+    area_.push_back(std::abs(signed_area(ring)));
+    cover_.push_back(cover_of(ring, ras));
+  }
+}
+
+void Cells::measure_edges() {
+  cell_edges_.assign(count(), {});
+  for (auto h = arr_.edges_begin(); h != arr_.edges_end(); ++h) {
+    Edge e;
+    e.a = h->face()->data();
+    e.b = h->twin()->face()->data();
+    e.line = h->data();
+    e.p = to_v2(h->source()->point());
+    e.q = to_v2(h->target()->point());
+    e.length = (e.q - e.p).norm();
+    double seen = 0;
+    if (e.line >= 0) {
+      const LayoutLine& l = lines_[size_t(e.line)];
+      const double ta = l.t_of(e.p), tb = l.t_of(e.q);
+      seen = l.seen_share(std::min(ta, tb), std::max(ta, tb));
+    }
+    e.w = e.length * (o_.length_cost + o_.boundary_cost * (1 - seen));
+    const int id = int(edges_.size());
+    edge_of_[&*h] = id;
+    edge_of_[&*h->twin()] = id;
+    if (e.a >= 0) cell_edges_[size_t(e.a)].push_back(id);
+    if (e.b >= 0 && e.b != e.a) cell_edges_[size_t(e.b)].push_back(id);
+    edges_.push_back(e);
+  }
+}
+
+// Boundary edges meeting at a vertex on different lines make a corner.
+int Cells::corners_at(Arr::Vertex_const_handle v, const std::vector<bool>& in) const {
+  std::vector<int> lines;
+  auto c = v->incident_halfedges(), h = c;
+  do {
+    if (inside(h->face()->data(), in) != inside(h->twin()->face()->data(), in))
+      lines.push_back(h->data());
+  } while (++h != c);
+  if (lines.size() == 2) return lines[0] != lines[1] ? 1 : 0;
+  return int(lines.size() / 2);
+}
+
+// The corner penalty is not pairwise, so the cut cannot carry it: flip single
+// cells while the full energy (data, boundary, corners) goes down.
+size_t Cells::reduce_corners(std::vector<bool>& in) const {
+  size_t flips = 0;
+  for (int pass = 0; pass < 30; ++pass) {
+    bool changed = false;
+    for (size_t f = 0; f < count(); ++f) {
+      double delta = in[f] ? area_[f] * cover_[f] - area_[f] * (1 - cover_[f])
+                           : area_[f] * (1 - cover_[f]) - area_[f] * cover_[f];
+      bool on_boundary = false;
+      for (int ei : cell_edges_[f]) {
+        const Edge& e = edges_[size_t(ei)];
+        const int n = e.a == int(f) ? e.b : e.a;
+        const bool before = in[f] != inside(n, in);
+        on_boundary |= before;
+        delta += e.w * (before ? -1 : 1);
+      }
+      if (!on_boundary) continue;
+      std::set<const void*> seen;
+      std::vector<Arr::Vertex_const_handle> verts;
+      auto c = face_[f]->outer_ccb(), h = c;
+      do
+        if (seen.insert(&*h->target()).second) verts.push_back(h->target());
+      while (++h != c);
+      int before = 0, after = 0;
+      for (auto v : verts) before += corners_at(v, in);
+      in[f] = !in[f];
+      for (auto v : verts) after += corners_at(v, in);
+      delta += o_.corner_cost * (after - before);
+      if (delta < -1e-9) {
+        ++flips;
+        changed = true;
+      } else {
+        in[f] = !in[f];
+      }
+    }
+    if (!changed) break;
+  }
+  return flips;
+}
+
+RoomShape Cells::shape(const std::vector<int>& cells) const {
+  std::set<int> mine(cells.begin(), cells.end());
+  auto in_room = [&](int c) { return c >= 0 && mine.count(c); };
+  std::map<const void*, std::vector<Arr::Halfedge_const_handle>> from;
+  for (auto h = arr_.halfedges_begin(); h != arr_.halfedges_end(); ++h)
+    if (in_room(h->face()->data()) && !in_room(h->twin()->face()->data()))
+      from[&*h->source()].push_back(h);
+  std::vector<Ring> loops;
+  std::set<const void*> used;
+  for (auto& [v, list] : from)
+    for (auto h0 : list) {
+      if (used.count(&*h0)) continue;
+      Ring loop;
+      auto h = h0;
+      for (size_t guard = 0; guard < 100000; ++guard) {
+        used.insert(&*h);
+        loop.push_back(to_v2(h->source()->point()));
+        auto it = from.find(&*h->target());
+        if (it == from.end()) break;
+        auto next =
+            std::find_if(it->second.begin(), it->second.end(),
+                         [&](const Arr::Halfedge_const_handle& c) { return !used.count(&*c); });
+        if (next == it->second.end()) break;
+        h = *next;
+      }
+      if (loop.size() >= 3) loops.push_back(std::move(loop));
+    }
+  if (loops.empty()) throw Error("a room's cells have no closed boundary");
+  const auto largest =
+      std::max_element(loops.begin(), loops.end(), [](const Ring& a, const Ring& b) {
+        return std::abs(signed_area(a)) < std::abs(signed_area(b));
+      });
+  RoomShape s;
+  s.polygon = remove_collinear(*largest, 1e-6);
+  if (signed_area(s.polygon) < 0) std::reverse(s.polygon.begin(), s.polygon.end());
+  s.area = signed_area(s.polygon);
+  for (size_t i = 0; i < s.polygon.size(); ++i) {
+    const V2 a = s.polygon[i], b = s.polygon[(i + 1) % s.polygon.size()];
+    int id = -1;
+    for (size_t k = 0; k < lines_.size() && id < 0; ++k)
+      if (std::abs(lines_[k].offset_of(a)) < 1e-6 && std::abs(lines_[k].offset_of(b)) < 1e-6)
+        id = int(k);
+    s.line.push_back(id);
+  }
+  return s;
+}
+
+}  // namespace
+
+CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
+                       const CellOptions& o) {
+  if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
+  Cells cells(lines, footprint, o);
+  CellRooms out;
+  out.cells = cells.count();
+  const std::vector<bool> in = cells.label(out.flips);
+  for (const auto& r : cells.rooms(in)) {
+    RoomShape s = cells.shape(r);
+    if (s.area < o.min_room_area) continue;
+    out.inside += r.size();
+    out.rooms.push_back(std::move(s));
+  }
+  if (out.rooms.empty()) throw Error("no cell of the wall arrangement lies inside the footprint");
+  std::sort(out.rooms.begin(), out.rooms.end(),
+            [](const RoomShape& a, const RoomShape& b) { return a.area > b.area; });
+  return out;
+}
+
+}  // namespace holo

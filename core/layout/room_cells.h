@@ -1,0 +1,41 @@
+// The rooms from the candidate lines: the lines cut the floor plane into
+// cells (a CGAL arrangement); each cell is inside or outside by an energy
+// that weighs how much of it the scan's footprint covers, the length of
+// boundary along which no wall was seen, and a penalty per corner (so an
+// unseen wall becomes the straight continuation of its neighbours). The inside
+// cells fall into rooms where walls seen up to the ceiling part them.
+#pragma once
+
+#include <vector>
+
+#include "layout_lines.h"
+#include "polygon2d.h"
+
+namespace holo {
+
+struct CellOptions {
+  double cell = 0.05;          // m: raster measuring how much of a cell the footprint covers
+  double margin = 0.15;        // m: the footprint is grown by this much first
+  double boundary_cost = 0.3;  // m2 per m of boundary without wall evidence
+  double length_cost = 0.02;   // m2 per m of any boundary
+  double corner_cost = 0.25;   // m2 per corner
+  double min_room_area = 1.0;  // m2: smaller rooms are dropped
+};
+
+struct RoomShape {
+  Ring polygon;           // counter-clockwise
+  std::vector<int> line;  // per edge i -> i+1: index of its line, -1 for none
+  double area = 0;
+};
+
+struct CellRooms {
+  std::vector<RoomShape> rooms;  // largest first
+  size_t cells = 0, inside = 0;  // arrangement cells, and those inside some room
+  size_t flips = 0;              // cells the corner penalty turned over
+};
+
+// Throws holo::Error when no cell is inside.
+CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
+                       const CellOptions& o);
+
+}  // namespace holo

@@ -1,0 +1,354 @@
+#include "layout_stage.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "align_stage.h"
+#include "display.h"
+#include "downsample_stage.h"
+#include "floor_stage.h"
+#include "layout/openings.h"
+#include "layout/room_cells.h"
+#include "outline_stage.h"
+#include "report_helpers.h"
+#include "stage.h"
+#include "walls_stage.h"
+
+namespace holo {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// The height band of the room: floor to ceiling (or the scan's top).
+struct Heights {
+  double floor = 0, top = 0;
+};
+
+Heights room_heights(const PointCloud& down, const FloorOut& fl) {
+  Heights h;
+  h.floor = fl.floor->level();
+  if (fl.ceiling) {
+    h.top = fl.ceiling->level();
+  } else {
+    std::vector<float> ys;
+    for (const Vec3& p : down.positions) ys.push_back(p.y());
+    const size_t k = std::min(ys.size() - 1, size_t(double(ys.size()) * 0.995));
+    std::nth_element(ys.begin(), ys.begin() + long(k), ys.end());
+    h.top = ys[k];
+  }
+  return h;
+}
+
+// The vertical surfaces of the room seen from above (and their indices).
+std::vector<WallPoint> wall_points(const PointCloud& down, const Heights& h,
+                                   std::vector<uint32_t>& index) {
+  const double sin_n = std::sin(30 * kDeg);
+  std::vector<WallPoint> out;
+  for (size_t i = 0; i < down.size(); ++i) {
+    const Vec3& q = down.positions[i];
+    const Vec3& n = down.normals[i];
+    if (std::abs(n.y()) > sin_n || q.y() < h.floor + 0.05 || q.y() > h.top - 0.05) continue;
+    const V2 n2 = V2(n.x(), n.z()).normalized();
+    out.push_back({V2(q.x(), q.z()), n2, q.y() - h.floor});
+    index.push_back(uint32_t(i));
+  }
+  return out;
+}
+
+LineOptions line_options(const LayoutOptions& o, const Heights& h) {
+  LineOptions l;
+  l.snap_angle = o.snap_angle;
+  l.merge_distance = o.merge_distance;
+  l.near = o.near;
+  l.max_gap = o.max_gap;
+  l.evidence_points = o.evidence_points;
+  l.evidence_support = o.evidence_support;
+  l.high_from = h.top - h.floor - 0.2;
+  return l;
+}
+
+// Every candidate line: detected walls (excluded ones kept, with no evidence),
+// lines of the vertical surfaces, the footprint's edges.
+std::vector<LayoutLine> candidate_lines(const std::vector<Segment>& walls, const Ring& footprint,
+                                        const std::vector<WallPoint>& pts, const LineOptions& lo,
+                                        const StageContext& ctx, std::vector<V2>& directions) {
+  std::vector<LayoutLine> lines;
+  std::vector<std::pair<V2, double>> weighted;
+  for (const Segment& w : walls) {
+    LayoutLine l;
+    l.source = LayoutLine::Source::kWall;
+    l.wall = w.id;
+    l.point = 0.5 * (w.start + w.end);
+    l.dir = V2(-w.plane.normal.z(), w.plane.normal.x()).normalized();
+    l.excluded = ctx.inputs.excluded.count(w.id) > 0;
+    l.support = w.length;
+    if (!l.excluded) weighted.emplace_back(l.dir, w.length);
+    lines.push_back(l);
+  }
+  directions = dominant_directions(weighted, pts);
+  for (auto& l : evidence_lines(pts, directions, lo)) lines.push_back(l);
+  for (auto& l : footprint_lines(footprint, directions, lo)) lines.push_back(l);
+  return regularize(std::move(lines), directions, pts, lo);
+}
+
+// The room the shell closes: the one the wearer stood in (HoloLens), else the largest.
+size_t primary_room(const CellRooms& cr, bool head_at_origin) {
+  if (head_at_origin)
+    for (size_t i = 0; i < cr.rooms.size(); ++i)
+      if (point_in_ring(cr.rooms[i].polygon, V2(0, 0))) return i;
+  return 0;
+}
+
+// Edge labels: a detected wall's id; a wall seen only from above gets the next
+// wall-N; where nothing was seen, gap-N.
+void label_edges(const RoomShape& room, const std::vector<LayoutLine>& lines, size_t walls,
+                 LayoutOut& out) {
+  std::map<int, std::string> by_line;
+  size_t next_wall = walls, next_gap = 0;
+  for (size_t i = 0; i < room.polygon.size(); ++i) {
+    const int li = room.line[i];
+    const V2 a = room.polygon[i], b = room.polygon[(i + 1) % room.polygon.size()];
+    double seen = 0;
+    if (li >= 0) {
+      const LayoutLine& l = lines[size_t(li)];
+      seen = l.seen_share(std::min(l.t_of(a), l.t_of(b)), std::max(l.t_of(a), l.t_of(b)));
+    }
+    std::string label;
+    if (li >= 0 && !lines[size_t(li)].wall.empty() && !lines[size_t(li)].excluded)
+      label = lines[size_t(li)].wall;
+    else if (li >= 0 && seen >= 0.3 && by_line.count(li))
+      label = by_line[li];
+    else if (li >= 0 && seen >= 0.3)
+      label = by_line[li] = "wall-" + std::to_string(++next_wall);
+    else
+      label = "gap-" + std::to_string(++next_gap);
+    out.edge_labels.push_back(label);
+    out.edge_seen.push_back(seen);
+  }
+}
+
+// A corner is seen when the walls on both sides of it were seen next to it.
+void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, LayoutOut& out) {
+  const size_t n = room.polygon.size();
+  auto seen_near = [&](size_t edge, const V2& corner, const V2& other) {
+    const int li = room.line[edge];
+    if (li < 0 || out.edge_labels[edge].rfind("gap-", 0) == 0) return false;
+    const LayoutLine& l = lines[size_t(li)];
+    const double tc = l.t_of(corner), to = l.t_of(other);
+    const double t1 = tc + std::clamp(to - tc, -0.4, 0.4);
+    return l.seen_share(std::min(tc, t1), std::max(tc, t1)) >= 0.5;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const size_t before = (i + n - 1) % n;
+    const V2 c = room.polygon[i];
+    out.corner_seen.push_back(seen_near(before, c, room.polygon[before]) &&
+                              seen_near(i, c, room.polygon[(i + 1) % n]));
+  }
+}
+
+void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
+                const StageContext& ctx) {
+  const FloorOut& fl = in.get<FloorOut>();
+  if (!fl.floor) ctx.fail("no floor was found, so the room has no outline (see floor.min_area)");
+  const OutlineOut& ol = in.get<OutlineOut>();
+  if (ol.footprint.empty()) ctx.fail("no footprint (outline stage) to find the room in");
+  const PointCloud& down = in.get<DownsampleOut>().cloud;
+  const Heights h = room_heights(down, fl);
+  const std::vector<WallPoint> pts = wall_points(down, h, out.wall_points);
+  const LineOptions lo = line_options(o, h);
+  const Ring footprint = to_ring(ol.footprint[0]);
+  const auto& walls = in.get<WallsOut>().walls;
+  out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions);
+  ctx.step(0.3);
+  CellRooms cr;
+  try {
+    cr = choose_rooms(out.lines, footprint,
+                      {o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area});
+  } catch (const StageError&) {
+    throw;
+  } catch (const Error& e) {
+    ctx.fail(e.what());
+  }
+  ctx.step(0.8);
+  out.cells = cr.cells;
+  out.flips = cr.flips;
+  const size_t primary = primary_room(cr, fl.head_at_origin);
+  std::swap(cr.rooms[0], cr.rooms[primary]);
+  for (size_t i = 0; i < cr.rooms.size(); ++i)
+    out.rooms.push_back({"room-" + std::to_string(i + 1), cr.rooms[i].polygon, cr.rooms[i].area});
+  const RoomShape& room = cr.rooms[0];
+  out.polygon = room.polygon;
+  label_edges(room, out.lines, walls.size(), out);
+  mark_corners(room, out.lines, out);
+  out.openings = find_openings(out.polygon, out.edge_labels, pts, h.top - h.floor, lo.near);
+  size_t gaps = 0;
+  for (const auto& l : out.edge_labels) gaps += l.rfind("gap-", 0) == 0;
+  if (gaps) ctx.warn(std::to_string(gaps) + " edge(s) of the outline follow no seen wall (gap-N)");
+  if (cr.rooms.size() > 1)
+    ctx.warn(std::to_string(cr.rooms.size() - 1) +
+             " more room(s) seen through doors or openings: closed only room-1");
+}
+
+// A point of the floor polygon back in the scan frame, as JSON.
+nlohmann::json at_floor(const Pipeline& p, const V2& q) {
+  return vec_json(floor_point_in_scan(p, q));
+}
+
+nlohmann::json ring_json(const Pipeline& p, const Ring& r) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const V2& q : r) j.push_back(at_floor(p, q));
+  return j;
+}
+
+void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
+  nlohmann::json walls = nlohmann::json::array(), corners = nlohmann::json::array();
+  const size_t n = out.polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    walls.push_back({{"label", out.edge_labels[i]},
+                     {"length_m", out.edge_length(i)},
+                     {"seen_share", out.edge_seen[i]},
+                     {"start", at_floor(p, out.polygon[i])},
+                     {"end", at_floor(p, out.polygon[(i + 1) % n])}});
+    corners.push_back({{"at", at_floor(p, out.polygon[i])},
+                       {"seen", bool(out.corner_seen[i])},
+                       {"how", out.corner_seen[i] ? "two seen walls meet" : "inferred"}});
+  }
+  nlohmann::json rooms = nlohmann::json::array(), openings = nlohmann::json::array();
+  for (const auto& r : out.rooms)
+    rooms.push_back({{"id", r.id},
+                     {"area_m2", r.area},
+                     {"corners", r.polygon.size()},
+                     {"outline", ring_json(p, r.polygon)}});
+  for (const auto& o : out.openings)
+    openings.push_back({{"id", o.id},
+                        {"wall", o.wall},
+                        {"offset_m", o.offset},
+                        {"width_m", o.width},
+                        {"sill_m", o.sill},
+                        {"head_m", o.head}});
+  nlohmann::json cand = nlohmann::json::array();
+  for (const LayoutLine& l : out.lines)
+    cand.push_back({{"source", l.source == LayoutLine::Source::kWall       ? "wall"
+                               : l.source == LayoutLine::Source::kEvidence ? "vertical surfaces"
+                                                                           : "footprint"},
+                    {"wall", l.wall},
+                    {"through", at_floor(p, l.point)},
+                    {"angle_deg", std::atan2(l.dir.y(), l.dir.x()) / kDeg},
+                    {"seen_m", l.support}});
+  j["layout"] = {{"corners", n},
+                 {"lines", cand},
+                 {"area_m2", signed_area(out.polygon)},
+                 {"walls", walls},
+                 {"corner_list", corners},
+                 {"rooms", rooms},
+                 {"openings", openings},
+                 {"candidate_lines", out.lines.size()},
+                 {"cells", out.cells},
+                 {"cells_flipped_for_corners", out.flips}};
+}
+
+void summarise_layout(const Pipeline&, const LayoutOut& out, std::vector<SummaryLine>& lines) {
+  size_t seen = 0, doors = 0;
+  for (bool c : out.corner_seen) seen += c;
+  for (const auto& o : out.openings) doors += o.door();
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "%zu corners (%zu seen), %.2f m2, %zu room(s), %zu door(s), %zu window(s)",
+                out.polygon.size(), seen, signed_area(out.polygon), out.rooms.size(), doors,
+                out.openings.size() - doors);
+  lines.push_back({"layout", buf});
+}
+
+std::vector<Vec3> loop_at(const Ring& r, float y) {
+  std::vector<Vec3> loop;
+  for (const V2& q : r) loop.emplace_back(float(q.x()), y, float(q.y()));
+  return loop;
+}
+
+// The plan: the seen floor, the vertical surfaces by height, the candidate
+// lines, the rooms seen through doors and the outline.
+void show_layout(const Pipeline& p, const LayoutOut& out, Display& d) {
+  const PointCloud& down = p.get<DownsampleOut>().cloud;
+  const Segment& floor = *p.get<FloorOut>().floor;
+  d.cloud({.key = "layout-floor",
+           .cloud = &down,
+           .frame = Frame::kAligned,
+           .segment = "floor",
+           .subset = &floor.inliers,
+           .dimmed = true});
+  d.cloud({.key = "layout-walls",
+           .cloud = &down,
+           .frame = Frame::kAligned,
+           .subset = &out.wall_points,
+           .unlabelled = PointColour::kHeight});
+  const float y = float(floor.level()) + 0.02f;
+  for (const LayoutLine& l : out.lines) {
+    const double t0 = l.t0, t1 = l.t0 + l.step * double(l.seen.size());
+    d.lines({.key = "layout/line-" + std::to_string(&l - out.lines.data()),
+             .loop = loop_at({l.point + t0 * l.dir, l.point + t1 * l.dir}, y - 0.01f),
+             .frame = Frame::kAligned,
+             .colour = Rgb{205, 205, 205}});
+  }
+  for (size_t i = 1; i < out.rooms.size(); ++i)
+    d.lines({.key = "layout/" + out.rooms[i].id,
+             .loop = loop_at(out.rooms[i].polygon, y),
+             .frame = Frame::kAligned,
+             .colour = Rgb{150, 150, 150}});
+  show_outline(p, d);
+}
+
+const OptionTable<LayoutOptions>& layout_options() {
+  using O = LayoutOptions;
+  static const OptionTable<O> t(
+      "layout",
+      {
+          opt::real(&O::snap_angle, "snap_angle", "Snap angle", "deg", 0, 10,
+                    "detected walls this close to a dominant direction are turned onto it"),
+          opt::real(&O::merge_distance, "merge_distance", "Merge distance", "m", 0.01, 0.5,
+                    "parallel candidate lines closer than this are one"),
+          opt::real(&O::near, "near", "On-line distance", "m", 0.01, 0.3,
+                    "vertical points this close to a line count as seeing it"),
+          opt::real(&O::max_gap, "max_gap", "Door width", "m", 0, 3,
+                    "a gap in a wall up to this wide continues the wall: what is beyond stays out"),
+          opt::integer(&O::evidence_points, "evidence_points", "Evidence points", 2, 10000,
+                       "a wall seen only from above needs this many vertical points..."),
+          opt::real(&O::evidence_support, "evidence_support", "Evidence length", "m", 0.1, 10,
+                    "...along at least this length"),
+          opt::real(&O::cell, "cell", "Cover raster", "m", 0.01, 0.5,
+                    "raster measuring how much of a cell the footprint covers"),
+          opt::real(&O::margin, "margin", "Footprint margin", "m", 0, 1,
+                    "the footprint is grown by this much: walls a little outside it count"),
+          opt::real(&O::boundary_cost, "boundary_cost", "Unseen boundary cost", "m2/m", 0, 5,
+                    "energy per metre of outline along which no wall was seen"),
+          opt::real(&O::corner_cost, "corner_cost", "Corner cost", "m2", 0, 10,
+                    "energy per corner: higher gives straighter outlines"),
+          opt::real(&O::min_room_area, "min_room_area", "Min room area", "m2", 0.1, 100,
+                    "smaller inside regions are not rooms"),
+      });
+  return t;
+}
+
+}  // namespace
+
+void show_outline(const Pipeline& p, Display& d) {
+  const LayoutOut& out = p.get<LayoutOut>();
+  const float y = float(p.get<FloorOut>().floor->level()) + 0.02f;
+  d.lines({.key = "layout/outline",
+           .loop = loop_at(out.polygon, y),
+           .frame = Frame::kAligned,
+           .colour = Rgb{20, 20, 20}});
+}
+
+StageDef layout_stage() {
+  return Stage<LayoutOptions, LayoutOut>("layout", "Room layout", layout_options(), run_layout)
+      .shows_inside()
+      .reads(kReadsExclusions)
+      .report(report_layout)
+      .summary(summarise_layout)
+      .display(show_layout);
+}
+
+}  // namespace holo

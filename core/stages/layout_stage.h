@@ -1,0 +1,74 @@
+// layout: the room's outline from the walls, the vertical surfaces seen from
+// above and the footprint: candidate lines regularized to the room's dominant
+// directions and extended across gaps up to a door's width; the polygon
+// chosen from their arrangement by an energy (seen floor inside, wall evidence
+// along each edge, a penalty per corner); the rooms a door parts, and the
+// openings (doors, windows) in its walls.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "layout/layout_lines.h"
+#include "polygon2d.h"
+
+namespace holo {
+
+class Display;
+class Pipeline;
+struct StageDef;
+
+struct LayoutOptions {
+  double snap_angle = 1.0;        // deg: detected walls this near a dominant direction snap to it
+  double merge_distance = 0.08;   // m: parallel lines closer than this are one
+  double near = 0.06;             // m: vertical points this close to a line are on it
+  double max_gap = 1.2;           // m: a gap in a wall up to this wide (a door) continues it
+  int evidence_points = 8;        // a wall seen only from above needs this many points...
+  double evidence_support = 0.6;  // ...along at least this length, m
+  double cell = 0.05;             // m: raster measuring the footprint's cover of a cell
+  double margin = 0.15;           // m: the footprint is grown by this much first
+  double boundary_cost = 0.3;     // m2 per m of outline where no wall was seen
+  double corner_cost = 0.25;      // m2 per corner of the outline
+  double min_room_area = 1.0;     // m2
+};
+
+// A door or window in a wall of the outline.
+struct Opening {
+  std::string id;                // door-N | window-N
+  std::string wall;              // the outline edge's label
+  size_t edge = 0;               // index of the outline edge
+  double offset = 0, width = 0;  // m along the edge from its first corner
+  double sill = 0, head = 0;     // m above the floor
+  bool door() const { return id.rfind("door-", 0) == 0; }
+};
+
+// A room the layout found; the first is the one the shell closes.
+struct LayoutRoom {
+  std::string id;  // room-1, room-2, ...
+  Ring polygon;    // counter-clockwise, aligned (x, z)
+  double area = 0;
+};
+
+struct LayoutOut {
+  static constexpr const char* kStage = "layout";
+  Ring polygon;                          // the room's outline, counter-clockwise, aligned (x, z)
+  std::vector<std::string> edge_labels;  // per edge i -> i+1: wall-N, or gap-N where none was seen
+  std::vector<double> edge_seen;         // per edge: share of its length where a wall was seen
+  std::vector<bool> corner_seen;         // per corner i: two seen walls meet there
+  std::vector<LayoutRoom> rooms;         // the room first, then rooms seen through its doors
+  std::vector<Opening> openings;
+  std::vector<LayoutLine> lines;      // the candidate lines
+  std::vector<uint32_t> wall_points;  // the vertical surfaces' points (into DownsampleOut)
+  std::vector<V2> directions;         // the dominant directions
+  size_t cells = 0, flips = 0;        // arrangement cells; cells the corner penalty turned
+  double edge_length(size_t i) const {
+    return (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  }
+};
+
+StageDef layout_stage();
+
+// The outline as a line loop over the floor (aligned frame), for later stages' displays.
+void show_outline(const Pipeline& p, Display& d);
+
+}  // namespace holo
