@@ -5,7 +5,8 @@ include(GoogleTest)
 # skip cleanly when it is absent.
 get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
-add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp)
+add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp
+            testing/outline_metrics.cpp)
 target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest)
 target_compile_definitions(holorecon_testing PUBLIC
@@ -43,6 +44,7 @@ holorecon_test(test_io)
 holorecon_test(test_viewer)
 target_link_libraries(test_viewer PRIVATE holorecon_viewer holorecon_panels)
 holorecon_suite(test_shell)
+holorecon_suite(test_layout)
 holorecon_suite(test_render)
 holorecon_test(test_editor)
 target_link_libraries(test_editor PRIVATE holorecon_panels)

@@ -222,10 +222,14 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
 
 std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vector<V2>& directions,
                                    const std::vector<WallPoint>& pts, const LineOptions& o) {
+  // A short wall's fitted direction is uncertain (a centimetre of warp over a
+  // metre is half a degree): it snaps within the angle its length allows.
   for (LayoutLine& l : lines)
-    if (l.source == LayoutLine::Source::kWall)
+    if (l.source == LayoutLine::Source::kWall) {
+      const double tol = std::max(o.snap_angle * kDeg, std::atan2(0.08, std::max(l.support, 0.1)));
       for (const V2& d : directions)
-        if (angle_between(l.dir, d) < o.snap_angle * kDeg) l.dir = d;
+        if (angle_between(l.dir, d) < tol) l.dir = d;
+    }
   std::stable_sort(lines.begin(), lines.end(), [](const LayoutLine& a, const LayoutLine& b) {
     return priority(a.source) != priority(b.source) ? priority(a.source) < priority(b.source)
                                                     : a.support > b.support;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "stages/layout_stage.h"
 
@@ -52,17 +53,18 @@ WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double h
   return g;
 }
 
-// Something standing in front of the wall over [t0, t1] (a wardrobe): vertical
-// points 0.2-1.0 m inside the room, facing like the wall.
+// Something tall standing in front of the wall over [t0, t1] (a wardrobe, not
+// a table): vertical points 0.2-1.0 m inside the room facing like the wall,
+// over at least a metre of height.
 bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, double t1) {
-  size_t n = 0;
+  std::set<int> heights;  // 10 cm bands
   for (const WallPoint& w : pts) {
     const double d = (w.p - f.a).dot(f.inward), t = (w.p - f.a).dot(f.dir);
-    if (d > 0.2 && d < 1.0 && t > t0 && t < t1 && w.h > 0.3 && w.h < 1.8 &&
+    if (d > 0.2 && d < 1.0 && t > t0 && t < t1 && w.h > 0.1 && w.h < 1.9 &&
         std::abs(w.n.dot(f.inward)) > 0.85)
-      ++n;
+      heights.insert(int(w.h / 0.1));
   }
-  return n > 5;
+  return heights.size() >= 10;
 }
 
 // Doors: runs of columns empty from the floor to 1.8 m, 0.6-1.5 m wide, with
@@ -88,7 +90,8 @@ void find_doors(const EdgeFrame& f, const WallGrid& g, const std::vector<WallPoi
             head = std::min(head, h * kStep);
             break;
           }
-      out.push_back({"door-", wall, edge, t * kStep, w, 0.0, head});
+      // The jambs' own cells are half seen: the door spans half a cell into each.
+      out.push_back({"door-", wall, edge, (t - 0.5) * kStep, w + kStep, 0.0, head});
     }
     t = e;
   }

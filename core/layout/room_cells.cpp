@@ -184,6 +184,7 @@ class Cells {
 
  private:
   void build_arrangement();
+  void straighten(RoomShape& s) const;
   void measure_cells(const Raster& ras);
   void measure_edges();
   size_t reduce_corners(std::vector<bool>& in) const;
@@ -363,7 +364,6 @@ RoomShape Cells::shape(const std::vector<int>& cells) const {
   RoomShape s;
   s.polygon = remove_collinear(*largest, 1e-6);
   if (signed_area(s.polygon) < 0) std::reverse(s.polygon.begin(), s.polygon.end());
-  s.area = signed_area(s.polygon);
   for (size_t i = 0; i < s.polygon.size(); ++i) {
     const V2 a = s.polygon[i], b = s.polygon[(i + 1) % s.polygon.size()];
     int id = -1;
@@ -372,7 +372,29 @@ RoomShape Cells::shape(const std::vector<int>& cells) const {
         id = int(k);
     s.line.push_back(id);
   }
+  straighten(s);
+  s.area = signed_area(s.polygon);
   return s;
+}
+
+// Two nearly parallel lines meeting at a shallow kink (a wall found twice, a
+// degree apart) make one edge: the corner is dropped when it lies within 3 cm
+// of the straight edge past it; the longer part's line stays.
+void Cells::straighten(RoomShape& s) const {
+  for (bool changed = true; changed && s.polygon.size() > 3;) {
+    changed = false;
+    for (size_t i = 0; i < s.polygon.size() && s.polygon.size() > 3; ++i) {
+      const size_t n = s.polygon.size(), prev = (i + n - 1) % n, next = (i + 1) % n;
+      const V2 a = s.polygon[prev], c = s.polygon[i], b = s.polygon[next];
+      if ((c - a).normalized().dot((b - c).normalized()) < std::cos(0.07) ||
+          distance_to_segment(c, a, b) > 0.03)
+        continue;
+      s.line[prev] = (c - a).norm() >= (b - c).norm() ? s.line[prev] : s.line[i];
+      s.polygon.erase(s.polygon.begin() + long(i));
+      s.line.erase(s.line.begin() + long(i));
+      changed = true;
+    }
+  }
 }
 
 }  // namespace

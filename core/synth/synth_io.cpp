@@ -42,6 +42,14 @@ std::string ground_truth_json(const GroundTruth& gt) {
                             {"centroid", vec(o.centroid)},
                             {"bbox_min", vec(o.bbox_min)},
                             {"bbox_max", vec(o.bbox_max)}});
+  j["openings"] = nlohmann::json::array();
+  for (const auto& o : gt.openings)
+    j["openings"].push_back({{"kind", o.kind},
+                             {"wall", gt.walls.at(o.wall).id},
+                             {"offset_m", o.offset},
+                             {"width_m", o.width},
+                             {"sill_m", o.sill},
+                             {"head_m", o.head}});
   j["hallucinations"] = nlohmann::json::array();
   for (const auto& h : gt.hallucinations) j["hallucinations"].push_back(vec(h));
   j["floor_area_m2"] = gt.floor_area;

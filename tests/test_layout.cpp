@@ -1,0 +1,131 @@
+// The room layout on rooms built the way real scans look (furniture runs
+// hiding walls, a wall seen only above furniture, a door onto a corridor, a
+// wall a degree or two off, floors seen in part, an alcove, a window), on
+// seeds the layout was not tuned on: the outline against the true footprint
+// by IoU and corner precision / recall, the walls, the doors and the rooms.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "testing/outline_metrics.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+struct Case {
+  std::string layout;
+  uint32_t seed;
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.layout << " seed " << c.seed;
+}
+
+// The true footprint in the pipeline's aligned frame (x, z).
+Ring true_outline(const Pipeline& p, const GroundTruth& gt) {
+  Ring r;
+  for (const Vec3d& q : gt.footprint_in_scan()) {
+    const Vec3d a = p.get<AlignOut>().to_aligned_frame(q);
+    r.emplace_back(a.x(), a.z());
+  }
+  if (signed_area(r) < 0) std::reverse(r.begin(), r.end());
+  return r;
+}
+
+struct Scored {
+  RunResult run;
+  OutlineScore score;
+};
+
+const Scored& scored(const Case& c) {
+  static std::map<std::string, std::unique_ptr<Scored>> cache;
+  auto& s = cache[c.layout + std::to_string(c.seed)];
+  if (!s) {
+    SynthOptions o;
+    o.layout = c.layout;
+    o.seed = c.seed;
+    s = std::make_unique<Scored>(Scored{run_synthetic(o), {}});
+    const Pipeline& p = *s->run.pipeline;
+    s->score = score_outline(p.get<LayoutOut>().polygon, true_outline(p, s->run.room.truth));
+  }
+  return *s;
+}
+
+class HardRoom : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HardRoom, OutlineMatchesTheTrueFootprint) {
+  const Scored& s = scored(GetParam());
+  RecordProperty("score", s.score.describe());
+  std::printf("  %s %u: %s\n", GetParam().layout.c_str(), GetParam().seed,
+              s.score.describe().c_str());
+  EXPECT_GE(s.score.iou, 0.95) << s.score.describe();
+  EXPECT_GE(s.score.f1(), 0.8) << s.score.describe();
+}
+
+TEST_P(HardRoom, TheShellIsClosedAndTheWallsAreTheRoomsOwn) {
+  const Scored& s = scored(GetParam());
+  const Pipeline& p = *s.run.pipeline;
+  EXPECT_TRUE(p.get<ShellOut>().watertight) << p.get<ShellOut>().check;
+  // Every true wall is an edge of the outline within 2 deg and 3 cm, and no edge is extra.
+  const LayoutOut& lay = p.get<LayoutOut>();
+  const Ring truth = true_outline(p, s.run.room.truth);
+  const size_t n = lay.polygon.size();
+  size_t matched = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const V2 a = truth[i], b = truth[(i + 1) % truth.size()], d = (b - a).normalized();
+    bool found = false;
+    double best = 1e9;
+    for (size_t k = 0; k < n && !found; ++k) {
+      const V2 p0 = lay.polygon[k], p1 = lay.polygon[(k + 1) % n], e = (p1 - p0).normalized();
+      const double angle = std::acos(std::min(1.0, std::abs(d.dot(e)))) * 180 / 3.14159265;
+      const V2 nrm(-d.y(), d.x());
+      const double off = std::abs(((p0 + p1) / 2 - a).dot(nrm));  // at the edge's middle
+      found = angle < 2 && off < 0.03;
+      if (angle < 2) best = std::min(best, off);
+    }
+    matched += found;
+    EXPECT_TRUE(found) << "true wall " << i << " (" << (b - a).norm()
+                       << " m): nearest parallel edge " << best << " m off";
+  }
+  EXPECT_EQ(matched, truth.size()) << s.score.describe();
+  std::string edges;
+  for (size_t k = 0; k < n; ++k)
+    edges += " " + lay.edge_labels[k] + " " + std::to_string(lay.edge_length(k));
+  EXPECT_EQ(n, truth.size()) << "extra edges:" << edges;
+}
+
+std::vector<Case> hard_cases() {
+  std::vector<Case> cs;
+  for (const auto& l : synth_hard_layouts())
+    for (uint32_t seed : {11u, 12u, 13u, 14u}) cs.push_back({l, seed});
+  return cs;
+}
+
+INSTANTIATE_TEST_SUITE_P(Synthetic, HardRoom, ::testing::ValuesIn(hard_cases()),
+                         [](const ::testing::TestParamInfo<Case>& i) {
+                           return i.param.layout + "_" + std::to_string(i.param.seed);
+                         });
+
+// A door onto a corridor: the corridor seen through it is a room of its own,
+// the door is reported on the right wall, and the shell has a door face.
+TEST(HardRoomDoors, TheCorridorStaysOutAndTheDoorIsFound) {
+  for (uint32_t seed : {11u, 12u, 13u, 14u}) {
+    const Scored& s = scored({"corridor", seed});
+    const Pipeline& p = *s.run.pipeline;
+    const LayoutOut& lay = p.get<LayoutOut>();
+    const GtOpening& door = s.run.room.truth.openings.at(0);
+    ASSERT_FALSE(lay.openings.empty()) << "seed " << seed;
+    const Opening& o = lay.openings[0];
+    EXPECT_TRUE(o.door()) << o.id;
+    EXPECT_NEAR(o.width, door.width, 0.12) << "seed " << seed;
+    EXPECT_NEAR(o.head, door.head, 0.15) << "seed " << seed;
+    EXPECT_GE(lay.rooms.size(), 1u);
+    std::set<std::string> groups(p.get<ShellOut>().mesh.group_names.begin(),
+                                 p.get<ShellOut>().mesh.group_names.end());
+    EXPECT_TRUE(groups.count(o.id)) << "the shell has no " << o.id << " face";
+  }
+}
+
+}  // namespace
+}  // namespace holo::testing
