@@ -26,6 +26,8 @@ Rgb id_colour(const std::string& id) {
   if (id.rfind("wall-", 0) == 0)
     return kPalette[size_t(std::max(0, number_after(id, 5) - 1)) % kPaletteSize];
   if (id.rfind("gap-", 0) == 0) return {230, 160, 60};
+  if (id.rfind("door-", 0) == 0) return {150, 100, 60};
+  if (id.rfind("window-", 0) == 0) return {160, 210, 235};
   if (id.rfind("object-", 0) == 0)
     return kPalette[size_t(2 + 3 * std::max(0, number_after(id, 7))) % kPaletteSize];
   return kNoSegmentColour;

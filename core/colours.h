@@ -14,7 +14,7 @@ using Rgb = std::array<uint8_t, 3>;
 
 constexpr Rgb kNoSegmentColour{150, 150, 150};
 
-// floor, ceiling, wall-N, gap-N, object-N; grey for any other id.
+// floor, ceiling, wall-N, gap-N, door-N, window-N, object-N; grey for any other id.
 Rgb id_colour(const std::string& id);
 // Per point, its segment's colour (grey for none).
 std::vector<Rgb> label_colours(const SegmentLabels& labels);

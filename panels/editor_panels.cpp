@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -143,6 +144,34 @@ void params_window(const EditorState& s, UiRequests& r) {
   ImGui::End();
 }
 
+// Every horizontal plane the floor stage found: make another one the floor or
+// the ceiling (floor.floor_at / floor.ceiling_at), or let the stage choose.
+void horizontal_planes(const EditorState& s, const PanelModel& m, UiRequests& r) {
+  if (m.horizontal.empty() ||
+      !ImGui::CollapsingHeader("Horizontal planes", ImGuiTreeNodeFlags_DefaultOpen))
+    return;
+  for (size_t i = 0; i < m.horizontal.size(); ++i) {
+    const HorizontalRow& h = m.horizontal[i];
+    ImGui::PushID(int(i));
+    ImGui::Text("%+6.2f m %5.1f m2 %-7s", h.level, h.area, h.role.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", h.why.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("floor")) r.actions.push_back(a::SetParam{"floor.floor_at", h.level});
+    ImGui::SameLine();
+    if (ImGui::SmallButton("ceiling"))
+      r.actions.push_back(a::SetParam{"floor.ceiling_at", h.level});
+    ImGui::PopID();
+  }
+  const bool chosen =
+      !std::isnan(s.params.get("floor.floor_at")) || !std::isnan(s.params.get("floor.ceiling_at"));
+  ImGui::BeginDisabled(!chosen);
+  if (ImGui::SmallButton("choose automatically")) {
+    r.actions.push_back(a::ResetParam{"floor.floor_at"});
+    r.actions.push_back(a::ResetParam{"floor.ceiling_at"});
+  }
+  ImGui::EndDisabled();
+}
+
 void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width) {
   ImGui::SetNextWindowPos(ImVec2(float(width) - 348, 8), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_Always);
@@ -168,6 +197,7 @@ void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, i
     ImGui::Text("%-8s %6zu pts %5.1f m2", seg.id.c_str(), seg.points, seg.area);
     ImGui::PopID();
   }
+  horizontal_planes(s, m, r);
   ImGui::End();
 }
 

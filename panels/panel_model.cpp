@@ -49,6 +49,7 @@ void segment_rows(const Pipeline& p, PanelModel& m) {
   if (const FloorOut* fl = p.find<FloorOut>()) {
     if (fl->floor) row(*fl->floor);
     if (fl->ceiling) row(*fl->ceiling);
+    for (const auto& c : fl->candidates) m.horizontal.push_back({c.level, c.area, c.role, c.why});
   }
   if (const WallsOut* w = p.find<WallsOut>())
     for (const Segment& s : w->walls) row(s);

@@ -31,10 +31,17 @@ struct ObjectRow {
   double height = 0;
 };
 
+// A horizontal plane the floor stage found, and what it made of it.
+struct HorizontalRow {
+  double level = 0, area = 0;  // m (aligned frame), m2
+  std::string role, why;       // floor | ceiling | "", and why
+};
+
 struct PanelModel {
   std::vector<StageStatus> stages;
   std::vector<SegmentRow> segments;
   std::vector<ObjectRow> objects;
+  std::vector<HorizontalRow> horizontal;
   // Stats, in the terms the HoloLens SDK uses, then the result.
   double total_area = 0, horizontal_area = 0, wall_area = 0, floor_area_seen = 0;
   bool has_shell = false, watertight = false;

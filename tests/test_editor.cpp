@@ -3,6 +3,8 @@
 // on disk), scripts with bad lines.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "editor/editor.h"
@@ -97,6 +99,38 @@ TEST(Editor, DecisionsAndBulkActionsReachTheFinalModel) {
     EXPECT_TRUE(m.has_shell);
     EXPECT_GT(m.total_area, m.horizontal_area);
   });
+}
+
+// One action makes another horizontal candidate the floor (or the ceiling),
+// undoably, and the choice is kept by sessions.
+TEST(Editor, AnotherCandidateBecomesTheFloorInOneUndoableStep) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  panels::Editor e;
+  e.open_scan(room_file(tmp));
+  e.apply(a::SelectStage{"floor"});
+  e.worker().wait_idle();
+  double floor = 0, ceiling = 0;
+  e.worker().with([&](const Pipeline& p) {
+    floor = p.get<FloorOut>().floor->level();
+    ceiling = p.get<FloorOut>().ceiling->level();
+  });
+  e.apply(a::SetParam{"floor.floor_at", ceiling});
+  e.worker().wait_idle();
+  e.worker().with([&](const Pipeline& p) {
+    EXPECT_NEAR(p.get<FloorOut>().floor->level(), ceiling, 1e-9);
+    EXPECT_FALSE(p.get<FloorOut>().ceiling.has_value());
+  });
+  const std::string session = tmp.path("chosen.holorecon.json");
+  e.save_session(session);
+  panels::Editor f;
+  f.open_session(session);
+  EXPECT_NEAR(f.state().params.get("floor.floor_at"), ceiling, 1e-9);
+  ASSERT_TRUE(e.undo());
+  e.worker().wait_idle();
+  EXPECT_TRUE(std::isnan(e.state().params.get("floor.floor_at")));  // auto again
+  e.worker().with(
+      [&](const Pipeline& p) { EXPECT_NEAR(p.get<FloorOut>().floor->level(), floor, 1e-9); });
 }
 
 TEST(Session, RoundTripAndAChangedScanWarns) {

@@ -63,6 +63,26 @@ TEST_P(HardRoom, OutlineMatchesTheTrueFootprint) {
   EXPECT_GE(s.score.f1(), 0.8) << s.score.describe();
 }
 
+TEST_P(HardRoom, FloorAndCeilingAreRightEvenWhenTheFloorIsBarelySeen) {
+  const Scored& s = scored(GetParam());
+  const Pipeline& p = *s.run.pipeline;
+  const FloorOut& fl = p.get<FloorOut>();
+  ASSERT_TRUE(fl.floor && fl.ceiling);
+  const GroundTruth& gt = s.run.room.truth;
+  for (const auto& [seg, truth] :
+       {std::pair{&*fl.floor, gt.floor}, std::pair{&*fl.ceiling, gt.ceiling}}) {
+    const Plane found = p.get<AlignOut>().to_scan(seg->plane);
+    const Vec3d at = -truth.d * truth.normal;  // the true plane's point nearest the origin
+    const PlaneError e = plane_error(found, truth, at);
+    EXPECT_LT(e.angle_deg, 1.0) << seg->id;
+    EXPECT_LT(e.distance_m, 0.02) << seg->id;
+  }
+  if (GetParam().layout == "office") {  // the difficulty is there: far less floor than ceiling seen
+    EXPECT_LT(fl.floor->area, 0.7 * fl.ceiling->area)
+        << fl.floor->area << " vs " << fl.ceiling->area;
+  }
+}
+
 TEST_P(HardRoom, TheShellIsClosedAndTheWallsAreTheRoomsOwn) {
   const Scored& s = scored(GetParam());
   const Pipeline& p = *s.run.pipeline;

@@ -8,6 +8,7 @@
 
 #include "display.h"
 #include "error.h"
+#include "mesh/mesh_ops.h"
 #include "report.h"
 #include "stages/stage.h"
 #include "testing/test_support.h"
@@ -204,6 +205,55 @@ TEST(Pipeline, EmptyOrTinyScansFailInANamedStage) {
     EXPECT_NE(std::string(e.what()).find("stage '"), std::string::npos);
   }
   EXPECT_GE(p.valid_count(), 1);  // import's output is kept
+}
+
+// A small office as HoloLens scans show it: 2.8 m2 of floor seen between the
+// furniture, 9 m2 of ceiling, a 1.2 m2 desk top, walls. The floor is the
+// plane below the head with the room above it, whatever the areas.
+Mesh horizontal_patch(double x0, double z0, double x1, double z1, double y, bool up) {
+  Mesh m;
+  const double step = 0.05;
+  const int nx = int((x1 - x0) / step), nz = int((z1 - z0) / step);
+  for (int j = 0; j <= nz; ++j)
+    for (int i = 0; i <= nx; ++i)
+      m.vertices.emplace_back(float(x0 + i * step), float(y), float(z0 + j * step));
+  for (int j = 0; j < nz; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const uint32_t a = uint32_t(j * (nx + 1) + i), b = a + 1, c = a + uint32_t(nx) + 1, d = c + 1;
+      m.triangles.push_back(up ? Tri{a, c, b} : Tri{a, b, c});
+      m.triangles.push_back(up ? Tri{b, c, d} : Tri{b, d, c});
+    }
+  m.group_names = {"patch"};
+  m.triangle_group.assign(m.triangles.size(), 0);
+  return m;
+}
+
+TEST(Floor, ABarelySeenFloorIsStillTheFloor) {
+  Mesh m;
+  for (const Mesh& part : {horizontal_patch(0, 0, 1.5, 1.9, -1.6, true),        // floor, 2.85 m2
+                           horizontal_patch(-0.5, -0.5, 2.5, 2.5, 1.0, false),  // ceiling, 9 m2
+                           horizontal_patch(1.6, 0, 2.4, 1.5, -0.85, true)})    // desk top
+    append_mesh(m, part);
+  Scan s;
+  s.format = "obj";  // a HoloLens export: the scan starts at the wearer's head
+  s.mesh = m;
+  Pipeline p;
+  p.set_scan(s);
+  p.run_until(Pipeline::stage_index("floor"));
+  const FloorOut& fl = p.get<FloorOut>();
+  ASSERT_TRUE(fl.floor && fl.ceiling);
+  EXPECT_NEAR(fl.floor->level(), -1.6, 0.02);
+  EXPECT_NEAR(fl.ceiling->level(), 1.0, 0.02);
+  ASSERT_EQ(fl.candidates.size(), 3u);
+  EXPECT_NE(fl.candidates[1].why.find("furniture"), std::string::npos) << fl.candidates[1].why;
+  // Choosing another candidate by its height: the desk top becomes the floor.
+  p.set_param("floor.floor_at", -0.85);
+  p.run_until(Pipeline::stage_index("floor"));
+  EXPECT_NEAR(p.get<FloorOut>().floor->level(), -0.85, 0.02);
+  EXPECT_NE(p.get<FloorOut>().candidates[1].why.find("user"), std::string::npos);
+  p.set_param("floor.floor_at", std::string("auto"));
+  p.run_until(Pipeline::stage_index("floor"));
+  EXPECT_NEAR(p.get<FloorOut>().floor->level(), -1.6, 0.02);
 }
 
 TEST(Pipeline, NoFloorIsReportedNotFatal) {

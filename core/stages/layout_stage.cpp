@@ -7,6 +7,7 @@
 #include <map>
 
 #include "align_stage.h"
+#include "colours.h"
 #include "display.h"
 #include "downsample_stage.h"
 #include "floor_stage.h"
@@ -298,6 +299,18 @@ void show_layout(const Pipeline& p, const LayoutOut& out, Display& d) {
              .frame = Frame::kAligned,
              .colour = Rgb{150, 150, 150}});
   show_outline(p, d);
+  for (const Opening& o : out.openings) {
+    const size_t n = out.polygon.size();
+    const V2 a = out.polygon[o.edge], dir = (out.polygon[(o.edge + 1) % n] - a).normalized();
+    const V2 p0 = a + dir * o.offset, p1 = a + dir * (o.offset + o.width);
+    const float y0 = y + float(o.sill), y1 = y + float(o.head);
+    d.lines(
+        {.key = "layout/" + o.id,
+         .loop = {Vec3(float(p0.x()), y0, float(p0.y())), Vec3(float(p1.x()), y0, float(p1.y())),
+                  Vec3(float(p1.x()), y1, float(p1.y())), Vec3(float(p0.x()), y1, float(p0.y()))},
+         .frame = Frame::kAligned,
+         .colour = id_colour(o.id)});
+  }
 }
 
 const OptionTable<LayoutOptions>& layout_options() {

@@ -282,9 +282,11 @@ class LayoutBuilder {
     }
     const int desks = opt_.layout == "office" ? 2 : 1 + int(U(0, 2));
     for (int i = 0; i < desks; ++i) place_table(i % 2 ? "desk" : "table");
-    // Floors seen only in part: large unseen patches (under rugs, clutter, never looked at).
-    const int patches = opt_.layout == "office" ? 4 : 2;
-    for (int i = 0; i < patches; ++i) layout_->floor_holes.push_back({random_point(), U(0.4, 0.8)});
+    // Floors seen only in part: large unseen patches (under rugs, clutter, never
+    // looked at). The office's floor is barely seen: far less than its ceiling.
+    const int patches = opt_.layout == "office" ? 9 : 2;
+    const double r0 = opt_.layout == "office" ? 0.6 : 0.4, r1 = opt_.layout == "office" ? 1.0 : 0.8;
+    for (int i = 0; i < patches; ++i) layout_->floor_holes.push_back({random_point(), U(r0, r1)});
   }
 
   // Cabinets or wardrobes along wall e from t0 to t1 (m along it), one box per
@@ -354,9 +356,13 @@ class LayoutBuilder {
     const V2 size = mx - mn;
     for (int i = 0, n = 1 + int(U(0, 2)); i < n; ++i)
       layout_->floor_holes.push_back({random_point(), U(0.15, 0.35)});
-    // Large unseen areas of the ceiling: HoloLens users rarely look up.
-    layout_->ceiling_holes.push_back(
-        {mn + V2(U(0.2, 0.8) * size.x(), U(0.2, 0.8) * size.y()), U(0.2, 0.3) * size.minCoeff()});
+    // Large unseen areas of the ceiling: HoloLens users rarely look up. (In
+    // the office they did, and hardly at the floor behind the furniture.)
+    // (Drawn in this order to keep every other room's random stream as it was.)
+    const double ay = U(0.2, 0.8), ax = U(0.2, 0.8);  // GCC drew the arguments right to left
+    const V2 at = mn + V2(ax * size.x(), ay * size.y());
+    const double big = U(0.2, 0.3) * size.minCoeff();
+    if (opt_.layout != "office") layout_->ceiling_holes.push_back({at, big});
     for (int i = 0, n = 1 + int(U(0, 3)); i < n; ++i)
       layout_->ceiling_holes.push_back({random_point(), U(0.3, 0.7)});
   }
