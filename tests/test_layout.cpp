@@ -13,14 +13,7 @@
 namespace holo::testing {
 namespace {
 
-struct Case {
-  std::string layout;
-  uint32_t seed;
-};
-
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.layout << " seed " << c.seed;
-}
+using Case = SynthCase;
 
 // The true footprint in the pipeline's aligned frame (x, z).
 Ring true_outline(const Pipeline& p, const GroundTruth& gt) {
@@ -122,10 +115,7 @@ std::vector<Case> hard_cases() {
   return cs;
 }
 
-INSTANTIATE_TEST_SUITE_P(Synthetic, HardRoom, ::testing::ValuesIn(hard_cases()),
-                         [](const ::testing::TestParamInfo<Case>& i) {
-                           return i.param.layout + "_" + std::to_string(i.param.seed);
-                         });
+INSTANTIATE_TEST_SUITE_P(Synthetic, HardRoom, ::testing::ValuesIn(hard_cases()), synth_case_name);
 
 // A door onto a corridor: the corridor seen through it is a room of its own,
 // the door is reported on the right wall, and the shell has a door face.

@@ -12,19 +12,7 @@
 namespace holo::testing {
 namespace {
 
-struct Case {
-  std::string layout;
-  uint32_t seed;
-};
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.layout << " seed " << c.seed;
-}
-std::string case_name(const ::testing::TestParamInfo<Case>& info) {
-  std::string s = info.param.layout + "_" + std::to_string(info.param.seed);
-  for (char& c : s)
-    if (c == '-') c = '_';
-  return s;
-}
+using Case = SynthCase;
 
 class ShellTest : public ::testing::TestWithParam<Case> {
  protected:
@@ -168,7 +156,7 @@ std::vector<Case> all_cases() {
   return cs;
 }
 
-INSTANTIATE_TEST_SUITE_P(Synthetic, ShellTest, ::testing::ValuesIn(all_cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Synthetic, ShellTest, ::testing::ValuesIn(all_cases()), synth_case_name);
 
 }  // namespace
 }  // namespace holo::testing

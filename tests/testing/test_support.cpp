@@ -58,4 +58,15 @@ PlaneError plane_error(const Plane& found, const Plane& truth, const Vec3d& at) 
   return e;
 }
 
+void PrintTo(const SynthCase& c, std::ostream* os) {
+  *os << c.layout << " seed " << c.seed;
+}
+
+std::string synth_case_name(const ::testing::TestParamInfo<SynthCase>& info) {
+  std::string s = info.param.layout + "_" + std::to_string(info.param.seed);
+  for (char& c : s)
+    if (c == '-') c = '_';
+  return s;
+}
+
 }  // namespace holo::testing

@@ -40,6 +40,15 @@ class TempDir {
   std::filesystem::path dir_;
 };
 
+// A synthetic room as a test parameter: its layout and seed, printed and
+// named (gtest names allow no '-') the same way in every suite.
+struct SynthCase {
+  std::string layout;
+  uint32_t seed;
+};
+void PrintTo(const SynthCase& c, std::ostream* os);
+std::string synth_case_name(const ::testing::TestParamInfo<SynthCase>& info);
+
 // ../shared/data/<rel> or "" when the shared folder is absent.
 std::string shared_data(const std::string& rel);
 
