@@ -15,6 +15,12 @@ double signed_area(const Ring& r) {
   return 0.5 * a;
 }
 
+V2 vertex_mean(const Ring& ring) {
+  V2 c = V2::Zero();
+  for (const V2& p : ring) c += p;
+  return ring.empty() ? c : V2(c / double(ring.size()));
+}
+
 bool point_in_ring(const Ring& r, const V2& q) {
   bool in = false;
   for (size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {

@@ -13,6 +13,7 @@ using Ring = std::vector<V2>;
 
 // Signed area: positive when the ring runs counter-clockwise in (x, z).
 double signed_area(const Ring& ring);
+V2 vertex_mean(const Ring& ring);  // inside a convex ring
 bool point_in_ring(const Ring& ring, const V2& q);
 double distance_to_segment(const V2& q, const V2& a, const V2& b);
 double distance_to_ring(const Ring& ring, const V2& q);  // to its boundary

@@ -8,6 +8,7 @@ tan; a 10 cm grid, darker every 0.5 m and every metre, the origin (the
 wearer's head) as a red cross. One pixel is one centimetre.
 
     scripts/vertical-map.py SCAN OUT.png [--floor-y Y] [--above H]
+                            [--layout report.json] [--annotation A.json]
 
 --above H draws only vertical triangles more than H m above the floor: the
 walls over the furniture.
@@ -42,13 +43,36 @@ def read_room(path):
         at += 8
         base = len(verts)
         for k in range(nv):
-            verts.append(struct.unpack_from("<fff", data, at + 12 * k))
+            # Unity is left-handed: mirror z as holorecon's reader does, so the
+            # map and the annotations share the frame of report.json.
+            x, y, z = struct.unpack_from("<fff", data, at + 12 * k)
+            verts.append((x, y, -z))
         at += 12 * nv
         idx = struct.unpack_from("<%di" % ni, data, at)
         at += 4 * ni
         for k in range(0, ni - 2, 3):
             tris.append((base + idx[k], base + idx[k + 1], base + idx[k + 2]))
     return verts, tris
+
+
+def polygon(path, key):
+    import json
+    doc = json.load(open(path))
+    if key == "layout":
+        return [(c["at"][0], c["at"][2]) for c in doc["layout"]["corner_list"]]
+    return [tuple(p) for p in doc["outline"]]
+
+
+def draw_polygon(rows, w, h, x0, z0, poly, colour):
+    for k in range(len(poly)):
+        (ax, az), (bx, bz) = poly[k], poly[(k + 1) % len(poly)]
+        steps = int(max(abs(bx - ax), abs(bz - az)) * 200) + 1
+        for s in range(steps + 1):
+            t = s / steps
+            i, j = int((ax + t * (bx - ax) - x0) * 100), int((az + t * (bz - az) - z0) * 100)
+            for di, dj in ((0, 0), (1, 0), (0, 1), (1, 1)):
+                if 0 <= i + di < w and 0 <= j + dj < h:
+                    rows[j + dj][1 + 3 * (i + di):4 + 3 * (i + di)] = bytes(colour)
 
 
 def main():
@@ -117,12 +141,15 @@ def main():
             if (abs(x) < 0.1 and abs(z) < 0.01) or (abs(z) < 0.1 and abs(x) < 0.01):
                 pix = [220, 30, 30]
             row.extend(pix)
-        rows.append(bytes(row))
+        rows.append(row)
+    for key, colour in (("layout", (40, 90, 230)), ("annotation", (20, 170, 60))):
+        if "--" + key in opts:
+            draw_polygon(rows, w, h, x0, z0, polygon(opts["--" + key], key), colour)
     png = b"\x89PNG\r\n\x1a\n"
     def chunk(kind, body):
         return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xffffffff)
     png += chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
-    png += chunk(b"IDAT", zlib.compress(b"".join(rows), 9))
+    png += chunk(b"IDAT", zlib.compress(b"".join(bytes(r) for r in rows), 9))
     png += chunk(b"IEND", b"")
     open(out, "wb").write(png)
     print(f"{out}: {w} x {h} px, x from {x0:.2f} m (left), z from {z0:.2f} m (top), 1 px = 1 cm")

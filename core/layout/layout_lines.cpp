@@ -105,6 +105,39 @@ int priority(LayoutLine::Source s) {
   return s == LayoutLine::Source::kWall ? 0 : s == LayoutLine::Source::kEvidence ? 1 : 2;
 }
 
+// Lines across each detected wall where it stops being
+// seen, along the dominant direction nearest its perpendicular: where a room
+// seen only in part ends, unless a line already runs there.
+std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
+                                       const std::vector<V2>& directions) {
+  std::vector<LayoutLine> out;
+  for (const LayoutLine& l : lines) {
+    if (l.source != LayoutLine::Source::kWall || l.support < 1.0) continue;
+    const auto first = std::find(l.seen.begin(), l.seen.end(), 1);
+    if (first == l.seen.end()) continue;
+    const auto last = std::find(l.seen.rbegin(), l.seen.rend(), 1);
+    const double ta = l.t0 + l.step * double(first - l.seen.begin());
+    const double tb = l.t0 + l.step * double(l.seen.rend() - last);
+    V2 across = l.normal();
+    double best = 0;
+    for (const V2& d : directions)
+      if (std::abs(d.dot(l.normal())) > best) best = std::abs(d.dot(l.normal())), across = d;
+    for (double t : {ta, tb}) {
+      LayoutLine e;
+      e.source = LayoutLine::Source::kWallEnd;
+      e.point = l.point + t * l.dir;
+      e.dir = across;
+      const bool known =
+          std::any_of(lines.begin(), lines.end(),
+                      [&](const LayoutLine& k) { return same_line(k, e, 8 * kDeg, 0.2); }) ||
+          std::any_of(out.begin(), out.end(),
+                      [&](const LayoutLine& k) { return same_line(k, e, 8 * kDeg, 0.2); });
+      if (!known) out.push_back(e);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double LayoutLine::seen_share(double ta, double tb, bool high_only) const {
@@ -248,14 +281,20 @@ std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vec
     if (!merged) kept.push_back(std::move(l));
   }
   // Where each was seen, over the extent of the vertical points around the room.
-  for (LayoutLine& l : kept) {
-    double lo = 1e30, hi = -1e30;
-    for (const WallPoint& w : pts) {
-      lo = std::min(lo, l.t_of(w.p));
-      hi = std::max(hi, l.t_of(w.p));
+  auto measure_all = [&](std::vector<LayoutLine>& ls) {
+    for (LayoutLine& l : ls) {
+      double lo = 1e30, hi = -1e30;
+      for (const WallPoint& w : pts) {
+        lo = std::min(lo, l.t_of(w.p));
+        hi = std::max(hi, l.t_of(w.p));
+      }
+      measure(l, pts, o, lo - 1, hi + 1);
     }
-    measure(l, pts, o, lo - 1, hi + 1);
-  }
+  };
+  measure_all(kept);
+  std::vector<LayoutLine> ends = wall_end_lines(kept, directions);
+  measure_all(ends);
+  for (LayoutLine& e : ends) kept.push_back(std::move(e));
   return kept;
 }
 

@@ -22,7 +22,8 @@ struct WallPoint {
 };
 
 struct LayoutLine {
-  enum class Source { kWall, kEvidence, kFootprint };
+  // kWallEnd: across a seen wall where it stops being seen (a corner may be there).
+  enum class Source { kWall, kEvidence, kFootprint, kWallEnd };
   V2 point{0, 0}, dir{1, 0};  // a point on it and its unit direction
   Source source = Source::kFootprint;
   std::string wall;       // the detected wall it comes from ("" for others)
@@ -68,7 +69,8 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
 
 // Snaps detected walls that are nearly along a dominant direction; merges
 // collinear lines (a detected wall over evidence over the footprint); then
-// measures where each line was seen, over [tmin, tmax] around the room.
+// measures where each line was seen, over [tmin, tmax] around the room; adds
+// a line across each wall at both ends of where it was seen.
 std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vector<V2>& directions,
                                    const std::vector<WallPoint>& pts, const LineOptions& o);
 

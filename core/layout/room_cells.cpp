@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "error.h"
@@ -36,8 +37,17 @@ struct Raster {
   double cell;
   int nx, ny;
   std::vector<uint8_t> in;
+  // Pixels off the footprint but between two seen walls, and what they count for.
+  std::vector<uint8_t> enclosed;
+  double enclosed_cover = 0;
   bool at(int i, int j) const {
     return i >= 0 && j >= 0 && i < nx && j < ny && in[size_t(j * nx + i)];
+  }
+  double value(int i, int j) const {
+    if (at(i, j)) return 1;
+    const bool e =
+        !enclosed.empty() && i >= 0 && j >= 0 && i < nx && j < ny && enclosed[size_t(j * nx + i)];
+    return e ? enclosed_cover : 0;
   }
   V2 centre(int i, int j) const { return origin + cell * V2(i + 0.5, j + 0.5); }
 };
@@ -47,7 +57,9 @@ Raster rasterize(const Ring& fp, const V2& lo, const V2& hi, double cell, double
            cell,
            int(std::ceil((hi.x() - lo.x()) / cell)),
            int(std::ceil((hi.y() - lo.y()) / cell)),
-           {}};
+           {},
+           {},
+           0};
   r.in.assign(size_t(r.nx) * size_t(r.ny), 0);
   for (int j = 0; j < r.ny; ++j)
     for (int i = 0; i < r.nx; ++i) r.in[size_t(j * r.nx + i)] = point_in_ring(fp, r.centre(i, j));
@@ -78,7 +90,8 @@ Ring face_ring(Arr::Face_const_handle f) {
 double cover_of(const Ring& ring, const Raster& ras) {
   V2 lo = ring[0], hi = ring[0];
   for (const V2& p : ring) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  size_t total = 0, covered = 0;
+  size_t total = 0;
+  double covered = 0;
   const int i0 = std::max(0, int((lo.x() - ras.origin.x()) / ras.cell)),
             i1 = std::min(ras.nx - 1, int((hi.x() - ras.origin.x()) / ras.cell));
   const int j0 = std::max(0, int((lo.y() - ras.origin.y()) / ras.cell)),
@@ -87,13 +100,12 @@ double cover_of(const Ring& ring, const Raster& ras) {
     for (int i = i0; i <= i1; ++i)
       if (point_in_ring(ring, ras.centre(i, j))) {
         ++total;
-        covered += ras.at(i, j);
+        covered += ras.value(i, j);
       }
-  if (total > 0) return double(covered) / double(total);
-  V2 c = V2::Zero();  // thinner than a raster cell: its centroid decides
-  for (const V2& p : ring) c += p;
-  c /= double(ring.size());
-  return ras.at(int((c.x() - ras.origin.x()) / ras.cell), int((c.y() - ras.origin.y()) / ras.cell));
+  if (total > 0) return covered / double(total);
+  const V2 c = vertex_mean(ring);  // thinner than a raster cell: its centre decides
+  return ras.value(int((c.x() - ras.origin.x()) / ras.cell),
+                   int((c.y() - ras.origin.y()) / ras.cell));
 }
 
 // The part of a line inside the box [lo, hi], or false.
@@ -131,7 +143,9 @@ class Cells {
     lo_ = lo - V2(1, 1);
     hi_ = hi + V2(1, 1);
     build_arrangement();
-    measure_cells(rasterize(footprint, lo_, hi_, o.cell, o.margin));
+    Raster ras = rasterize(footprint, lo_, hi_, o.cell, o.margin);
+    mark_enclosed(ras);
+    measure_cells(ras);
     measure_edges();
   }
 
@@ -152,6 +166,8 @@ class Cells {
     }
     std::vector<bool> in = min_cut_labels(cin, cout, pairs);
     flips = reduce_corners(in);
+    flips += fill_notches(in);
+    if (flips) flips += reduce_corners(in);
     return in;
   }
 
@@ -187,7 +203,11 @@ class Cells {
   void straighten(RoomShape& s) const;
   void measure_cells(const Raster& ras);
   void measure_edges();
+  bool enclosed(const V2& p) const;
+  void mark_enclosed(Raster& ras) const;
   size_t reduce_corners(std::vector<bool>& in) const;
+  size_t fill_notches(std::vector<bool>& in) const;
+  double energy(const std::vector<bool>& in) const;
   int corners_at(Arr::Vertex_const_handle v, const std::vector<bool>& in) const;
 
   bool inside(int cell, const std::vector<bool>& in) const { return cell >= 0 && in[size_t(cell)]; }
@@ -248,6 +268,40 @@ void Cells::measure_cells(const Raster& ras) {
     area_.push_back(std::abs(signed_area(ring)));
     cover_.push_back(cover_of(ring, ras));
   }
+}
+
+// Whether seen lines on both sides of p, parallel to each other, enclose it.
+bool Cells::enclosed(const V2& p) const {
+  std::vector<std::pair<V2, double>> sides;  // a seen line's direction and p's offset from it
+  for (const LayoutLine& l : lines_) {
+    const double off = l.offset_of(p), t = l.t_of(p);
+    if (l.excluded || std::abs(off) > o_.enclosure_span || std::abs(off) < 1e-6) continue;
+    if (l.seen_share(t - 0.25, t + 0.25) < 0.5) continue;
+    for (const auto& [dir, other] : sides) {
+      const double along = dir.dot(l.dir);
+      // The same side of both lines' frames, flipped when they point opposite ways.
+      if (std::abs(along) > std::cos(3 * std::numbers::pi / 180) &&
+          off * other * (along > 0 ? 1 : -1) < 0)
+        return true;
+    }
+    sides.emplace_back(l.dir, off);
+  }
+  return false;
+}
+
+// Marks the raster's pixels off the footprint that seen walls enclose, on
+// blocks of 2 x 2 pixels (the test is per line; a block is 10 cm by default).
+void Cells::mark_enclosed(Raster& ras) const {
+  if (o_.enclosed_cover <= 0) return;
+  ras.enclosed.assign(ras.in.size(), 0);
+  ras.enclosed_cover = o_.enclosed_cover;
+  for (int j = 0; j < ras.ny; j += 2)
+    for (int i = 0; i < ras.nx; i += 2) {
+      if (ras.at(i, j) || !enclosed(ras.origin + ras.cell * V2(i + 1, j + 1))) continue;
+      for (int dj = 0; dj < 2 && j + dj < ras.ny; ++dj)
+        for (int di = 0; di < 2 && i + di < ras.nx; ++di)
+          ras.enclosed[size_t((j + dj) * ras.nx + i + di)] = 1;
+    }
 }
 
 void Cells::measure_edges() {
@@ -327,6 +381,66 @@ size_t Cells::reduce_corners(std::vector<bool>& in) const {
     if (!changed) break;
   }
   return flips;
+}
+
+double Cells::energy(const std::vector<bool>& in) const {
+  double e = 0;
+  for (size_t f = 0; f < count(); ++f) e += area_[f] * (in[f] ? 1 - cover_[f] : cover_[f]);
+  for (const Edge& ed : edges_)
+    if (inside(ed.a, in) != inside(ed.b, in)) e += ed.w;
+  int corners = 0;
+  for (auto v = arr_.vertices_begin(); v != arr_.vertices_end(); ++v) corners += corners_at(v, in);
+  return e + o_.corner_cost * corners;
+}
+
+// Single flips cannot fill a notch many cells deep, though a person would draw
+// the room's side straight across it. Each group of outside cells within the
+// inside's bounding box (in the frame of its longest boundary edge) is tried
+// as a whole and kept inside when the full energy goes down.
+size_t Cells::fill_notches(std::vector<bool>& in) const {
+  const Edge* longest = nullptr;
+  for (const Edge& e : edges_)
+    if (inside(e.a, in) != inside(e.b, in) && (!longest || e.length > longest->length))
+      longest = &e;
+  if (!longest) return 0;
+  const V2 u = (longest->q - longest->p).normalized(), v(-u.y(), u.x());
+  std::vector<V2> centre(count());
+  V2 lo(1e30, 1e30), hi(-1e30, -1e30);
+  for (size_t f = 0; f < count(); ++f) {
+    centre[f] = vertex_mean(face_ring(face_[f]));
+    if (!in[f]) continue;
+    const V2 c(centre[f].dot(u), centre[f].dot(v));
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  }
+  auto in_box = [&](size_t f) {
+    const V2 c(centre[f].dot(u), centre[f].dot(v));
+    return (c.array() > lo.array()).all() && (c.array() < hi.array()).all();
+  };
+  size_t flipped = 0;
+  std::vector<int> group(count(), -1);
+  double current = energy(in);
+  for (size_t s = 0; s < count(); ++s) {
+    if (in[s] || group[s] >= 0 || !in_box(s)) continue;
+    std::vector<int> cells{int(s)};
+    group[s] = int(s);
+    for (size_t k = 0; k < cells.size(); ++k)
+      for (int ei : cell_edges_[size_t(cells[k])]) {
+        const Edge& e = edges_[size_t(ei)];
+        const int n = e.a == cells[k] ? e.b : e.a;
+        if (n < 0 || in[size_t(n)] || group[size_t(n)] >= 0 || !in_box(size_t(n))) continue;
+        group[size_t(n)] = int(s);
+        cells.push_back(n);
+      }
+    for (int c : cells) in[size_t(c)] = true;
+    const double after = energy(in);
+    if (after < current - 1e-9) {
+      current = after;
+      flipped += cells.size();
+    } else {
+      for (int c : cells) in[size_t(c)] = false;
+    }
+  }
+  return flipped;
 }
 
 RoomShape Cells::shape(const std::vector<int>& cells) const {

@@ -18,8 +18,14 @@ struct CellOptions {
   double margin = 0.15;        // m: the footprint is grown by this much first
   double boundary_cost = 0.3;  // m2 per m of boundary without wall evidence
   double length_cost = 0.02;   // m2 per m of any boundary
-  double corner_cost = 0.25;   // m2 per corner
+  double corner_cost = 0.5;    // m2 per corner
   double min_room_area = 1.0;  // m2: smaller rooms are dropped
+  // An unseen cell between two parallel lines seen beside it (one on each
+  // side, within enclosure_span) counts as covered this much: the space
+  // between two walls the wearer saw is room, even where its floor was not
+  // meshed (dark carpet, furniture, never looked down at).
+  double enclosed_cover = 0.6;
+  double enclosure_span = 8.0;  // m
 };
 
 struct RoomShape {

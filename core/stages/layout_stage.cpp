@@ -95,6 +95,20 @@ std::vector<LayoutLine> candidate_lines(const std::vector<Segment>& walls, const
   return regularize(std::move(lines), directions, pts, lo);
 }
 
+const char* source_name(LayoutLine::Source s) {
+  switch (s) {
+    case LayoutLine::Source::kWall:
+      return "wall";
+    case LayoutLine::Source::kEvidence:
+      return "vertical surfaces";
+    case LayoutLine::Source::kFootprint:
+      return "footprint";
+    case LayoutLine::Source::kWallEnd:
+      return "wall end";
+  }
+  return "?";
+}
+
 // The room the shell closes: the one the wearer stood in (HoloLens), else the largest.
 size_t primary_room(const CellRooms& cr, bool head_at_origin) {
   if (head_at_origin)
@@ -232,9 +246,7 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
                         {"head_m", o.head}});
   nlohmann::json cand = nlohmann::json::array();
   for (const LayoutLine& l : out.lines)
-    cand.push_back({{"source", l.source == LayoutLine::Source::kWall       ? "wall"
-                               : l.source == LayoutLine::Source::kEvidence ? "vertical surfaces"
-                                                                           : "footprint"},
+    cand.push_back({{"source", source_name(l.source)},
                     {"wall", l.wall},
                     {"through", at_floor(p, l.point)},
                     {"angle_deg", std::atan2(l.dir.y(), l.dir.x()) / kDeg},

@@ -28,7 +28,7 @@ struct LayoutOptions {
   double cell = 0.05;             // m: raster measuring the footprint's cover of a cell
   double margin = 0.15;           // m: the footprint is grown by this much first
   double boundary_cost = 0.3;     // m2 per m of outline where no wall was seen
-  double corner_cost = 0.25;      // m2 per corner of the outline
+  double corner_cost = 0.5;       // m2 per corner of the outline
   double min_room_area = 1.0;     // m2
 };
 
