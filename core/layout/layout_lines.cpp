@@ -127,12 +127,10 @@ std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
       e.source = LayoutLine::Source::kWallEnd;
       e.point = l.point + t * l.dir;
       e.dir = across;
-      const bool known =
-          std::any_of(lines.begin(), lines.end(),
-                      [&](const LayoutLine& k) { return same_line(k, e, 8 * kDeg, 0.2); }) ||
-          std::any_of(out.begin(), out.end(),
-                      [&](const LayoutLine& k) { return same_line(k, e, 8 * kDeg, 0.2); });
-      if (!known) out.push_back(e);
+      auto near_e = [&](const LayoutLine& k) { return same_line(k, e, 8 * kDeg, 0.2); };
+      if (std::none_of(lines.begin(), lines.end(), near_e) &&
+          std::none_of(out.begin(), out.end(), near_e))
+        out.push_back(e);
     }
   }
   return out;

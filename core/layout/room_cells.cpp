@@ -203,7 +203,7 @@ class Cells {
   void straighten(RoomShape& s) const;
   void measure_cells(const Raster& ras);
   void measure_edges();
-  bool enclosed(const V2& p) const;
+  bool enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const;
   void mark_enclosed(Raster& ras) const;
   size_t reduce_corners(std::vector<bool>& in) const;
   size_t fill_notches(std::vector<bool>& in) const;
@@ -271,8 +271,11 @@ void Cells::measure_cells(const Raster& ras) {
 }
 
 // Whether seen lines on both sides of p, parallel to each other, enclose it.
-bool Cells::enclosed(const V2& p) const {
-  std::vector<std::pair<V2, double>> sides;  // a seen line's direction and p's offset from it
+// `sides` is scratch space (a seen line's direction and p's offset from it),
+// kept by the caller: this runs once per raster block.
+bool Cells::enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const {
+  static const double parallel = std::cos(3 * std::numbers::pi / 180);
+  sides.clear();
   for (const LayoutLine& l : lines_) {
     const double off = l.offset_of(p), t = l.t_of(p);
     if (l.excluded || std::abs(off) > o_.enclosure_span || std::abs(off) < 1e-6) continue;
@@ -280,9 +283,7 @@ bool Cells::enclosed(const V2& p) const {
     for (const auto& [dir, other] : sides) {
       const double along = dir.dot(l.dir);
       // The same side of both lines' frames, flipped when they point opposite ways.
-      if (std::abs(along) > std::cos(3 * std::numbers::pi / 180) &&
-          off * other * (along > 0 ? 1 : -1) < 0)
-        return true;
+      if (std::abs(along) > parallel && off * other * (along > 0 ? 1 : -1) < 0) return true;
     }
     sides.emplace_back(l.dir, off);
   }
@@ -295,9 +296,10 @@ void Cells::mark_enclosed(Raster& ras) const {
   if (o_.enclosed_cover <= 0) return;
   ras.enclosed.assign(ras.in.size(), 0);
   ras.enclosed_cover = o_.enclosed_cover;
+  std::vector<std::pair<V2, double>> sides;
   for (int j = 0; j < ras.ny; j += 2)
     for (int i = 0; i < ras.nx; i += 2) {
-      if (ras.at(i, j) || !enclosed(ras.origin + ras.cell * V2(i + 1, j + 1))) continue;
+      if (ras.at(i, j) || !enclosed(ras.origin + ras.cell * V2(i + 1, j + 1), sides)) continue;
       for (int dj = 0; dj < 2 && j + dj < ras.ny; ++dj)
         for (int di = 0; di < 2 && i + di < ras.nx; ++di)
           ras.enclosed[size_t((j + dj) * ras.nx + i + di)] = 1;
