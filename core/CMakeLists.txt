@@ -21,11 +21,14 @@ add_library(holorecon_core STATIC
   import/import.cpp
   import/obj_reader.cpp
   import/room_reader.cpp
-  import/pcl_reader.cpp
+  import/ply_reader.cpp
+  import/pcd_reader.cpp
+  import/lzf.cpp
   io/atomic_file.cpp
   io/json_file.cpp
   io/ply_writer.cpp
   io/output_files.cpp
+  io/output_folder.cpp
   synth/synth_room.cpp
   synth/synth_io.cpp
   polygon2d.cpp
@@ -42,6 +45,7 @@ add_library(holorecon_core STATIC
   export/export.cpp
   export/glb_writer.cpp
   decisions.cpp
+  id_check.cpp
 )
 target_include_directories(holorecon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_core PRIVATE ${HOLORECON_WARNINGS})

@@ -35,6 +35,13 @@ class StageError : public Error {
   std::string stage_;
 };
 
+// An output file or folder could not be written (no space, read-only, a file
+// where a folder should be...). The message starts with the path.
+class OutputError : public Error {
+ public:
+  OutputError(const std::string& path, const std::string& what) : Error(path + ": " + what) {}
+};
+
 // Thrown between steps of a stage when the user cancelled the run.
 class Cancelled : public Error {
  public:

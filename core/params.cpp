@@ -1,5 +1,7 @@
 #include "params.h"
 
+#include <fast_float/fast_float.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -121,16 +123,15 @@ void ParamSet::set_from_string(const std::string& id, const std::string& text) {
   for (size_t i = 0; i < d.choices.size(); ++i)
     if (d.choices[i] == text) return set(id, double(i));
   if (text == "auto" && d.allows_auto) return set(id, NAN);
-  size_t used = 0;
+  // Decimal numbers only (`0.05`, `-3`, `5e-2`): fast_float, unlike stod,
+  // takes no hex floats, no leading blanks and no locale.
   double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size())
+  const auto r = fast_float::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
     throw Error("parameter '" + id + "': '" + text + "' is not " +
-                (d.is_choice() ? "one of " + d.describe_range() : std::string("a number")));
+                (d.is_choice()
+                     ? "one of " + d.describe_range()
+                     : std::string("a decimal number") + (d.allows_auto ? " or auto" : "")));
   set(id, v);
 }
 

@@ -137,9 +137,16 @@ void Pipeline::run_until(int last, const Progress& progress, const std::atomic<b
     try {
       ctx.step(0.0);
       s.run(data_, params_, ctx);
-    } catch (...) {
+    } catch (const Error&) {
       keep_warnings();
       throw;
+    } catch (const std::bad_alloc&) {
+      // Every boundary (CLI, editor worker) reports Errors; nothing else escapes a stage.
+      keep_warnings();
+      throw StageError(s.id, "out of memory (the scan is too large for this machine)");
+    } catch (const std::exception& e) {
+      keep_warnings();
+      throw StageError(s.id, std::string("internal error: ") + e.what());
     }
     keep_warnings();
     times_ms_[size_t(i)] =

@@ -147,7 +147,7 @@ TEST(RoomImport, BadRecordsNameTheByteOffset) {
   expect_error(t.write("nofaces.room", room_record({0, 0, 0}, {})), {"no triangles"});
 }
 
-TEST(PlyImport, MeshAndCloudThroughPcl) {
+TEST(PlyImport, MeshAndCloud) {
   TempDir t;
   Mesh m;
   m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {1, 0, 1}};

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <new>
 
 #include "app/gui.h"
 #include "cli/commands.h"
@@ -36,10 +38,7 @@ int gui(int argc, char** argv) {
   return holo::view::run_gui(o);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc < 2 || !is_subcommand(argv[1])) return gui(argc, argv);
+int commands(int argc, char** argv) {
   CLI::App app{
       "holorecon - turns a HoloLens spatial-mapping scan into a clean, watertight room model.\n"
       "Reads " +
@@ -63,4 +62,25 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   return 0;
+}
+
+}  // namespace
+
+// The last boundary: the commands report their own errors, and whatever
+// still escapes (a bug, the machine running out of memory outside a stage)
+// becomes one line and a documented exit status instead of an abort.
+int main(int argc, char** argv) {
+  try {
+    if (argc < 2 || !is_subcommand(argv[1])) return gui(argc, argv);
+    return commands(argc, argv);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return holo::cli::kCannotWrite;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "holorecon: out of memory\n");
+    return holo::cli::kInternal;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "holorecon: internal error: %s\n", e.what());
+    return holo::cli::kInternal;
+  }
 }

@@ -30,16 +30,12 @@ Scan load_scan(const std::string& path) {
   if (!is_scan_file(path))
     throw InputError(path, "",
                      "unknown scan format '." + ext + "' (expected " + formats_list(true) + ")");
-  if (ext == "ply" || ext == "pcd") {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
-    if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "", "empty file");
-    return load_with_pcl(path, ext);
-  }
+  const std::string bytes = read_file_bytes(path);
+  if (ext == "ply") return parse_ply(bytes, path);
+  if (ext == "pcd") return parse_pcd(bytes, path);
   Scan scan;
   scan.path = path;
   scan.format = ext;
-  const std::string bytes = read_file_bytes(path);
   scan.mesh = ext == "obj" ? parse_obj(bytes, path) : parse_room(bytes, path);
   return scan;
 }

@@ -25,7 +25,8 @@ Scan load_scan(const std::string& path);
 // Format-specific readers; `text`/`bytes` is the whole file, `path` is used in messages.
 Mesh parse_obj(const std::string& text, const std::string& path);
 Mesh parse_room(const std::string& bytes, const std::string& path);
-Scan load_with_pcl(const std::string& path, const std::string& format);
+Scan parse_ply(const std::string& bytes, const std::string& path);
+Scan parse_pcd(const std::string& bytes, const std::string& path);
 
 // Reads a whole file into memory; throws InputError if it cannot.
 std::string read_file_bytes(const std::string& path);

@@ -20,9 +20,9 @@ void write_file_atomic(const std::string& path, std::string_view contents) {
   name += std::to_string(::getpid());
   const std::string tmp = (target.parent_path() / name).string();
   auto fail = [&](const std::string& what) {
-    const std::string msg = path + ": " + what + ": " + std::strerror(errno);
+    const std::string msg = what + ": " + std::strerror(errno);
     std::remove(tmp.c_str());
-    throw Error(msg);
+    throw OutputError(path, msg);
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot create temporary file");

@@ -12,6 +12,10 @@ nlohmann::json read_json_object(const std::string& path) {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  } catch (const nlohmann::json::exception& e) {
+    // out_of_range: a number beyond a double (1e400); the parser's message
+    // names the token.
+    throw InputError(path, "", std::string("not usable JSON: ") + e.what());
   }
   if (!j.is_object()) throw InputError(path, "", "expected a JSON object");
   return j;

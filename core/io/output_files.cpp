@@ -12,8 +12,9 @@ OutputFiles::OutputFiles(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec || !std::filesystem::is_directory(dir_))
-    throw Error(dir_ + ": cannot create the output folder" +
-                (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+    throw OutputError(
+        dir_, "cannot create the output folder" +
+                  (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
 }
 
 void OutputFiles::write(const std::string& name, const std::string& bytes) {

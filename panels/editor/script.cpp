@@ -1,9 +1,13 @@
 #include "script.h"
 
+#include <fast_float/fast_float.h>
+
+#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "error.h"
+#include "id_check.h"
 #include "stages/final_stage.h"
 
 namespace holo::panels {
@@ -33,6 +37,21 @@ Command edit_found(size_t args, std::function<Action(const Words&)> make) {
           }};
 }
 
+// An edit naming an id of the pipeline's results: it waits for the pipeline,
+// and an id the results do not have is an error naming it (a typo would
+// otherwise do nothing, silently).
+Command edit_named(IdKind kind, std::function<Action(const Words&)> make) {
+  return {1, [kind, make](Editor& e, const Words& w, const ScriptHost&) {
+            e.worker().wait_idle();
+            KnownIds k;
+            e.worker().with([&](const Pipeline& p) { k = known_ids(p, kind); });
+            if (k.known && !k.ids.count(w[1]))
+              throw Error("unknown id '" + w[1] + "' (this scan has: " + k.list() + ")");
+            e.apply(make(w));
+            return true;
+          }};
+}
+
 Command act(size_t args, std::function<void(Editor&, const Words&, const ScriptHost&)> f) {
   return {args, [f](Editor& e, const Words& w, const ScriptHost& h) {
             f(e, w, h);
@@ -45,14 +64,12 @@ bool on_off(const std::string& w) {
   return w == "on";
 }
 
+// Decimal numbers only, as --set takes them (fast_float: no hex, no locale).
 double number(const std::string& w) {
-  size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(w, &used);
-  } catch (const std::exception&) {
-  }
-  if (used == 0 || used != w.size()) throw Error("'" + w + "' is not a number");
+  const auto r = fast_float::from_chars(w.data(), w.data() + w.size(), v);
+  if (w.empty() || r.ec != std::errc() || r.ptr != w.data() + w.size() || !std::isfinite(v))
+    throw Error("'" + w + "' is not a number");
   return v;
 }
 
@@ -79,14 +96,20 @@ void add_edits(std::map<std::string, Command>& c) {
                 return true;
               }};
   c["reset"] = edit(1, [](const Words& w) { return a::ResetParam{w[1]}; });
-  c["hide"] = edit(1, [](const Words& w) { return a::SetHidden{w[1], true}; });
-  c["show"] = edit(1, [](const Words& w) { return a::SetHidden{w[1], false}; });
-  c["solo"] = edit(1, [](const Words& w) { return a::Solo{w[1]}; });
+  c["hide"] = edit_named(IdKind::kShown, [](const Words& w) { return a::SetHidden{w[1], true}; });
+  c["show"] = edit_named(IdKind::kShown, [](const Words& w) { return a::SetHidden{w[1], false}; });
+  c["solo"] = edit_named(IdKind::kShown, [](const Words& w) { return a::Solo{w[1]}; });
   c["unsolo"] = edit(0, [](const Words&) { return a::Solo{""}; });
-  c["exclude"] = edit(1, [](const Words& w) { return a::SetExcluded{w[1], true}; });
-  c["include"] = edit(1, [](const Words& w) { return a::SetExcluded{w[1], false}; });
-  c["keep"] = edit_found(1, [](const Words& w) { return a::SetDecision{w[1], Decision::kKeep}; });
-  c["discard"] = edit_found(1, [](const Words& w) {
+  c["exclude"] = edit_named(IdKind::kSegment, [](const Words& w) {
+    return a::SetExcluded{w[1], true};
+  });
+  c["include"] = edit_named(IdKind::kSegment, [](const Words& w) {
+    return a::SetExcluded{w[1], false};
+  });
+  c["keep"] = edit_named(IdKind::kObject, [](const Words& w) {
+    return a::SetDecision{w[1], Decision::kKeep};
+  });
+  c["discard"] = edit_named(IdKind::kObject, [](const Words& w) {
     return a::SetDecision{w[1], Decision::kDiscard};
   });
   c["keep-all"] = edit_found(1, [](const Words& w) {

@@ -17,6 +17,9 @@ enum Exit : int {
   kUsage = 1,        // bad command line or parameter value
   kBadInput = 2,     // a scan or params file could not be read
   kStageFailed = 3,  // a stage failed; earlier stages' outputs and report.json were written
+  kNoDisplay = 4,    // the editor found no display (see the headless commands)
+  kCannotWrite = 5,  // an output folder or file could not be written
+  kInternal = 6,     // out of memory or a bug: the message says which
 };
 
 // What run and snapshot share: params file, decisions file, --set, --exclude.
@@ -26,6 +29,10 @@ struct Settings {
 };
 // Applies them; prints the problem and returns a non-zero exit status on error.
 int configure(Pipeline& p, const Settings& s);
+
+// Every --exclude id and decision must name something the run found: prints
+// each that does not and returns kUsage, else kOk.
+int check_ids(const Pipeline& p);
 
 // Runs the pipeline up to `last`, naming each stage on stderr unless quiet;
 // prints the error and returns the exit status.

@@ -2,12 +2,15 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "commands.h"
 #include "decisions.h"
 #include "error.h"
 #include "formats.h"
+#include "id_check.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "pipeline.h"
 #include "report.h"
 #include "stages/final_stage.h"
@@ -55,6 +58,9 @@ int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
     if (!o.export_file.empty())
       for (const auto& f : export_final_model(p, o.export_file)) files.push_back(f);
     if (!o.quiet) print_summary(p, o, files, report);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kCannotWrite;
   } catch (const Error& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
     return kBadInput;
@@ -73,9 +79,18 @@ int run(const RunOptions& o) {
   }
   if (const int rc = configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude}); rc != kOk)
     return rc;
+  // The folder is made and locked before the work, so that a bad --out fails at once.
+  std::unique_ptr<OutputFolder> folder;
+  try {
+    folder = std::make_unique<OutputFolder>(o.out);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "holorecon: %s\n", e.what());
+    return kCannotWrite;
+  }
   p.set_scan_path(o.scan);
   const int status = run_stages(p, last, o.quiet);
   if (status == kBadInput && !p.done(0)) return status;
+  if (const int rc = check_ids(p); rc != kOk) return rc;
   return write_outputs(p, o, status);
 }
 
@@ -97,6 +112,12 @@ int run_stages(Pipeline& p, int last, bool quiet) {
     return kStageFailed;
   }
   return kOk;
+}
+
+int check_ids(const Pipeline& p) {
+  const auto unknown = unknown_ids(p);
+  for (const auto& u : unknown) std::fprintf(stderr, "holorecon: %s\n", u.message().c_str());
+  return unknown.empty() ? kOk : kUsage;
 }
 
 int configure(Pipeline& p, const Settings& s) {

@@ -52,11 +52,15 @@ int snapshot(const SnapshotCli& o) {
   if (const int rc = configure(p, o.settings); rc != kOk) return rc;
   p.set_scan_path(o.scan);
   if (const int rc = run_stages(p, last, true); rc != kOk) return rc;
+  if (const int rc = check_ids(p); rc != kOk) return rc;
   try {
     view::Snapshotter shot(so.width, so.height);
     view::write_png(o.out, shot.render(p, so));
     std::printf("holorecon: %s stage '%s', %s view, %dx%d -> %s\n", o.scan.c_str(), o.stage.c_str(),
                 o.view.c_str(), so.width, so.height, o.out.c_str());
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "holorecon: snapshot: %s\n", e.what());
+    return kCannotWrite;
   } catch (const Error& e) {
     std::fprintf(stderr, "holorecon: snapshot: %s\n", e.what());
     return kStageFailed;
@@ -68,7 +72,9 @@ int snapshot(const SnapshotCli& o) {
 
 std::vector<std::string> write_stage_snapshots(const Pipeline& p, const std::string& dir) {
   namespace fs = std::filesystem;
-  fs::create_directories(fs::path(dir) / "snapshots");
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "snapshots", ec);
+  if (ec) throw OutputError(dir, "cannot create the snapshots folder (" + ec.message() + ")");
   std::vector<std::string> files;
   view::Snapshotter shot(960, 540);
   const auto& stages = Pipeline::stages();

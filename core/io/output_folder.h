@@ -1,0 +1,27 @@
+// An output folder held by one run at a time.
+#pragma once
+
+#include <string>
+
+namespace holo {
+
+// Creates the folder, takes an exclusive lock on it (DIR/.holorecon.lock) so
+// two runs cannot mix their files in it, and removes temporary files that
+// runs killed mid-write left behind (`.NAME.tmp-PID` of a PID no longer
+// running). The lock is released when the object goes (or the process dies).
+// Throws OutputError naming the folder when any of this fails.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const std::string& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  // How many stale temporary files were removed.
+  int removed_temporaries() const { return removed_; }
+
+ private:
+  int lock_fd_ = -1;
+  int removed_ = 0;
+};
+
+}  // namespace holo
