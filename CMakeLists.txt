@@ -12,8 +12,24 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HOLORECON_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HOLORECON_BUILD_BENCH "Build the Google Benchmark target" ON)
 
+option(HOLORECON_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
+option(HOLORECON_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+
 # Warnings apply to our targets only (library headers are included as SYSTEM).
 set(HOLORECON_WARNINGS -Wall -Wextra)
+
+if(HOLORECON_SANITIZE OR HOLORECON_FUZZ)
+  # Every error is fatal, so that a report fails the test that caused it.
+  # -U__SANITIZE_ADDRESS__: GCC defines it under ASan and Eigen then stops
+  # trusting malloc's alignment, allocating blocks that Debian's
+  # uninstrumented PCL frees with free() (a false "bad free" in ConcaveHull).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -U__SANITIZE_ADDRESS__)
+  add_link_options(-fsanitize=address,undefined)
+  if(HOLORECON_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endif()
 
 # Third-party libraries. PCL and CGAL headers stay inside core/*.cpp files.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -32,6 +48,13 @@ find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+if(HOLORECON_FUZZ)
+  # The fuzz build (clang, scripts/fuzz.sh): the readers and their harnesses only.
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # The program embeds its shaders; see shaders/CMakeLists.txt.
 add_subdirectory(core)
 add_subdirectory(panels)
@@ -41,3 +64,4 @@ if(HOLORECON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+

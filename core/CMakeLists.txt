@@ -1,31 +1,43 @@
 # holorecon_core: data, import, synthetic rooms, the stage framework and the
 # stages. No GL and no UI library. PCL and CGAL are private: their headers are
 # included only by the .cpp files that need them.
-# Every stage is its own files in stages/: adding one does not touch this list.
-file(GLOB HOLORECON_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp)
-add_library(holorecon_core STATIC
-  ${HOLORECON_STAGE_SOURCES}
-  geometry.cpp
-  params.cpp
-  pipeline.cpp
-  plane_fit.cpp
-  voxel_grid.cpp
-  report.cpp
-  report_helpers.cpp
-  params_json.cpp
-  pipeline_inputs.cpp
-  segment.cpp
-  colours.cpp
-  display.cpp
+# holorecon_readers: everything that reads a user's file (scans, params and
+# JSON), with no PCL, CGAL or GL: fast to build, and what the fuzz harnesses
+# (tests/fuzz, HOLORECON_FUZZ) exercise on their own.
+add_library(holorecon_readers STATIC
   formats.cpp
+  params.cpp
+  params_json.cpp
   import/import.cpp
   import/obj_reader.cpp
   import/room_reader.cpp
   import/ply_reader.cpp
   import/pcd_reader.cpp
   import/lzf.cpp
-  io/atomic_file.cpp
   io/json_file.cpp
+)
+target_include_directories(holorecon_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(holorecon_readers PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon_readers PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+if(HOLORECON_FUZZ)
+  return()  # the fuzz build needs only the readers
+endif()
+
+# Every stage is its own files in stages/: adding one does not touch this list.
+file(GLOB HOLORECON_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp)
+add_library(holorecon_core STATIC
+  ${HOLORECON_STAGE_SOURCES}
+  geometry.cpp
+  pipeline.cpp
+  plane_fit.cpp
+  voxel_grid.cpp
+  report.cpp
+  report_helpers.cpp
+  pipeline_inputs.cpp
+  segment.cpp
+  colours.cpp
+  display.cpp
+  io/atomic_file.cpp
   io/ply_writer.cpp
   io/output_files.cpp
   io/output_folder.cpp
@@ -50,7 +62,7 @@ add_library(holorecon_core STATIC
 target_include_directories(holorecon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_core PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen holorecon_readers
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF glpk CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
 target_include_directories(holorecon_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS})

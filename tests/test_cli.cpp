@@ -1,7 +1,10 @@
 // The holorecon program end to end: synth, run, report.json, exit statuses,
 // --help, and that a failed run never clobbers earlier outputs.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -104,6 +107,62 @@ TEST(Cli, ExitStatusesAndMessages) {
   EXPECT_EQ(tiny.status, 3) << tiny.output;
   EXPECT_NE(tiny.output.find("stage '"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(t.path("tiny/report.json")));
+}
+
+// The bad-input classes of issue 13, each with its exit status and message.
+TEST(Cli, BadInputClassesGetTheirStatusAndMessage) {
+  TempDir t;
+  const std::string scan = t.path("room.obj");
+  ASSERT_EQ(holorecon("synth --seed 2 --out " + scan).status, 0);
+  auto expect = [](const Result& r, int status, const std::string& fragment) {
+    EXPECT_EQ(r.status, status) << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << r.output;
+  };
+  // JSON numbers beyond a double: a clear error, not an abort.
+  const std::string huge = t.write("huge.json", R"({"params": {"walls.distance": 1e400}})");
+  expect(holorecon("run " + scan + " --out " + t.path("o") + " --params " + huge), 2,
+         "huge.json: not usable JSON");
+  expect(holorecon("run " + scan + " --out " + t.path("o") + " --decisions " + huge), 2,
+         "number overflow");
+  // Only decimal numbers in --set.
+  expect(holorecon("run " + scan + " --out " + t.path("o") + " --set walls.distance=0x1p-4"), 1,
+         "'0x1p-4' is not a decimal number");
+  expect(holorecon("run " + scan + " --out " + t.path("o") + " --set walls.distance=' 0.05'"), 1,
+         "not a decimal number");
+  // --out naming a file, or under one: status 5 before any work.
+  const std::string file = t.write("afile", "x");
+  expect(holorecon("run " + scan + " --out " + file + " -q"), 5, "cannot create the output folder");
+  expect(holorecon("run " + scan + " --out " + file + "/sub -q"), 5, "afile/sub");
+  // Ids that name nothing: errors naming the id.
+  expect(holorecon("run " + scan + " --out " + t.path("o") + " --exclude wall-99 -q"), 1,
+         "excluded segment 'wall-99' names nothing");
+  const std::string dec = t.write("d.json", R"({"objects": {"object-99": "keep"}})");
+  expect(holorecon("run " + scan + " --out " + t.path("o") + " --decisions " + dec + " -q"), 1,
+         "object decision 'object-99' names nothing");
+}
+
+// A run killed mid-write leaves `.NAME.tmp-PID`; the next run into the folder
+// removes it. Two runs cannot write into one folder at once.
+TEST(Cli, OutputFolderIsLockedAndCleaned) {
+  TempDir t;
+  const std::string scan = t.path("room.obj");
+  ASSERT_EQ(holorecon("synth --seed 2 --out " + scan).status, 0);
+  std::filesystem::create_directories(t.path("o"));
+  const std::string stale = t.write("o/.report.json.tmp-999999999", "half");
+  const Result r = holorecon("run " + scan + " --out " + t.path("o") + " --until floor -q");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  // Hold the lock as a running holorecon would.
+  const std::string lock = t.path("o/.holorecon.lock");
+  const int fd = ::open(lock.c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const Result busy = holorecon("run " + scan + " --out " + t.path("o") + " --until floor -q");
+  EXPECT_EQ(busy.status, 5) << busy.output;
+  EXPECT_NE(busy.output.find("another holorecon run is writing into this folder"),
+            std::string::npos)
+      << busy.output;
+  ::close(fd);
 }
 
 TEST(Cli, HelpListsStagesAndParameters) {

@@ -42,12 +42,13 @@ std::vector<std::pair<std::string, std::vector<size_t>>> triangles_by_group(cons
   return out;
 }
 
-std::string obj_text(const Mesh& m, const std::string& mtl_name) {
+std::string obj_text(const Mesh& m, const std::string& mtl_name, const Vec3d& offset) {
   std::string s = "# holorecon model: " + std::to_string(m.vertex_count()) + " vertices, " +
                   std::to_string(m.triangle_count()) + " triangles\n";
   if (!mtl_name.empty()) s += "mtllib " + mtl_name + "\n";
   char buf[128];
-  for (const Vec3& v : m.vertices) {
+  for (const Vec3& vf : m.vertices) {
+    const Vec3d v = vf.cast<double>() + offset;  // in double: the offset may be 1000 km
     std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", v.x(), v.y(), v.z());
     s += buf;
   }
@@ -76,6 +77,14 @@ std::string mtl_text(const Mesh& m) {
   return s;
 }
 
+// "<prefix>offset X Y Z\n": what a float format says of a recentred scan.
+static std::string offset_note(const Vec3d& o, const std::string& prefix) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%soffset %.3f %.3f %.3f (add to every vertex)\n", prefix.c_str(),
+                o.x(), o.y(), o.z());
+  return buf;
+}
+
 std::string stl_bytes(const Mesh& m) {
   // Binary STL: 80-byte header, count, then per triangle normal, 3 vertices, attribute.
   std::string s(80, '\0');
@@ -94,17 +103,34 @@ std::string stl_bytes(const Mesh& m) {
   return s;
 }
 
-std::vector<std::string> export_mesh(const Mesh& m, const std::string& path) {
+std::vector<std::string> export_mesh(const Mesh& m, const std::string& path, const Vec3d& offset) {
   const std::string ext = extension_of(path);
   if (!is_model_file(path))
     throw Error(path + ": unknown export format '." + ext + "' (use " + formats_list(false) + ")");
   if (ext == "obj") {
     const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
     write_file_atomic(mtl.string(), mtl_text(m));
-    write_file_atomic(path, obj_text(m, mtl.filename().string()));
+    write_file_atomic(path, obj_text(m, mtl.filename().string(), offset));
     return {path, mtl.string()};
   }
-  write_file_atomic(path, ext == "ply" ? ply_mesh(m) : ext == "stl" ? stl_bytes(m) : glb_bytes(m));
+  // PLY and STL hold float32, which cannot carry a far offset to the
+  // millimetre: they stay relative to it, and say so (a PLY comment, the STL
+  // header).
+  if (ext == "ply") {
+    std::string bytes = ply_mesh(m);
+    if (!offset.isZero())
+      bytes.insert(bytes.find("comment holorecon\n"), offset_note(offset, "comment "));
+    write_file_atomic(path, bytes);
+  } else if (ext == "stl") {
+    std::string bytes = stl_bytes(m);
+    if (!offset.isZero()) {
+      const std::string note = offset_note(offset, "holorecon ");
+      bytes.replace(0, std::min<size_t>(note.size(), 79), note.substr(0, 79));
+    }
+    write_file_atomic(path, bytes);
+  } else {
+    write_file_atomic(path, glb_bytes(m, offset));
+  }
   return {path};
 }
 

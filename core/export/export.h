@@ -14,7 +14,10 @@ namespace holo {
 
 // Throws holo::Error naming the file for an unknown extension or a write failure.
 // Returns the files written (an OBJ also writes its .mtl).
-std::vector<std::string> export_mesh(const Mesh& m, const std::string& path);
+// `offset` (a recentred scan's, Scan::offset) is added back in double where the
+// format can hold it (OBJ text, the glTF root node); PLY and STL note it.
+std::vector<std::string> export_mesh(const Mesh& m, const std::string& path,
+                                     const Vec3d& offset = Vec3d::Zero());
 
 // The label a group gets a material for: floor, ceiling, wall or object.
 std::string material_of(const std::string& group);
@@ -25,9 +28,10 @@ std::array<float, 3> material_colour(const std::string& material);
 // ("model" for a mesh without groups): what every writer emits group by group.
 std::vector<std::pair<std::string, std::vector<size_t>>> triangles_by_group(const Mesh& m);
 
-std::string obj_text(const Mesh& m, const std::string& mtl_name);
+std::string obj_text(const Mesh& m, const std::string& mtl_name,
+                     const Vec3d& offset = Vec3d::Zero());
 std::string mtl_text(const Mesh& m);
 std::string stl_bytes(const Mesh& m);
-std::string glb_bytes(const Mesh& m);
+std::string glb_bytes(const Mesh& m, const Vec3d& offset = Vec3d::Zero());
 
 }  // namespace holo

@@ -78,7 +78,19 @@ class GlbBuilder {
     scene_.nodes.push_back(int(model_.nodes.size() - 1));
   }
 
+  // A recentred scan's offset, as the translation of one root node: glTF
+  // keeps node transforms in double, so the far-away position survives.
+  void set_offset(const Vec3d& offset) { offset_ = offset; }
+
   std::string bytes() {
+    if (!offset_.isZero()) {
+      tinygltf::Node root;
+      root.name = "offset";
+      root.translation = {offset_.x(), offset_.y(), offset_.z()};
+      root.children = scene_.nodes;
+      model_.nodes.push_back(root);
+      scene_.nodes = {int(model_.nodes.size() - 1)};
+    }
     model_.buffers.push_back(buffer_);
     model_.scenes.push_back(scene_);
     model_.defaultScene = 0;
@@ -121,12 +133,14 @@ class GlbBuilder {
   tinygltf::Buffer buffer_;
   tinygltf::Scene scene_;
   std::map<std::string, int> material_index_;
+  Vec3d offset_ = Vec3d::Zero();
 };
 
 }  // namespace
 
-std::string glb_bytes(const Mesh& m) {
+std::string glb_bytes(const Mesh& m, const Vec3d& offset) {
   GlbBuilder b;
+  b.set_offset(offset);
   for (const auto& [g, tris] : triangles_by_group(m)) b.add_group(g, group_arrays(m, tris));
   return b.bytes();
 }

@@ -15,6 +15,9 @@ std::string read_file_bytes(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, "", "is a directory, not a scan file");
+  // A FIFO or a device would block or never end (a session naming /dev/zero).
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "", "is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   in.seekg(0, std::ios::end);
@@ -36,7 +39,8 @@ Scan load_scan(const std::string& path) {
   Scan scan;
   scan.path = path;
   scan.format = ext;
-  scan.mesh = ext == "obj" ? parse_obj(bytes, path) : parse_room(bytes, path);
+  scan.mesh =
+      ext == "obj" ? parse_obj(bytes, path, &scan.offset) : parse_room(bytes, path, &scan.offset);
   return scan;
 }
 

@@ -14,8 +14,28 @@ struct Scan {
   Mesh mesh;                            // empty for point-cloud inputs
   PointCloud points;                    // filled only for point-cloud inputs
   size_t dropped_nonfinite_points = 0;  // point clouds only: NaN entries of organised clouds
+  // Subtracted from every coordinate when the file's lie far from the origin
+  // (Recentre); the final export adds it back. Zero for HoloLens scans.
+  Vec3d offset = Vec3d::Zero();
 
   bool is_point_cloud() const { return mesh.empty() && !points.empty(); }
+};
+
+// Coordinates far from the origin (a georeferenced scan, 1000 km out) keep
+// only decimetres in float and make every grid of the stages huge. The first
+// vertex decides: beyond kFar metres, its whole metres become an offset that
+// is subtracted, in double, from every vertex as it is read.
+struct Recentre {
+  static constexpr double kFar = 1000;
+  Vec3d offset = Vec3d::Zero();
+  bool decided = false;
+  Vec3d operator()(const Vec3d& p) {
+    if (!decided) {
+      decided = true;
+      if (p.allFinite() && p.cwiseAbs().maxCoeff() > kFar) offset = p.array().round().matrix();
+    }
+    return p - offset;
+  }
 };
 
 // Reads OBJ, .room, PLY or PCD. Throws InputError naming the file and the
@@ -23,8 +43,9 @@ struct Scan {
 Scan load_scan(const std::string& path);
 
 // Format-specific readers; `text`/`bytes` is the whole file, `path` is used in messages.
-Mesh parse_obj(const std::string& text, const std::string& path);
-Mesh parse_room(const std::string& bytes, const std::string& path);
+// `offset`, when given, receives the Recentre offset applied.
+Mesh parse_obj(const std::string& text, const std::string& path, Vec3d* offset = nullptr);
+Mesh parse_room(const std::string& bytes, const std::string& path, Vec3d* offset = nullptr);
 Scan parse_ply(const std::string& bytes, const std::string& path);
 Scan parse_pcd(const std::string& bytes, const std::string& path);
 

@@ -22,6 +22,8 @@ class ObjParser {
  public:
   ObjParser(const std::string& text, const std::string& path) : text_(text), path_(path) {}
 
+  Vec3d offset() const { return recentre_.offset; }
+
   Mesh parse() {
     if (text_.empty()) fail(0, "empty file");
     size_t pos = 0;
@@ -90,8 +92,8 @@ class ObjParser {
   }
 
   void parse_vertex(std::string_view s, size_t line_no) {
-    float xyz[3];
-    for (float& c : xyz) {
+    double xyz[3];
+    for (double& c : xyz) {
       skip_space(s);
       if (s.empty()) fail(line_no, "vertex has fewer than 3 coordinates (truncated file?)");
       auto r = fast_float::from_chars(s.data(), s.data() + s.size(), c);
@@ -102,7 +104,9 @@ class ObjParser {
       if (!std::isfinite(c)) fail(line_no, "vertex coordinate is NaN or infinite");
       s.remove_prefix(r.ptr - s.data());
     }
-    mesh_.vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
+    const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
+    if (p.cwiseAbs().maxCoeff() > 3e38) fail(line_no, "vertex coordinate beyond float range");
+    mesh_.vertices.emplace_back(p.cast<float>());
   }
 
   uint32_t parse_index(std::string_view tok, size_t line_no) const {
@@ -152,14 +156,18 @@ class ObjParser {
   const std::string& text_;
   const std::string& path_;
   Mesh mesh_;
+  Recentre recentre_;
   std::vector<uint32_t> corners_;
   uint32_t current_group_ = 0;
 };
 
 }  // namespace
 
-Mesh parse_obj(const std::string& text, const std::string& path) {
-  return ObjParser(text, path).parse();
+Mesh parse_obj(const std::string& text, const std::string& path, Vec3d* offset) {
+  ObjParser parser(text, path);
+  Mesh m = parser.parse();
+  if (offset) *offset = parser.offset();
+  return m;
 }
 
 }  // namespace holo

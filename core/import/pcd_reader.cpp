@@ -197,6 +197,7 @@ class PcdBodyReader {
     if (scan_.points.empty()) throw InputError(path_, "", "every point is NaN or infinite");
     scan_.path = path_;
     scan_.format = "pcd";
+    scan_.offset = recentre_.offset;
     return std::move(scan_);
   }
 
@@ -208,7 +209,7 @@ class PcdBodyReader {
               std::to_string(in.left()) + " bytes of data (truncated file or bad header?)");
   }
   void take(const double* xyz) {
-    const Vec3d p(xyz[0], xyz[1], xyz[2]);
+    const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
     // NaN entries are how organised clouds mark "no return".
     if (p.allFinite() && p.cwiseAbs().maxCoeff() < 3e38)
       scan_.points.positions.emplace_back(p.cast<float>());
@@ -283,6 +284,7 @@ class PcdBodyReader {
   std::string_view bytes_;
   const std::string& path_;
   Scan scan_;
+  Recentre recentre_;
   std::vector<unsigned char> unpacked_;
 };
 

@@ -255,7 +255,7 @@ class PlyBodyReader {
     }
   }
   void take_vertex(const double* xyz, uint64_t i) {
-    const Vec3d p(xyz[0], xyz[1], xyz[2]);
+    const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
     // float range: a coordinate beyond it would become infinite below.
     const bool finite = p.allFinite() && p.cwiseAbs().maxCoeff() < 3e38;
     if (finite) {
@@ -302,6 +302,7 @@ class PlyBodyReader {
     Scan scan;
     scan.path = path_;
     scan.format = "ply";
+    scan.offset = recentre_.offset;
     if (!is_mesh_) {
       scan.dropped_nonfinite_points = dropped_;
       scan.points.positions.reserve(positions_.size() - dropped_);
@@ -328,6 +329,7 @@ class PlyBodyReader {
   ByteCursor in_;
   const std::string& path_;
   bool is_mesh_ = false;
+  Recentre recentre_;
   std::vector<Vec3> positions_;
   std::vector<uint64_t> nonfinite_;
   size_t dropped_ = 0;

@@ -21,7 +21,7 @@ T read_le(const char* p) {
 
 }  // namespace
 
-Mesh parse_room(const std::string& bytes, const std::string& path) {
+Mesh parse_room(const std::string& bytes, const std::string& path, Vec3d* offset) {
   auto fail = [&](size_t offset, const std::string& what) -> void {
     throw InputError(path, "byte " + std::to_string(offset), what);
   };
@@ -29,6 +29,7 @@ Mesh parse_room(const std::string& bytes, const std::string& path) {
   if (bytes.size() < 8) fail(0, "file too short for a .room mesh record (needs 8 bytes)");
 
   Mesh mesh;
+  Recentre recentre;
   size_t pos = 0;
   const size_t size = bytes.size();
   while (size - pos >= 8) {  // the original readers ignore 1-7 trailing bytes
@@ -54,7 +55,7 @@ Mesh parse_room(const std::string& bytes, const std::string& path) {
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
         fail(pos, rec + ": vertex " + std::to_string(i) + " is NaN or infinite");
       // Unity is left-handed; mirror z to get the right-handed frame used everywhere else.
-      mesh.vertices.emplace_back(x, y, -z);
+      mesh.vertices.emplace_back(recentre(Vec3d(x, y, -z)).cast<float>());
     }
     const uint32_t group = static_cast<uint32_t>(mesh.group_names.size());
     mesh.group_names.push_back("mesh-" + std::to_string(rec_no));
@@ -73,6 +74,7 @@ Mesh parse_room(const std::string& bytes, const std::string& path) {
     }
   }
   if (mesh.triangles.empty()) throw InputError(path, "", "no triangles in file");
+  if (offset) *offset = recentre.offset;
   return mesh;
 }
 

@@ -1,5 +1,8 @@
 #include "downsample_stage.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include "align_stage.h"
@@ -15,7 +18,21 @@ namespace {
 void run_downsample(const PipelineData& in, const DownsampleOptions& o, DownsampleOut& out,
                     const StageContext& ctx) {
   out.voxel = o.voxel;
-  out.cloud = voxel_downsample(in.get<AlignOut>().cloud, float(o.voxel));
+  const PointCloud& aligned = in.get<AlignOut>().cloud;
+  out.cloud = voxel_downsample(aligned, float(o.voxel));
+  // Points on surfaces scale with 1 / voxel^2: grow the voxel until within budget.
+  while (out.cloud.size() > size_t(o.max_points)) {
+    out.voxel *= std::max(1.1, std::sqrt(double(out.cloud.size()) / o.max_points));
+    out.cloud = voxel_downsample(aligned, float(out.voxel));
+  }
+  if (out.voxel != o.voxel) {
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "downsampled with %.3g m voxels instead of %.3g m to stay within "
+                  "downsample.max_points (a very large scan, or not in metres?)",
+                  out.voxel, o.voxel);
+    ctx.warn(b);
+  }
   if (out.cloud.size() < 50) ctx.fail("fewer than 50 points after downsampling");
 }
 
@@ -38,7 +55,9 @@ const OptionTable<DownsampleOptions>& downsample_options() {
   static const OptionTable<DownsampleOptions> t(
       "downsample",
       {opt::real(&DownsampleOptions::voxel, "voxel", "Voxel size", "m", 0.005, 0.5,
-                 "one point per voxel of this size: the resolution every later stage works at")});
+                 "one point per voxel of this size: the resolution every later stage works at"),
+       opt::integer(&DownsampleOptions::max_points, "max_points", "Max points", 10000, 10000000,
+                    "more points than this and the voxel grows: the later stages' work budget")});
   return t;
 }
 

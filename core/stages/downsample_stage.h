@@ -10,6 +10,9 @@ struct StageDef;
 
 struct DownsampleOptions {
   double voxel = 0.04;  // m
+  // The work budget of every later stage: more points than this and the voxel
+  // grows (with a warning). A room gives 50-150 thousand.
+  int max_points = 600000;
 };
 
 struct DownsampleOut {

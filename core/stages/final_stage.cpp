@@ -6,6 +6,7 @@
 #include "decisions.h"
 #include "display.h"
 #include "export/export.h"
+#include "import_stage.h"
 #include "io/output_files.h"
 #include "mesh/mesh_ops.h"
 #include "meshes_stage.h"
@@ -63,7 +64,8 @@ std::vector<std::string> export_final_model(const Pipeline& p, const std::string
   const FinalOut* f = p.find<FinalOut>();
   if (!f)
     throw Error(path + ": the final model is not built (run the pipeline to its final stage)");
-  return export_mesh(p.get<AlignOut>().mesh_to_scan(f->model), path);
+  return export_mesh(p.get<AlignOut>().mesh_to_scan(f->model), path,
+                     p.get<ImportOut>().scan().offset);
 }
 
 StageDef final_stage() {

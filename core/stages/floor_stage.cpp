@@ -178,10 +178,39 @@ std::optional<size_t> choose_ceiling(std::vector<HorizontalCandidate>& c, size_t
   return best;
 }
 
+Facing measure_facing(const DownsampleOut& down, const Segment& floor,
+                      const std::optional<Segment>& ceiling) {
+  Facing f;
+  f.known = true;
+  const PointCloud& pc = down.cloud;
+  size_t down_n = 0;
+  for (uint32_t i : floor.inliers) down_n += pc.normals[i].y() < 0;
+  f.floor_down = double(down_n) / double(std::max<size_t>(1, floor.inliers.size()));
+  if (ceiling) {
+    size_t up_n = 0;
+    for (uint32_t i : ceiling->inliers) up_n += pc.normals[i].y() > 0;
+    f.ceiling_up = double(up_n) / double(std::max<size_t>(1, ceiling->inliers.size()));
+  }
+  const double lo = floor.level() + 0.25, hi = ceiling ? ceiling->level() - 0.25 : 1e9;
+  const float cos_h = float(std::cos(20 * kDeg));
+  size_t n = 0, facing_down = 0;
+  for (size_t i = 0; i < pc.size(); ++i) {
+    const float y = pc.positions[i].y();
+    if (y <= lo || y >= hi || std::abs(pc.normals[i].y()) < cos_h) continue;
+    ++n;
+    facing_down += pc.normals[i].y() < 0;
+  }
+  f.interior_down = double(facing_down) / double(std::max<size_t>(1, n));
+  f.interior_area = double(n) * down.voxel_area();
+  return f;
+}
+
 bool head_prior(const PipelineData& in, const FloorOptions& o) {
   if (o.origin != FloorOptions::Origin::kAuto) return o.origin == FloorOptions::Origin::kHead;
-  const std::string& f = in.get<ImportOut>().scan().format;
-  return f == "obj" || f == "room";  // HoloLens exports; PLY and PCD come from anywhere
+  const Scan& s = in.get<ImportOut>().scan();
+  // A recentred scan's origin is not where the wearer's head was.
+  if (!s.offset.isZero()) return false;
+  return s.format == "obj" || s.format == "room";  // HoloLens exports; PLY and PCD from anywhere
 }
 
 void run_floor(const PipelineData& in, const FloorOptions& o, FloorOut& out,
@@ -211,6 +240,14 @@ void run_floor(const PipelineData& in, const FloorOptions& o, FloorOut& out,
   } else {
     ctx.warn("no ceiling found at least " + fmt(o.min_height) + " m above the floor (open top?)");
   }
+  // Point clouds' normals have no sign; a floor or ceiling the user chose is theirs.
+  if (in.get<ImportOut>().scan().is_point_cloud() || o.floor_at || o.ceiling_at) return;
+  out.facing = measure_facing(down, *out.floor, out.ceiling);
+  if (out.facing.upside_down() && o.orientation == FloorOptions::Orientation::kCheck)
+    ctx.fail("the scan looks upside down (Y down): " + fmt(100 * out.facing.floor_down) +
+             " % of the floor's surface and " + fmt(100 * out.facing.interior_down) +
+             " % of the horizontal surfaces above it face down. Turn it Y up (HoloLens scans "
+             "are), or --set floor.orientation=ignore if it is right");
 }
 
 void report_floor(const Pipeline& p, const FloorOut& out, nlohmann::json& j) {
@@ -227,6 +264,11 @@ void report_floor(const Pipeline& p, const FloorOut& out, nlohmann::json& j) {
                                       {"role", h.role},
                                       {"why", h.why}});
   j["floor_prior"] = out.head_at_origin ? "head at the origin (HoloLens)" : "none";
+  if (out.facing.known)
+    j["facing"] = {{"floor_down_share", out.facing.floor_down},
+                   {"ceiling_up_share", out.facing.ceiling_up},
+                   {"interior_down_share", out.facing.interior_down},
+                   {"interior_horizontal_m2", out.facing.interior_area}};
   if (out.floor && out.ceiling) j["ceiling_height_m"] = out.ceiling->level() - out.floor->level();
 }
 
@@ -279,6 +321,9 @@ const OptionTable<FloorOptions>& floor_options() {
           opt::choice(&O::origin, "origin", "Scan origin", {"auto", "head", "unknown"},
                       "head: the scan starts at the wearer's head (floor below, ceiling above); "
                       "auto: head for .obj and .room (HoloLens), unknown otherwise"),
+          opt::choice(&O::orientation, "orientation", "Orientation check", {"check", "ignore"},
+                      "check: stop when the floor and furniture tops face down (a scan with Y "
+                      "down); ignore: go on"),
           opt::real_or_auto(&O::floor_at, "floor_at", "Floor at", "m", -10, 10,
                             "make the horizontal candidate at this height the floor (auto: "
                             "chosen by area and position)"),

@@ -27,6 +27,26 @@ struct FloorOptions {
   // Where the scan started: the wearer's head (HoloLens: .obj and .room), or unknown.
   enum class Origin { kAuto, kHead, kUnknown } origin = Origin::kAuto;
   std::optional<double> floor_at, ceiling_at;  // the user's choice: the candidate at this height
+  // check: a scan whose floor and furniture tops face down (Y down) stops with an error.
+  enum class Orientation { kCheck, kIgnore } orientation = Orientation::kCheck;
+};
+
+// Which way the horizontal surfaces face (meshes only: the normals of point
+// clouds have no consistent sign). Seen from inside, a floor faces up and so
+// do furniture tops; a scan with Y down (mirrored or turned over) shows them
+// facing down.
+struct Facing {
+  bool known = false;
+  double floor_down = 0;     // share of the floor's points facing down
+  double ceiling_up = -1;    // share of the ceiling's points facing up (-1: no ceiling)
+  double interior_down = 0;  // share of the horizontal points between floor and ceiling facing down
+  double interior_area = 0;  // m2 of those horizontal points
+  bool upside_down() const {
+    // Both ends must agree: a floor alone can look reversed (a corridor seen
+    // through a door, a barely seen floor) while the ceiling still faces down.
+    const bool ends = floor_down > 0.7 && (ceiling_up < 0 || ceiling_up > 0.7);
+    return known && (ends || (interior_area >= 0.5 && interior_down > 0.75));
+  }
 };
 
 // A horizontal plane and what the stage made of it.
@@ -42,6 +62,7 @@ struct FloorOut {
   std::optional<Segment> floor, ceiling;
   std::vector<HorizontalCandidate> candidates;  // every horizontal plane found, lowest first
   bool head_at_origin = false;                  // the HoloLens prior was used
+  Facing facing;
   // The floor and ceiling as segment labels of the downsampled cloud.
   SegmentLabels labels(size_t points) const;
 };

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+
 #include "display.h"
 #include "stage.h"
 
@@ -18,6 +20,14 @@ void run_import(const PipelineData&, const NoOptions&, ImportOut& out, const Sta
   if (out.scan().dropped_nonfinite_points > 0)
     ctx.warn(std::to_string(out.scan().dropped_nonfinite_points) +
              " NaN points of an organised cloud were skipped");
+  if (const Vec3d& o = out.scan().offset; !o.isZero()) {
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "the scan lies far from the origin: recentred by (%.0f, %.0f, %.0f) m; the "
+                  "final export adds it back, the other outputs are relative to it",
+                  o.x(), o.y(), o.z());
+    ctx.warn(b);
+  }
 }
 
 size_t vertex_count(const Scan& s) {
@@ -30,6 +40,8 @@ void report_import(const Pipeline&, const ImportOut& out, nlohmann::json& j) {
   j["input"]["vertices"] = vertex_count(s);
   j["input"]["triangles"] = s.mesh.triangle_count();
   j["input"]["groups"] = s.mesh.group_names.size();
+  // Every other position in the report is relative to this (zero for HoloLens scans).
+  j["input"]["offset"] = {s.offset.x(), s.offset.y(), s.offset.z()};
 }
 
 void summarise_import(const Pipeline&, const ImportOut& out, std::vector<SummaryLine>& lines) {

@@ -32,7 +32,13 @@ void footprint(const PointCloud& down, const OutlineOptions& o, OutlineOut& out)
 void hull3d(const PointCloud& down, const OutlineOptions& o, OutlineOut& out) {
   const PointCloud coarse = voxel_downsample(down, float(o.hull_voxel));
   if (coarse.size() < 8) return;
-  out.hull = alpha_shape_3d(coarse.positions, o.hull_alpha);  // no groups: not a segment
+  // The work budget: qhull's alpha shape grows much faster than linearly, and
+  // a room gives 10-30 thousand coarse points. A huge scan is thinned evenly.
+  constexpr size_t kMaxHullPoints = 60000;
+  std::vector<Vec3> pts;
+  const size_t stride = (coarse.size() + kMaxHullPoints - 1) / kMaxHullPoints;
+  for (size_t i = 0; i < coarse.size(); i += stride) pts.push_back(coarse.positions[i]);
+  out.hull = alpha_shape_3d(pts, o.hull_alpha);  // no groups: not a segment
 }
 
 void run_outline(const PipelineData& in, const OutlineOptions& o, OutlineOut& out,

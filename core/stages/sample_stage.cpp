@@ -4,6 +4,7 @@
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/point_types.h>
 
+#include <cstdio>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -22,7 +23,7 @@ namespace {
 void sample_area(const Mesh& m, double density, uint32_t seed, PointCloud& out) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> U(0.0f, 1.0f);
-  out.reserve(size_t(m.area() * density * 1.05) + 16);
+  out.reserve(size_t(m.area() * density * 1.05) + 16);  // within the budget: see run_sample
   for (size_t t = 0; t < m.triangles.size(); ++t) {
     const Vec3 c = m.face_cross(t);
     const float len = c.norm();
@@ -82,7 +83,19 @@ void run_sample(const PipelineData& in, const SampleOptions& o, SampleOut& out,
   } else if (o.mode == SampleOptions::Mode::kVertices) {
     sample_vertices(in.get<CleanOut>().mesh, out.cloud);
   } else {
-    sample_area(in.get<CleanOut>().mesh, o.density, o.seed, out.cloud);
+    const Mesh& m = in.get<CleanOut>().mesh;
+    const double area = m.area();
+    double density = o.density;
+    if (area * density > o.max_points) {
+      density = o.max_points / area;
+      char b[200];
+      std::snprintf(b, sizeof b,
+                    "the scan's surface is %.0f m2: sampled at %.3g pts/m2 instead of %g to stay "
+                    "within sample.max_points (is the scan in metres?)",
+                    area, density, o.density);
+      ctx.warn(b);
+    }
+    sample_area(m, density, o.seed, out.cloud);
   }
   if (out.cloud.size() < 100)
     ctx.fail("only " + std::to_string(out.cloud.size()) +
@@ -111,6 +124,8 @@ const OptionTable<SampleOptions>& sample_options() {
           opt::real(&O::density, "density", "Density", "pts/m2", 10, 40000,
                     "points per square metre of surface (area mode)"),
           opt::integer(&O::seed, "seed", "Seed", 0, 1000000, "random seed of area sampling"),
+          opt::integer(&O::max_points, "max_points", "Max samples", 10000, 50000000,
+                       "the most points sampled: a larger surface is sampled more sparsely"),
           opt::integer(&O::normal_k, "normal_k", "Normal neighbours", 3, 100,
                        "neighbours for normals of point-cloud inputs (they have no faces)"),
       });

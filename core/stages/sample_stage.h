@@ -15,6 +15,10 @@ struct SampleOptions {
   double density = 1000;  // pts/m2 (area mode)
   uint32_t seed = 1;
   int normal_k = 16;  // neighbours for normals of point-cloud inputs
+  // The work budget: a scan whose surface would give more samples is sampled
+  // more sparsely (with a warning), so a huge or mis-scaled scan cannot
+  // exhaust memory. 4 M samples is a whole flat at the default density.
+  int max_points = 4000000;
 };
 
 struct SampleOut {

@@ -1,0 +1,6 @@
+#include "fuzz_main.h"
+#include "import/import.h"
+
+void fuzz_one(const std::string& bytes) {
+  holo::parse_pcd(bytes, "fuzz.pcd");
+}
