@@ -47,8 +47,7 @@ std::string stage_error(Pipeline& p, const std::string& until) {
   return "";
 }
 
-[[maybe_unused]] bool has_warning(const Pipeline& p, const std::string& stage,
-                                  const std::string& fragment) {
+bool has_warning(const Pipeline& p, const std::string& stage, const std::string& fragment) {
   const auto& w = p.data().warnings;
   const auto it = w.find(stage);
   if (it == w.end()) return false;
@@ -76,6 +75,44 @@ TEST(Robustness, AnUpsideDownScanIsDetected) {
   Pipeline up;
   up.set_scan_path(t.write("up.obj", room_obj([](Vec3d p) { return p; })));
   EXPECT_EQ(stage_error(up, "final"), "");
+}
+
+TEST(Robustness, AScanFarFromTheOriginIsRecentredAndExportedBack) {
+  TempDir t;
+  const Vec3d far(1.0e6, 12.0, -2.0e6);
+  const std::string near_path = t.write("near.obj", room_obj([](Vec3d p) { return p; }));
+  const std::string far_path =
+      t.write("far.obj", room_obj([&](Vec3d p) { return Vec3d(p + far); }));
+  const Scan s = load_scan(far_path);
+  EXPECT_LT((s.offset - far).norm(), 10.0);
+  EXPECT_LT(s.mesh.vertices[0].norm(), 20.0f);
+  Pipeline a, b;
+  a.set_scan_path(near_path);
+  b.set_scan_path(far_path);
+  // The head prior does not hold for a recentred scan: both decide by evidence.
+  a.set_param("floor.origin", "unknown");
+  ASSERT_EQ(stage_error(a, "final"), "");
+  ASSERT_EQ(stage_error(b, "final"), "");
+  EXPECT_TRUE(has_warning(b, "import", "recentred by"));
+  const double area_a = a.get<ShellOut>().floor_area, area_b = b.get<ShellOut>().floor_area;
+  EXPECT_NEAR(area_b, area_a, 0.01 * area_a);
+  // The export carries the scan's own coordinates again.
+  export_final_model(b, t.path("model.obj"));
+  const Scan back = load_scan(t.path("model.obj"));
+  EXPECT_LT((back.offset - far).norm(), 20.0);
+}
+
+TEST(Robustness, AKilometreWideScanStaysWithinTheWorkBudget) {
+  TempDir t;
+  Pipeline p;
+  p.set_scan_path(t.write("km.obj", room_obj([](Vec3d p) { return Vec3d(250.0 * p); })));
+  p.set_param("sample.max_points", "300000");
+  p.set_param("downsample.max_points", "40000");
+  ASSERT_EQ(stage_error(p, "downsample"), "");
+  EXPECT_LE(p.get<SampleOut>().cloud.size(), 300000u * 1.02);
+  EXPECT_LE(p.get<DownsampleOut>().cloud.size(), 40000u);
+  EXPECT_TRUE(has_warning(p, "sample", "is the scan in metres?"));
+  EXPECT_TRUE(has_warning(p, "downsample", "instead of 0.04 m"));
 }
 
 }  // namespace holo::testing
