@@ -52,7 +52,12 @@ struct Raster {
   V2 centre(int i, int j) const { return origin + cell * V2(i + 0.5, j + 0.5); }
 };
 
+// The raster's work budget: a room at 5 cm is well under a million pixels; a
+// huge (or mis-scaled) scan gets coarser pixels instead of gigabytes.
+constexpr double kMaxRasterPixels = 4e6;
+
 Raster rasterize(const Ring& fp, const V2& lo, const V2& hi, double cell, double margin) {
+  cell = std::max(cell, std::sqrt((hi.x() - lo.x()) * (hi.y() - lo.y()) / kMaxRasterPixels));
   Raster r{lo,
            cell,
            int(std::ceil((hi.x() - lo.x()) / cell)),

@@ -25,6 +25,7 @@ void run_downsample(const PipelineData& in, const DownsampleOptions& o, Downsamp
     out.voxel *= std::max(1.1, std::sqrt(double(out.cloud.size()) / o.max_points));
     out.cloud = voxel_downsample(aligned, float(out.voxel));
   }
+  out.coarsening = out.voxel / o.voxel;
   if (out.voxel != o.voxel) {
     char b[200];
     std::snprintf(b, sizeof b,

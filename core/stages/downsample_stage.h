@@ -19,6 +19,9 @@ struct DownsampleOut {
   static constexpr const char* kStage = "downsample";
   PointCloud cloud;  // aligned frame
   double voxel = 0;
+  // voxel / downsample.voxel: above 1 when the work budget grew the voxel;
+  // stages whose sizes are tied to the point spacing scale them by it.
+  double coarsening = 1;
   double voxel_area() const { return voxel * voxel; }  // m2 one point stands for
 };
 

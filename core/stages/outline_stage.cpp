@@ -17,11 +17,13 @@
 namespace holo {
 namespace {
 
-void footprint(const PointCloud& down, const OutlineOptions& o, OutlineOut& out) {
+// `k`: the downsample's coarsening. A cloud k times sparser needs cells and
+// radii k times larger (else every point is alone and qhull works in vain).
+void footprint(const PointCloud& down, const OutlineOptions& o, double k, OutlineOut& out) {
   std::vector<V2> flat;
   flat.reserve(down.size());
   for (const Vec3& p : down.positions) flat.emplace_back(p.x(), p.z());
-  for (const Ring& r : concave_outline(flat, o.cell, o.alpha)) {  // largest first
+  for (const Ring& r : concave_outline(flat, k * o.cell, k * o.alpha)) {  // largest first
     std::vector<Eigen::Vector2f> ring;
     for (const V2& q : r) ring.emplace_back(float(q.x()), float(q.y()));
     out.footprint.push_back(std::move(ring));
@@ -29,8 +31,8 @@ void footprint(const PointCloud& down, const OutlineOptions& o, OutlineOut& out)
   if (!out.footprint.empty()) out.footprint_area = std::abs(signed_area(to_ring(out.footprint[0])));
 }
 
-void hull3d(const PointCloud& down, const OutlineOptions& o, OutlineOut& out) {
-  const PointCloud coarse = voxel_downsample(down, float(o.hull_voxel));
+void hull3d(const PointCloud& down, const OutlineOptions& o, double k, OutlineOut& out) {
+  const PointCloud coarse = voxel_downsample(down, float(k * o.hull_voxel));
   if (coarse.size() < 8) return;
   // The work budget: qhull's alpha shape grows much faster than linearly, and
   // a room gives 10-30 thousand coarse points. A huge scan is thinned evenly.
@@ -38,16 +40,17 @@ void hull3d(const PointCloud& down, const OutlineOptions& o, OutlineOut& out) {
   std::vector<Vec3> pts;
   const size_t stride = (coarse.size() + kMaxHullPoints - 1) / kMaxHullPoints;
   for (size_t i = 0; i < coarse.size(); i += stride) pts.push_back(coarse.positions[i]);
-  out.hull = alpha_shape_3d(pts, o.hull_alpha);  // no groups: not a segment
+  out.hull = alpha_shape_3d(pts, k * o.hull_alpha);  // no groups: not a segment
 }
 
 void run_outline(const PipelineData& in, const OutlineOptions& o, OutlineOut& out,
                  const StageContext& ctx) {
   const PointCloud& down = in.get<DownsampleOut>().cloud;
-  footprint(down, o, out);
+  const double k = in.get<DownsampleOut>().coarsening;
+  footprint(down, o, k, out);
   ctx.step(0.5);
   if (out.footprint.empty()) ctx.warn("no footprint polygon found");
-  if (o.hull_voxel > 0) hull3d(down, o, out);
+  if (o.hull_voxel > 0) hull3d(down, o, k, out);
 }
 
 // The footprint as a loop at the bottom of the cloud (aligned frame).
