@@ -15,6 +15,8 @@ add_library(holorecon_readers STATIC
   import/pcd_reader.cpp
   import/lzf.cpp
   io/json_file.cpp
+  pipeline_inputs.cpp
+  decisions_json.cpp
 )
 target_include_directories(holorecon_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_readers PRIVATE ${HOLORECON_WARNINGS})
@@ -33,7 +35,6 @@ add_library(holorecon_core STATIC
   voxel_grid.cpp
   report.cpp
   report_helpers.cpp
-  pipeline_inputs.cpp
   segment.cpp
   colours.cpp
   display.cpp

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(obj room ply pcd json)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(obj room ply pcd json decisions script)
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_FUZZ=ON >/dev/null
 cmake --build build-fuzz -j"$(nproc)"
 mkdir -p build-fuzz/findings
@@ -17,7 +17,7 @@ for h in "${harnesses[@]}"; do
   corpus="build-fuzz/corpus/$h"
   mkdir -p "$corpus"
   seeds=(tests/fuzz/seeds/"$h")
-  [ "$h" != json ] && seeds+=(tests/data/bad_inputs)
+  case "$h" in obj | room | ply | pcd) seeds+=(tests/data/bad_inputs) ;; esac
   echo "fuzz: $h for ${seconds}s"
   # -rss_limit_mb: a reader must not need more than 1 GB for any input of this size.
   "build-fuzz/tests/fuzz/fuzz_$h" "$corpus" "${seeds[@]}" -max_total_time="$seconds" \

@@ -185,5 +185,36 @@ TEST(Script, BadLinesNameTheFileAndLine) {
   EXPECT_EQ(lines[0].line, 2);
 }
 
+TEST(Script, TheSyntaxTableAndTheRunnersAgree) {
+  for (const auto& [name, args] : panels::script_commands())
+    EXPECT_TRUE(panels::script_command_known(name, args)) << name;
+}
+
+// A typo in an id would otherwise do nothing, silently.
+TEST(Script, UnknownIdsAreErrorsNamingTheId) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  panels::Editor e;
+  e.open_scan(room_file(tmp));
+  e.worker().wait_idle();
+  const panels::ScriptHost host;
+  auto run = [&](const std::string& text) {
+    for (const auto& l : panels::parse_script(text, "s.txt"))
+      panels::run_script_line(e, l, host, "s.txt");
+  };
+  for (const char* bad : {"keep object-99\n", "hide nosuch\n", "exclude wall-77\n"}) {
+    try {
+      run(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& err) {
+      const std::string msg = err.what();
+      EXPECT_NE(msg.find("s.txt:line 1"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("unknown id"), std::string::npos) << msg;
+    }
+  }
+  EXPECT_NO_THROW(run("hide wall-1\nexclude wall-2\nkeep object-1\n"));
+  EXPECT_TRUE(e.state().hidden.count("wall-1"));
+}
+
 }  // namespace
 }  // namespace holo::testing

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include "error.h"
 #include "id_check.h"
@@ -166,28 +165,9 @@ const std::map<std::string, Command>& commands() {
 
 }  // namespace
 
-std::vector<ScriptLine> parse_script(const std::string& text, const std::string& path) {
-  std::vector<ScriptLine> out;
-  std::istringstream in(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::istringstream ws(line);
-    ScriptLine l{n, {}};
-    for (std::string w; ws >> w;) l.words.push_back(w);
-    if (l.words.empty()) continue;
-    const auto it = commands().find(l.words[0]);
-    if (it == commands().end())
-      throw InputError(path, "line " + std::to_string(n), "unknown command '" + l.words[0] + "'");
-    if (l.words.size() - 1 != it->second.args)
-      throw InputError(
-          path, "line " + std::to_string(n),
-          "'" + l.words[0] + "' takes " + std::to_string(it->second.args) + " argument(s)");
-    out.push_back(std::move(l));
-  }
-  return out;
+bool script_command_known(const std::string& name, size_t args) {
+  const auto it = commands().find(name);
+  return it != commands().end() && it->second.args == args;
 }
 
 bool run_script_line(Editor& e, const ScriptLine& l, const ScriptHost& host,

@@ -13,16 +13,13 @@
 #include <vector>
 
 #include "editor.h"
+#include "script_syntax.h"
 
 namespace holo::panels {
 
-struct ScriptLine {
-  int line = 0;
-  std::vector<std::string> words;
-};
-
-// Throws InputError naming the file and line for an unknown command or a wrong word count.
-std::vector<ScriptLine> parse_script(const std::string& text, const std::string& path);
+// Whether the editor runs `name` with `args` words: script_syntax's table and
+// the runners must agree (tested).
+bool script_command_known(const std::string& name, size_t args);
 
 struct ScriptHost {
   // Takes a screenshot of the whole window (panels included) into a PNG.

@@ -1,0 +1,44 @@
+#include "script_syntax.h"
+
+#include <sstream>
+
+#include "error.h"
+
+namespace holo::panels {
+
+const std::map<std::string, size_t>& script_commands() {
+  static const std::map<std::string, size_t> c = {
+      {"stage", 1},      {"set", 2},       {"reset", 1},        {"hide", 1},         {"show", 1},
+      {"solo", 1},       {"unsolo", 0},    {"exclude", 1},      {"include", 1},      {"keep", 1},
+      {"discard", 1},    {"keep-all", 1},  {"discard-all", 1},  {"view", 1},         {"cutaway", 1},
+      {"shading", 1},    {"wireframe", 1}, {"colour", 1},       {"point-size", 1},   {"undo", 0},
+      {"redo", 0},       {"wait", 0},      {"save-session", 1}, {"open-session", 1}, {"export", 1},
+      {"screenshot", 1}, {"quit", 0},
+  };
+  return c;
+}
+
+std::vector<ScriptLine> parse_script(const std::string& text, const std::string& path) {
+  std::vector<ScriptLine> out;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream ws(line);
+    ScriptLine l{n, {}};
+    for (std::string w; ws >> w;) l.words.push_back(w);
+    if (l.words.empty()) continue;
+    const auto it = script_commands().find(l.words[0]);
+    if (it == script_commands().end())
+      throw InputError(path, "line " + std::to_string(n), "unknown command '" + l.words[0] + "'");
+    if (l.words.size() - 1 != it->second)
+      throw InputError(path, "line " + std::to_string(n),
+                       "'" + l.words[0] + "' takes " + std::to_string(it->second) + " argument(s)");
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+}  // namespace holo::panels

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds the whole project with AddressSanitizer + UBSan (HOLORECON_SANITIZE)
+# into build-asan/ and runs every test there. Any sanitizer report fails the
+# test that caused it (-fno-sanitize-recover); LeakSanitizer reports leaks.
+# Usage: scripts/sanitize.sh [ctest arguments...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_SANITIZE=ON \
+  -DHOLORECON_BUILD_BENCH=OFF >/dev/null
+cmake --build build-asan -j"$(nproc)"
+cd build-asan
+# Debian's PCL and VTK are not instrumented; suppressions name what is theirs.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export LSAN_OPTIONS="suppressions=$PWD/../tests/sanitizer/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/../tests/sanitizer/ubsan.supp"
+ctest --output-on-failure -j"$(nproc)" "$@"
