@@ -11,6 +11,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
   xvfb xauth
+  clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )
 
 missing=()
