@@ -19,12 +19,15 @@ option(HOLORECON_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; scrip
 set(HOLORECON_WARNINGS -Wall -Wextra)
 
 if(HOLORECON_SANITIZE OR HOLORECON_FUZZ)
-  # Every error is fatal, so that a report fails the test that caused it.
+  # Every error is fatal, so that a report fails the test that caused it;
+  # only vptr checks stay recoverable, so that tests/sanitizer/ubsan.supp can
+  # name the CGAL handle downcasts it reports inside CGAL's own headers
+  # (UBSAN_OPTIONS=halt_on_error=1 still stops on any other).
   # -U__SANITIZE_ADDRESS__: GCC defines it under ASan and Eigen then stops
   # trusting malloc's alignment, allocating blocks that Debian's
   # uninstrumented PCL frees with free() (a false "bad free" in ConcaveHull).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -U__SANITIZE_ADDRESS__)
+                      -fsanitize-recover=vptr -fno-omit-frame-pointer -U__SANITIZE_ADDRESS__)
   add_link_options(-fsanitize=address,undefined)
   if(HOLORECON_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
