@@ -19,10 +19,9 @@ option(HOLORECON_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; scrip
 set(HOLORECON_WARNINGS -Wall -Wextra)
 
 if(HOLORECON_SANITIZE OR HOLORECON_FUZZ)
-  # Every error is fatal, so that a report fails the test that caused it;
-  # only vptr checks stay recoverable, so that tests/sanitizer/ubsan.supp can
-  # name the CGAL handle downcasts it reports inside CGAL's own headers
-  # (UBSAN_OPTIONS=halt_on_error=1 still stops on any other).
+  # Every error is fatal, so that a report fails the test that caused it
+  # (vptr stays recoverable for tests/sanitizer/ubsan.supp; see also
+  # core/CMakeLists.txt on CGAL's arrangement).
   # -U__SANITIZE_ADDRESS__: GCC defines it under ASan and Eigen then stops
   # trusting malloc's alignment, allocating blocks that Debian's
   # uninstrumented PCL frees with free() (a false "bad free" in ConcaveHull).
