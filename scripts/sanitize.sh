@@ -10,7 +10,10 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_SANITIZE=
 cmake --build build-asan -j"$(nproc)"
 cd build-asan
 # Debian's PCL and VTK are not instrumented; suppressions name what is theirs.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+# alloc_dealloc_mismatch=0: PCL's vtk2mesh (Debian's build, reached by a test's
+# STL baseline) frees with delete what VTK malloc'ed; our own code has GCC's
+# -Wmismatched-new-delete (in -Wall) for that.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:alloc_dealloc_mismatch=0"
 export LSAN_OPTIONS="suppressions=$PWD/../tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/../tests/sanitizer/ubsan.supp"
 ctest --output-on-failure -j"$(nproc)" "$@"
