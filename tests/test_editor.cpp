@@ -186,8 +186,9 @@ TEST(Script, BadLinesNameTheFileAndLine) {
 }
 
 TEST(Script, TheSyntaxTableAndTheRunnersAgree) {
-  for (const auto& [name, args] : panels::script_commands())
-    EXPECT_TRUE(panels::script_command_known(name, args)) << name;
+  std::vector<std::string> syntax;
+  for (const auto& [name, args] : panels::script_commands()) syntax.push_back(name);
+  EXPECT_EQ(panels::script_runners(), syntax);  // both sorted: std::map keys
 }
 
 // A typo in an id would otherwise do nothing, silently.

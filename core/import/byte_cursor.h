@@ -35,8 +35,6 @@ class ByteCursor {
 
   size_t pos() const { return pos_; }
   size_t left() const { return bytes_.size() - pos_; }
-  bool at_end() const { return pos_ >= bytes_.size(); }
-  std::string_view rest() const { return bytes_.substr(pos_); }
   void skip(size_t n) {
     need(n);
     pos_ += n;
@@ -113,6 +111,51 @@ class ByteCursor {
   const std::string& path_;
   size_t pos_;
   bool text_;
+};
+
+// A byte no text file has (OBJ lines, PLY and PCD headers).
+inline bool is_binary_byte(unsigned char c) {
+  return c < 0x09 || (c > 0x0d && c < 0x20) || c == 0x7f;
+}
+
+// The text lines of a PLY or PCD header, numbered for errors. A line with a
+// binary byte means the file is not what its extension says.
+class HeaderLines {
+ public:
+  // `format` names the file kind in messages ("PLY").
+  HeaderLines(std::string_view bytes, const std::string& path, const char* format)
+      : bytes_(bytes), path_(path), format_(format) {}
+
+  bool at_end() const { return pos_ >= bytes_.size(); }
+  size_t pos() const { return pos_; }  // the first byte not read yet: the body, after the header
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_, "line " + std::to_string(line_), what);
+  }
+  // The next line, without its line break.
+  std::string_view next() {
+    size_t end = bytes_.find('\n', pos_);
+    if (end == std::string_view::npos) end = bytes_.size();
+    std::string_view l = bytes_.substr(pos_, end - pos_);
+    pos_ = std::min(end + 1, bytes_.size());
+    ++line_;
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    for (unsigned char c : l)
+      if (is_binary_byte(c)) fail(binary_message());
+    return l;
+  }
+
+ private:
+  std::string binary_message() const {
+    std::string m = "binary data in the header (not a ";
+    m += format_;
+    m += " file?)";
+    return m;
+  }
+
+  std::string_view bytes_;
+  const std::string& path_;
+  std::string format_;
+  size_t pos_ = 0, line_ = 0;
 };
 
 // A header line split into words, for the PLY and PCD headers.

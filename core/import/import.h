@@ -38,6 +38,11 @@ struct Recentre {
   }
 };
 
+// Finite and within float range: a coordinate the readers can store.
+inline bool fits_float(const Vec3d& p) {
+  return p.allFinite() && p.cwiseAbs().maxCoeff() < 3e38;
+}
+
 // Reads OBJ, .room, PLY or PCD. Throws InputError naming the file and the
 // line or byte offset of the first problem.
 Scan load_scan(const std::string& path);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "byte_cursor.h"
 #include "error.h"
 #include "import.h"
 
@@ -67,7 +68,7 @@ class ObjParser {
 
   void check_text(std::string_view line, size_t line_no) const {
     for (unsigned char c : line)
-      if (c < 0x09 || (c > 0x0d && c < 0x20) || c == 0x7f)
+      if (is_binary_byte(c))
         fail(line_no, "binary data where text was expected (not an OBJ file?)");
   }
 
@@ -105,7 +106,7 @@ class ObjParser {
       s.remove_prefix(r.ptr - s.data());
     }
     const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
-    if (p.cwiseAbs().maxCoeff() > 3e38) fail(line_no, "vertex coordinate beyond float range");
+    if (!fits_float(p)) fail(line_no, "vertex coordinate beyond float range");
     mesh_.vertices.emplace_back(p.cast<float>());
   }
 

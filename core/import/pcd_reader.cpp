@@ -45,36 +45,26 @@ constexpr uint64_t kMaxRecordBytes = 1 << 20;
 
 class PcdHeaderParser {
  public:
-  PcdHeaderParser(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+  PcdHeaderParser(std::string_view bytes, const std::string& path) : lines_(bytes, path, "PCD") {}
 
   PcdHeader parse() {
     while (!done_) {
-      if (pos_ >= bytes_.size()) fail("no DATA line (truncated or not a PCD file?)");
-      line(split_words(next_line()));
+      if (lines_.at_end()) fail("no DATA line (truncated or not a PCD file?)");
+      line(split_words(lines_.next()));
     }
     finish();
     return std::move(h_);
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(path_, "line " + std::to_string(line_no_), what);
-  }
-  std::string_view next_line() {
-    size_t end = bytes_.find('\n', pos_);
-    if (end == std::string_view::npos) end = bytes_.size();
-    std::string_view l = bytes_.substr(pos_, end - pos_);
-    pos_ = std::min(end + 1, bytes_.size());
-    ++line_no_;
-    for (unsigned char c : l)
-      if (c < 0x09 || (c > 0x0d && c < 0x20) || c == 0x7f)
-        fail("binary data in the header (not a PCD file?)");
-    return l;
-  }
+  [[noreturn]] void fail(const std::string& what) const { lines_.fail(what); }
   uint64_t count(std::string_view s) const {
     uint64_t v = 0;
-    if (!parse_count(s, v)) fail("'" + std::string(s.substr(0, 20)) + "' is not a count");
-    return v;
+    if (parse_count(s, v)) return v;
+    std::string m = "'";  // built in steps: GCC 12 warns (-Wrestrict) on "'" + string here
+    m.append(s.substr(0, 20));
+    m += "' is not a count";
+    fail(m);
   }
   void line(const std::vector<std::string_view>& w) {
     if (w.empty() || w[0][0] == '#') return;
@@ -152,7 +142,7 @@ class PcdHeaderParser {
     for (int a : h_.xyz)
       if (a < 0) fail("no x, y, z fields");
     points();
-    h_.body = pos_;
+    h_.body = lines_.pos();
   }
   void points() {
     const bool have_grid = width_ > 0 && height_ > 0;
@@ -164,9 +154,7 @@ class PcdHeaderParser {
     h_.points = points_ ? points_ : grid;
   }
 
-  std::string_view bytes_;
-  const std::string& path_;
-  size_t pos_ = 0, line_no_ = 0;
+  HeaderLines lines_;
   bool done_ = false;
   std::vector<std::string> field_names_;
   std::vector<uint8_t> sizes_;
@@ -211,7 +199,7 @@ class PcdBodyReader {
   void take(const double* xyz) {
     const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
     // NaN entries are how organised clouds mark "no return".
-    if (p.allFinite() && p.cwiseAbs().maxCoeff() < 3e38)
+    if (fits_float(p))
       scan_.points.positions.emplace_back(p.cast<float>());
     else
       ++scan_.dropped_nonfinite_points;

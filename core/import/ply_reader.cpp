@@ -69,16 +69,14 @@ bool scalar_type(std::string_view n, ScalarType& t) {
 
 class PlyHeaderParser {
  public:
-  PlyHeaderParser(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+  PlyHeaderParser(std::string_view bytes, const std::string& path) : lines_(bytes, path, "PLY") {}
 
   PlyHeader parse() {
-    std::string_view line = next_line();
-    if (line != "ply")
-      throw InputError(path_, "line 1", "does not start with 'ply' (not a PLY file?)");
+    if (lines_.next() != "ply") fail("does not start with 'ply' (not a PLY file?)");
     bool have_format = false;
     while (true) {
-      if (pos_ >= bytes_.size()) fail("no end_header line (truncated or not a PLY file?)");
-      const std::vector<std::string_view> w = split_words(next_line());
+      if (lines_.at_end()) fail("no end_header line (truncated or not a PLY file?)");
+      const std::vector<std::string_view> w = split_words(lines_.next());
       if (w.empty()) continue;
       if (w[0] == "end_header") break;
       if (w[0] == "comment" || w[0] == "obj_info") continue;
@@ -94,26 +92,12 @@ class PlyHeaderParser {
       }
     }
     if (!have_format) fail("no format line in the header");
-    header_.body = pos_;
+    header_.body = lines_.pos();
     return std::move(header_);
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(path_, "line " + std::to_string(line_), what);
-  }
-  std::string_view next_line() {
-    size_t end = bytes_.find('\n', pos_);
-    if (end == std::string_view::npos) end = bytes_.size();
-    std::string_view l = bytes_.substr(pos_, end - pos_);
-    pos_ = std::min(end + 1, bytes_.size());
-    ++line_;
-    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-    for (unsigned char c : l)
-      if (c < 0x09 || (c > 0x0d && c < 0x20) || c == 0x7f)
-        fail("binary data in the header (not a PLY file?)");
-    return l;
-  }
+  [[noreturn]] void fail(const std::string& what) const { lines_.fail(what); }
   void format(const std::vector<std::string_view>& w) {
     if (w.size() != 3 || w[2] != "1.0") fail("format line must be 'format TYPE 1.0'");
     if (w[1] == "ascii")
@@ -150,10 +134,7 @@ class PlyHeaderParser {
     header_.elements.back().properties.push_back(std::move(p));
   }
 
-  std::string_view bytes_;
-  const std::string& path_;
-  size_t pos_ = 0;
-  size_t line_ = 0;
+  HeaderLines lines_;
   PlyHeader header_;
 };
 
@@ -256,17 +237,14 @@ class PlyBodyReader {
   }
   void take_vertex(const double* xyz, uint64_t i) {
     const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
-    // float range: a coordinate beyond it would become infinite below.
-    const bool finite = p.allFinite() && p.cwiseAbs().maxCoeff() < 3e38;
-    if (finite) {
+    if (fits_float(p)) {
       positions_.emplace_back(p.cast<float>());
       return;
     }
+    // A mesh's faces index every vertex; a cloud just loses the point.
     if (is_mesh_)
       throw InputError(path_, "vertex " + std::to_string(i), "coordinate is NaN or infinite");
     ++dropped_;
-    positions_.emplace_back(Vec3::Zero());  // placeholder, removed in finish()
-    nonfinite_.push_back(i);
   }
 
   void read_faces(const PlyElement& e) {
@@ -305,15 +283,7 @@ class PlyBodyReader {
     scan.offset = recentre_.offset;
     if (!is_mesh_) {
       scan.dropped_nonfinite_points = dropped_;
-      scan.points.positions.reserve(positions_.size() - dropped_);
-      size_t skip = 0;
-      for (size_t i = 0; i < positions_.size(); ++i) {
-        if (skip < nonfinite_.size() && nonfinite_[skip] == i) {
-          ++skip;
-          continue;
-        }
-        scan.points.positions.push_back(positions_[i]);
-      }
+      scan.points.positions = std::move(positions_);
       if (scan.points.empty()) throw InputError(path_, "", "every point is NaN or infinite");
       return scan;
     }
@@ -331,7 +301,6 @@ class PlyBodyReader {
   bool is_mesh_ = false;
   Recentre recentre_;
   std::vector<Vec3> positions_;
-  std::vector<uint64_t> nonfinite_;
   size_t dropped_ = 0;
   std::vector<Tri> triangles_;
   std::vector<uint32_t> corners_;

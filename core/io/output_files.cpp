@@ -5,16 +5,12 @@
 #include "atomic_file.h"
 #include "error.h"
 #include "export/export.h"
+#include "output_folder.h"
 
 namespace holo {
 
 OutputFiles::OutputFiles(std::string dir) : dir_(std::move(dir)) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec || !std::filesystem::is_directory(dir_))
-    throw OutputError(
-        dir_, "cannot create the output folder" +
-                  (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+  create_output_folder(dir_);
 }
 
 void OutputFiles::write(const std::string& name, const std::string& bytes) {

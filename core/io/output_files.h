@@ -11,7 +11,7 @@ namespace holo {
 
 class OutputFiles {
  public:
-  // Creates the folder; throws holo::Error naming it when it cannot.
+  // Creates the folder (create_output_folder); throws OutputError naming it when it cannot.
   explicit OutputFiles(std::string dir);
   void write(const std::string& name, const std::string& bytes);
   // A mesh in the format of the name's extension (an OBJ brings its .mtl).

@@ -32,14 +32,19 @@ bool process_alive(long pid) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(const std::string& dir) {
-  namespace fs = std::filesystem;
+void create_output_folder(const std::string& dir) {
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
     throw OutputError(
         dir, "cannot create the output folder" +
                  (ec ? " (" + ec.message() + ")" : std::string(" (a file is in the way)")));
+}
+
+OutputFolder::OutputFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  create_output_folder(dir);
+  std::error_code ec;
   const std::string lock = (fs::path(dir) / ".holorecon.lock").string();
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
@@ -51,7 +56,7 @@ OutputFolder::OutputFolder(const std::string& dir) {
   }
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const long pid = temporary_owner(e.path().filename().string());
-    if (pid > 0 && pid != ::getpid() && !process_alive(pid) && fs::remove(e.path(), ec)) ++removed_;
+    if (pid > 0 && pid != ::getpid() && !process_alive(pid)) fs::remove(e.path(), ec);
   }
 }
 

@@ -5,6 +5,10 @@
 
 namespace holo {
 
+// Creates `dir` (and its parents); throws OutputError naming it when it
+// cannot, or when a file is in the way.
+void create_output_folder(const std::string& dir);
+
 // Creates the folder, takes an exclusive lock on it (DIR/.holorecon.lock) so
 // two runs cannot mix their files in it, and removes temporary files that
 // runs killed mid-write left behind (`.NAME.tmp-PID` of a PID no longer
@@ -16,12 +20,9 @@ class OutputFolder {
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
-  // How many stale temporary files were removed.
-  int removed_temporaries() const { return removed_; }
 
  private:
   int lock_fd_ = -1;
-  int removed_ = 0;
 };
 
 }  // namespace holo

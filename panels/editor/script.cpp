@@ -13,49 +13,47 @@ namespace holo::panels {
 namespace {
 
 using Words = std::vector<std::string>;
-struct Command {
-  size_t args;
-  // Returns false to stop the script (quit).
-  std::function<bool(Editor&, const Words&, const ScriptHost&)> run;
-};
+// Runs one checked line (its word count is script_syntax's); returns false to
+// stop the script (quit).
+using Command = std::function<bool(Editor&, const Words&, const ScriptHost&)>;
 
 // An edit: applied, the script goes on.
-Command edit(size_t args, std::function<Action(const Words&)> make) {
-  return {args, [make](Editor& e, const Words& w, const ScriptHost&) {
-            e.apply(make(w));
-            return true;
-          }};
+Command edit(std::function<Action(const Words&)> make) {
+  return {[make](Editor& e, const Words& w, const ScriptHost&) {
+    e.apply(make(w));
+    return true;
+  }};
 }
 
 // An edit of what the pipeline found (objects): it waits for the pipeline first.
-Command edit_found(size_t args, std::function<Action(const Words&)> make) {
-  return {args, [make](Editor& e, const Words& w, const ScriptHost&) {
-            e.worker().wait_idle();
-            e.apply(make(w));
-            return true;
-          }};
+Command edit_found(std::function<Action(const Words&)> make) {
+  return {[make](Editor& e, const Words& w, const ScriptHost&) {
+    e.worker().wait_idle();
+    e.apply(make(w));
+    return true;
+  }};
 }
 
 // An edit naming an id of the pipeline's results: it waits for the pipeline,
 // and an id the results do not have is an error naming it (a typo would
 // otherwise do nothing, silently).
 Command edit_named(IdKind kind, std::function<Action(const Words&)> make) {
-  return {1, [kind, make](Editor& e, const Words& w, const ScriptHost&) {
-            e.worker().wait_idle();
-            KnownIds k;
-            e.worker().with([&](const Pipeline& p) { k = known_ids(p, kind); });
-            if (k.known && !k.ids.count(w[1]))
-              throw Error("unknown id '" + w[1] + "' (this scan has: " + k.list() + ")");
-            e.apply(make(w));
-            return true;
-          }};
+  return {[kind, make](Editor& e, const Words& w, const ScriptHost&) {
+    e.worker().wait_idle();
+    KnownIds k;
+    e.worker().with([&](const Pipeline& p) { k = known_ids(p, kind); });
+    if (k.known && !k.ids.count(w[1]))
+      throw Error("unknown id '" + w[1] + "' (this scan has: " + k.list() + ")");
+    e.apply(make(w));
+    return true;
+  }};
 }
 
-Command act(size_t args, std::function<void(Editor&, const Words&, const ScriptHost&)> f) {
-  return {args, [f](Editor& e, const Words& w, const ScriptHost& h) {
-            f(e, w, h);
-            return true;
-          }};
+Command act(std::function<void(Editor&, const Words&, const ScriptHost&)> f) {
+  return {[f](Editor& e, const Words& w, const ScriptHost& h) {
+    f(e, w, h);
+    return true;
+  }};
 }
 
 bool on_off(const std::string& w) {
@@ -87,18 +85,18 @@ void screenshot(Editor& e, const Words& w, const ScriptHost& host) {
 // The edits, one per action of the action layer.
 void add_edits(std::map<std::string, Command>& c) {
   namespace a = action;
-  c["stage"] = edit(1, [](const Words& w) { return a::SelectStage{w[1]}; });
-  c["set"] = {2, [](Editor& e, const Words& w, const ScriptHost&) {
-                ParamSet ps = e.state().params;
-                ps.set_from_string(w[1], w[2]);
-                e.apply(a::SetParam{w[1], ps.get(w[1])});
-                return true;
-              }};
-  c["reset"] = edit(1, [](const Words& w) { return a::ResetParam{w[1]}; });
+  c["stage"] = edit([](const Words& w) { return a::SelectStage{w[1]}; });
+  c["set"] = [](Editor& e, const Words& w, const ScriptHost&) {
+    ParamSet ps = e.state().params;
+    ps.set_from_string(w[1], w[2]);
+    e.apply(a::SetParam{w[1], ps.get(w[1])});
+    return true;
+  };
+  c["reset"] = edit([](const Words& w) { return a::ResetParam{w[1]}; });
   c["hide"] = edit_named(IdKind::kShown, [](const Words& w) { return a::SetHidden{w[1], true}; });
   c["show"] = edit_named(IdKind::kShown, [](const Words& w) { return a::SetHidden{w[1], false}; });
   c["solo"] = edit_named(IdKind::kShown, [](const Words& w) { return a::Solo{w[1]}; });
-  c["unsolo"] = edit(0, [](const Words&) { return a::Solo{""}; });
+  c["unsolo"] = edit([](const Words&) { return a::Solo{""}; });
   c["exclude"] = edit_named(IdKind::kSegment, [](const Words& w) {
     return a::SetExcluded{w[1], true};
   });
@@ -111,10 +109,10 @@ void add_edits(std::map<std::string, Command>& c) {
   c["discard"] = edit_named(IdKind::kObject, [](const Words& w) {
     return a::SetDecision{w[1], Decision::kDiscard};
   });
-  c["keep-all"] = edit_found(1, [](const Words& w) {
+  c["keep-all"] = edit_found([](const Words& w) {
     return a::DecideKind{parse_object_kind(w[1]), Decision::kKeep, {}};
   });
-  c["discard-all"] = edit_found(1, [](const Words& w) {
+  c["discard-all"] = edit_found([](const Words& w) {
     return a::DecideKind{parse_object_kind(w[1]), Decision::kDiscard, {}};
   });
 }
@@ -122,34 +120,34 @@ void add_edits(std::map<std::string, Command>& c) {
 // The display settings.
 void add_display(std::map<std::string, Command>& c) {
   namespace a = action;
-  c["view"] = edit(1, [](const Words& w) { return a::SetView{parse_view(w[1])}; });
-  c["cutaway"] = edit(1, [](const Words& w) {
+  c["view"] = edit([](const Words& w) { return a::SetView{parse_view(w[1])}; });
+  c["cutaway"] = edit([](const Words& w) {
     return w[1] == "off" ? a::SetCutaway{false, 0} : a::SetCutaway{true, float(number(w[1]))};
   });
-  c["shading"] = edit(1, [](const Words& w) {
+  c["shading"] = edit([](const Words& w) {
     if (w[1] != "flat" && w[1] != "smooth") throw Error("shading is flat or smooth");
     return a::SetShading{w[1] == "flat"};
   });
-  c["wireframe"] = edit(1, [](const Words& w) { return a::SetWireframe{on_off(w[1])}; });
-  c["colour"] = edit(1, [](const Words& w) { return a::SetColour{parse_colour(w[1])}; });
-  c["point-size"] = edit(1, [](const Words& w) { return a::SetPointSize{float(number(w[1]))}; });
+  c["wireframe"] = edit([](const Words& w) { return a::SetWireframe{on_off(w[1])}; });
+  c["colour"] = edit([](const Words& w) { return a::SetColour{parse_colour(w[1])}; });
+  c["point-size"] = edit([](const Words& w) { return a::SetPointSize{float(number(w[1]))}; });
 }
 
 // Undo, waiting, files and quitting.
 void add_controls(std::map<std::string, Command>& c) {
-  c["undo"] = act(0, [](Editor& e, const Words&, const ScriptHost&) { e.undo(); });
-  c["redo"] = act(0, [](Editor& e, const Words&, const ScriptHost&) { e.redo(); });
-  c["wait"] = act(0, [](Editor& e, const Words&, const ScriptHost& h) {
+  c["undo"] = act([](Editor& e, const Words&, const ScriptHost&) { e.undo(); });
+  c["redo"] = act([](Editor& e, const Words&, const ScriptHost&) { e.redo(); });
+  c["wait"] = act([](Editor& e, const Words&, const ScriptHost& h) {
     e.worker().wait_idle();
     if (h.frame) h.frame();
   });
   c["save-session"] =
-      act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.save_session(w[1]); });
+      act([](Editor& e, const Words& w, const ScriptHost&) { e.save_session(w[1]); });
   c["open-session"] =
-      act(1, [](Editor& e, const Words& w, const ScriptHost&) { e.open_session(w[1]); });
-  c["export"] = act(1, export_model);
-  c["screenshot"] = act(1, screenshot);
-  c["quit"] = {0, [](Editor&, const Words&, const ScriptHost&) { return false; }};
+      act([](Editor& e, const Words& w, const ScriptHost&) { e.open_session(w[1]); });
+  c["export"] = act(export_model);
+  c["screenshot"] = act(screenshot);
+  c["quit"] = [](Editor&, const Words&, const ScriptHost&) { return false; };
 }
 
 const std::map<std::string, Command>& commands() {
@@ -165,15 +163,16 @@ const std::map<std::string, Command>& commands() {
 
 }  // namespace
 
-bool script_command_known(const std::string& name, size_t args) {
-  const auto it = commands().find(name);
-  return it != commands().end() && it->second.args == args;
+std::vector<std::string> script_runners() {
+  std::vector<std::string> names;
+  for (const auto& [name, run] : commands()) names.push_back(name);
+  return names;
 }
 
 bool run_script_line(Editor& e, const ScriptLine& l, const ScriptHost& host,
                      const std::string& path) {
   try {
-    return commands().at(l.words[0]).run(e, l.words, host);
+    return commands().at(l.words[0])(e, l.words, host);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {

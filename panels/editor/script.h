@@ -17,9 +17,9 @@
 
 namespace holo::panels {
 
-// Whether the editor runs `name` with `args` words: script_syntax's table and
-// the runners must agree (tested).
-bool script_command_known(const std::string& name, size_t args);
+// The commands the editor has a runner for: exactly script_commands()'s
+// names (tested), which alone say how many words each takes.
+std::vector<std::string> script_runners();
 
 struct ScriptHost {
   // Takes a screenshot of the whole window (panels included) into a PNG.
