@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(obj room ply pcd json decisions script)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(obj room ply pcd json decisions session script)
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_FUZZ=ON >/dev/null
 cmake --build build-fuzz -j"$(nproc)"
 mkdir -p build-fuzz/findings
@@ -22,7 +22,7 @@ for h in "${harnesses[@]}"; do
   # -rss_limit_mb: a reader must not need more than 1 GB for any input of this size.
   "build-fuzz/tests/fuzz/fuzz_$h" "$corpus" "${seeds[@]}" -max_total_time="$seconds" \
     -timeout=10 -rss_limit_mb=1024 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="build-fuzz/findings/$h-" 2>&1 | grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|==|SUMMARY|Test unit written)" || true
+    -artifact_prefix="build-fuzz/findings/$h-" 2>&1 | grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::peak_rss_mb|==|SUMMARY|Test unit written)" || true
   if ls build-fuzz/findings/"$h"-* >/dev/null 2>&1; then
     echo "fuzz: $h found a problem: build-fuzz/findings/$h-*" >&2
     exit 1

@@ -6,10 +6,21 @@
 #pragma once
 
 #include <cstddef>
+#include <unistd.h>
+
 #include <cstdint>
+#include <fstream>
 #include <string>
 
 #include "error.h"
+
+// For readers that take a path: the input written to this process's own
+// temporary file, rewritten for each input.
+inline const std::string& fuzz_file(const std::string& bytes) {
+  static const std::string path = "/tmp/holorecon-fuzz-" + std::to_string(::getpid()) + ".json";
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  return path;
+}
 
 // Each harness defines this; it may throw holo::Error.
 void fuzz_one(const std::string& bytes);
