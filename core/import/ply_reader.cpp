@@ -210,6 +210,9 @@ class PlyBodyReader {
     for (uint64_t i = 0; i < n; ++i) in_.ascii_number();
   }
   void skip_element(const PlyElement& e) {
+    // An element of no properties takes no bytes, whatever count it claims
+    // (looping over a claimed 10^16 of them was a fuzzer's timeout).
+    if (e.properties.empty()) return;
     for (uint64_t i = 0; i < e.count; ++i)
       for (const auto& p : e.properties) skip_values(p);
   }
