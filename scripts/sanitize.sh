@@ -2,13 +2,16 @@
 # Builds the whole project with AddressSanitizer + UBSan (HOLORECON_SANITIZE)
 # into build-asan/ and runs every test there. Any sanitizer report fails the
 # test that caused it (-fno-sanitize-recover); LeakSanitizer reports leaks.
-# Usage: scripts/sanitize.sh [ctest arguments...]
+# Usage: scripts/sanitize.sh [ctest arguments...]  (BUILD_DIR=build-asan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_SANITIZE=ON \
-  -DHOLORECON_BUILD_BENCH=OFF >/dev/null
-cmake --build build-asan -j"$(nproc)"
-cd build-asan
+dir="${BUILD_DIR:-build-asan}"
+# -O1 -g1: line tables are all a report's stack needs, and CGAL's templates
+# build about twice as fast without full debug information.
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_SANITIZE=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHOLORECON_BUILD_BENCH=OFF >/dev/null
+cmake --build "$dir" -j"$(nproc)"
+cd "$dir"
 # Debian's PCL and VTK are not instrumented; suppressions name what is theirs.
 # alloc_dealloc_mismatch=0: PCL's vtk2mesh (Debian's build, reached by a test's
 # STL baseline) frees with delete what VTK malloc'ed; our own code has GCC's

@@ -248,6 +248,24 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
     // Short edges off every direction are where the alpha shape cut a corner.
     if (snapped || (b - a).norm() >= 1.5) out.push_back(l);
   }
+  // A side never seen has no wall and often no straight footprint edge (the
+  // floor seen there frays out diagonally): offer the straight side a person
+  // would draw, along each dominant direction at the footprint's far extent.
+  for (const V2& d : directions) {
+    const V2 n(-d.y(), d.x());
+    size_t lo = 0, hi = 0;
+    for (size_t i = 1; i < footprint.size(); ++i) {
+      if (footprint[i].dot(n) < footprint[lo].dot(n)) lo = i;
+      if (footprint[i].dot(n) > footprint[hi].dot(n)) hi = i;
+    }
+    for (size_t i : {lo, hi}) {
+      LayoutLine l;
+      l.source = LayoutLine::Source::kFootprint;
+      l.point = footprint[i];
+      l.dir = d;
+      out.push_back(l);
+    }
+  }
   return out;
 }
 

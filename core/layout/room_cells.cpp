@@ -402,7 +402,8 @@ double Cells::energy(const std::vector<bool>& in) const {
 
 // Single flips cannot fill a notch many cells deep, though a person would draw
 // the room's side straight across it. Each group of outside cells within the
-// inside's bounding box (in the frame of its longest boundary edge) is tried
+// inside's bounding box (in the frame of its longest boundary edge; the box of
+// the cells' corners, so that the cell completing a corner is in it) is tried
 // as a whole and kept inside when the full energy goes down.
 size_t Cells::fill_notches(std::vector<bool>& in) const {
   const Edge* longest = nullptr;
@@ -414,10 +415,13 @@ size_t Cells::fill_notches(std::vector<bool>& in) const {
   std::vector<V2> centre(count());
   V2 lo(1e30, 1e30), hi(-1e30, -1e30);
   for (size_t f = 0; f < count(); ++f) {
-    centre[f] = vertex_mean(face_ring(face_[f]));
+    const Ring ring = face_ring(face_[f]);
+    centre[f] = vertex_mean(ring);
     if (!in[f]) continue;
-    const V2 c(centre[f].dot(u), centre[f].dot(v));
-    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+    for (const V2& p : ring) {
+      const V2 c(p.dot(u), p.dot(v));
+      lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+    }
   }
   auto in_box = [&](size_t f) {
     const V2 c(centre[f].dot(u), centre[f].dot(v));

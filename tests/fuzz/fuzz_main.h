@@ -5,8 +5,8 @@
 // tests/data/bad_inputs/ (scripts/fuzz.sh passes both).
 #pragma once
 
-#include <cstddef>
 #include <unistd.h>
+#include <cstddef>
 
 #include <cstdint>
 #include <fstream>
