@@ -6,8 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir="${BUILD_DIR:-build-asan}"
-# -O1 -g1: line tables are all a report's stack needs, and CGAL's templates
-# build about twice as fast without full debug information.
+# -O1 -g1: line tables are all a report's stack needs; CGAL's templates build
+# faster with less optimisation and debug information (28 min for everything
+# on 2 busy cores, tests 8 min).
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHOLORECON_SANITIZE=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHOLORECON_BUILD_BENCH=OFF >/dev/null
 cmake --build "$dir" -j"$(nproc)"
