@@ -26,6 +26,9 @@ Decision parse_decision(const std::string& word);
 struct ObjectHint {
   std::string id;
   Vec3d centroid{0, 0, 0}, bbox_min{0, 0, 0}, bbox_max{0, 0, 0};
+  bool operator==(const ObjectHint& o) const {
+    return id == o.id && centroid == o.centroid && bbox_min == o.bbox_min && bbox_max == o.bbox_max;
+  }
 };
 
 struct PipelineInputs {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -153,7 +154,9 @@ TEST(Session, RoundTripAndAChangedScanWarns) {
   e.save_session(session);
   panels::Editor f;
   EXPECT_TRUE(f.open_session(session).empty());
-  EXPECT_TRUE(f.state() == e.state());
+  panels::EditorState reopened = f.state();
+  reopened.objects = e.state().objects;  // where the objects were: not an edit
+  EXPECT_TRUE(reopened == e.state());
   // The session is a params file and a decisions file for `holorecon run`.
   Pipeline p;
   load_params_file(session, p);
@@ -169,6 +172,97 @@ TEST(Session, RoundTripAndAChangedScanWarns) {
   EXPECT_DOUBLE_EQ(g.state().params.get("walls.distance"), 0.035);
   EXPECT_THROW(g.open_session(tmp.write("bad.json", "{\"params\": {\"walls.distance\": 7}}")),
                InputError);
+}
+
+// Sessions name objects as a fresh run will not: a decision goes with the
+// object's centre and box, not its number.
+TEST(Session, ADecisionFollowsTheObjectNotItsNumber) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  panels::Editor e;
+  e.open_scan(room_file(tmp));
+  e.worker().wait_idle();
+  std::vector<std::string> ids;
+  e.worker().with([&](const Pipeline& p) {
+    for (const auto& o : p.get<ObjectsOut>().objects) ids.push_back(o.id);
+  });
+  ASSERT_GE(ids.size(), 2u);
+  e.apply(a::SetDecision{ids[0], Decision::kKeep});
+  e.apply(a::SetDecision{ids[1], Decision::kDiscard});
+  e.worker().wait_idle();
+  const std::string session = tmp.path("s.holorecon.json");
+  e.save_session(session);
+  // As if the session's run had numbered them the other way round.
+  nlohmann::json j = nlohmann::json::parse(read_file_bytes(session));
+  ASSERT_EQ(j["objects"].size(), 2u);
+  ASSERT_TRUE(j["objects"][0].contains("centroid"));
+  j["objects"][0]["id"] = ids[1];
+  j["objects"][1]["id"] = ids[0];
+  // And one whose object is gone: reported, not given to another object.
+  j["objects"].push_back({{"id", "object-99"},
+                          {"decision", "keep"},
+                          {"centroid", {40, 0, 40}},
+                          {"bbox_min", {39, -1, 39}},
+                          {"bbox_max", {41, 1, 41}}});
+  tmp.write("s.holorecon.json", j.dump());
+  panels::Editor f;
+  f.open_session(session);
+  f.worker().wait_idle();
+  f.worker().with([&](const Pipeline& p) {
+    const ObjectsOut& now = p.get<ObjectsOut>();
+    const RoomObject* kept = now.find(ids[1]);  // the first object, under its new number
+    ASSERT_NE(kept, nullptr);
+    EXPECT_EQ(decision_of(p, *kept), Decision::kKeep);
+    EXPECT_EQ(now.find("object-99"), nullptr);
+  });
+  Vec3d first{0, 0, 0}, renamed{0, 0, 0};
+  e.worker().with([&](const Pipeline& p) { first = p.get<ObjectsOut>().find(ids[0])->centroid; });
+  f.worker().with([&](const Pipeline& p) { renamed = p.get<ObjectsOut>().find(ids[1])->centroid; });
+  EXPECT_LT((first - renamed).norm(), 1e-6);
+  EXPECT_EQ(f.unmatched_decisions(), std::vector<std::string>{"object-99 (keep)"});
+}
+
+// Every edit is autosaved per scan; another scan never overwrites it; the next
+// open of the same scan offers it back; a save names the session and ends it.
+TEST(Session, AutosavePerScanIsOfferedBackAfterACrash) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  const std::string a_scan = room_file(tmp);
+  const std::string b_scan = tmp.write("other.obj", read_file_bytes(a_scan) + "# another\n");
+  std::string a_autosave;
+  {
+    panels::Editor e;  // "crashes": never saved
+    e.open_scan(a_scan);
+    EXPECT_FALSE(e.unsaved());
+    EXPECT_EQ(e.recovery_path(), "");
+    e.apply(a::SetParam{"walls.distance", 0.045});
+    EXPECT_TRUE(e.unsaved());
+    a_autosave = e.autosave_path();
+    e.open_scan(b_scan);  // another scan: its own autosave, none written yet
+    EXPECT_NE(e.autosave_path(), a_autosave);
+    EXPECT_TRUE(e.session_path().empty());
+    EXPECT_FALSE(e.unsaved());
+  }
+  ASSERT_TRUE(std::filesystem::exists(a_autosave));
+  panels::Editor f;
+  f.open_scan(a_scan);
+  EXPECT_EQ(f.recovery_path(), a_autosave);
+  f.recover();
+  EXPECT_DOUBLE_EQ(f.state().params.get("walls.distance"), 0.045);
+  EXPECT_TRUE(f.unsaved());
+  // A relative name is saved as an absolute path; the scan's autosave is done.
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(tmp.path(""));
+  f.save_session("mine.holorecon.json");
+  std::filesystem::current_path(cwd);
+  EXPECT_EQ(f.session_path(), tmp.path("mine.holorecon.json"));
+  EXPECT_FALSE(f.unsaved());
+  EXPECT_FALSE(std::filesystem::exists(a_autosave));
+  EXPECT_EQ(f.recovery_path(), "");
+  // Later edits go beside the named session.
+  f.apply(a::SetParam{"walls.distance", 0.05});
+  EXPECT_EQ(f.autosave_path(), tmp.path("mine.holorecon.json.autosave"));
+  EXPECT_TRUE(std::filesystem::exists(f.autosave_path()));
 }
 
 TEST(Script, BadLinesNameTheFileAndLine) {

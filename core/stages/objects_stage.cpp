@@ -39,7 +39,10 @@ int id_number(const std::string& id) {
 
 void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& before,
                 double match_distance) {
-  // Greedy matching by centroid distance, nearest pairs first.
+  // Greedy matching, best pairs first: centres within match_distance, ranked
+  // by centre distance plus half the difference in box size where the earlier
+  // object's box is known (so a small blob beside a cabinet does not take the
+  // cabinet's id).
   struct Pair {
     double dist;
     size_t now, then;
@@ -48,7 +51,11 @@ void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& be
   for (size_t i = 0; i < objs.size(); ++i)
     for (size_t j = 0; j < before.size(); ++j) {
       const double dd = (objs[i].centroid - before[j].centroid).norm();
-      if (dd < match_distance) pairs.push_back({dd, i, j});
+      if (dd >= match_distance) continue;
+      const Vec3d then_size = before[j].bbox_max - before[j].bbox_min;
+      const bool has_box = (then_size.array() > 0).any();
+      const Vec3d now_size = (objs[i].box.max - objs[i].box.min).cast<double>();
+      pairs.push_back({dd + (has_box ? 0.5 * (now_size - then_size).norm() : 0.0), i, j});
     }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
     return a.dist != b.dist ? a.dist < b.dist : a.now != b.now ? a.now < b.now : a.then < b.then;
@@ -65,12 +72,15 @@ void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& be
     if (o.id.empty()) o.id = "object-" + std::to_string(next++);
 }
 
-// Where the objects were: this pipeline's last run, else the decisions file.
+// Where the objects were: this pipeline's last run, else the hints (a
+// decisions file or a session). New hints win over the last run: the user
+// opened a session whose ids name objects of its own run.
 std::vector<ObjectHint> earlier_objects(const PipelineData& in, const StageContext& ctx) {
   std::vector<ObjectHint> before;
-  if (const ObjectsOut* last = in.find<ObjectsOut>())
+  const ObjectsOut* last = in.find<ObjectsOut>();
+  if (last && last->hints_used == ctx.inputs.object_hints)
     for (const auto& o : last->objects)
-      before.push_back({o.id, o.centroid, Vec3d::Zero(), Vec3d::Zero()});
+      before.push_back({o.id, o.centroid, o.box.min.cast<double>(), o.box.max.cast<double>()});
   if (before.empty())
     for (ObjectHint h : ctx.inputs.object_hints) {
       h.centroid = in.get<AlignOut>().to_aligned_frame(h.centroid);
@@ -129,6 +139,7 @@ RoomObject classify(const PointCloud& down, const std::vector<uint32_t>& interio
 void run_objects(const PipelineData& in, const ObjectsOptions& o, ObjectsOut& out,
                  const StageContext& ctx) {
   const std::vector<ObjectHint> before = earlier_objects(in, ctx);
+  out.hints_used = ctx.inputs.object_hints;
   const std::vector<uint32_t>& interior = in.get<InteriorOut>().points;
   if (interior.empty()) return;
   const PointCloud& down = in.get<DownsampleOut>().cloud;

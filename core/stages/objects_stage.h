@@ -44,6 +44,7 @@ struct RoomObject {
 struct ObjectsOut {
   static constexpr const char* kStage = "objects";
   std::vector<RoomObject> objects;
+  std::vector<ObjectHint> hints_used;  // the inputs' object hints this run was given
   const RoomObject* find(const std::string& id) const;
 };
 

@@ -1,7 +1,10 @@
 #include "editor.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 
+#include "decisions.h"
 #include "error.h"
 #include "io/atomic_file.h"
 #include "session.h"
@@ -43,12 +46,16 @@ Editor::Editor() = default;
 void Editor::open_scan(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
   EditorState s;
-  s.scan_path = path;
+  s.scan_path = std::filesystem::absolute(path).string();
   undo_.clear();
   redo_.clear();
-  state_ = s;
+  state_ = saved_ = s;
+  session_path_.clear();  // a new scan is a new session: Save asks for a name
+  scan_hash_ = file_hash(s.scan_path);
+  found_.clear();
   worker_.post(state_);
-  autosave();
+  // No autosave of the blank state: the scan's autosave may hold a crashed
+  // session's edits, offered back by recovery_path().
 }
 
 void Editor::commit(EditorState next) {
@@ -116,8 +123,16 @@ bool Editor::redo() {
 }
 
 void Editor::save_session(const std::string& path) {
-  write_file_atomic(path, session_json(state_));
-  session_path_ = path;
+  const std::string abs = std::filesystem::absolute(path).string();
+  refresh_found_objects();
+  write_file_atomic(abs, session_json(state_, found_));
+  std::error_code ec;
+  std::filesystem::remove(scan_autosave_path(), ec);
+  if (!session_path_.empty() && session_path_ != abs)
+    std::filesystem::remove(session_path_ + ".autosave", ec);
+  session_path_ = abs;
+  std::filesystem::remove(session_path_ + ".autosave", ec);
+  saved_ = state_;
 }
 
 std::vector<std::string> Editor::open_session(const std::string& path) {
@@ -125,17 +140,73 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
   EditorState s = parse_session(path, warnings);
   if (!std::filesystem::exists(s.scan_path))
     throw InputError(path, "scan", "the session's scan " + s.scan_path + " does not exist");
-  session_path_ = path;
+  session_path_ = std::filesystem::absolute(path).string();
   undo_.clear();
   redo_.clear();
-  state_ = std::move(s);
+  state_ = saved_ = std::move(s);
+  scan_hash_ = file_hash(state_.scan_path);
+  found_.clear();
   worker_.post(state_);
   return warnings;
 }
 
+std::string Editor::scan_autosave_path() const {
+  return (state_dir() / "autosave" / (scan_hash_ + ".holorecon.json")).string();
+}
+
 std::string Editor::autosave_path() const {
   if (!session_path_.empty()) return session_path_ + ".autosave";
-  return (state_dir() / "autosave.holorecon.json").string();
+  return scan_autosave_path();
+}
+
+std::string Editor::recovery_path() const {
+  const std::string p = autosave_path();
+  if (scan_hash_.empty() || !std::filesystem::exists(p)) return "";
+  // Only edits worth offering: the autosave differs from what is open now.
+  try {
+    std::vector<std::string> warnings;
+    EditorState s = parse_session(p, warnings);
+    s.objects = state_.objects;
+    return s == state_ ? "" : p;
+  } catch (const Error&) {
+    return "";  // a damaged autosave is not offered (nor deleted: the user may want it)
+  }
+}
+
+std::vector<std::string> Editor::recover() {
+  const std::string p = recovery_path();
+  if (p.empty()) return {};
+  std::vector<std::string> warnings;
+  EditorState s = parse_session(p, warnings);
+  s.scan_path = state_.scan_path;
+  undo_.push_back(state_);
+  redo_.clear();
+  state_ = std::move(s);  // unsaved edits: saved_ stays what was opened
+  worker_.post(state_);
+  return warnings;
+}
+
+void Editor::discard_recovery() {
+  std::error_code ec;
+  std::filesystem::remove(autosave_path(), ec);
+}
+
+void Editor::refresh_found_objects() {
+  // Never waits for a run in flight: the last objects found are kept then.
+  worker_.try_with([&](const Pipeline& p) {
+    if (p.find<ObjectsOut>()) found_ = parse_object_decisions(objects_json(p), "").hints;
+  });
+}
+
+std::vector<std::string> Editor::unmatched_decisions() {
+  std::vector<std::string> out;
+  worker_.try_with([&](const Pipeline& p) {
+    const ObjectsOut* o = p.find<ObjectsOut>();
+    if (!o || !p.done("objects")) return;
+    for (const auto& [id, d] : state_.decisions)
+      if (!o->find(id)) out.push_back(id + " (" + decision_name(d) + ")");
+  });
+  return out;
 }
 
 void Editor::autosave() {
@@ -143,7 +214,8 @@ void Editor::autosave() {
   try {
     const std::filesystem::path p = autosave_path();
     std::filesystem::create_directories(p.parent_path());
-    write_file_atomic(p.string(), session_json(state_));
+    refresh_found_objects();
+    write_file_atomic(p.string(), session_json(state_, found_));
   } catch (const std::exception&) {
     // Autosave is a safety net; a read-only home must not stop editing.
   }

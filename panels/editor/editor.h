@@ -16,7 +16,8 @@ namespace holo::panels {
 class Editor {
  public:
   Editor();
-  // Opens a scan; resets the state. Throws holo::Error if the file does not exist.
+  // Opens a scan: a new, unnamed session of it (the state reset). Throws
+  // holo::Error if the file does not exist.
   void open_scan(const std::string& path);
   // Applies an edit; throws holo::Error for an unknown parameter, stage or value.
   void apply(const Action& a);
@@ -25,12 +26,29 @@ class Editor {
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
 
-  // Sessions (*.holorecon.json). open_session returns warnings (a scan that
-  // changed on disk: its decisions are not applied).
+  // Sessions (*.holorecon.json). A session is one scan: save_session names
+  // it (Save As), open_session returns warnings (a scan that changed on disk:
+  // its decisions are not applied). Paths are made absolute.
   void save_session(const std::string& path);
   std::vector<std::string> open_session(const std::string& path);
   const std::string& session_path() const { return session_path_; }
+  // Edits since the session was opened or saved.
+  bool unsaved() const { return !(state_ == saved_); }
+
+  // Every edit is written at once to the autosave: beside a named session
+  // (NAME.autosave), else per scan, keyed by its content hash, in the state
+  // directory: another scan never overwrites it. After a crash, the next
+  // open of the same scan offers it back (recovery_path), and recover() takes
+  // it as unsaved edits. Saving removes the scan's autosave, so does
+  // discard_recovery().
   std::string autosave_path() const;
+  std::string recovery_path() const;  // "" when there is nothing to recover
+  std::vector<std::string> recover();
+  void discard_recovery();
+
+  // Decisions that name no object of the current run (a session's object
+  // that is gone), as "object-3 (keep)"; empty while objects are not known.
+  std::vector<std::string> unmatched_decisions();
 
   const EditorState& state() const { return state_; }
   PipelineWorker& worker() { return worker_; }
@@ -39,7 +57,11 @@ class Editor {
   void commit(EditorState next);
   bool step(std::vector<EditorState>& from, std::vector<EditorState>& to);
   void autosave();
-  EditorState state_;
+  void refresh_found_objects();
+  std::string scan_autosave_path() const;
+  EditorState state_, saved_;
+  std::vector<ObjectHint> found_;  // the current run's objects, scan frame
+  std::string scan_hash_;
   std::vector<EditorState> undo_, redo_;
   std::string dragging_;  // parameter whose slider is being dragged
   bool coalescing_ = false;

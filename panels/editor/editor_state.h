@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "display.h"
 #include "params.h"
@@ -21,7 +22,10 @@ struct EditorState {
   std::set<std::string> hidden;    // not drawn
   std::string solo;                // when set, only this segment or object is drawn
   std::map<std::string, Decision> decisions;  // object id -> the user's decision
-  int stage = Pipeline::stage_count() - 1;    // shown in the viewport; runs up to here
+  // Where the decided objects were when the session was saved (scan frame):
+  // the objects stage gives those ids to the objects it finds there now.
+  std::vector<ObjectHint> objects;
+  int stage = Pipeline::stage_count() - 1;  // shown in the viewport; runs up to here
   ViewPreset view = ViewPreset::kIso;
   bool cutaway = true;
   float cutaway_height = 2.0f;  // m above the floor

@@ -62,6 +62,7 @@ void PipelineWorker::apply(const EditorState& s) {
     pipeline_.set_scan_path(s.scan_path);
     scan_applied_ = s.scan_path;
   }
+  if (s.objects != pipeline_.inputs().object_hints) pipeline_.set_object_hints(s.objects);
 }
 
 void PipelineWorker::refresh_status() {

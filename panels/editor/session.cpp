@@ -28,10 +28,35 @@ std::string file_hash(const std::string& path) {
   return buf;
 }
 
-std::string session_json(const EditorState& s) {
+namespace {
+
+const ObjectHint* hint_for(const std::string& id, const std::vector<ObjectHint>& hints) {
+  for (const ObjectHint& h : hints)
+    if (h.id == id) return &h;
+  return nullptr;
+}
+
+json vec3(const Vec3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+}  // namespace
+
+std::string session_json(const EditorState& s, const std::vector<ObjectHint>& found) {
+  // As the decisions file: each decided object with its centre and box, so a
+  // fresh run (which numbers objects anew) gives the decision to the same object.
   json objects = json::array();
-  for (const auto& [id, d] : s.decisions)
-    objects.push_back({{"id", id}, {"decision", decision_name(d)}});
+  for (const auto& [id, d] : s.decisions) {
+    json e = {{"id", id}, {"decision", decision_name(d)}};
+    const ObjectHint* h = hint_for(id, found);
+    if (!h) h = hint_for(id, s.objects);
+    if (h) {
+      e["centroid"] = vec3(h->centroid);
+      e["bbox_min"] = vec3(h->bbox_min);
+      e["bbox_max"] = vec3(h->bbox_max);
+    }
+    objects.push_back(e);
+  }
   json j = {{"holorecon_session", 1},
             {"scan", s.scan_path},
             {"scan_hash", file_hash(s.scan_path)},
@@ -82,8 +107,11 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
     if (!same_scan)
       warnings.push_back(s.scan_path + " changed on disk since the session was saved: its " +
                          "object decisions were not applied");
-    if (same_scan && j.contains("objects"))
-      s.decisions = parse_object_decisions(j["objects"], path).decisions;
+    if (same_scan && j.contains("objects")) {
+      ObjectDecisions od = parse_object_decisions(j["objects"], path);
+      s.decisions = std::move(od.decisions);
+      s.objects = std::move(od.hints);
+    }
     if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
     read_view(j, s);
   } catch (const InputError&) {

@@ -11,7 +11,10 @@
 namespace holo::panels {
 
 std::string file_hash(const std::string& path);  // FNV-1a of the bytes, hex; "" if unreadable
-std::string session_json(const EditorState& s);
+// `found`: the objects of the current run (scan frame), which give each
+// decided object's centre and box; a decided object not found now keeps the
+// centre and box the session was opened with.
+std::string session_json(const EditorState& s, const std::vector<ObjectHint>& found = {});
 // Reads a session; `warnings` gets what could not be applied. Throws InputError naming the file.
 EditorState parse_session(const std::string& path, std::vector<std::string>& warnings);
 
