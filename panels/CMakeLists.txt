@@ -5,6 +5,7 @@ add_library(holorecon_panels STATIC
   param_panel.cpp
   panel_model.cpp
   editor_panels.cpp
+  session_dialogs.cpp
   editor/pipeline_worker.cpp
   editor/editor.cpp
   editor/session.cpp

@@ -10,6 +10,7 @@
 
 #include "formats.h"
 #include "param_panel.h"
+#include "session_dialogs.h"
 
 namespace holo::panels {
 namespace {
@@ -114,6 +115,19 @@ void view_options(const EditorState& s, UiRequests& r) {
   if (ImGui::IsItemDeactivatedAfterEdit()) r.actions.push_back(a::SetPointSize{ps});
 }
 
+// What the stages warned of (report.json's "warnings") and decisions that no
+// longer name an object, collapsed under a count.
+void warnings(const PanelModel& m) {
+  const size_t n = m.warnings.size() + m.unmatched.size();
+  if (n == 0) return;
+  const std::string title = "Warnings (" + std::to_string(n) + ")###warnings";
+  if (!ImGui::CollapsingHeader(title.c_str())) return;
+  const ImVec4 amber(0.65f, 0.4f, 0, 1);
+  for (const auto& w : m.warnings) ImGui::TextColored(amber, "%s", w.c_str());
+  for (const auto& u : m.unmatched)
+    ImGui::TextColored(amber, "decision %s: no such object in this run, not applied", u.c_str());
+}
+
 void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
                     bool can_undo, bool can_redo) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
@@ -125,6 +139,7 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   ImGui::Separator();
   view_options(s, r);
   if (!f.message.empty()) ImGui::TextWrapped("%s", f.message.c_str());
+  warnings(m);
   ImGui::End();
 }
 
@@ -297,7 +312,7 @@ void open_window(PanelState& f, UiRequests& r) {
     const std::string name = e.path().filename().string();
     if (e.is_directory(ec)) {
       if (ImGui::Selectable((name + "/").c_str())) f.browse_dir = e.path().string();
-    } else if (is_scan_file(name)) {
+    } else if (is_scan_file(name) || name.ends_with(".holorecon.json")) {
       if (ImGui::Selectable(name.c_str())) {
         r.open_scan = e.path().string();
         f.show_open = false;
@@ -345,6 +360,7 @@ UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelSt
   stats_window(m, f, r, width, height);
   open_window(f, r);
   help_window(f);
+  session_dialogs(f, r);
   return r;
 }
 

@@ -16,6 +16,10 @@ struct UiRequests {
   std::vector<Action> actions;
   bool undo = false, redo = false, fit = false, quit = false;
   std::string open_scan, save_session, open_session, export_path, screenshot_path;
+  // Answers to the session dialogs (session_dialogs.h).
+  enum Answer { kNone, kYes, kNo, kCancel };
+  Answer recover = kNone;  // recover the crashed session's autosave (yes) or discard it
+  Answer unsaved = kNone;  // save the unsaved edits first (yes), drop them (no), cancel
 };
 
 struct PanelState {
@@ -24,9 +28,14 @@ struct PanelState {
   std::string browse_dir = ".";
   std::vector<std::string> recent;
   std::string message;  // last error or notice, shown in the pipeline panel
-  // The text fields of the Stats and export panel.
+  // The text fields of the Stats and export panel. session_path is where
+  // Save writes (Save As when edited): the open session's file, else one
+  // beside the scan.
   std::string export_path = "room.glb", screenshot_path = "viewport.png",
               session_path = "room.holorecon.json";
+  // The session dialogs: an autosave to offer back ("" for none), and what
+  // waits on unsaved edits ("" for nothing, "quit", or the file to open).
+  std::string recovery, pending;
 };
 
 // Draws every panel for a window of this size (pixels) and returns the requests.

@@ -48,6 +48,7 @@ struct PanelModel {
   double floor_area = 0, ceiling_height = 0, volume = 0;
   std::vector<std::pair<std::string, double>> wall_lengths;
   std::vector<std::string> warnings;
+  std::vector<std::string> unmatched;  // decisions naming no object found now ("object-3 (keep)")
 };
 
 PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& status);

@@ -3,6 +3,10 @@
 // on disk), scripts with bad lines.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -263,6 +267,34 @@ TEST(Session, AutosavePerScanIsOfferedBackAfterACrash) {
   f.apply(a::SetParam{"walls.distance", 0.05});
   EXPECT_EQ(f.autosave_path(), tmp.path("mine.holorecon.json.autosave"));
   EXPECT_TRUE(std::filesystem::exists(f.autosave_path()));
+}
+
+// kill -9 right after an edit: the next open of the scan offers the edit back.
+TEST(Session, AnEditSurvivesKillDashNine) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  const std::string scan = room_file(tmp);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    panels::Editor e;
+    e.open_scan(scan);
+    e.apply(a::SetParam{"walls.distance", 0.042});
+    e.apply(a::SetExcluded{"wall-3", true});
+    kill(getpid(), SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  panels::Editor f;
+  f.open_scan(scan);
+  ASSERT_NE(f.recovery_path(), "");
+  f.recover();
+  EXPECT_DOUBLE_EQ(f.state().params.get("walls.distance"), 0.042);
+  EXPECT_TRUE(f.state().excluded.count("wall-3"));
+  EXPECT_TRUE(f.unsaved());
+  ASSERT_TRUE(f.undo());  // recovering is one undoable step
+  EXPECT_DOUBLE_EQ(f.state().params.get("walls.distance"), 0.03);
 }
 
 TEST(Script, BadLinesNameTheFileAndLine) {

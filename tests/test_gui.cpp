@@ -60,6 +60,12 @@ void write_script(ScriptRun& r) {
                              "quit\n");
 }
 
+// The editor's state directory (autosaves, recent files) of this run alone:
+// another test's autosave of the same room would be offered back here.
+std::string state_env(const ScriptRun& r) {
+  return "XDG_STATE_HOME=" + r.tmp.path("state") + " ";
+}
+
 void check_outputs(const ScriptRun& r, const std::string& label) {
   const std::string d = r.tmp.path("");
   // The saved session holds the edits, after the undo and redo.
@@ -95,7 +101,7 @@ void check_outputs(const ScriptRun& r, const std::string& label) {
 TEST(Gui, OffscreenScriptMatchesGoldens) {
   ScriptRun r;
   write_script(r);
-  const std::string cmd = std::string(HOLORECON_BINARY) + " " + r.scan +
+  const std::string cmd = state_env(r) + HOLORECON_BINARY + " " + r.scan +
                           " --offscreen --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "offscreen");
@@ -111,9 +117,8 @@ TEST(Gui, WindowUnderXvfb) {
     GTEST_SKIP() << "xvfb-run not installed";
   ScriptRun r;
   write_script(r);
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' " +
-                          std::string(HOLORECON_BINARY) + " " + r.scan +
-                          " --size 1280x800 --script " + r.script;
+  const std::string cmd = state_env(r) + "xvfb-run -a -s '-screen 0 1280x800x24' " +
+                          HOLORECON_BINARY + " " + r.scan + " --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "window");
 }

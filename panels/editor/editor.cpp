@@ -198,14 +198,20 @@ void Editor::refresh_found_objects() {
   });
 }
 
+std::vector<std::string> unmatched_decisions(const Pipeline& p,
+                                             const std::map<std::string, Decision>& decisions) {
+  std::vector<std::string> out;
+  const ObjectsOut* o = p.find<ObjectsOut>();
+  if (!o || !p.done("objects")) return out;
+  for (const auto& [id, d] : decisions)
+    if (!o->find(id)) out.push_back(id + " (" + decision_name(d) + ")");
+  return out;
+}
+
 std::vector<std::string> Editor::unmatched_decisions() {
   std::vector<std::string> out;
-  worker_.try_with([&](const Pipeline& p) {
-    const ObjectsOut* o = p.find<ObjectsOut>();
-    if (!o || !p.done("objects")) return;
-    for (const auto& [id, d] : state_.decisions)
-      if (!o->find(id)) out.push_back(id + " (" + decision_name(d) + ")");
-  });
+  worker_.try_with(
+      [&](const Pipeline& p) { out = panels::unmatched_decisions(p, state_.decisions); });
   return out;
 }
 

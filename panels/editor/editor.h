@@ -13,6 +13,11 @@
 
 namespace holo::panels {
 
+// Decisions that name no object of p's finished objects stage, as
+// "object-3 (keep)"; empty while the objects are not known.
+std::vector<std::string> unmatched_decisions(const Pipeline& p,
+                                             const std::map<std::string, Decision>& decisions);
+
 class Editor {
  public:
   Editor();

@@ -55,10 +55,73 @@ EditorApp::~EditorApp() {
   target_.reset();
 }
 
-void EditorApp::open(const std::string& scan) {
-  editor_.open_scan(scan);
+void EditorApp::open(const std::string& path) {
+  if (path.ends_with(".holorecon.json")) {
+    const auto warnings = editor_.open_session(path);
+    flags_.message = warnings.empty() ? "opened " + editor_.session_path() : warnings[0];
+    flags_.session_path = editor_.session_path();
+  } else {
+    editor_.open_scan(path);
+    const std::filesystem::path scan(editor_.state().scan_path);
+    flags_.session_path = (scan.parent_path() / scan.stem()).string() + ".holorecon.json";
+    flags_.recovery = editor_.recovery_path();
+  }
+  flags_.pending.clear();
+  remember_recent(path);
+  camera_fitted_ = false;
+  scene_ready_ = false;
+}
+
+std::string EditorApp::title() const {
+  const std::string& session = editor_.session_path();
+  const std::string& scan = editor_.state().scan_path;
+  std::string name = !session.empty() ? std::filesystem::path(session).filename().string()
+                     : !scan.empty()
+                         ? std::filesystem::path(scan).filename().string() + " (unsaved session)"
+                         : "";
+  std::string t = "holorecon";
+  if (!name.empty()) t += " - " + name;
+  if (editor_.unsaved()) t += " *";
+  return t;
+}
+
+void EditorApp::request_quit() {
+  if (editor_.unsaved())
+    flags_.pending = "quit";
+  else
+    quit_ = true;
+}
+
+void EditorApp::request_open(const std::string& path) {
+  if (editor_.unsaved())
+    flags_.pending = path;
+  else
+    open(path);
+}
+
+// What the session dialogs answered.
+void EditorApp::answer_dialogs(const panels::UiRequests& r) {
+  if (r.recover == panels::UiRequests::kYes) {
+    const auto warnings = editor_.recover();
+    flags_.message = warnings.empty() ? "recovered the unsaved edits" : warnings[0];
+  } else if (r.recover == panels::UiRequests::kNo) {
+    editor_.discard_recovery();
+  }
+  if (r.unsaved == panels::UiRequests::kNone) return;
+  const std::string next = flags_.pending;
+  flags_.pending.clear();
+  if (r.unsaved == panels::UiRequests::kCancel) return;
+  if (r.unsaved == panels::UiRequests::kYes) save_session();
+  if (r.unsaved == panels::UiRequests::kNo) editor_.discard_recovery();
+  if (next == "quit")
+    quit_ = true;
+  else
+    open(next);
+}
+
+void EditorApp::remember_recent(const std::string& path) {
   // Recent files: newest first, eight at most, kept between sessions.
-  const std::string abs = std::filesystem::absolute(scan).string();
+  const std::string abs = std::filesystem::absolute(path).string();
   flags_.recent.erase(std::remove(flags_.recent.begin(), flags_.recent.end(), abs),
                       flags_.recent.end());
   flags_.recent.insert(flags_.recent.begin(), abs);
@@ -71,8 +134,6 @@ void EditorApp::open(const std::string& scan) {
   } catch (const std::exception&) {
     // Not being able to remember recent files must not stop opening one.
   }
-  camera_fitted_ = false;
-  scene_ready_ = false;
 }
 
 void EditorApp::resize(int w, int h) {
@@ -85,6 +146,7 @@ void EditorApp::rebuild_scene() {
   // Only when the pipeline is not mid-stage: the UI never waits for it.
   editor_.worker().try_with([&](const Pipeline& p) {
     model_ = panels::build_panel_model(p, editor_.worker().status());
+    model_.unmatched = panels::unmatched_decisions(p, s.decisions);
     if (p.valid_count() == 0) return;
     SceneOptions so;
     so.stage = Pipeline::stage_id(std::min(s.stage, p.valid_count() - 1));
@@ -155,19 +217,16 @@ void EditorApp::apply(const panels::UiRequests& r) {
     for (const auto& a : r.actions) editor_.apply(a);
     if (r.undo) editor_.undo();
     if (r.redo) editor_.redo();
-    if (!r.open_scan.empty()) open(r.open_scan);
+    answer_dialogs(r);
+    if (!r.open_scan.empty()) request_open(r.open_scan);
     if (!r.save_session.empty()) {
-      editor_.save_session(r.save_session);
-      flags_.message = "saved " + r.save_session;
+      flags_.session_path = r.save_session;  // Save As
+      save_session();
     }
-    if (!r.open_session.empty()) {
-      const auto warnings = editor_.open_session(r.open_session);
-      flags_.message = warnings.empty() ? "opened " + r.open_session : warnings[0];
-      camera_fitted_ = false;
-    }
+    if (!r.open_session.empty()) request_open(r.open_session);
     if (!r.export_path.empty()) export_model(r.export_path);
     if (!r.screenshot_path.empty()) screenshot(r.screenshot_path);
-    if (r.quit) quit_ = true;
+    if (r.quit) request_quit();
   } catch (const std::exception& e) {
     flags_.message = e.what();
   }
@@ -265,7 +324,7 @@ void EditorApp::key(const KeyPress& k) {
         flags_.show_help = !flags_.show_help;
         break;
       case Key::kEscape:
-        quit_ = true;
+        request_quit();
         break;
       default:
         break;
@@ -275,11 +334,11 @@ void EditorApp::key(const KeyPress& k) {
   }
 }
 
+// Where the Save field says: the open session's file, or the one beside the scan.
 void EditorApp::save_session() {
-  const std::string path =
-      editor_.session_path().empty() ? "room.holorecon.json" : editor_.session_path();
-  editor_.save_session(path);
-  flags_.message = "saved " + path;
+  editor_.save_session(flags_.session_path);
+  flags_.session_path = editor_.session_path();
+  flags_.message = "saved " + editor_.session_path();
 }
 
 }  // namespace holo::view

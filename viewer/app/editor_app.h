@@ -24,7 +24,16 @@ class EditorApp {
   ~EditorApp();
 
   panels::Editor& editor() { return editor_; }
-  void open(const std::string& scan);
+  // Opens a scan (offering back a crashed session's autosave) or, for a
+  // *.holorecon.json, a session. Throws holo::Error; a failed open is not
+  // added to Recent.
+  void open(const std::string& path);
+  // "holorecon - NAME" and a '*' while there are unsaved edits.
+  std::string title() const;
+  // Quits now, or asks first when there are unsaved edits (quit_requested then follows).
+  void request_quit();
+  // Opens now, or asks first when there are unsaved edits.
+  void request_open(const std::string& path);
   void resize(int width, int height);
 
   // One frame: scene rebuilt if the pipeline or the state changed, the viewport
@@ -52,6 +61,8 @@ class EditorApp {
   void ensure_target();
   void export_model(const std::string& path);
   void save_session();
+  void answer_dialogs(const panels::UiRequests& r);
+  void remember_recent(const std::string& path);
   void screenshot(const std::string& path);
   panels::Editor editor_;
   std::unique_ptr<Renderer> renderer_;

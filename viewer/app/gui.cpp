@@ -146,7 +146,7 @@ void on_drop(GLFWwindow* w, int n, const char** paths) {
   h.pending = 3;
   if (n <= 0) return;
   try {
-    h.app.open(paths[0]);
+    h.app.request_open(paths[0]);
   } catch (const std::exception& e) {
     h.app.set_message(e.what());
   }
@@ -162,6 +162,13 @@ void install_callbacks(GLFWwindow* win, WindowHost& host) {
   glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { host_of(w).pending = 3; });
   glfwSetFramebufferSizeCallback(win, [](GLFWwindow* w, int, int) { host_of(w).pending = 3; });
   glfwSetDropCallback(win, on_drop);
+  // Closing the window with unsaved edits asks first (the unsaved-edits dialog).
+  glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {
+    WindowHost& h = host_of(w);
+    h.app.request_quit();
+    if (!h.app.quit_requested()) glfwSetWindowShouldClose(w, GLFW_FALSE);
+    h.pending = 3;
+  });
   ImGui_ImplGlfw_InitForOpenGL(win, true);
 }
 
@@ -205,7 +212,12 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
   EditorApp& app = host.app;
   const auto lines = load_script(o.script);
   size_t next = 0;
+  std::string title;
   auto draw = [&] {
+    if (app.title() != title) {
+      title = app.title();
+      glfwSetWindowTitle(win, title.c_str());
+    }
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
     app.resize(fw, fh);

@@ -1,0 +1,48 @@
+#include "session_dialogs.h"
+
+#include <imgui.h>
+
+namespace holo::panels {
+namespace {
+
+void recovery_dialog(PanelState& f, UiRequests& r) {
+  if (f.recovery.empty()) return;
+  if (!ImGui::IsPopupOpen("Recover unsaved edits?")) ImGui::OpenPopup("Recover unsaved edits?");
+  if (!ImGui::BeginPopupModal("Recover unsaved edits?", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+    return;
+  ImGui::TextUnformatted("Edits of this scan were not saved when holorecon last stopped.");
+  ImGui::TextDisabled("%s", f.recovery.c_str());
+  if (ImGui::Button("Recover")) r.recover = UiRequests::kYes;
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) r.recover = UiRequests::kNo;
+  if (r.recover != UiRequests::kNone) {
+    f.recovery.clear();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void unsaved_dialog(PanelState& f, UiRequests& r) {
+  if (f.pending.empty()) return;
+  if (!ImGui::IsPopupOpen("Unsaved edits")) ImGui::OpenPopup("Unsaved edits");
+  if (!ImGui::BeginPopupModal("Unsaved edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("%s has unsaved edits.", f.session_path.c_str());
+  ImGui::Text("%s", f.pending == "quit" ? "Save them before quitting?"
+                                        : "Save them before opening another file?");
+  if (ImGui::Button("Save")) r.unsaved = UiRequests::kYes;
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) r.unsaved = UiRequests::kNo;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) r.unsaved = UiRequests::kCancel;
+  if (r.unsaved != UiRequests::kNone) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+}  // namespace
+
+void session_dialogs(PanelState& f, UiRequests& r) {
+  recovery_dialog(f, r);
+  unsaved_dialog(f, r);
+}
+
+}  // namespace holo::panels
