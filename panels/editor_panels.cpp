@@ -140,13 +140,32 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   view_options(s, r);
   if (!f.message.empty()) ImGui::TextWrapped("%s", f.message.c_str());
   warnings(m);
+  f.pipeline_bottom = ImGui::GetWindowPos().y + ImGui::GetWindowHeight();
   ImGui::End();
 }
 
-void params_window(const EditorState& s, UiRequests& r) {
-  ImGui::SetNextWindowPos(ImVec2(8, 420), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(300, 260), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Parameters");
+// The panels stand in two columns along the window's sides, placed every
+// frame from its size: nothing covers another or leaves the window on resize.
+constexpr ImGuiWindowFlags kDocked = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize;
+constexpr float kGap = 8, kRightWidth = 340;
+
+// The right column's three panels share its height: segments, objects, stats.
+void place_right(int width, int height, int slot) {
+  const float share[3] = {0.32f, 0.30f, 0.38f};
+  const float avail = float(height) - 4 * kGap;
+  float y = kGap;
+  for (int i = 0; i < slot; ++i) y += share[i] * avail + kGap;
+  ImGui::SetNextWindowPos(ImVec2(float(width) - kRightWidth - kGap, y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kRightWidth, share[slot] * avail), ImGuiCond_Always);
+}
+
+void params_window(const EditorState& s, const PanelState& f, UiRequests& r, int height) {
+  // Below the pipeline panel (its height of the last frame), to the bottom.
+  const float top = std::max(f.pipeline_bottom, 100.0f) + kGap;
+  ImGui::SetNextWindowPos(ImVec2(kGap, top), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(300, std::max(120.0f, float(height) - top - kGap)),
+                           ImGuiCond_Always);
+  ImGui::Begin("Parameters", nullptr, kDocked);
   const std::string stage = Pipeline::stage_id(s.stage);
   ImGui::Text("%s", Pipeline::stage_title(s.stage).c_str());
   ImGui::PushItemWidth(140);
@@ -187,10 +206,10 @@ void horizontal_planes(const EditorState& s, const PanelModel& m, UiRequests& r)
   ImGui::EndDisabled();
 }
 
-void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width) {
-  ImGui::SetNextWindowPos(ImVec2(float(width) - 348, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_Always);
-  ImGui::Begin("Segments", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width,
+                     int height) {
+  place_right(width, height, 0);
+  ImGui::Begin("Segments", nullptr, kDocked);
   if (m.segments.empty()) ImGui::TextDisabled("none yet (floor and walls stages)");
   for (const auto& seg : m.segments) {
     ImGui::PushID(seg.id.c_str());
@@ -216,10 +235,10 @@ void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, i
   ImGui::End();
 }
 
-void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width) {
-  ImGui::SetNextWindowPos(ImVec2(float(width) - 348, 250), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Objects");
+void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width,
+                    int height) {
+  place_right(width, height, 1);
+  ImGui::Begin("Objects", nullptr, kDocked);
   auto bulk = [&](const char* label, Decision decision, ObjectKind kind) {
     if (!ImGui::Button(label)) return;
     a::DecideKind d{kind, decision, {}};
@@ -251,9 +270,8 @@ void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, in
 }
 
 void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, int height) {
-  ImGui::SetNextWindowPos(ImVec2(float(width) - 348, float(height) - 230), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 222), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Stats and export");
+  place_right(width, height, 2);
+  ImGui::Begin("Stats and export", nullptr, kDocked);
   ImGui::Text("surface %.1f m2: horizontal %.1f, wall %.1f, floor %.1f", m.total_area,
               m.horizontal_area, m.wall_area, m.floor_area_seen);
   if (m.has_shell) {
@@ -354,9 +372,9 @@ UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelSt
                               int height, bool can_undo, bool can_redo) {
   UiRequests r;
   pipeline_panel(s, m, f, r, can_undo, can_redo);
-  params_window(s, r);
-  segments_window(s, m, r, width);
-  objects_window(s, m, r, width);
+  params_window(s, f, r, height);
+  segments_window(s, m, r, width, height);
+  objects_window(s, m, r, width, height);
   stats_window(m, f, r, width, height);
   open_window(f, r);
   help_window(f);

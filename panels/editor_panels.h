@@ -36,6 +36,7 @@ struct PanelState {
   // The session dialogs: an autosave to offer back ("" for none), and what
   // waits on unsaved edits ("" for nothing, "quit", or the file to open).
   std::string recovery, pending;
+  float pipeline_bottom = 0;  // where the pipeline panel ended last frame (the column below it)
 };
 
 // Draws every panel for a window of this size (pixels) and returns the requests.

@@ -57,6 +57,7 @@ class Editor {
 
   const EditorState& state() const { return state_; }
   PipelineWorker& worker() { return worker_; }
+  const PipelineWorker& worker() const { return worker_; }
 
  private:
   void commit(EditorState next);

@@ -145,9 +145,18 @@ void EditorApp::rebuild_scene() {
   const panels::EditorState& s = editor_.state();
   // Only when the pipeline is not mid-stage: the UI never waits for it.
   editor_.worker().try_with([&](const Pipeline& p) {
+    // What this picture shows (taken first: a stage ending now is news for the next frame).
+    seen_generation_ = editor_.worker().generation();
+    seen_state_ = s;
     model_ = panels::build_panel_model(p, editor_.worker().status());
     model_.unmatched = panels::unmatched_decisions(p, s.decisions);
-    if (p.valid_count() == 0) return;
+    if (p.valid_count() == 0) {
+      // Nothing run yet, or the import failed: no model of an earlier scan
+      // stays on screen under this one's name.
+      renderer_->set_scene(Scene{});
+      scene_ready_ = true;
+      return;
+    }
     SceneOptions so;
     so.stage = Pipeline::stage_id(std::min(s.stage, p.valid_count() - 1));
     so.hidden = s.hidden;
@@ -170,10 +179,13 @@ void EditorApp::rebuild_scene() {
     }
     renderer_->set_scene(std::move(scene));
     scene_ready_ = true;
-    seen_generation_ = editor_.worker().generation();
-    seen_state_ = s;
   });
   if (!editor_.worker().busy()) model_.stages = editor_.worker().status();
+}
+
+bool EditorApp::stale() const {
+  return !scene_ready_ || seen_generation_ != editor_.worker().generation() ||
+         !(seen_state_ == editor_.state());
 }
 
 bool EditorApp::frame(double dt) {

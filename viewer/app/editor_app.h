@@ -40,6 +40,10 @@ class EditorApp {
   // drawn, the panels drawn and their requests applied. Returns true if the
   // picture changed. Input comes from ImGui's IO (the window host feeds it).
   bool frame(double dt);
+  // The picture lags the pipeline or the state: a stage finished (or an edit
+  // came) since the scene was last built, e.g. while the worker held the
+  // pipeline. The window host keeps drawing until it is not.
+  bool stale() const;
   // The whole window (viewport and panels) as it was last drawn.
   Image read_window();
   // Copies the last frame to the bound (default) framebuffer of the window.

@@ -239,12 +239,15 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
   while (!glfwWindowShouldClose(win) && !app.quit_requested()) {
     // Idle: sleep until input or until the worker has news; busy: keep drawing progress.
     const bool busy = app.editor().worker().busy();
+    // A picture behind the pipeline (its last stage ended while the worker
+    // still held it) is drawn again soon, not at the next mouse move.
+    const bool stale = app.stale();
     if (next < lines.size() || busy)
       glfwPollEvents();
     else
-      glfwWaitEventsTimeout(0.25);
+      glfwWaitEventsTimeout(stale ? 0.03 : 0.25);
     const uint64_t gen = app.editor().worker().generation();
-    if (host.pending > 0 || busy || gen != drawn_generation || next < lines.size()) {
+    if (host.pending > 0 || busy || stale || gen != drawn_generation || next < lines.size()) {
       draw();
       drawn_generation = gen;
       if (host.pending > 0) --host.pending;
