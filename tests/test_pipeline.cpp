@@ -145,6 +145,38 @@ TEST(Pipeline, ProgressTimingsAndCancellation) {
   EXPECT_TRUE(p.get<FloorOut>().floor.has_value());
 }
 
+// A long wall search (20000 RANSAC iterations per plane, seconds) stops at the
+// next chunk of iterations once cancelled, and reports progress on the way.
+TEST(Pipeline, ALongWallSearchIsCancelledInsideTheStage) {
+  for (const char* method : {"pcl", "cgal"}) {
+    Pipeline p;
+    p.set_scan(synthetic_scan());
+    p.set_param("walls.method", method);
+    p.set_param("walls.iterations", 20000.0);
+    p.run_until(Pipeline::stage_index("floor"));
+    const int walls = Pipeline::stage_index("walls");
+    std::atomic<bool> cancel{false};
+    std::vector<double> progress;
+    EXPECT_THROW(p.run_until(
+                     walls,
+                     [&](int stage, double f) {
+                       if (stage != walls) return;
+                       progress.push_back(f);
+                       if (f > 0) cancel = true;  // the first report from inside the search
+                     },
+                     &cancel),
+                 Cancelled)
+        << method;
+    EXPECT_FALSE(p.done(walls)) << method;
+    // Cancelled at the next check after the first report inside the search:
+    // for PCL's loop, within the first plane's search (of max_planes).
+    ASSERT_FALSE(progress.empty()) << method;
+    EXPECT_GT(progress.back(), 0.0) << method;
+    const double planes = p.params().get("walls.max_planes");
+    EXPECT_LT(progress.back(), std::string(method) == "pcl" ? 0.7 / planes : 0.7) << method;
+  }
+}
+
 TEST(Pipeline, SegmentIdsAreStableAcrossIdenticalRuns) {
   auto ids = [](Pipeline& p) {
     std::vector<std::string> out;

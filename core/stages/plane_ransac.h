@@ -2,6 +2,7 @@
 // types stay in plane_ransac.cpp; this header only shows plain data.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -18,8 +19,13 @@ class PlaneRansac {
 
   // The plane with most inliers among `candidates` whose normal is along
   // (or across) `axis` within `max_angle_rad`. False when none is found.
+  // With `tick`, more than kChunk iterations run in chunks of kChunk with
+  // tick(share of the iterations done) between them (a stage's progress and
+  // cancel check, which may throw), so a long search stops within a chunk.
+  static constexpr int kChunk = 1000;
   bool find(const std::vector<uint32_t>& candidates, const Vec3& axis, Axis kind, double distance,
-            double max_angle_rad, int iterations, Plane& plane, std::vector<uint32_t>& inliers);
+            double max_angle_rad, int iterations, Plane& plane, std::vector<uint32_t>& inliers,
+            const std::function<void(double)>& tick = {});
 
  private:
   struct Impl;

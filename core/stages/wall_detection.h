@@ -3,6 +3,7 @@
 // validates them the same way whichever found them.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "geometry.h"
@@ -24,12 +25,15 @@ struct WallDetectionParams {
 
 using InlierSets = std::vector<std::vector<uint32_t>>;
 
+// How far a detection has got (0..1); may throw Cancelled (StageContext::step).
+using DetectionStep = std::function<void(double)>;
+
 // Repeated PCL SACSegmentation (SACMODEL_PARALLEL_PLANE to up = vertical planes).
 InlierSets detect_walls_pcl(const PointCloud& cloud, std::vector<uint32_t> candidates,
-                            const WallDetectionParams& p);
+                            const WallDetectionParams& p, const DetectionStep& step);
 
 // CGAL's Efficient RANSAC (Shape_detection), planes only, kept when vertical.
 InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t>& candidates,
-                             const WallDetectionParams& p);
+                             const WallDetectionParams& p, const DetectionStep& step);
 
 }  // namespace holo

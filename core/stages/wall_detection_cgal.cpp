@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "error.h"
 #include "wall_detection.h"
 
 namespace holo {
@@ -26,7 +27,7 @@ using CgalPlane = CGAL::Shape_detection::Plane<Traits>;
 }  // namespace
 
 InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t>& candidates,
-                             const WallDetectionParams& p) {
+                             const WallDetectionParams& p, const DetectionStep& step) {
   InlierSets out;
   if (candidates.size() < p.min_points) return out;
   PwnVector pts;
@@ -46,7 +47,18 @@ InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t
   params.epsilon = p.distance;
   params.cluster_epsilon = p.cluster_epsilon;
   params.normal_threshold = p.cos_normal;
-  ransac.detect(params);
+  // CGAL reports its progress and stops when told to: a cancel is rethrown after.
+  bool cancelled = false;
+  ransac.detect(params, [&](double f) {
+    try {
+      step(f);
+      return true;
+    } catch (const Cancelled&) {
+      cancelled = true;
+      return false;
+    }
+  });
+  if (cancelled) throw Cancelled();
   const double max_vertical = std::sin(p.max_tilt_rad);
   for (const auto& shape : ransac.shapes()) {
     const auto* plane = dynamic_cast<const CgalPlane*>(shape.get());

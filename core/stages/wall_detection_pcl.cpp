@@ -6,15 +6,18 @@
 namespace holo {
 
 InlierSets detect_walls_pcl(const PointCloud& cloud, std::vector<uint32_t> rest,
-                            const WallDetectionParams& p) {
+                            const WallDetectionParams& p, const DetectionStep& step) {
   InlierSets out;
   PlaneRansac ransac(cloud.positions);
   std::vector<uint32_t> inl;
   std::vector<char> used(cloud.size(), 0);
   for (int k = 0; k < p.max_planes && rest.size() >= p.min_points; ++k) {
+    // Progress by planes searched, moving within each search.
+    auto tick = [&](double within) { step((k + within) / p.max_planes); };
+    tick(0);
     Plane pl;
     if (!ransac.find(rest, Vec3(0, 1, 0), PlaneRansac::Axis::kNormalAcross, p.distance,
-                     p.max_tilt_rad, p.iterations, pl, inl))
+                     p.max_tilt_rad, p.iterations, pl, inl, tick))
       break;
     if (inl.size() < p.min_points) break;  // the largest plane left is too small
     std::vector<uint32_t> agree;

@@ -156,8 +156,8 @@ std::vector<uint32_t> wall_candidates(const PointCloud& down, const SegmentLabel
   return cand;
 }
 
-InlierSets detect(const PointCloud& down, const std::vector<uint32_t>& cand,
-                  const WallsOptions& o) {
+InlierSets detect(const PointCloud& down, const std::vector<uint32_t>& cand, const WallsOptions& o,
+                  const StageContext& ctx) {
   const bool cgal = o.method == WallsOptions::Method::kCgal;
   // Efficient RANSAC scores candidates on samples: it needs tighter normal
   // agreement and denser shapes than the axis-constrained PCL loop.
@@ -170,7 +170,9 @@ InlierSets detect(const PointCloud& down, const std::vector<uint32_t>& cand,
       size_t(cgal ? o.cgal_min_points : o.min_points),
       o.cgal_cluster,
       o.cgal_probability};
-  return cgal ? detect_walls_cgal(down, cand, wp) : detect_walls_pcl(down, cand, wp);
+  // The detection is most of the stage: its progress is the stage's up to 0.7.
+  const DetectionStep step = [&ctx](double f) { ctx.step(0.7 * std::clamp(f, 0.0, 1.0)); };
+  return cgal ? detect_walls_cgal(down, cand, wp, step) : detect_walls_pcl(down, cand, wp, step);
 }
 
 // Each plane's pieces, then near-coplanar pieces merged (one wall split by a
@@ -310,7 +312,7 @@ void run_walls(const PipelineData& in, const WallsOptions& o, WallsOut& out,
   if (band.height() <= 0.3)
     ctx.fail("room height " + std::to_string(band.height()) + " m is too small for walls");
   const std::vector<uint32_t> cand = wall_candidates(ds.cloud, fl.labels(ds.cloud.size()), band, o);
-  const InlierSets sets = detect(ds.cloud, cand, o);
+  const InlierSets sets = detect(ds.cloud, cand, o, ctx);
   ctx.step(0.7);
   const size_t min_points =
       size_t(o.method == WallsOptions::Method::kCgal ? o.cgal_min_points : o.min_points);
