@@ -28,8 +28,16 @@ Rgb id_colour(const std::string& id) {
   if (id.rfind("gap-", 0) == 0) return {230, 160, 60};
   if (id.rfind("door-", 0) == 0) return {150, 100, 60};
   if (id.rfind("window-", 0) == 0) return {160, 210, 235};
-  if (id.rfind("object-", 0) == 0)
-    return kPalette[size_t(2 + 3 * std::max(0, number_after(id, 7))) % kPaletteSize];
+  if (id.rfind("object-", 0) == 0) {
+    // A step of 5 through 12 colours visits all of them before repeating;
+    // each further round of 12 is darker, then lighter.
+    const size_t n = size_t(std::max(0, number_after(id, 7)));
+    Rgb c = kPalette[(2 + 5 * n) % kPaletteSize];
+    const size_t round = (n / kPaletteSize) % 3;
+    for (auto& v : c)
+      v = round == 1 ? uint8_t(v * 0.6) : round == 2 ? uint8_t(v + (255 - v) * 0.45) : v;
+    return c;
+  }
   return kNoSegmentColour;
 }
 

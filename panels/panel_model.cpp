@@ -1,5 +1,7 @@
 #include "panel_model.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "colours.h"
@@ -76,6 +78,10 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
     for (const RoomObject& ob : o->objects)
       m.objects.push_back({ob.id, ob.kind, ob.suggestion, decision_of(p, ob), id_colour(ob.id),
                            ob.points.size(), ob.height});
+  // By number (object-2 before object-10), as a person reads the list.
+  std::sort(m.objects.begin(), m.objects.end(), [](const ObjectRow& a, const ObjectRow& b) {
+    return a.id.size() != b.id.size() ? a.id.size() < b.id.size() : a.id < b.id;
+  });
   if (const ShellOut* s = p.find<ShellOut>()) room_numbers(*s, m);
   m.warnings = warning_lines(p);
   return m;

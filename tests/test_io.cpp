@@ -1,6 +1,8 @@
 // Atomic writes and the PLY writer.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <fstream>
 #include <sstream>
 
@@ -64,6 +66,11 @@ TEST(PlyWriter, PointsAndMeshesReadBack) {
   EXPECT_FLOAT_EQ(s.points.positions[1].z(), 6.0f);
   EXPECT_NE(id_colour("wall-1"), id_colour("wall-2"));
   EXPECT_EQ(id_colour("chair"), kNoSegmentColour);
+  // Objects: twelve colours before one repeats, and the thirteenth is a new shade.
+  std::set<Rgb> seen;
+  for (int i = 1; i <= 12; ++i) seen.insert(id_colour("object-" + std::to_string(i)));
+  EXPECT_EQ(seen.size(), 12u);
+  EXPECT_NE(id_colour("object-13"), id_colour("object-1"));
 }
 
 }  // namespace

@@ -154,6 +154,26 @@ TEST(Renderer, PickingMapsAPixelToASegment) {
   EXPECT_EQ(shot().renderer().pick(-1, 0), "");
 }
 
+// A click just beside a small object picks the object, not the wall or floor behind.
+TEST(Renderer, AClickBesideAnObjectPicksIt) {
+  auto o = options("final", view::Camera::Preset::kTop);
+  shot().render(room(), o);
+  const auto ids = shot().renderer().render_ids();
+  const auto& names = shot().renderer().scene().ids;
+  auto name = [&](uint32_t id) { return id == 0 || id > names.size() ? "" : names[id - 1]; };
+  int tried = 0;
+  for (int y = 0; y < kH && tried < 20; ++y)
+    for (int x = 0; x + 3 < kW && tried < 20; ++x) {
+      const std::string here = name(ids[size_t(y * kW + x)]);
+      const std::string beside = name(ids[size_t(y * kW + x + 3)]);
+      if (here.rfind("object-", 0) != 0 || beside.rfind("object-", 0) == 0) continue;
+      ++tried;
+      EXPECT_EQ(shot().renderer().pick(x + 3, y).rfind("object-", 0), 0u)
+          << "3 px beside " << here << " picked " << beside;
+    }
+  EXPECT_GT(tried, 0) << "no object edge in the top view";
+}
+
 TEST(Renderer, UploadsOnlyWhatChangedAndDrawsOnlyWhenNeeded) {
   view::Renderer& r = shot().renderer();
   view::SceneOptions so;

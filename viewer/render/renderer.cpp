@@ -63,7 +63,8 @@ struct Renderer::Programs {
 
 struct Renderer::Gpu {
   GLuint vao = 0, vbo[3] = {0, 0, 0}, ibo = 0;
-  GLsizei count = 0;  // indices, or vertices when there are none
+  GLsizei count = 0;       // indices, or vertices when there are none
+  GLsizei edge_count = 0;  // DrawItem::edges, after the indices in the same buffer
   uint64_t version = 0;
   ~Gpu() {
     glDeleteBuffers(3, vbo);
@@ -98,9 +99,11 @@ struct Renderer::Gpu {
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Rgba), nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(it.indices.size() * 4), it.indices.data(),
-                 GL_STATIC_DRAW);
+    std::vector<uint32_t> all = it.indices;
+    all.insert(all.end(), it.edges.begin(), it.edges.end());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(all.size() * 4), all.data(), GL_STATIC_DRAW);
     count = GLsizei(it.indices.empty() ? it.positions.size() : it.indices.size());
+    edge_count = it.indices.empty() ? 0 : GLsizei(it.edges.size());
     version = it.version;
     glBindVertexArray(0);
   }
@@ -201,7 +204,11 @@ void Renderer::draw_item(const DrawItem& it, bool ids) {
     glDisable(GL_POLYGON_OFFSET_FILL);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glUniform4f(glGetUniformLocation(prog, "u_tint"), 0.35f, 0.35f, 0.35f, 1);
-    glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
+    if (g.edge_count > 0)
+      glDrawElements(GL_LINES, g.edge_count, GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(uintptr_t(g.count) * 4));
+    else
+      glDrawElements(mode, g.count, GL_UNSIGNED_INT, nullptr);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
 }
@@ -270,8 +277,26 @@ std::vector<uint32_t> Renderer::render_ids() {
 std::string Renderer::pick(int x, int y) {
   if (x < 0 || y < 0 || x >= view_.width || y >= view_.height) return "";
   const std::vector<uint32_t> ids = render_ids();
-  const uint32_t id = ids[size_t(y) * size_t(view_.width) + size_t(x)];
-  return id == 0 || id > scene_.ids.size() ? "" : scene_.ids[id - 1];
+  auto id_at = [&](int px, int py) -> std::string {
+    if (px < 0 || py < 0 || px >= view_.width || py >= view_.height) return "";
+    const uint32_t id = ids[size_t(py) * size_t(view_.width) + size_t(px)];
+    return id == 0 || id > scene_.ids.size() ? "" : scene_.ids[id - 1];
+  };
+  // A small object is hard to hit exactly and a miss lands on the wall
+  // behind it: an object within a few pixels of the click wins, nearest first.
+  constexpr int kReach = 6;
+  const std::string hit = id_at(x, y);
+  if (hit.rfind("object-", 0) == 0) return hit;
+  std::string best;
+  int best_d2 = kReach * kReach + 1;
+  for (int dy = -kReach; dy <= kReach; ++dy)
+    for (int dx = -kReach; dx <= kReach; ++dx) {
+      const int d2 = dx * dx + dy * dy;
+      if (d2 >= best_d2) continue;
+      const std::string near = id_at(x + dx, y + dy);
+      if (near.rfind("object-", 0) == 0) best = near, best_d2 = d2;
+    }
+  return best.empty() ? hit : best;
 }
 
 ViewState framed_view(const Scene& scene, Camera::Preset preset, int width, int height) {

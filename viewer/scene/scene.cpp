@@ -28,6 +28,7 @@ void stamp(DrawItem& it) {
   mix(it.normals.data(), it.normals.size() * sizeof(Vec3));
   mix(it.colors.data(), it.colors.size() * sizeof(Rgba));
   mix(it.indices.data(), it.indices.size() * 4);
+  mix(it.edges.data(), it.edges.size() * 4);
   it.version = h;
 }
 

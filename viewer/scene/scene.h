@@ -21,9 +21,10 @@ struct DrawItem {
   std::vector<Vec3> positions, normals;  // scan frame; normals for triangles
   std::vector<Rgba> colors;              // one per position
   std::vector<uint32_t> indices;         // triangles (3 per face) or lines (2 per segment)
-  bool ghost = false;      // drawn see-through (discarded objects, the shell over points)
-  bool wireframe = false;  // edges drawn over the faces
-  bool flat = true;        // flat shading (face normals), else smooth
+  bool ghost = false;           // drawn see-through (discarded objects, the shell over points)
+  bool wireframe = false;       // edges drawn over the faces: `edges`, else every triangle's
+  std::vector<uint32_t> edges;  // line pairs (a face's outline, not its triangulation)
+  bool flat = true;             // flat shading (face normals), else smooth
   float point_size = 2;
   uint64_t version = 0;  // content hash: the renderer uploads an item again only when it changes
 };

@@ -99,7 +99,10 @@ class Builder : public Display {
         it.indices.push_back(uint32_t(rm[v]));
       }
     }
-    for (auto& [g, it] : items) add(std::move(it));
+    for (auto& [g, it] : items) {
+      if (l.edges) it.edges = outline_edges(it.indices);
+      add(std::move(it));
+    }
   }
 
   void lines(const LineLayer& l) override {
@@ -132,6 +135,21 @@ class Builder : public Display {
     const Box3 keep = scene_.bounds;
     add(std::move(it));
     scene_.bounds = keep;
+  }
+
+  // The edges of one face (a group: one wall, the floor) used by one of its
+  // triangles only: its outline, without the triangulation inside it.
+  static std::vector<uint32_t> outline_edges(const std::vector<uint32_t>& tri) {
+    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    for (size_t t = 0; t + 2 < tri.size(); t += 3)
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = tri[t + size_t(k)], b = tri[t + size_t((k + 1) % 3)];
+        ++uses[{std::min(a, b), std::max(a, b)}];
+      }
+    std::vector<uint32_t> out;
+    for (const auto& [e, n] : uses)
+      if (n == 1) out.insert(out.end(), {e.first, e.second});
+    return out;
   }
 
   void start_mesh_item(DrawItem& it, const MeshLayer& l, const std::string& group) {
