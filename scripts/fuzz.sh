@@ -16,6 +16,7 @@ mkdir -p build-fuzz/findings
 for h in "${harnesses[@]}"; do
   corpus="build-fuzz/corpus/$h"
   mkdir -p "$corpus"
+  rm -f build-fuzz/findings/"$h"-*  # an earlier run's finding (kept in tests/data/bad_inputs)
   seeds=(tests/fuzz/seeds/"$h")
   case "$h" in obj | room | ply | pcd) seeds+=(tests/data/bad_inputs) ;; esac
   echo "fuzz: $h for ${seconds}s"
