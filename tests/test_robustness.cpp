@@ -77,6 +77,17 @@ TEST(Robustness, AnUpsideDownScanIsDetected) {
   EXPECT_EQ(stage_error(up, "final"), "");
 }
 
+// Turned over (rotated half a turn about x, not mirrored): its normals still
+// face into the room, but the furniture hangs from the top, tops facing down.
+TEST(Robustness, AScanTurnedOverIsDetected) {
+  TempDir t;
+  Pipeline p;
+  p.set_scan_path(
+      t.write("over.obj", room_obj([](Vec3d q) { return Vec3d(q.x(), -q.y(), -q.z()); })));
+  const std::string err = stage_error(p, "floor");
+  EXPECT_NE(err.find("the scan looks upside down"), std::string::npos) << err;
+}
+
 TEST(Robustness, AScanFarFromTheOriginIsRecentredAndExportedBack) {
   TempDir t;
   const Vec3d far(1.0e6, 12.0, -2.0e6);

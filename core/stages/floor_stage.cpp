@@ -193,14 +193,17 @@ Facing measure_facing(const DownsampleOut& down, const Segment& floor,
   }
   const double lo = floor.level() + 0.25, hi = ceiling ? ceiling->level() - 0.25 : 1e9;
   const float cos_h = float(std::cos(20 * kDeg));
-  size_t n = 0, facing_down = 0;
+  const double mid = ceiling ? 0.5 * (floor.level() + ceiling->level()) : 1e9;
+  size_t n = 0, facing_down = 0, low = 0;
   for (size_t i = 0; i < pc.size(); ++i) {
     const float y = pc.positions[i].y();
     if (y <= lo || y >= hi || std::abs(pc.normals[i].y()) < cos_h) continue;
     ++n;
     facing_down += pc.normals[i].y() < 0;
+    low += y < mid;
   }
   f.interior_down = double(facing_down) / double(std::max<size_t>(1, n));
+  if (ceiling) f.interior_low = double(low) / double(std::max<size_t>(1, n));
   f.interior_area = double(n) * down.voxel_area();
   return f;
 }
@@ -268,6 +271,7 @@ void report_floor(const Pipeline& p, const FloorOut& out, nlohmann::json& j) {
     j["facing"] = {{"floor_down_share", out.facing.floor_down},
                    {"ceiling_up_share", out.facing.ceiling_up},
                    {"interior_down_share", out.facing.interior_down},
+                   {"interior_low_share", out.facing.interior_low},
                    {"interior_horizontal_m2", out.facing.interior_area}};
   if (out.floor && out.ceiling) j["ceiling_height_m"] = out.ceiling->level() - out.floor->level();
 }

@@ -41,11 +41,16 @@ struct Facing {
   double ceiling_up = -1;    // share of the ceiling's points facing up (-1: no ceiling)
   double interior_down = 0;  // share of the horizontal points between floor and ceiling facing down
   double interior_area = 0;  // m2 of those horizontal points
+  double interior_low = -1;  // share of them in the lower half of the room (-1: no ceiling)
   bool upside_down() const {
     // Both ends must agree: a floor alone can look reversed (a corridor seen
     // through a door, a barely seen floor) while the ceiling still faces down.
     const bool ends = floor_down > 0.7 && (ceiling_up < 0 || ceiling_up > 0.7);
-    return known && (ends || (interior_area >= 0.5 && interior_down > 0.75));
+    // A scan turned over (rotated, not mirrored) keeps its normals consistent:
+    // what gives it away is the furniture, whose tops then face down and hang
+    // in the upper half of the room.
+    const bool hanging = interior_down > 0.55 && interior_low >= 0 && interior_low < 0.35;
+    return known && (ends || (interior_area >= 0.5 && (interior_down > 0.75 || hanging)));
   }
 };
 
