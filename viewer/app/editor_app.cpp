@@ -194,6 +194,14 @@ bool EditorApp::frame(double dt) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(float(width_), float(height_));
   io.DeltaTime = float(dt > 0 ? dt : 1.0 / 60);
+  // A view preset turns the camera at once, over the scene on screen, even
+  // while a long stage holds the pipeline (the rebuild below must wait for it).
+  if (scene_ready_ && camera_fitted_ && last_view_ != editor_.state().view &&
+      renderer_->scene().bounds.valid()) {
+    camera_.set_preset(editor_.state().view);
+    camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
+    last_view_ = editor_.state().view;
+  }
   if (editor_.worker().generation() != seen_generation_ || !(editor_.state() == seen_state_) ||
       !scene_ready_)
     rebuild_scene();
