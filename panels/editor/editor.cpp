@@ -1,10 +1,7 @@
 #include "editor.h"
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 
-#include "decisions.h"
 #include "error.h"
 #include "io/atomic_file.h"
 #include "session.h"
@@ -125,7 +122,7 @@ bool Editor::redo() {
 void Editor::save_session(const std::string& path) {
   const std::string abs = std::filesystem::absolute(path).string();
   refresh_found_objects();
-  write_file_atomic(abs, session_json(state_, found_));
+  write_file_atomic(abs, session_json(state_, scan_hash_, found_));
   std::error_code ec;
   std::filesystem::remove(scan_autosave_path(), ec);
   if (!session_path_.empty() && session_path_ != abs)
@@ -194,7 +191,10 @@ void Editor::discard_recovery() {
 void Editor::refresh_found_objects() {
   // Never waits for a run in flight: the last objects found are kept then.
   worker_.try_with([&](const Pipeline& p) {
-    if (p.find<ObjectsOut>()) found_ = parse_object_decisions(objects_json(p), "").hints;
+    const ObjectsOut* o = p.find<ObjectsOut>();
+    if (!o) return;
+    found_.clear();
+    for (const RoomObject& ob : o->objects) found_.push_back(object_in_scan_frame(p, ob));
   });
 }
 
@@ -221,7 +221,7 @@ void Editor::autosave() {
     const std::filesystem::path p = autosave_path();
     std::filesystem::create_directories(p.parent_path());
     refresh_found_objects();
-    write_file_atomic(p.string(), session_json(state_, found_));
+    write_file_atomic(p.string(), session_json(state_, scan_hash_, found_));
   } catch (const std::exception&) {
     // Autosave is a safety net; a read-only home must not stop editing.
   }

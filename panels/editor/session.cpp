@@ -9,6 +9,7 @@
 #include "import/import.h"
 #include "io/json_file.h"
 #include "params_json.h"
+#include "report_helpers.h"
 
 namespace holo::panels {
 
@@ -36,13 +37,10 @@ const ObjectHint* hint_for(const std::string& id, const std::vector<ObjectHint>&
   return nullptr;
 }
 
-json vec3(const Vec3d& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 }  // namespace
 
-std::string session_json(const EditorState& s, const std::vector<ObjectHint>& found) {
+std::string session_json(const EditorState& s, const std::string& scan_hash,
+                         const std::vector<ObjectHint>& found) {
   // As the decisions file: each decided object with its centre and box, so a
   // fresh run (which numbers objects anew) gives the decision to the same object.
   json objects = json::array();
@@ -51,15 +49,15 @@ std::string session_json(const EditorState& s, const std::vector<ObjectHint>& fo
     const ObjectHint* h = hint_for(id, found);
     if (!h) h = hint_for(id, s.objects);
     if (h) {
-      e["centroid"] = vec3(h->centroid);
-      e["bbox_min"] = vec3(h->bbox_min);
-      e["bbox_max"] = vec3(h->bbox_max);
+      e["centroid"] = vec_json(h->centroid);
+      e["bbox_min"] = vec_json(h->bbox_min);
+      e["bbox_max"] = vec_json(h->bbox_max);
     }
     objects.push_back(e);
   }
   json j = {{"holorecon_session", 1},
             {"scan", s.scan_path},
-            {"scan_hash", file_hash(s.scan_path)},
+            {"scan_hash", scan_hash},
             {"params", changed_params_json(s.params)},
             {"exclude", std::vector<std::string>(s.excluded.begin(), s.excluded.end())},
             {"hidden", std::vector<std::string>(s.hidden.begin(), s.hidden.end())},

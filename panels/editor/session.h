@@ -11,10 +11,12 @@
 namespace holo::panels {
 
 std::string file_hash(const std::string& path);  // FNV-1a of the bytes, hex; "" if unreadable
-// `found`: the objects of the current run (scan frame), which give each
-// decided object's centre and box; a decided object not found now keeps the
-// centre and box the session was opened with.
-std::string session_json(const EditorState& s, const std::vector<ObjectHint>& found = {});
+// `scan_hash`: file_hash of s.scan_path (the caller keeps it: hashing a large
+// scan on every autosave would cost each edit a full read). `found`: the
+// current run's objects (scan frame), which give each decided object's centre
+// and box; a decided object not found now keeps the ones it was opened with.
+std::string session_json(const EditorState& s, const std::string& scan_hash,
+                         const std::vector<ObjectHint>& found);
 // Reads a session; `warnings` gets what could not be applied. Throws InputError naming the file.
 EditorState parse_session(const std::string& path, std::vector<std::string>& warnings);
 

@@ -202,9 +202,7 @@ bool EditorApp::frame(double dt) {
     camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
     last_view_ = editor_.state().view;
   }
-  if (editor_.worker().generation() != seen_generation_ || !(editor_.state() == seen_state_) ||
-      !scene_ready_)
-    rebuild_scene();
+  if (stale()) rebuild_scene();
   if (editor_.worker().busy()) model_.stages = editor_.worker().status();
   target_->bind(width_, height_);
   ViewState v;
