@@ -45,15 +45,37 @@ target_include_directories(holorecon_editor PRIVATE /usr/include/imgui/backends)
 target_link_libraries(holorecon_editor PUBLIC holorecon_viewer holorecon_panels PkgConfig::IMGUI glfw PRIVATE nlohmann_json::nlohmann_json)
 set_source_files_properties(app/imgui_backend_opengl3.cpp app/imgui_backend_glfw.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
-# The holorecon program: the editor, and the headless subcommands.
-add_executable(holorecon
-  main.cpp
+# The command line: run, synth and params, shared by both programs below.
+add_library(holorecon_cli STATIC
+  cli/program.cpp
   cli/help_text.cpp
   cli/run_command.cpp
   cli/synth_command.cpp
+)
+target_include_directories(holorecon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(holorecon_cli PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon_cli PUBLIC holorecon_core CLI11::CLI11)
+
+# holorecon-view: the editor, snapshot and `run --snapshots` (GL, OSMesa,
+# GLFW, ImGui), and every other subcommand too.
+add_executable(holorecon-view
+  main.cpp
   cli/snapshot_command.cpp
+)
+target_include_directories(holorecon-view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(holorecon-view PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon-view PRIVATE holorecon_cli holorecon_viewer holorecon_panels holorecon_editor)
+set_target_properties(holorecon-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# holorecon: what users type. The headless subcommands run in it with no GL,
+# window or UI library loaded; the rest is handed to holorecon-view beside it.
+add_executable(holorecon
+  cli/headless_main.cpp
+  cli/view_program.cpp
+  cli/snapshots_unavailable.cpp
 )
 target_include_directories(holorecon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon PRIVATE ${HOLORECON_WARNINGS})
-target_link_libraries(holorecon PRIVATE holorecon_core holorecon_viewer holorecon_panels holorecon_editor CLI11::CLI11)
+target_link_libraries(holorecon PRIVATE holorecon_cli)
 set_target_properties(holorecon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(holorecon holorecon-view)

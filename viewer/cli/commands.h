@@ -41,6 +41,9 @@ int run_stages(Pipeline& p, int last, bool quiet);
 // Writes DIR/snapshots/NN-stage.png for every finished stage; returns the paths.
 std::vector<std::string> write_stage_snapshots(const Pipeline& p, const std::string& dir);
 
+// snapshot's one-line description (holorecon lists it; holorecon-view runs it).
+extern const char* const kSnapshotSummary;
+
 void add_run_command(CLI::App& app);
 void add_snapshot_command(CLI::App& app);
 void add_synth_command(CLI::App& app);

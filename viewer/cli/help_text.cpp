@@ -6,6 +6,8 @@
 
 namespace holo::cli {
 
+const char* const kSnapshotSummary = "Render one stage offscreen to a PNG (no display needed)";
+
 std::string stages_help() {
   std::string s = "\nStages (in order) and their parameters (--set id=value):\n";
   for (const auto& st : Pipeline::stages()) {

@@ -96,8 +96,7 @@ std::vector<std::string> write_stage_snapshots(const Pipeline& p, const std::str
 
 void add_snapshot_command(CLI::App& app) {
   auto o = std::make_shared<SnapshotCli>();
-  auto* cmd =
-      app.add_subcommand("snapshot", "Render one stage offscreen to a PNG (no display needed)");
+  auto* cmd = app.add_subcommand("snapshot", kSnapshotSummary);
   cmd->add_option("scan", o->scan, "scan file: " + formats_list(true))->required();
   cmd->add_option("--stage", o->stage, "stage to show (default final)");
   cmd->add_option("--view", o->view, "iso | top | front | side (default iso)");
