@@ -53,6 +53,7 @@ add_library(holorecon_core STATIC
   layout/room_cells.cpp
   layout/openings.cpp
   mesh/mesh_ops.cpp
+  mesh/poisson_module.cpp
   mesh/mesh_check.cpp
   mesh/polyfit_shell.cpp
   export/export.cpp
@@ -66,10 +67,42 @@ if(HOLORECON_SANITIZE)
   # design, not a bug here); the check is off for the one file that uses it.
   set_source_files_properties(layout/room_cells.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
+# GCC's -Wmaybe-uninitialized fires inside PCL's plane-model templates (Eigen's
+# covariance in SampleConsensusModelPlane::optimizeModelCoefficients, PCL's
+# code compiled here since PCL_NO_PRECOMPILE below): not our code.
+# The same false positive in Boost Graph's edge iterators (Boykov-Kolmogorov, min_cut.cpp).
+set_property(SOURCE stages/plane_ransac.cpp layout/min_cut.cpp APPEND PROPERTY COMPILE_OPTIONS
+             -Wno-maybe-uninitialized)
+# NormalEstimationOMP is the one OpenMP loop; the flag stays off the rest.
+find_package(OpenMP REQUIRED)
+set_property(SOURCE stages/sample_stage.cpp APPEND PROPERTY COMPILE_OPTIONS ${OpenMP_CXX_FLAGS})
 target_include_directories(holorecon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_core PRIVATE ${HOLORECON_WARNINGS})
+# PCL's templates are compiled here (PCL_NO_PRECOMPILE: the headers bring
+# their implementations), not taken from Debian's libpcl_* builds: loading
+# those costs about 110 ms of relocations at every start (libpcl_features
+# alone is 41 MB), libpcl_surface drags 30 VTK libraries in, and their
+# outlier filter pays an OpenMP region per neighbour query. Only libpcl_common
+# (console, PCLPointCloud2) and the libraries the templates call remain.
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+find_library(LZ4_LIBRARY lz4 REQUIRED)
 target_link_libraries(holorecon_core
   PUBLIC Eigen3::Eigen holorecon_readers
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF glpk CGAL::CGAL ${PCL_LIBRARIES} Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF glpk CGAL::CGAL pcl_common
+          ${QHULL_R_LIBRARY} ${LZ4_LIBRARY} ${OpenMP_CXX_LIBRARIES} Threads::Threads)
 target_include_directories(holorecon_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS})
+target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS} PCL_NO_PRECOMPILE)
+
+# libholorecon_poisson.so: PCL's Poisson with Debian's libpcl_surface (and the
+# VTK it needs), loaded by core/mesh/poisson_module.cpp on first use only.
+add_library(holorecon_poisson MODULE mesh/poisson_module_entry.cpp)
+target_include_directories(holorecon_poisson PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(holorecon_poisson SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_options(holorecon_poisson PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon_poisson PRIVATE pcl_surface pcl_common Eigen3::Eigen)
+set_target_properties(holorecon_poisson PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                                   CXX_VISIBILITY_PRESET hidden)
+target_compile_definitions(holorecon_core PRIVATE
+                           HOLORECON_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+target_link_libraries(holorecon_core PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(holorecon_core holorecon_poisson)

@@ -1,8 +1,10 @@
 // Plain geometric data shared by every stage: triangle meshes and point clouds.
-// Only Eigen's core is included here; PCL and CGAL stay inside .cpp files.
+// Only Eigen is included here (Core, and Geometry for cross products); PCL
+// and CGAL stay inside .cpp files.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <string>

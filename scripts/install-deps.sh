@@ -7,6 +7,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config clang-format python3
   libpcl-dev libvtk9-dev libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libglpk-dev libboost-dev
+  libflann-dev libqhull-dev liblz4-dev  # PCL templates compiled in core (core/CMakeLists.txt)
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev

@@ -21,8 +21,9 @@ struct Result {
   std::string output;
 };
 
-Result holorecon(const std::string& args) {
-  const std::string cmd = std::string(HOLORECON_BINARY) + " " + args + " 2>&1";
+// `env` goes before the command: "NAME=value ".
+Result holorecon(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + std::string(HOLORECON_BINARY) + " " + args + " 2>&1";
   FILE* f = popen(cmd.c_str(), "r");
   Result r{-1, ""};
   char buf[4096];
@@ -175,6 +176,36 @@ TEST(Cli, HelpListsStagesAndParameters) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("--until"), std::string::npos);
   EXPECT_NE(r.output.find("walls.method"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace holo::testing
+
+namespace holo::testing {
+namespace {
+
+// Issue 12: a headless command loads no GL, window, UI or VTK library and none
+// of Debian's big PCL builds (each cost tens of ms of relocations at start).
+TEST(Cli, HeadlessCommandsLoadNoDrawingOrVtkLibrary) {
+  const Result libs = holorecon("--help", "LD_DEBUG=libs ");
+  ASSERT_EQ(libs.status, 0);
+  ASSERT_NE(libs.output.find("libpcl_common"), std::string::npos) << "LD_DEBUG gave nothing";
+  for (const char* lib : {"libOSMesa", "libGL", "libglfw", "libLLVM", "libvtk", "libpcl_features",
+                          "libpcl_segmentation", "libpcl_surface", "libpcl_filters"})
+    EXPECT_EQ(libs.output.find(lib), std::string::npos) << lib << " is loaded by --help";
+}
+
+// The drawing commands go to holorecon-view; without it they say what is missing.
+TEST(Cli, DrawingCommandsNameTheMissingViewProgram) {
+  TempDir t;
+  const Result r = holorecon("snapshot nosuch.obj --out " + t.path("s.png"));
+  EXPECT_EQ(r.status, 2) << r.output;  // holorecon-view ran and found no scan
+  EXPECT_NE(r.output.find("nosuch.obj"), std::string::npos) << r.output;
+  const Result missing = holorecon("snapshot nosuch.obj --out " + t.path("s.png"),
+                                   "HOLORECON_VIEW=" + t.path("no-such-program") + " ");
+  EXPECT_EQ(missing.status, 6) << missing.output;
+  EXPECT_NE(missing.output.find("no-such-program"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("holorecon-view"), std::string::npos) << missing.output;
 }
 
 }  // namespace

@@ -6,9 +6,10 @@
 #include <CGAL/convex_hull_3.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
-#include <pcl/surface/poisson.h>
 
 #include <array>
+
+#include "mesh/poisson_module.h"
 
 namespace holo {
 namespace {
@@ -54,22 +55,21 @@ Mesh poisson_mesh(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals
                   double trim) {
   Mesh m;
   if (pts.size() < 10) return m;
-  pcl::PointCloud<pcl::PointNormal>::Ptr cloud(new pcl::PointCloud<pcl::PointNormal>);
-  for (size_t i = 0; i < pts.size(); ++i) {
-    pcl::PointNormal p;
-    p.x = pts[i].x(), p.y = pts[i].y(), p.z = pts[i].z();
-    p.normal_x = normals[i].x(), p.normal_y = normals[i].y(), p.normal_z = normals[i].z();
-    cloud->push_back(p);
-  }
-  pcl::Poisson<pcl::PointNormal> poisson;
-  poisson.setDepth(depth);
-  poisson.setInputCloud(cloud);
-  pcl::PointCloud<pcl::PointNormal> out;
-  std::vector<pcl::Vertices> polys;
-  poisson.reconstruct(out, polys);
+  std::vector<float> flat;
+  flat.reserve(6 * pts.size());
+  for (size_t i = 0; i < pts.size(); ++i)
+    flat.insert(flat.end(), {pts[i].x(), pts[i].y(), pts[i].z(), normals[i].x(), normals[i].y(),
+                             normals[i].z()});
+  PoissonOutput res;
+  run_poisson({flat.data(), pts.size(), depth}, res);
+  pcl::PointCloud<pcl::PointXYZ> out;
+  for (size_t i = 0; i + 2 < res.vertices.size(); i += 3)
+    out.push_back(pcl::PointXYZ(res.vertices[i], res.vertices[i + 1], res.vertices[i + 2]));
   // Poisson closes every surface, ballooning over what was never scanned (the
   // underside of a table): keep only the part near the points.
-  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const Vec3& p : pts) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(cloud);
   std::vector<int> nn(1);
   std::vector<float> d2(1);
@@ -84,11 +84,13 @@ Mesh poisson_mesh(const std::vector<Vec3>& pts, const std::vector<Vec3>& normals
     }
     return uint32_t(index[i]);
   };
-  for (const auto& poly : polys)
-    for (size_t i = 1; i + 1 < poly.vertices.size(); ++i) {
-      const uint32_t a = poly.vertices[0], b = poly.vertices[i], c = poly.vertices[i + 1];
+  for (size_t p = 0, start = 0; p < res.polygon_sizes.size(); start += res.polygon_sizes[p++]) {
+    const uint32_t* poly = res.polygon_indices.data() + start;
+    for (size_t i = 1; i + 1 < res.polygon_sizes[p]; ++i) {
+      const uint32_t a = poly[0], b = poly[i], c = poly[i + 1];
       if (near[a] && near[b] && near[c]) m.triangles.push_back({vertex(a), vertex(b), vertex(c)});
     }
+  }
   return m;
 }
 
