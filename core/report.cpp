@@ -74,8 +74,9 @@ std::string params_json(const Pipeline& p) {
   return j.dump(2) + "\n";
 }
 
-std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::string& dir) {
-  OutputFiles files(dir);
+std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::string& dir,
+                                             bool intermediates) {
+  OutputFiles files(dir, intermediates);
   for (int i = 0; i < p.valid_count(); ++i)
     if (const auto& write = Pipeline::stages()[size_t(i)].files) write(p, files);
   return files.written();

@@ -28,6 +28,7 @@ void load_params_file(const std::string& path, Pipeline& p);
 std::string params_json(const Pipeline& p);
 
 // Writes each finished stage's output files into dir; returns the paths.
-std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::string& dir);
+std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::string& dir,
+                                             bool intermediates = true);
 
 }  // namespace holo

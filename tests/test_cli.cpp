@@ -69,9 +69,20 @@ TEST(Cli, SynthThenRunWritesReportAndStageOutputs) {
   for (const char* stage :
        {"import", "clean", "sample", "align", "downsample", "outline", "floor", "walls"})
     EXPECT_TRUE(rep["timings_ms"].contains(stage)) << stage;
-  for (const char* f :
-       {"clean.ply", "sample.ply", "downsample.ply", "segments.ply", "outline_hull.ply"})
+  // By default the model and the small files; the intermediates only with --outputs all.
+  const char* intermediates[] = {"clean.ply",    "sample.ply", "downsample.ply",
+                                 "segments.ply", "floor.ply",  "outline_hull.ply"};
+  for (const char* f : {"shell.obj", "final.obj", "decisions.json", "objects.ply", "patches.ply",
+                        "outline_footprint.ply"})
     EXPECT_TRUE(std::filesystem::exists(t.path("out/") + f)) << f;
+  for (const char* f : intermediates)
+    EXPECT_FALSE(std::filesystem::exists(t.path("out/") + f)) << f;
+  EXPECT_FALSE(rep["outline"].contains("hull_triangles"));  // the 3D hull was never made
+  ASSERT_EQ(
+      holorecon("run " + t.path("room.obj") + " --out " + t.path("all") + " --outputs all").status,
+      0);
+  for (const char* f : intermediates) EXPECT_TRUE(std::filesystem::exists(t.path("all/") + f)) << f;
+  EXPECT_GT(read_json(t.path("all/report.json"))["outline"]["hull_triangles"].get<int>(), 10);
 }
 
 TEST(Cli, ParamsFileSetAndUntil) {

@@ -84,7 +84,7 @@ TEST_P(RoomTest, OutlineFootprintMatchesFloorArea) {
   const double truth = r.room.truth.floor_area;
   // The hull runs through cell centres along the walls: within 10 %.
   EXPECT_NEAR(r.pipeline->get<OutlineOut>().footprint_area, truth, 0.1 * truth);
-  EXPECT_GT(r.pipeline->get<OutlineOut>().hull.triangle_count(), 10u);
+  EXPECT_GT(r.pipeline->get<OutlineOut>().hull.get().triangle_count(), 10u);
 }
 
 TEST_P(RoomTest, FloorAndCeilingWithin1DegAnd2Cm) {

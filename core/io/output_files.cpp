@@ -9,8 +9,13 @@
 
 namespace holo {
 
-OutputFiles::OutputFiles(std::string dir) : dir_(std::move(dir)) {
+OutputFiles::OutputFiles(std::string dir, bool intermediates)
+    : dir_(std::move(dir)), intermediates_(intermediates) {
   create_output_folder(dir_);
+}
+
+void OutputFiles::intermediate(const std::string& name, const std::function<std::string()>& bytes) {
+  if (intermediates_) write(name, bytes());
 }
 
 void OutputFiles::write(const std::string& name, const std::string& bytes) {

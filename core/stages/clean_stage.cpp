@@ -289,7 +289,7 @@ void summarise_clean(const Pipeline&, const CleanOut& out, std::vector<SummaryLi
 }
 
 void write_clean(const Pipeline&, const CleanOut& out, OutputFiles& files) {
-  if (!out.mesh.empty()) files.write("clean.ply", ply_mesh(out.mesh));
+  if (!out.mesh.empty()) files.intermediate("clean.ply", [&] { return ply_mesh(out.mesh); });
 }
 
 void show_clean(const Pipeline&, const CleanOut& out, Display& d) {

@@ -42,7 +42,8 @@ void report_downsample(const Pipeline&, const DownsampleOut& out, nlohmann::json
 }
 
 void write_downsample(const Pipeline& p, const DownsampleOut& out, OutputFiles& files) {
-  files.write("downsample.ply", ply_points(p.get<AlignOut>().cloud_to_scan(out.cloud), {}));
+  files.intermediate("downsample.ply",
+                     [&] { return ply_points(p.get<AlignOut>().cloud_to_scan(out.cloud), {}); });
 }
 
 void show_downsample(const Pipeline&, const DownsampleOut& out, Display& d) {

@@ -289,8 +289,10 @@ void summarise_floor(const Pipeline&, const FloorOut& out, std::vector<SummaryLi
 
 void write_floor(const Pipeline& p, const FloorOut& out, OutputFiles& files) {
   const PointCloud& down = p.get<DownsampleOut>().cloud;
-  files.write("floor.ply", ply_points(p.get<AlignOut>().cloud_to_scan(down),
-                                      label_colours(out.labels(down.size()))));
+  files.intermediate("floor.ply", [&] {
+    return ply_points(p.get<AlignOut>().cloud_to_scan(down),
+                      label_colours(out.labels(down.size())));
+  });
 }
 
 void show_floor(const Pipeline& p, const FloorOut& out, Display& d) {

@@ -31,6 +31,7 @@ void footprint(const PointCloud& down, const OutlineOptions& o, double k, Outlin
   if (!out.footprint.empty()) out.footprint_area = std::abs(signed_area(to_ring(out.footprint[0])));
 }
 
+// The points are chosen now (a cheap voxel grid); qhull runs on first use.
 void hull3d(const PointCloud& down, const OutlineOptions& o, double k, OutlineOut& out) {
   const PointCloud coarse = voxel_downsample(down, float(k * o.hull_voxel));
   if (coarse.size() < 8) return;
@@ -40,7 +41,8 @@ void hull3d(const PointCloud& down, const OutlineOptions& o, double k, OutlineOu
   std::vector<Vec3> pts;
   const size_t stride = (coarse.size() + kMaxHullPoints - 1) / kMaxHullPoints;
   for (size_t i = 0; i < coarse.size(); i += stride) pts.push_back(coarse.positions[i]);
-  out.hull = alpha_shape_3d(pts, k * o.hull_alpha);  // no groups: not a segment
+  const double alpha = k * o.hull_alpha;
+  out.hull = LazyMesh([pts = std::move(pts), alpha] { return alpha_shape_3d(pts, alpha); });
 }
 
 void run_outline(const PipelineData& in, const OutlineOptions& o, OutlineOut& out,
@@ -64,8 +66,9 @@ std::vector<Vec3> footprint_loop(const Pipeline& p, const OutlineOut& out) {
 
 void report_outline(const Pipeline&, const OutlineOut& out, nlohmann::json& j) {
   j["outline"] = {{"footprint_area_m2", out.footprint_area},
-                  {"footprint_vertices", out.footprint.empty() ? 0 : out.footprint[0].size()},
-                  {"hull_triangles", out.hull.triangle_count()}};
+                  {"footprint_vertices", out.footprint.empty() ? 0 : out.footprint[0].size()}};
+  // Reported when it was made (drawn, or written by `run --outputs all`), not made for the report.
+  if (out.hull.made()) j["outline"]["hull_triangles"] = out.hull.get().triangle_count();
 }
 
 void summarise_outline(const Pipeline&, const OutlineOut& out, std::vector<SummaryLine>& lines) {
@@ -76,7 +79,8 @@ void summarise_outline(const Pipeline&, const OutlineOut& out, std::vector<Summa
 
 void write_outline(const Pipeline& p, const OutlineOut& out, OutputFiles& files) {
   const AlignOut& a = p.get<AlignOut>();
-  if (!out.hull.empty()) files.write("outline_hull.ply", ply_mesh(a.mesh_to_scan(out.hull)));
+  if (files.intermediates() && !out.hull.get().empty())
+    files.write("outline_hull.ply", ply_mesh(a.mesh_to_scan(out.hull.get())));
   PointCloud ring;
   for (const Vec3& q : footprint_loop(p, out)) ring.positions.push_back(a.to_scan(q));
   if (!ring.empty()) files.write("outline_footprint.ply", ply_points(ring, {}));
@@ -89,7 +93,7 @@ void show_outline(const Pipeline& p, const OutlineOut& out, Display& d) {
            .unlabelled = PointColour::kHeight});
   show_footprint(p, d);
   d.mesh({.key = "hull",
-          .mesh = &out.hull,
+          .mesh = &out.hull.get(),
           .frame = Frame::kAligned,
           .segment = "",
           .ghost = true,
@@ -114,6 +118,25 @@ const OptionTable<OutlineOptions>& outline_options() {
 }
 
 }  // namespace
+
+LazyMesh::LazyMesh(std::function<Mesh()> make) : state_(std::make_shared<State>()) {
+  state_->make = std::move(make);
+}
+
+const Mesh& LazyMesh::get() const {
+  static const Mesh kNone;
+  if (!state_) return kNone;
+  std::call_once(state_->once, [s = state_.get()] {
+    s->mesh = s->make();
+    s->made = true;
+  });
+  return state_->mesh;
+}
+
+bool LazyMesh::made() const {
+  if (!state_) return false;
+  return state_->made.load();
+}
 
 void show_footprint(const Pipeline& p, Display& d) {
   const OutlineOut& out = p.get<OutlineOut>();

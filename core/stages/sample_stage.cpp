@@ -107,7 +107,7 @@ void report_sample(const Pipeline&, const SampleOut& out, nlohmann::json& j) {
 }
 
 void write_sample(const Pipeline&, const SampleOut& out, OutputFiles& files) {
-  files.write("sample.ply", ply_points(out.cloud, {}));
+  files.intermediate("sample.ply", [&] { return ply_points(out.cloud, {}); });
 }
 
 void show_sample(const Pipeline&, const SampleOut& out, Display& d) {

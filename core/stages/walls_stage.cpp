@@ -381,9 +381,10 @@ void summarise_walls(const Pipeline& p, const WallsOut& out, std::vector<Summary
 }
 
 void write_walls(const Pipeline& p, const WallsOut& out, OutputFiles& files) {
-  files.write("segments.ply",
-              ply_points(p.get<AlignOut>().cloud_to_scan(p.get<DownsampleOut>().cloud),
-                         label_colours(all_labels(p, out))));
+  files.intermediate("segments.ply", [&] {
+    return ply_points(p.get<AlignOut>().cloud_to_scan(p.get<DownsampleOut>().cloud),
+                      label_colours(all_labels(p, out)));
+  });
 }
 
 void show_walls(const Pipeline& p, const WallsOut& out, Display& d) {

@@ -20,7 +20,7 @@ namespace holo::cli {
 namespace {
 
 struct RunOptions {
-  std::string scan, out, params_file, until, decisions_file, export_file;
+  std::string scan, out, params_file, until, decisions_file, export_file, outputs = "model";
   std::vector<std::string> sets, exclude;
   bool quiet = false, snapshots = false;
 };
@@ -43,7 +43,7 @@ void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std
 // Every output: the stages' files, snapshots, report.json, the export.
 int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
   try {
-    auto files = write_stage_outputs(p, o.out);
+    auto files = write_stage_outputs(p, o.out, o.outputs == "all");
     if (o.snapshots) {
       try {
         for (const auto& f : write_stage_snapshots(p, o.out)) files.push_back(f);
@@ -162,6 +162,11 @@ void add_run_command(CLI::App& app) {
                   "also write the final model here: " + formats_list(false));
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")
       ->delimiter(',');
+  cmd->add_option("--outputs", o->outputs,
+                  "model: the report, shell, final model, decisions and the small per-stage files "
+                  "(default); all: also the intermediate clouds and meshes, each as large as the "
+                  "scan (clean, sample, downsample, floor, segments, 3D hull)")
+      ->check(CLI::IsMember({"model", "all"}));
   cmd->add_flag("--snapshots", o->snapshots,
                 "also render every finished stage offscreen to DIR/snapshots/NN-stage.png");
   cmd->add_flag("--quiet,-q", o->quiet, "print only errors");
