@@ -9,6 +9,7 @@ add_library(holorecon_readers STATIC
   params.cpp
   params_json.cpp
   import/import.cpp
+  import/mapped_file.cpp
   import/obj_reader.cpp
   import/room_reader.cpp
   import/ply_reader.cpp

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "geometry.h"
 
@@ -49,10 +50,10 @@ Scan load_scan(const std::string& path);
 
 // Format-specific readers; `text`/`bytes` is the whole file, `path` is used in messages.
 // `offset`, when given, receives the Recentre offset applied.
-Mesh parse_obj(const std::string& text, const std::string& path, Vec3d* offset = nullptr);
-Mesh parse_room(const std::string& bytes, const std::string& path, Vec3d* offset = nullptr);
-Scan parse_ply(const std::string& bytes, const std::string& path);
-Scan parse_pcd(const std::string& bytes, const std::string& path);
+Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset = nullptr);
+Mesh parse_room(std::string_view bytes, const std::string& path, Vec3d* offset = nullptr);
+Scan parse_ply(std::string_view bytes, const std::string& path);
+Scan parse_pcd(std::string_view bytes, const std::string& path);
 
 // Reads a whole file into memory; throws InputError if it cannot.
 std::string read_file_bytes(const std::string& path);

@@ -21,7 +21,7 @@ namespace {
 
 class ObjParser {
  public:
-  ObjParser(const std::string& text, const std::string& path) : text_(text), path_(path) {}
+  ObjParser(std::string_view text, const std::string& path) : text_(text), path_(path) {}
 
   Vec3d offset() const { return recentre_.offset; }
 
@@ -154,7 +154,7 @@ class ObjParser {
     mesh_.group_names.emplace_back(name);
   }
 
-  const std::string& text_;
+  std::string_view text_;
   const std::string& path_;
   Mesh mesh_;
   Recentre recentre_;
@@ -164,7 +164,7 @@ class ObjParser {
 
 }  // namespace
 
-Mesh parse_obj(const std::string& text, const std::string& path, Vec3d* offset) {
+Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset) {
   ObjParser parser(text, path);
   Mesh m = parser.parse();
   if (offset) *offset = parser.offset();

@@ -278,7 +278,7 @@ class PcdBodyReader {
 
 }  // namespace
 
-Scan parse_pcd(const std::string& bytes, const std::string& path) {
+Scan parse_pcd(std::string_view bytes, const std::string& path) {
   if (bytes.empty()) throw InputError(path, "", "empty file");
   const PcdHeader header = PcdHeaderParser(bytes, path).parse();
   return PcdBodyReader(header, bytes, path).read();

@@ -311,7 +311,7 @@ class PlyBodyReader {
 
 }  // namespace
 
-Scan parse_ply(const std::string& bytes, const std::string& path) {
+Scan parse_ply(std::string_view bytes, const std::string& path) {
   if (bytes.empty()) throw InputError(path, "", "empty file");
   const PlyHeader header = PlyHeaderParser(bytes, path).parse();
   return PlyBodyReader(header, bytes, path).read();

@@ -21,7 +21,7 @@ T read_le(const char* p) {
 
 }  // namespace
 
-Mesh parse_room(const std::string& bytes, const std::string& path, Vec3d* offset) {
+Mesh parse_room(std::string_view bytes, const std::string& path, Vec3d* offset) {
   auto fail = [&](size_t offset, const std::string& what) -> void {
     throw InputError(path, "byte " + std::to_string(offset), what);
   };

@@ -70,9 +70,14 @@ struct UnionFind {
 };
 
 // Keeps the triangles for which keep[t] is true and drops unused vertices.
+// Sized once up front: at 3 million triangles the growth copies were a third of it.
 Mesh filter_triangles(const Mesh& in, const std::vector<char>& keep) {
   Mesh out;
   out.group_names = in.group_names;
+  const size_t kept = size_t(std::count(keep.begin(), keep.end(), char(1)));
+  out.triangles.reserve(kept);
+  out.triangle_group.reserve(kept);
+  out.vertices.reserve(std::min(in.vertices.size(), 3 * kept));
   std::vector<uint32_t> remap(in.vertices.size(), UINT32_MAX);
   for (size_t t = 0; t < in.triangles.size(); ++t) {
     if (!keep[t]) continue;
@@ -204,7 +209,7 @@ void remove_pieces(Mesh& m, const CleanOptions& o, CleanStats& st) {
     if (d == 2) ++st.isolated_piece_triangles;
     keep[t] = d == 0;
   }
-  m = filter_triangles(m, keep);
+  m = filter_triangles(m, keep);  // also when all are kept: it renumbers the vertices in use order
 }
 
 // PCL's statistical outlier removal on voxel centroids (not on every vertex:

@@ -41,8 +41,10 @@ class PipelineWorker {
   bool try_with(const std::function<void(const Pipeline&)>& fn);
   // Waits for the pipeline (never from the UI thread while a run is long).
   void with(const std::function<void(const Pipeline&)>& fn);
-  // The longest the pipeline lock was held by one stage, ms (responsiveness).
+  // The longest the pipeline lock was held by one stage since the last reset,
+  // ms (responsiveness; the open's import would otherwise hide every edit's).
   double longest_stage_ms() const { return longest_ms_; }
+  void reset_longest_stage_ms() { longest_ms_ = 0; }
 
  private:
   void loop();

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <memory>
+#include <thread>
 
 #include "app/editor_app.h"
 #include "bench_rooms.h"
@@ -21,6 +22,7 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
   app.editor().apply(panels::action::SelectStage{"walls"});
   app.editor().worker().wait_idle();
   app.frame(1.0 / 60);
+  app.editor().worker().reset_longest_stage_ms();  // the edits' stages, not the open's import
   double worst_frame = 0;
   bool flip = false;
   for (auto _ : st) {
@@ -47,6 +49,34 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
   st.counters["longest_ui_frame_ms"] = worst_frame;
   st.counters["longest_stage_ms"] = app.editor().worker().longest_stage_ms();
 }
+
+// A newer value while an 8 s walls run is in flight (RANSAC at 20000
+// iterations): the time until the newer value's walls are on screen, that is
+// the cancel latency plus the newer run's own compute time.
+void BM_Editor_CancelLongWallsRun(benchmark::State& st) {
+  auto ctx = view::create_offscreen_context(1280, 800);
+  view::EditorApp app(1280, 800);
+  app.open(room_file(size_t(st.range(0))));
+  app.editor().apply(panels::action::SelectStage{"walls"});
+  app.editor().worker().wait_idle();
+  app.frame(1.0 / 60);
+  for (auto _ : st) {
+    app.editor().apply(panels::action::SetParam{"walls.iterations", 20000.0});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the long run is under way
+    const auto t0 = std::chrono::steady_clock::now();
+    app.editor().apply(panels::action::SetParam{"walls.iterations", 300.0});
+    app.editor().worker().wait_idle();
+    app.frame(1.0 / 60);  // the frame with the newer walls
+    st.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
+BENCHMARK(BM_Editor_CancelLongWallsRun)
+    ->Unit(benchmark::kMillisecond)
+    ->Arg(300000)
+    ->UseManualTime()
+    ->Iterations(3);
 
 BENCHMARK(BM_Editor_WallsSliderToFrame)
     ->Unit(benchmark::kMillisecond)
