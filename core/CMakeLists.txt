@@ -9,7 +9,7 @@ add_library(holorecon_readers STATIC
   params.cpp
   params_json.cpp
   import/import.cpp
-  import/mapped_file.cpp
+  import/file_buffer.cpp
   import/obj_reader.cpp
   import/room_reader.cpp
   import/ply_reader.cpp

@@ -117,7 +117,14 @@ TEST(Gui, WindowUnderXvfb) {
     GTEST_SKIP() << "xvfb-run not installed";
   ScriptRun r;
   write_script(r);
-  const std::string cmd = state_env(r) + "xvfb-run -a -s '-screen 0 1280x800x24' " +
+  // Under scripts/sanitize.sh the window process runs without LeakSanitizer:
+  // Mesa's GLX/DRI driver (uninstrumented) allocates from llvmpipe's
+  // JIT-compiled code, which no suppression can name ("<unknown module>").
+  // ASan's other checks stay on; the editor's own code is leak-checked in
+  // the offscreen tests, in process.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string no_leaks = asan ? "ASAN_OPTIONS=" + std::string(asan) + ":detect_leaks=0 " : "";
+  const std::string cmd = state_env(r) + no_leaks + "xvfb-run -a -s '-screen 0 1280x800x24' " +
                           HOLORECON_BINARY + " " + r.scan + " --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "window");

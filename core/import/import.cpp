@@ -8,7 +8,7 @@
 
 #include "error.h"
 #include "formats.h"
-#include "mapped_file.h"
+#include "file_buffer.h"
 
 namespace holo {
 
@@ -34,7 +34,7 @@ Scan load_scan(const std::string& path) {
   if (!is_scan_file(path))
     throw InputError(path, "",
                      "unknown scan format '." + ext + "' (expected " + formats_list(true) + ")");
-  const MappedFile file(path);
+  const FileBuffer file(path);
   const std::string_view bytes = file.bytes();
   if (ext == "ply") return parse_ply(bytes, path);
   if (ext == "pcd") return parse_pcd(bytes, path);
