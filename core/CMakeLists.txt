@@ -66,7 +66,10 @@ if(HOLORECON_SANITIZE)
   # CGAL's Arrangement_2 reaches its DCEL records through its own Halfedge and
   # Face classes, which UBSan's vptr check reports at every call (CGAL's
   # design, not a bug here); the check is off for the one file that uses it.
-  set_source_files_properties(layout/room_cells.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  # At this build's -O1, GCC also flags CGAL's Epic_converter pair
+  # (-Wmaybe-uninitialized, CGAL's code).
+  set_source_files_properties(layout/room_cells.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
 endif()
 # GCC's -Wmaybe-uninitialized fires inside PCL's plane-model templates (Eigen's
 # covariance in SampleConsensusModelPlane::optimizeModelCoefficients, PCL's
