@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "error.h"
-#include "formats.h"
 #include "file_buffer.h"
+#include "formats.h"
 
 namespace holo {
 
