@@ -106,7 +106,8 @@ target_compile_options(holorecon_poisson PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_poisson PRIVATE pcl_surface pcl_common Eigen3::Eigen)
 set_target_properties(holorecon_poisson PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                                                    CXX_VISIBILITY_PRESET hidden)
-target_compile_definitions(holorecon_core PRIVATE
-                           HOLORECON_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+# Only the loader needs the build tree's path (where the tests find the module).
+set_property(SOURCE mesh/poisson_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HOLORECON_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(holorecon_core PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(holorecon_core holorecon_poisson)

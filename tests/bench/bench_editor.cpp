@@ -15,13 +15,18 @@
 namespace holo::bench {
 namespace {
 
-void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
-  auto ctx = view::create_offscreen_context(1280, 800);
-  view::EditorApp app(1280, 800);
-  app.open(room_file(size_t(st.range(0))));
+// The room of `triangles` open on the walls stage, every stage done and drawn once.
+void open_on_walls(view::EditorApp& app, size_t triangles) {
+  app.open(room_file(triangles));
   app.editor().apply(panels::action::SelectStage{"walls"});
   app.editor().worker().wait_idle();
   app.frame(1.0 / 60);
+}
+
+void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
+  auto ctx = view::create_offscreen_context(1280, 800);
+  view::EditorApp app(1280, 800);
+  open_on_walls(app, size_t(st.range(0)));
   app.editor().worker().reset_longest_stage_ms();  // the edits' stages, not the open's import
   double worst_frame = 0;
   bool flip = false;
@@ -56,10 +61,7 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
 void BM_Editor_CancelLongWallsRun(benchmark::State& st) {
   auto ctx = view::create_offscreen_context(1280, 800);
   view::EditorApp app(1280, 800);
-  app.open(room_file(size_t(st.range(0))));
-  app.editor().apply(panels::action::SelectStage{"walls"});
-  app.editor().worker().wait_idle();
-  app.frame(1.0 / 60);
+  open_on_walls(app, size_t(st.range(0)));
   for (auto _ : st) {
     app.editor().apply(panels::action::SetParam{"walls.iterations", 20000.0});
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the long run is under way
