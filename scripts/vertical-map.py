@@ -9,12 +9,16 @@ wearer's head) as a red cross. One pixel is one centimetre.
 
     scripts/vertical-map.py SCAN OUT.png [--floor-y Y] [--above H]
                             [--layout report.json] [--annotation A.json]
+                            [--footprint outline_footprint.ply]
 
 --above H draws only vertical triangles more than H m above the floor: the
-walls over the furniture.
+walls over the furniture. --layout draws the room holorecon found (blue),
+--annotation a hand-drawn outline (green), --footprint the outline stage's
+footprint as `run` writes it (orange).
 
 Only the standard library: the PNG is written with zlib."""
 import math
+import re
 import struct
 import sys
 import zlib
@@ -61,6 +65,18 @@ def polygon(path, key):
     if key == "layout":
         return [(c["at"][0], c["at"][2]) for c in doc["layout"]["corner_list"]]
     return [tuple(p) for p in doc["outline"]]
+
+
+def footprint_polygon(path):
+    """The vertices of outline_footprint.ply (binary, x y z + rgb), as (x, z)."""
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    n = int(re.search(rb"element vertex (\d+)", data[:end]).group(1))
+    out = []
+    for k in range(n):
+        x, _, z = struct.unpack_from("<fff", data, end + 15 * k)
+        out.append((x, z))
+    return out
 
 
 def draw_polygon(rows, w, h, x0, z0, poly, colour):
@@ -142,6 +158,8 @@ def main():
                 pix = [220, 30, 30]
             row.extend(pix)
         rows.append(row)
+    if "--footprint" in opts:
+        draw_polygon(rows, w, h, x0, z0, footprint_polygon(opts["--footprint"]), (240, 140, 20))
     for key, colour in (("layout", (40, 90, 230)), ("annotation", (20, 170, 60))):
         if "--" + key in opts:
             draw_polygon(rows, w, h, x0, z0, polygon(opts["--" + key], key), colour)

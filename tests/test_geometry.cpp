@@ -195,6 +195,49 @@ TEST(RoomCells, AWallSeenUpToTheCeilingPartsTwoRoomsACounterFrontDoesNot) {
   EXPECT_EQ(one.rooms[0].polygon.size(), 4u);
 }
 
+// Walls seen from inside (their front the ring's inside, CCW) and above eye height.
+std::vector<LayoutLine> seen_from_inside(std::vector<LayoutLine> lines, double top = 2.4) {
+  for (LayoutLine& l : lines) {
+    l.front = l.normal();
+    l.top = top;
+  }
+  return lines;
+}
+
+TEST(RoomCells, WhatIsSeenBehindAWallFromTheWearersSideStaysOutside) {
+  // A 4 x 3 room; through a door in its right wall (x = 4, the door's gap
+  // filled) the scan saw a corridor, 2 m wide, out to x = 6.
+  const Ring room = rect(0, 0, 4, 3);
+  const Ring fp = {V2(0.05, 0.05), V2(3.95, 0.05), V2(3.95, 0.5),  V2(6, 0.5),
+                   V2(6, 2.5),     V2(3.95, 2.5),  V2(3.95, 2.95), V2(0.05, 2.95)};
+  std::vector<LayoutLine> lines = seen_from_inside(walls_along(room, {}, false));
+  for (const V2& at : {V2(6, 0), V2(0, 0.5), V2(0, 2.5)}) {  // the corridor's sides
+    LayoutLine l;
+    l.point = at;
+    l.dir = at.x() > 0 ? V2(0, 1) : V2(1, 0);
+    lines.push_back(l);
+  }
+  const CellRooms out = choose_rooms(lines, fp, kCells, V2(2, 1.5));
+  ASSERT_EQ(out.rooms.size(), 1u);
+  EXPECT_NEAR(out.rooms[0].area, 12.0, 1e-6);
+  EXPECT_EQ(out.rooms[0].polygon.size(), 4u);
+  // Without a viewpoint (a scan from elsewhere) the corridor is room.
+  const CellRooms open = choose_rooms(lines, fp, kCells);
+  EXPECT_GT(open.rooms[0].area, 14.0);
+  // A wall seen only below the eyes (a counter) was looked over: no shadow.
+  lines[1].top = 1.0;
+  EXPECT_GT(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms[0].area, 14.0);
+  // A room beyond, behind a wall of its own facing it: a room, not a shadow.
+  lines[1].top = 2.4;
+  LayoutLine own = seen_from_inside(walls_along(rect(4.2, 0, 6, 3)))[3];  // x = 4.2, facing +x
+  lines.push_back(own);
+  const Ring both = {V2(0.05, 0.05), V2(5.95, 0.05), V2(5.95, 2.95), V2(0.05, 2.95)};
+  const CellRooms two = choose_rooms(lines, both, kCells, V2(2, 1.5));
+  double total = 0;
+  for (const RoomShape& r : two.rooms) total += r.area;
+  EXPECT_GT(total, 16.0);
+}
+
 TEST(RoomCells, NoFootprintIsAnError) {
   EXPECT_THROW(choose_rooms(walls_along(rect(0, 0, 1, 1)), {}, kCells), Error);
 }

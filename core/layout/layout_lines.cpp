@@ -78,19 +78,26 @@ void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions
   const size_t n = size_t(std::max(1.0, std::ceil((tmax - tmin) / l.step)));
   l.seen.assign(n, 0);
   l.high.assign(n, 0);
+  l.top = 0;
   if (l.excluded) return;
   const V2 nrm = l.normal();
   const double cos_n = std::cos(20 * kDeg);
+  double facing = 0, on = 0;
   for (const WallPoint& w : pts) {
     if (std::abs(l.offset_of(w.p)) > o.near || std::abs(w.n.dot(nrm)) < cos_n) continue;
     const double k = std::floor((l.t_of(w.p) - tmin) / l.step);
     if (k < 0 || k >= double(n)) continue;
+    facing += w.n.dot(nrm) > 0 ? 1 : -1;
+    ++on;
+    l.top = std::max(l.top, w.h);
     l.seen[size_t(k)] = 1;
     if (w.h >= o.high_from) l.high[size_t(k)] = 1;
   }
   size_t seen = 0;
   for (uint8_t s : l.seen) seen += s;
   l.support = double(seen) * l.step;
+  // Four in five points facing one way: seen from that side.
+  l.front = on >= 8 && std::abs(facing) >= 0.6 * on ? V2(facing > 0 ? nrm : V2(-nrm)) : V2(0, 0);
   const size_t gap = size_t(std::round(o.max_gap / l.step));
   fill_gaps(l.seen, gap);
   fill_gaps(l.high, gap);
@@ -137,6 +144,11 @@ std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
 }
 
 }  // namespace
+
+bool LayoutLine::seen_at(const V2& q) const {
+  const double k = std::floor((t_of(q) - t0) / step);
+  return k >= 0 && k < double(seen.size()) && seen[size_t(k)];
+}
 
 double LayoutLine::seen_share(double ta, double tb, bool high_only) const {
   const auto& f = high_only ? high : seen;

@@ -33,9 +33,17 @@ struct LayoutLine {
   // seen there (any height, and near the ceiling), door-width gaps filled.
   double t0 = 0, step = 0.05;
   std::vector<uint8_t> seen, high;
+  // The side it was seen from: the unit normal its points' normals mostly
+  // face (HoloLens meshes face the sensor), or zero when seen from both sides
+  // or too little to tell.
+  V2 front{0, 0};
+  double top = 0;  // m above the floor: the highest point seen on it
 
   V2 normal() const { return V2(-dir.y(), dir.x()); }
   double offset_of(const V2& q) const { return (q - point).dot(normal()); }
+  bool seen_from_one_side() const { return front.squaredNorm() > 0; }
+  // Whether it was seen at q's position along it (door-width gaps filled).
+  bool seen_at(const V2& q) const;
   double t_of(const V2& q) const { return (q - point).dot(dir); }
   // Share of [ta, tb] seen (high: seen near the ceiling).
   double seen_share(double ta, double tb, bool high_only = false) const;

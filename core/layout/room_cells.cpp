@@ -40,10 +40,14 @@ struct Raster {
   // Pixels off the footprint but between two seen walls, and what they count for.
   std::vector<uint8_t> enclosed;
   double enclosed_cover = 0;
+  // Pixels behind a seen wall: uncovered whatever the footprint says.
+  std::vector<uint8_t> shadow;
   bool at(int i, int j) const {
     return i >= 0 && j >= 0 && i < nx && j < ny && in[size_t(j * nx + i)];
   }
   double value(int i, int j) const {
+    if (!shadow.empty() && i >= 0 && j >= 0 && i < nx && j < ny && shadow[size_t(j * nx + i)])
+      return 0;
     if (at(i, j)) return 1;
     const bool e =
         !enclosed.empty() && i >= 0 && j >= 0 && i < nx && j < ny && enclosed[size_t(j * nx + i)];
@@ -64,7 +68,8 @@ Raster rasterize(const Ring& fp, const V2& lo, const V2& hi, double cell, double
            int(std::ceil((hi.y() - lo.y()) / cell)),
            {},
            {},
-           0};
+           0,
+           {}};
   r.in.assign(size_t(r.nx) * size_t(r.ny), 0);
   for (int j = 0; j < r.ny; ++j)
     for (int i = 0; i < r.nx; ++i) r.in[size_t(j * r.nx + i)] = point_in_ring(fp, r.centre(i, j));
@@ -141,14 +146,16 @@ struct Edge {
 
 class Cells {
  public:
-  Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o)
-      : lines_(lines), o_(o) {
+  Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o,
+        const std::optional<V2>& viewpoint)
+      : lines_(lines), o_(o), viewpoint_(viewpoint) {
     V2 lo = footprint[0], hi = footprint[0];
     for (const V2& p : footprint) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     lo_ = lo - V2(1, 1);
     hi_ = hi + V2(1, 1);
     build_arrangement();
     Raster ras = rasterize(footprint, lo_, hi_, o.cell, o.margin);
+    mark_shadows(ras);
     mark_enclosed(ras);
     measure_cells(ras);
     measure_edges();
@@ -210,6 +217,8 @@ class Cells {
   void measure_edges();
   bool enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const;
   void mark_enclosed(Raster& ras) const;
+  void mark_shadows(Raster& ras) const;
+  bool blocked(const V2& p, const V2& foot, size_t wall) const;
   size_t reduce_corners(std::vector<bool>& in) const;
   size_t fill_notches(std::vector<bool>& in) const;
   double energy(const std::vector<bool>& in) const;
@@ -226,6 +235,7 @@ class Cells {
 
   const std::vector<LayoutLine>& lines_;
   CellOptions o_;
+  std::optional<V2> viewpoint_;
   V2 lo_, hi_;
   Arr arr_;
   std::vector<Arr::Face_const_handle> face_;  // by cell
@@ -309,6 +319,57 @@ void Cells::mark_enclosed(Raster& ras) const {
         for (int di = 0; di < 2 && i + di < ras.nx; ++di)
           ras.enclosed[size_t((j + dj) * ras.nx + i + di)] = 1;
     }
+}
+
+// Whether a seen line other than `wall` crosses the way from p to its foot on
+// the wall while facing p (p is then in front of that line, in a space of its
+// own), or crosses the way on from the foot through p to the shadow's depth
+// facing like the wall (the scan saw it through or over the wall: the wall is
+// not opaque there: a low front, a wall found on furniture). A line within
+// 8 cm of the wall (closer than lines merge) is the wall seen again.
+bool Cells::blocked(const V2& p, const V2& foot, size_t wall) const {
+  const LayoutLine& l = lines_[wall];
+  const V2 far = foot - o_.shadow_depth * l.front;
+  const V2 d = far - foot;
+  const double to_p = (p - foot).norm();
+  for (size_t k = 0; k < lines_.size(); ++k) {
+    const LayoutLine& m = lines_[k];
+    if (k == wall || m.excluded) continue;
+    const double across = d.dot(m.normal());
+    if (std::abs(across) < 1e-9) continue;  // along the way, not across it
+    const double s = -m.offset_of(foot) / across;
+    if (s * o_.shadow_depth < 0.08 || s > 1) continue;
+    const V2 x = foot + s * d;
+    if (!m.seen_at(x) || !m.seen_from_one_side()) continue;
+    const bool before_p = s * o_.shadow_depth < to_p;
+    if (before_p && m.front.dot(p - x) > 0) return true;
+    if (m.front.dot(l.front) > 0.5) return true;
+  }
+  return false;
+}
+
+// Above a standing wearer's eyes: a wall seen this high could not be looked over.
+constexpr double kEyeHeight = 1.8;  // m above the floor
+
+// Marks the pixels behind each detected wall seen from the viewpoint's side
+// and higher than the wearer's eyes, where it was seen (door-width gaps
+// filled), up to the shadow depth.
+void Cells::mark_shadows(Raster& ras) const {
+  if (o_.shadow_depth <= 0 || !viewpoint_) return;
+  ras.shadow.assign(ras.in.size(), 0);
+  for (size_t w = 0; w < lines_.size(); ++w) {
+    const LayoutLine& l = lines_[w];
+    if (l.source != LayoutLine::Source::kWall || l.excluded || !l.seen_from_one_side() ||
+        l.top < kEyeHeight || l.front.dot(*viewpoint_ - l.point) <= 0)
+      continue;
+    for (int j = 0; j < ras.ny; ++j)
+      for (int i = 0; i < ras.nx; ++i) {
+        const V2 p = ras.centre(i, j);
+        const double behind = -l.front.dot(p - l.point);
+        if (behind < 0.05 || behind > o_.shadow_depth || !l.seen_at(p)) continue;
+        if (!blocked(p, p + behind * l.front, w)) ras.shadow[size_t(j * ras.nx + i)] = 1;
+      }
+  }
 }
 
 void Cells::measure_edges() {
@@ -525,9 +586,9 @@ void Cells::straighten(RoomShape& s) const {
 }  // namespace
 
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
-                       const CellOptions& o) {
+                       const CellOptions& o, const std::optional<V2>& viewpoint) {
   if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
-  Cells cells(lines, footprint, o);
+  Cells cells(lines, footprint, o, viewpoint);
   CellRooms out;
   out.cells = cells.count();
   const std::vector<bool> in = cells.label(out.flips);

@@ -6,6 +6,7 @@
 // cells fall into rooms where walls seen up to the ceiling part them.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "layout_lines.h"
@@ -26,6 +27,11 @@ struct CellOptions {
   // meshed (dark carpet, furniture, never looked down at).
   double enclosed_cover = 0.6;
   double enclosure_span = 8.0;  // m
+  // Behind a wall seen from one side only, on the side it was not seen from,
+  // lies what the scan saw through a door or over the wall (a corridor, the
+  // next room): it counts as uncovered up to this far behind the wall, unless
+  // another seen wall facing it stands between. 0: off.
+  double shadow_depth = 3.0;  // m
 };
 
 struct RoomShape {
@@ -40,8 +46,10 @@ struct CellRooms {
   size_t flips = 0;              // cells the corner penalty turned over
 };
 
+// `viewpoint`: where the wearer stood (a HoloLens scan's origin). Walls seen
+// from its side cast shadows (CellOptions::shadow_depth); without one, none do.
 // Throws holo::Error when no cell is inside.
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
-                       const CellOptions& o);
+                       const CellOptions& o, const std::optional<V2>& viewpoint = std::nullopt);
 
 }  // namespace holo

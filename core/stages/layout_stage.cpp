@@ -180,8 +180,10 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   ctx.step(0.3);
   CellRooms cr;
   try {
-    cr = choose_rooms(out.lines, footprint,
-                      {o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area});
+    CellOptions co{o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area};
+    co.shadow_depth = o.shadow_depth;
+    cr = choose_rooms(out.lines, footprint, co,
+                      fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt);
   } catch (const StageError&) {
     throw;
   } catch (const Error& e) {
@@ -246,11 +248,15 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
                         {"head_m", o.head}});
   nlohmann::json cand = nlohmann::json::array();
   for (const LayoutLine& l : out.lines)
-    cand.push_back({{"source", source_name(l.source)},
-                    {"wall", l.wall},
-                    {"through", at_floor(p, l.point)},
-                    {"angle_deg", std::atan2(l.dir.y(), l.dir.x()) / kDeg},
-                    {"seen_m", l.support}});
+    cand.push_back(
+        {{"source", source_name(l.source)},
+         {"wall", l.wall},
+         {"through", at_floor(p, l.point)},
+         {"angle_deg", std::atan2(l.dir.y(), l.dir.x()) / kDeg},
+         {"seen_m", l.support},
+         {"seen_from_deg", l.seen_from_one_side()
+                               ? nlohmann::json(std::atan2(l.front.y(), l.front.x()) / kDeg)
+                               : nlohmann::json()}});
   j["layout"] = {{"corners", n},
                  {"lines", cand},
                  {"area_m2", signed_area(out.polygon)},
@@ -350,6 +356,10 @@ const OptionTable<LayoutOptions>& layout_options() {
                     "energy per metre of outline along which no wall was seen"),
           opt::real(&O::corner_cost, "corner_cost", "Corner cost", "m2", 0, 10,
                     "energy per corner: higher gives straighter outlines"),
+          opt::real(&O::shadow_depth, "shadow_depth", "Shadow depth", "m", 0, 10,
+                    "what the scan saw behind a detected wall (on the side away from the wearer, "
+                    "through a door or over the wall) is outside the room up to this far behind "
+                    "it, unless another seen wall facing it stands between (0: off)"),
           opt::real(&O::min_room_area, "min_room_area", "Min room area", "m2", 0.1, 100,
                     "smaller inside regions are not rooms"),
       });

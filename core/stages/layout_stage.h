@@ -30,6 +30,7 @@ struct LayoutOptions {
   double boundary_cost = 0.3;     // m2 per m of outline where no wall was seen
   double corner_cost = 0.5;       // m2 per corner of the outline
   double min_room_area = 1.0;     // m2
+  double shadow_depth = 3.0;      // m behind a wall seen from the wearer's side: outside
 };
 
 // A door or window in a wall of the outline.
