@@ -200,6 +200,7 @@ std::vector<LayoutLine> seen_from_inside(std::vector<LayoutLine> lines, double t
   for (LayoutLine& l : lines) {
     l.front = l.normal();
     l.top = top;
+    l.support = double(std::count(l.seen.begin(), l.seen.end(), 1)) * l.step;
   }
   return lines;
 }
@@ -236,6 +237,33 @@ TEST(RoomCells, WhatIsSeenBehindAWallFromTheWearersSideStaysOutside) {
   double total = 0;
   for (const RoomShape& r : two.rooms) total += r.area;
   EXPECT_GT(total, 16.0);
+}
+
+TEST(RoomCells, TheFarEndBetweenTwoWallsFacingEachOtherIsRoomThoughUnseen) {
+  // A 4 x 3 room: the right wall seen its whole length, the left wall only in
+  // its lower half, facing each other; nothing at all seen in the upper left
+  // (no floor, no wall), the top never seen. A person draws the rectangle.
+  const Ring room = rect(0, 0, 4, 3);
+  std::vector<LayoutLine> lines = seen_from_inside(walls_along(room, {2}));
+  lines[2].seen.assign(lines[2].seen.size(), 0);  // the left wall (from (0, 3) down)...
+  std::fill(lines[2].seen.begin() + 30, lines[2].seen.end(), 1);  // ...seen below y = 1.5
+  lines[2].support = 1.5;
+  const Ring fp = {V2(0.05, 0.05), V2(3.95, 0.05), V2(3.95, 2.95),
+                   V2(2, 2.95),    V2(2, 1.5),     V2(0.05, 1.5)};
+  for (const auto& [at, dir] : {std::pair{V2(0, 3), V2(1, 0)}, std::pair{V2(2, 0), V2(0, 1)},
+                                std::pair{V2(0, 1.5), V2(1, 0)}}) {  // the footprint's sides
+    LayoutLine l;
+    l.point = at;
+    l.dir = dir;
+    lines.push_back(l);
+  }
+  const CellRooms cr = choose_rooms(lines, fp, kCells, V2(2, 1));
+  ASSERT_EQ(cr.rooms.size(), 1u);
+  EXPECT_EQ(cr.rooms[0].polygon.size(), 4u);
+  EXPECT_NEAR(cr.rooms[0].area, 12.0, 1e-6);
+  // Without the side they were seen from, the unseen quarter stays out.
+  for (LayoutLine& l : lines) l.front = V2(0, 0);
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(2, 1)).rooms[0].area, 9.0, 1e-6);
 }
 
 TEST(RoomCells, NoFootprintIsAnError) {

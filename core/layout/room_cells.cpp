@@ -154,6 +154,14 @@ class Cells {
     lo_ = lo - V2(1, 1);
     hi_ = hi + V2(1, 1);
     build_arrangement();
+    for (const LayoutLine& l : lines_) {
+      Extent e;
+      for (const V2& q : footprint) {
+        e.t = {std::min(e.t.first, l.t_of(q)), std::max(e.t.second, l.t_of(q))};
+        e.off = {std::min(e.off.first, l.offset_of(q)), std::max(e.off.second, l.offset_of(q))};
+      }
+      extent_.push_back(e);
+    }
     Raster ras = rasterize(footprint, lo_, hi_, o.cell, o.margin);
     mark_shadows(ras);
     mark_enclosed(ras);
@@ -236,6 +244,16 @@ class Cells {
   const std::vector<LayoutLine>& lines_;
   CellOptions o_;
   std::optional<V2> viewpoint_;
+  mutable std::vector<V2> facing_;  // enclosed()'s scratch space
+  // Per line, the footprint's extent along it and across it.
+  struct Extent {
+    std::pair<double, double> t{1e30, -1e30}, off{1e30, -1e30};
+    bool holds(const LayoutLine& l, const V2& p) const {
+      const double a = l.t_of(p), b = l.offset_of(p);
+      return a >= t.first && a <= t.second && b >= off.first && b <= off.second;
+    }
+  };
+  std::vector<Extent> extent_;
   V2 lo_, hi_;
   Arr arr_;
   std::vector<Arr::Face_const_handle> face_;  // by cell
@@ -291,7 +309,9 @@ void Cells::measure_cells(const Raster& ras) {
 bool Cells::enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const {
   static const double parallel = std::cos(3 * std::numbers::pi / 180);
   sides.clear();
-  for (const LayoutLine& l : lines_) {
+  facing_.clear();  // the lines seen here, seen from p's side: their fronts
+  for (size_t k = 0; k < lines_.size(); ++k) {
+    const LayoutLine& l = lines_[k];
     const double off = l.offset_of(p), t = l.t_of(p);
     if (l.excluded || std::abs(off) > o_.enclosure_span || std::abs(off) < 1e-6) continue;
     if (l.seen_share(t - 0.25, t + 0.25) < 0.5) continue;
@@ -301,6 +321,21 @@ bool Cells::enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) con
       if (std::abs(along) > parallel && off * other * (along > 0 ? 1 : -1) < 0) return true;
     }
     sides.emplace_back(l.dir, off);
+    if (l.seen_from_one_side() && l.front.dot(p - l.point) > 0 && extent_[k].holds(l, p))
+      facing_.push_back(l.front);
+  }
+  if (facing_.empty()) return false;
+  // Across from a wall seen here and facing p, a wall facing back at it,
+  // seen over a metre though not level with p: p is between the two, where a
+  // side of the room the scan never saw (its far end) would continue them;
+  // not past the footprint's extent (along and across the wall seen here).
+  for (const LayoutLine& m : lines_) {
+    if (m.excluded || !m.seen_from_one_side() || m.support < 1.0 ||
+        std::abs(m.offset_of(p)) > o_.enclosure_span)
+      continue;
+    if (m.front.dot(p - m.point) <= 0) continue;
+    for (const V2& f : facing_)
+      if (m.front.dot(f) < -parallel) return true;
   }
   return false;
 }
