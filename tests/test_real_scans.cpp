@@ -141,11 +141,11 @@ INSTANTIATE_TEST_SUITE_P(
     Shared, RealScan,
     ::testing::Values(
         // min_iou / max_corner_ratio below 0.9 / 1.5: what the layout reaches
-        // today (issue 9 is open on these), as a floor against regressions.
+        // today (issue 9 is open on these two), as a floor against regressions.
         RealCase{
-            "hololens_mrtk_example_room/ExampleSpatialMesh.room", true, 3, 20, {}, -1.0, 0.73, 1.7},
-        RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8, 0.84},
-        RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2, 0.78},
+            "hololens_mrtk_example_room/ExampleSpatialMesh.room", true, 3, 20, {}, -1.0, 0.78, 1.7},
+        RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8},
+        RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2},
         RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1, 0.8},
         // A partial scan that saw under 1 m2 of floor: found with the defaults.
         RealCase{"hololens_obj_reality/SpatialMapping.obj", false, 0, 0.5, {}, -1.1, 0.9}),

@@ -187,6 +187,7 @@ class Cells {
     std::vector<bool> in = min_cut_labels(cin, cout, pairs);
     flips = reduce_corners(in);
     flips += fill_notches(in);
+    flips += trim_sides(in);
     if (flips) flips += reduce_corners(in);
     return in;
   }
@@ -229,7 +230,9 @@ class Cells {
   bool blocked(const V2& p, const V2& foot, size_t wall) const;
   size_t reduce_corners(std::vector<bool>& in) const;
   size_t fill_notches(std::vector<bool>& in) const;
+  size_t trim_sides(std::vector<bool>& in) const;
   double energy(const std::vector<bool>& in) const;
+  int corners(const std::vector<bool>& in) const;
   int corners_at(Arr::Vertex_const_handle v, const std::vector<bool>& in) const;
 
   bool inside(int cell, const std::vector<bool>& in) const { return cell >= 0 && in[size_t(cell)]; }
@@ -486,14 +489,18 @@ size_t Cells::reduce_corners(std::vector<bool>& in) const {
   return flips;
 }
 
+int Cells::corners(const std::vector<bool>& in) const {
+  int n = 0;
+  for (auto v = arr_.vertices_begin(); v != arr_.vertices_end(); ++v) n += corners_at(v, in);
+  return n;
+}
+
 double Cells::energy(const std::vector<bool>& in) const {
   double e = 0;
   for (size_t f = 0; f < count(); ++f) e += area_[f] * (in[f] ? 1 - cover_[f] : cover_[f]);
   for (const Edge& ed : edges_)
     if (inside(ed.a, in) != inside(ed.b, in)) e += ed.w;
-  int corners = 0;
-  for (auto v = arr_.vertices_begin(); v != arr_.vertices_end(); ++v) corners += corners_at(v, in);
-  return e + o_.corner_cost * corners;
+  return e + o_.corner_cost * corners(in);
 }
 
 // Single flips cannot fill a notch many cells deep, though a person would draw
@@ -548,6 +555,47 @@ size_t Cells::fill_notches(std::vector<bool>& in) const {
     }
   }
   return flipped;
+}
+
+// The converse of filling notches: a side frayed into steps (cells the scan
+// covered in part) is cut straight along one candidate line, every inside
+// cell past it turned out at once (if together they are less than 40 %
+// covered), kept when the full energy goes down and no corner is added. Each line
+// is tried from both sides, the best cut first, until none helps.
+size_t Cells::trim_sides(std::vector<bool>& in) const {
+  std::vector<V2> centre(count());
+  for (size_t f = 0; f < count(); ++f) centre[f] = vertex_mean(face_ring(face_[f]));
+  size_t trimmed = 0;
+  double current = energy(in);
+  int current_corners = corners(in);
+  for (int round = 0; round < 8; ++round) {
+    double best = current;
+    std::vector<size_t> best_cells;
+    for (const LayoutLine& l : lines_)
+      for (double side : {-1.0, 1.0}) {
+        std::vector<size_t> cut;
+        double area = 0, covered = 0;
+        for (size_t f = 0; f < count(); ++f)
+          if (in[f] && side * l.offset_of(centre[f]) > 0) {
+            cut.push_back(f);
+            area += area_[f];
+            covered += area_[f] * cover_[f];
+          }
+        // Only what the scan mostly did not cover: never a part of the room it saw.
+        if (cut.empty() || covered > 0.4 * area) continue;
+        for (size_t f : cut) in[f] = false;
+        const double e = energy(in);
+        const bool straighter = corners(in) <= current_corners;  // a cut, not new steps
+        for (size_t f : cut) in[f] = true;
+        if (straighter && e < best - 1e-9) best = e, best_cells = cut;
+      }
+    if (best_cells.empty()) break;
+    for (size_t f : best_cells) in[f] = false;
+    current = best;
+    current_corners = corners(in);
+    trimmed += best_cells.size();
+  }
+  return trimmed;
 }
 
 RoomShape Cells::shape(const std::vector<int>& cells) const {
