@@ -101,6 +101,39 @@ TEST(ConcaveOutline, TwoIslandsLargestFirst) {
   EXPECT_NEAR(std::abs(signed_area(rings[1])), 1.0, 0.3);
 }
 
+TEST(ConcaveOutline, AHoleIsARingOfItsOwnAndEveryRingIsSimple) {
+  std::vector<V2> pts;
+  // A 4 m square with a 2 m hole; beside it two 1 m squares, diagonal to each other.
+  for (double x = 0.025; x < 4; x += 0.05)
+    for (double y = 0.025; y < 4; y += 0.05)
+      if (!(x > 1 && x < 3 && y > 1 && y < 3)) pts.emplace_back(x, y);
+  for (double x = 5.025; x < 7; x += 0.05)
+    for (double y = 0.025; y < 2; y += 0.05)
+      if ((x < 6) == (y < 1)) pts.emplace_back(x, y);
+  const auto rings = concave_outline(pts, 0.1, 0.08);
+  ASSERT_EQ(rings.size(), 4u);
+  EXPECT_NEAR(std::abs(signed_area(rings[0])), 3.9 * 3.9, 0.05);  // through cell centres
+  EXPECT_NEAR(std::abs(signed_area(rings[1])), 2.1 * 2.1, 0.05);  // the hole
+  EXPECT_NEAR(std::abs(signed_area(rings[2])), 0.9 * 0.9, 0.02);
+  EXPECT_NEAR(std::abs(signed_area(rings[3])), 0.9 * 0.9, 0.02);
+  // Each ring is simple: no vertex twice.
+  for (const Ring& r : rings)
+    for (size_t i = 0; i < r.size(); ++i)
+      for (size_t j = i + 1; j < r.size(); ++j) EXPECT_GT((r[i] - r[j]).norm(), 1e-9);
+}
+
+TEST(ConcaveOutline, CgalAndPclAgreeOnARoomsFloor) {
+  std::vector<V2> pts;
+  for (double x = 0.01; x < 4; x += 0.03)
+    for (double y = 0.01; y < 4; y += 0.03)
+      if (point_in_ring(l_shape(), V2(x, y)) && std::fmod(x * 7 + y * 13, 1.0) > 0.2)
+        pts.emplace_back(x, y);
+  const auto ours = concave_outline(pts, 0.1, 0.5), pcl = concave_outline_pcl(pts, 0.1, 0.5);
+  ASSERT_FALSE(ours.empty());
+  ASSERT_FALSE(pcl.empty());
+  EXPECT_NEAR(std::abs(signed_area(ours[0])), std::abs(signed_area(pcl[0])), 0.05);
+}
+
 // Lines along the edges of a ring, seen over their whole length (wall-1 ...).
 std::vector<LayoutLine> walls_along(const Ring& r, std::vector<size_t> skip = {},
                                     bool high = true) {

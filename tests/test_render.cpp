@@ -189,6 +189,36 @@ TEST(Renderer, UploadsOnlyWhatChangedAndDrawsOnlyWhenNeeded) {
   EXPECT_GT(r.set_scene(view::build_scene(room(), so)), 0u);  // new colours are uploaded
 }
 
+// The editor's frame: the scene is redrawn under the panels only when it or
+// the view changed; otherwise the kept picture is copied, and it is the same.
+TEST(Renderer, TheEditorsPictureIsRedrawnOnlyWhenTheSceneOrViewChanged) {
+  view::Renderer& r = shot().renderer();
+  view::SceneOptions so;
+  so.stage = "walls";
+  r.set_scene(view::build_scene(room(), so));
+  view::ViewState v = view::framed_view(r.scene(), view::Camera::Preset::kIso, kW, kH);
+  r.set_view(v);
+  const view::Image fresh = r.render_image();
+  view::RenderTarget into;
+  auto frame = [&] {
+    into.bind(kW, kH);
+    const bool redrawn = r.draw_cached();
+    return std::make_pair(redrawn, into.read_rgba());
+  };
+  EXPECT_TRUE(frame().first);
+  const auto [again, pixels] = frame();
+  EXPECT_FALSE(again);  // nothing changed: copied
+  EXPECT_EQ(pixels, fresh.rgba);
+  r.render_ids();  // picking draws elsewhere: the picture stays
+  EXPECT_FALSE(frame().first);
+  v.cutaway = true;
+  r.set_view(v);
+  EXPECT_TRUE(frame().first);
+  so.hidden = {"floor"};
+  r.set_scene(view::build_scene(room(), so));
+  EXPECT_TRUE(frame().first);
+}
+
 TEST(SceneBuilder, EveryStageHasSomethingToShowAndRespectsHiding) {
   for (const auto& s : Pipeline::stages()) {
     view::SceneOptions so;

@@ -633,6 +633,16 @@ RoomShape Cells::shape(const std::vector<int>& cells) const {
   RoomShape s;
   s.polygon = remove_collinear(*largest, 1e-6);
   if (signed_area(s.polygon) < 0) std::reverse(s.polygon.begin(), s.polygon.end());
+  // Starting at the lowest-leftmost corner, not wherever the walk began (the
+  // order of vertices in memory): the walls' labels stay the same from run to
+  // run and build to build.
+  std::rotate(s.polygon.begin(),
+              std::min_element(s.polygon.begin(), s.polygon.end(),
+                               [](const V2& a, const V2& b) {
+                                 return a.x() < b.x() - 1e-9 ||
+                                        (std::abs(a.x() - b.x()) <= 1e-9 && a.y() < b.y());
+                               }),
+              s.polygon.end());
   for (size_t i = 0; i < s.polygon.size(); ++i) {
     const V2 a = s.polygon[i], b = s.polygon[(i + 1) % s.polygon.size()];
     int id = -1;

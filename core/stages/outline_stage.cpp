@@ -23,7 +23,7 @@ void footprint(const PointCloud& down, const OutlineOptions& o, double k, Outlin
   std::vector<V2> flat;
   flat.reserve(down.size());
   for (const Vec3& p : down.positions) flat.emplace_back(p.x(), p.z());
-  for (const Ring& r : concave_outline(flat, k * o.cell, k * o.alpha)) {  // largest first
+  for (const Ring& r : concave_outline_pcl(flat, k * o.cell, k * o.alpha)) {  // largest first
     std::vector<Eigen::Vector2f> ring;
     for (const V2& q : r) ring.emplace_back(float(q.x()), float(q.y()));
     out.footprint.push_back(std::move(ring));

@@ -26,6 +26,7 @@ void PipelineWorker::post(const EditorState& s) {
     std::lock_guard<std::mutex> l(m_);
     wanted_ = s;
     ++posted_;
+    busy_ = true;    // from now: the picture on screen is older than what was asked for
     cancel_ = true;  // a newer value cancels the run in flight
   }
   cv_.notify_all();

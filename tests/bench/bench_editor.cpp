@@ -1,11 +1,14 @@
 // Responsiveness of the editor (offscreen, 1280x800): the time from a slider
-// change on the walls stage to the frame that shows the new walls, on a room
-// of about 300 thousand triangles, and the longest the UI thread was blocked
-// in one frame meanwhile (the pipeline runs on the worker thread).
+// change of the walls stage to the frame that shows its result, on a room of
+// about 300 thousand triangles, with the walls stage on screen (walls only
+// rerun) and with the final model on screen (walls through final rerun), and
+// the longest the UI thread was blocked in one frame meanwhile (the pipeline
+// runs on the worker thread).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "app/editor_app.h"
@@ -15,18 +18,18 @@
 namespace holo::bench {
 namespace {
 
-// The room of `triangles` open on the walls stage, every stage done and drawn once.
-void open_on_walls(view::EditorApp& app, size_t triangles) {
+// The room of `triangles` open on `stage`, every stage up to it done and drawn once.
+void open_on(view::EditorApp& app, size_t triangles, const std::string& stage = "walls") {
   app.open(room_file(triangles));
-  app.editor().apply(panels::action::SelectStage{"walls"});
+  app.editor().apply(panels::action::SelectStage{stage});
   app.editor().worker().wait_idle();
   app.frame(1.0 / 60);
 }
 
-void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
+void slider_to_frame(benchmark::State& st, const std::string& stage) {
   auto ctx = view::create_offscreen_context(1280, 800);
   view::EditorApp app(1280, 800);
-  open_on_walls(app, size_t(st.range(0)));
+  open_on(app, size_t(st.range(0)), stage);
   app.editor().worker().reset_longest_stage_ms();  // the edits' stages, not the open's import
   double worst_frame = 0;
   bool flip = false;
@@ -35,13 +38,15 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
     const uint64_t gen = app.editor().worker().generation();  // before the edit: no race
     const auto t0 = std::chrono::steady_clock::now();
     app.editor().apply(panels::action::SetParam{"walls.distance", flip ? 0.032 : 0.03});
-    // Frames go on while the worker runs; the walls show once it is done.
+    // Frames go on while the worker runs, at most 60 a second as a window's
+    // swap interval paces them; the result shows once it is done.
     while (app.editor().worker().busy() || app.editor().worker().generation() == gen) {
       const auto f0 = std::chrono::steady_clock::now();
       app.frame(1.0 / 60);
       worst_frame = std::max(
           worst_frame,
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
+      std::this_thread::sleep_until(f0 + std::chrono::microseconds(16667));
       if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(20)) {
         st.SkipWithError("the walls never showed");
         return;
@@ -53,6 +58,21 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
   }
   st.counters["longest_ui_frame_ms"] = worst_frame;
   st.counters["longest_stage_ms"] = app.editor().worker().longest_stage_ms();
+  // What the last edit's stages took on the worker: the rest is waiting and drawing.
+  double stages_ms = 0;
+  const auto status = app.editor().worker().status();
+  for (int i = Pipeline::stage_index("walls"); i <= Pipeline::stage_index(stage); ++i)
+    stages_ms += status[size_t(i)].time_ms;
+  st.counters["stages_ms"] = stages_ms;
+}
+
+void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
+  slider_to_frame(st, "walls");
+}
+
+// What the "walls through final" means: the model on screen.
+void BM_Editor_WallsSliderToFinalFrame(benchmark::State& st) {
+  slider_to_frame(st, "final");
 }
 
 // A newer value while an 8 s walls run is in flight (RANSAC at 20000
@@ -61,7 +81,7 @@ void BM_Editor_WallsSliderToFrame(benchmark::State& st) {
 void BM_Editor_CancelLongWallsRun(benchmark::State& st) {
   auto ctx = view::create_offscreen_context(1280, 800);
   view::EditorApp app(1280, 800);
-  open_on_walls(app, size_t(st.range(0)));
+  open_on(app, size_t(st.range(0)));
   for (auto _ : st) {
     app.editor().apply(panels::action::SetParam{"walls.iterations", 20000.0});
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the long run is under way
@@ -81,6 +101,12 @@ BENCHMARK(BM_Editor_CancelLongWallsRun)
     ->Iterations(3);
 
 BENCHMARK(BM_Editor_WallsSliderToFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->Arg(300000)
+    ->UseManualTime()
+    ->Iterations(5);
+
+BENCHMARK(BM_Editor_WallsSliderToFinalFrame)
     ->Unit(benchmark::kMillisecond)
     ->Arg(300000)
     ->UseManualTime()

@@ -70,6 +70,7 @@ void EditorApp::open(const std::string& path) {
   remember_recent(path);
   camera_fitted_ = false;
   scene_ready_ = false;
+  shown_stage_ = -1;
 }
 
 std::string EditorApp::title() const {
@@ -145,6 +146,9 @@ void EditorApp::rebuild_scene() {
   const panels::EditorState& s = editor_.state();
   // Only when the pipeline is not mid-stage: the UI never waits for it.
   editor_.worker().try_with([&](const Pipeline& p) {
+    // The picture and the panels stay as they are (stale: looked at again next frame).
+    if (p.valid_count() > 0 && keep_picture(std::min(s.stage, p.valid_count() - 1), s.stage))
+      return;
     // What this picture shows (taken first: a stage ending now is news for the next frame).
     seen_generation_ = editor_.worker().generation();
     seen_state_ = s;
@@ -155,10 +159,13 @@ void EditorApp::rebuild_scene() {
       // stays on screen under this one's name.
       renderer_->set_scene(Scene{});
       scene_ready_ = true;
+      shown_stage_ = -1;
       return;
     }
+    const int stage = std::min(s.stage, p.valid_count() - 1);
+    shown_stage_ = stage;
     SceneOptions so;
-    so.stage = Pipeline::stage_id(std::min(s.stage, p.valid_count() - 1));
+    so.stage = Pipeline::stage_id(stage);
     so.hidden = s.hidden;
     so.flat = s.flat;
     so.wireframe = s.wireframe;
@@ -181,6 +188,22 @@ void EditorApp::rebuild_scene() {
     scene_ready_ = true;
   });
   if (!editor_.worker().busy()) model_.stages = editor_.worker().status();
+}
+
+// While the worker reruns the stages up to the one on screen (a slider
+// moved), that stage's picture stays, older but whole, instead of stepping
+// through the earlier stages' pictures: each would be built and uploaded in
+// vain, holding the pipeline from the worker, and the view would flicker. A
+// rerun longer than half a second shows what is done meanwhile.
+bool EditorApp::keep_picture(int can_show, int selected) {
+  if (can_show >= selected || shown_stage_ != selected || !scene_ready_ ||
+      !editor_.worker().busy()) {
+    kept_since_.reset();
+    return false;
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (!kept_since_) kept_since_ = now;
+  return now - *kept_since_ < std::chrono::milliseconds(500);
 }
 
 bool EditorApp::stale() const {
@@ -214,7 +237,7 @@ bool EditorApp::frame(double dt) {
   v.cutaway = editor_.state().cutaway;
   v.cutaway_height = editor_.state().cutaway_height;
   renderer_->set_view(v);
-  renderer_->draw(true);  // the panels are drawn over it every frame
+  renderer_->draw_cached();  // the panels are drawn over it every frame
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();

@@ -4,7 +4,9 @@
 // an OSMesa context (its own pixels, no display).
 #pragma once
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "camera.h"
@@ -62,6 +64,7 @@ class EditorApp {
  private:
   void apply(const panels::UiRequests& r);
   void rebuild_scene();
+  bool keep_picture(int can_show, int selected);
   void ensure_target();
   void export_model(const std::string& path);
   void save_session();
@@ -79,6 +82,10 @@ class EditorApp {
   uint64_t seen_generation_ = ~0ull;
   panels::EditorState seen_state_;
   bool scene_ready_ = false;
+  // The stage the picture shows (-1: none), and since when it has been kept
+  // while the worker reruns the stages up to it.
+  int shown_stage_ = -1;
+  std::optional<std::chrono::steady_clock::time_point> kept_since_;
   panels::PanelModel model_;
   panels::PanelState flags_;
   bool quit_ = false;

@@ -116,6 +116,7 @@ Renderer::~Renderer() {
   gpu_.clear();
   programs_.reset();
   target_.reset();
+  cache_.reset();
 }
 
 size_t Renderer::set_scene(Scene scene) {
@@ -134,16 +135,17 @@ size_t Renderer::set_scene(Scene scene) {
   }
   gpu_ = std::move(next);  // items gone from the scene free their buffers
   // A changed scene needs a redraw even if nothing was uploaded (items hidden).
-  if (uploaded || scene.items.size() != scene_.items.size()) dirty_ = true;
-  for (size_t i = 0; !dirty_ && i < scene.items.size(); ++i)
-    if (scene.items[i].key != scene_.items[i].key) dirty_ = true;
+  bool changed = uploaded || scene.items.size() != scene_.items.size();
+  for (size_t i = 0; !changed && i < scene.items.size(); ++i)
+    if (scene.items[i].key != scene_.items[i].key) changed = true;
+  if (changed) dirty_ = cache_dirty_ = true;
   scene_ = std::move(scene);
   uploads_ += uploaded;
   return uploaded;
 }
 
 void Renderer::set_view(const ViewState& v) {
-  if (!(v == view_)) dirty_ = true;
+  if (!(v == view_)) dirty_ = cache_dirty_ = true;
   view_ = v;
 }
 
@@ -245,6 +247,29 @@ bool Renderer::draw(bool force) {
   draw_items(false);
   dirty_ = false;
   return true;
+}
+
+bool Renderer::draw_cached() {
+  GLint into = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &into);
+  if (!cache_) cache_ = std::make_unique<RenderTarget>();
+  const bool redraw =
+      cache_dirty_ || cache_->width() != view_.width || cache_->height() != view_.height;
+  if (redraw) {
+    cache_->bind(view_.width, view_.height);
+    glViewport(0, 0, view_.width, view_.height);
+    glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    draw_items(false);
+    cache_dirty_ = false;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, cache_->framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(into));
+  glBlitFramebuffer(0, 0, view_.width, view_.height, 0, 0, view_.width, view_.height,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(into));
+  glViewport(0, 0, view_.width, view_.height);
+  return redraw;
 }
 
 void Renderer::bind_target() {

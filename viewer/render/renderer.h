@@ -47,6 +47,12 @@ class Renderer {
   // Draws into the bound framebuffer (size from the view). Returns false, and
   // draws nothing, when nothing changed since the last draw and !force.
   bool draw(bool force = false);
+  // Draws the scene into the bound framebuffer from a picture of it kept
+  // offscreen, redrawn only when the scene or the view changed: the editor's
+  // panels go over it every frame, and redrawing a 300-thousand-point scene
+  // under them on a software rasteriser costs 20-150 ms a frame, time the
+  // pipeline worker needs. Returns whether the scene was redrawn.
+  bool draw_cached();
 
   // Offscreen: colour image of the scene, and the id pass (scene.ids index + 1
   // per pixel, 0 for the background).
@@ -69,8 +75,10 @@ class Renderer {
   Scene scene_;
   ViewState view_;
   bool dirty_ = true;
+  bool cache_dirty_ = true;  // the picture draw_cached keeps is out of date
   size_t uploads_ = 0;
   std::unique_ptr<RenderTarget> target_;
+  std::unique_ptr<RenderTarget> cache_;  // draw_cached's picture
 };
 
 // The view for a camera preset framing the scene (iso, top, front, side).
