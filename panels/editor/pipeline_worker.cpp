@@ -37,6 +37,20 @@ void PipelineWorker::wait_idle() {
   idle_cv_.wait(l, [&] { return done_ == posted_; });
 }
 
+void PipelineWorker::set_notify(std::function<void()> fn) {
+  std::lock_guard<std::mutex> l(m_);
+  notify_ = std::move(fn);
+}
+
+void PipelineWorker::notify() {
+  std::function<void()> fn;
+  {
+    std::lock_guard<std::mutex> l(m_);
+    fn = notify_;
+  }
+  if (fn) fn();
+}
+
 std::vector<StageStatus> PipelineWorker::status() const {
   std::lock_guard<std::mutex> l(m_);
   return status_;
@@ -107,6 +121,7 @@ bool PipelineWorker::run_stage(int i) {
   if (ms > longest_ms_) longest_ms_ = ms;
   pl.unlock();
   ++generation_;
+  notify();
   return go_on;
 }
 
@@ -143,6 +158,7 @@ void PipelineWorker::loop() {
       busy_ = done_ < posted_;
     }
     idle_cv_.notify_all();
+    notify();
   }
 }
 

@@ -36,6 +36,11 @@ class PipelineWorker {
   // Bumped whenever a stage finishes: the viewport rebuilds its scene then.
   uint64_t generation() const { return generation_; }
 
+  // Called on the worker thread when a stage ends and when a run ends: a
+  // window posts itself an empty event, so it draws the news at once and
+  // need not redraw in a loop to find out.
+  void set_notify(std::function<void()> fn);
+
   std::vector<StageStatus> status() const;
   // Calls fn with the pipeline if it is not being run right now; false if busy.
   bool try_with(const std::function<void(const Pipeline&)>& fn);
@@ -53,6 +58,7 @@ class PipelineWorker {
   // Runs stage i if stale; false when it was cancelled or failed (stop there).
   bool run_stage(int i);
   void set_status(int stage, StageStatus s);
+  void notify();
   Pipeline pipeline_;
   std::mutex pipeline_mutex_;
   mutable std::mutex m_;
@@ -64,6 +70,7 @@ class PipelineWorker {
   std::vector<StageStatus> status_;
   std::string scan_applied_;
   std::atomic<double> longest_ms_{0};
+  std::function<void()> notify_;  // guarded by m_
   std::thread thread_;
 };
 

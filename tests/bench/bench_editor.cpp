@@ -7,7 +7,9 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -27,10 +29,21 @@ void open_on(view::EditorApp& app, size_t triangles, const std::string& stage = 
 }
 
 void slider_to_frame(benchmark::State& st, const std::string& stage) {
+  // Declared before the app: the worker, which calls the notify below, ends first.
+  std::mutex m;
+  std::condition_variable cv;
+  bool news = false;
   auto ctx = view::create_offscreen_context(1280, 800);
   view::EditorApp app(1280, 800);
   open_on(app, size_t(st.range(0)), stage);
   app.editor().worker().reset_longest_stage_ms();  // the edits' stages, not the open's import
+  app.editor().worker().set_notify([&] {
+    {
+      std::lock_guard<std::mutex> l(m);
+      news = true;
+    }
+    cv.notify_all();
+  });
   double worst_frame = 0;
   bool flip = false;
   for (auto _ : st) {
@@ -38,15 +51,18 @@ void slider_to_frame(benchmark::State& st, const std::string& stage) {
     const uint64_t gen = app.editor().worker().generation();  // before the edit: no race
     const auto t0 = std::chrono::steady_clock::now();
     app.editor().apply(panels::action::SetParam{"walls.distance", flip ? 0.032 : 0.03});
-    // Frames go on while the worker runs, at most 60 a second as a window's
-    // swap interval paces them; the result shows once it is done.
+    // Frames go on while the worker runs as the window's event loop draws
+    // them: 20 a second for the progress bars, and at once when the worker
+    // says a stage ended; the result shows once it is done.
     while (app.editor().worker().busy() || app.editor().worker().generation() == gen) {
       const auto f0 = std::chrono::steady_clock::now();
       app.frame(1.0 / 60);
       worst_frame = std::max(
           worst_frame,
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
-      std::this_thread::sleep_until(f0 + std::chrono::microseconds(16667));
+      std::unique_lock<std::mutex> l(m);
+      cv.wait_for(l, std::chrono::milliseconds(50), [&] { return news; });
+      news = false;
       if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(20)) {
         st.SkipWithError("the walls never showed");
         return;

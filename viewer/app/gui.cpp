@@ -242,10 +242,12 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     // A picture behind the pipeline (its last stage ended while the worker
     // still held it) is drawn again soon, not at the next mouse move.
     const bool stale = app.stale();
-    if (next < lines.size() || busy)
+    // Busy: the progress bars move 20 times a second; a finished stage
+    // (the worker's empty event) and input wake the loop at once.
+    if (next < lines.size())
       glfwPollEvents();
     else
-      glfwWaitEventsTimeout(stale ? 0.03 : 0.25);
+      glfwWaitEventsTimeout(busy ? 0.05 : stale ? 0.03 : 0.25);
     const uint64_t gen = app.editor().worker().generation();
     if (host.pending > 0 || busy || stale || gen != drawn_generation || next < lines.size()) {
       draw();
@@ -272,6 +274,9 @@ int run_window(const GuiOptions& o, int w, int h) {
     EditorApp app(w, h);
     WindowHost host{app};
     install_callbacks(win, host);
+    // The worker's news wakes the event loop (glfwPostEmptyEvent may be
+    // called from any thread); the app, and its worker, end before the window.
+    app.editor().worker().set_notify([] { glfwPostEmptyEvent(); });
     if (!o.scan.empty()) app.open(o.scan);
     status = event_loop(win, host, o);
     ImGui_ImplGlfw_Shutdown();
