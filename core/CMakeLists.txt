@@ -97,6 +97,11 @@ target_link_libraries(holorecon_core
 target_include_directories(holorecon_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(holorecon_core PRIVATE ${PCL_DEFINITIONS} PCL_NO_PRECOMPILE)
 
+# The programs' operator new (large blocks on huge pages): an object library,
+# so that each program links it (a replacement must be in the program).
+add_library(holorecon_alloc OBJECT memory/huge_page_new.cpp)
+target_compile_options(holorecon_alloc PRIVATE ${HOLORECON_WARNINGS})
+
 # libholorecon_poisson.so: PCL's Poisson with Debian's libpcl_surface (and the
 # VTK it needs), loaded by core/mesh/poisson_module.cpp on first use only.
 add_library(holorecon_poisson MODULE mesh/poisson_module_entry.cpp)

@@ -50,6 +50,17 @@ std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float le
   return out;
 }
 
+std::vector<uint32_t> voxel_first_point(const std::vector<Vec3>& points, float leaf) {
+  const auto keys = sorted_keys(points, leaf);  // stable: a voxel's points in index order
+  std::vector<uint32_t> out(points.size());
+  uint32_t first = 0;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (i == 0 || keys[i].first != keys[i - 1].first) first = keys[i].second;
+    out[keys[i].second] = first;
+  }
+  return out;
+}
+
 PointCloud voxel_downsample(const PointCloud& in, float leaf) {
   PointCloud out;
   if (in.empty()) return out;

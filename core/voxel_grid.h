@@ -37,4 +37,9 @@ PointCloud voxel_downsample(const PointCloud& in, float leaf);
 std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float leaf,
                                        size_t* voxel_count = nullptr);
 
+// For each input point, the lowest index of a point in its voxel: merging
+// points by voxel with ids that follow the input's order (a mesh's vertices
+// stay near the triangles that use them, which keeps a weld cache-friendly).
+std::vector<uint32_t> voxel_first_point(const std::vector<Vec3>& points, float leaf);
+
 }  // namespace holo

@@ -64,7 +64,7 @@ add_executable(holorecon-view
 )
 target_include_directories(holorecon-view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon-view PRIVATE ${HOLORECON_WARNINGS})
-target_link_libraries(holorecon-view PRIVATE holorecon_cli holorecon_viewer holorecon_panels holorecon_editor)
+target_link_libraries(holorecon-view PRIVATE holorecon_alloc holorecon_cli holorecon_viewer holorecon_panels holorecon_editor)
 set_target_properties(holorecon-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # holorecon: what users type. The headless subcommands run in it with no GL,
@@ -76,6 +76,6 @@ add_executable(holorecon
 )
 target_include_directories(holorecon PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon PRIVATE ${HOLORECON_WARNINGS})
-target_link_libraries(holorecon PRIVATE holorecon_cli)
+target_link_libraries(holorecon PRIVATE holorecon_alloc holorecon_cli)
 set_target_properties(holorecon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(holorecon holorecon-view)

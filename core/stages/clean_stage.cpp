@@ -20,41 +20,43 @@ namespace {
 
 // Vertices in the same cell of size `tol` become one. Exact seam duplicates
 // (the HoloLens case) always share a cell; near-duplicates straddling a cell
-// border are missed, which only leaves a harmless extra vertex.
+// border are missed, which only leaves a harmless extra vertex. The welded
+// vertices are numbered in the order the triangles first use them, unused
+// ones dropped: the order every later filter keeps, so a scan with nothing
+// to remove is not rebuilt again (at 3 million triangles a copy is 0.2 s).
 Mesh weld(const Mesh& in, float tol, CleanStats& st) {
   Mesh out;
   out.group_names = in.group_names;
-  std::vector<uint32_t> remap;
-  size_t count = 0;
+  std::vector<uint32_t> first;  // each vertex's cell, as the cell's first vertex
   if (tol > 0) {
-    remap = voxel_assignment(in.vertices, tol, &count);
+    first = voxel_first_point(in.vertices, tol);
   } else {
-    remap.resize(in.vertices.size());
-    std::iota(remap.begin(), remap.end(), 0);
-    count = in.vertices.size();
+    first.resize(in.vertices.size());
+    std::iota(first.begin(), first.end(), 0);
   }
-  out.vertices.assign(count, Vec3::Zero());
-  std::vector<bool> set(count, false);
-  for (size_t i = 0; i < in.vertices.size(); ++i)
-    if (!set[remap[i]]) {
-      out.vertices[remap[i]] = in.vertices[i];
-      set[remap[i]] = true;
-    }
+  std::vector<uint32_t> number(in.vertices.size(), UINT32_MAX);  // a cell's vertex in `out`
+  out.vertices.reserve(in.vertices.size());
   out.triangles.reserve(in.triangles.size());
   out.triangle_group.reserve(in.triangles.size());
   for (size_t t = 0; t < in.triangles.size(); ++t) {
-    Tri f{remap[in.triangles[t][0]], remap[in.triangles[t][1]], remap[in.triangles[t][2]]};
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
+    const Tri c{first[in.triangles[t][0]], first[in.triangles[t][1]], first[in.triangles[t][2]]};
+    const Vec3 &a = in.vertices[c[0]], &b = in.vertices[c[1]], &d = in.vertices[c[2]];
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] ||
+        (b - a).cross(d - a).squaredNorm() == 0.0f) {
       ++st.degenerate_triangles;
       continue;
     }
+    Tri f;
+    for (size_t k = 0; k < 3; ++k) {
+      uint32_t& n = number[c[k]];
+      if (n == UINT32_MAX) {
+        n = uint32_t(out.vertices.size());
+        out.vertices.push_back(in.vertices[c[k]]);
+      }
+      f[k] = n;
+    }
     out.triangles.push_back(f);
     out.triangle_group.push_back(in.triangle_group[t]);
-    if (out.face_cross(out.triangles.size() - 1).squaredNorm() == 0.0f) {
-      out.triangles.pop_back();
-      out.triangle_group.pop_back();
-      ++st.degenerate_triangles;
-    }
   }
   return out;
 }
@@ -209,7 +211,8 @@ void remove_pieces(Mesh& m, const CleanOptions& o, CleanStats& st) {
     if (d == 2) ++st.isolated_piece_triangles;
     keep[t] = d == 0;
   }
-  m = filter_triangles(m, keep);  // also when all are kept: it renumbers the vertices in use order
+  // The welded mesh is numbered in use order already: nothing to do when all stay.
+  if (std::find(keep.begin(), keep.end(), char(0)) != keep.end()) m = filter_triangles(m, keep);
 }
 
 // PCL's statistical outlier removal on voxel centroids (not on every vertex:

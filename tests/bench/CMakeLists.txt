@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 find_package(VTK COMPONENTS IOGeometry REQUIRED)
 add_executable(holorecon_bench bench_main.cpp bench_rooms.cpp bench_baselines.cpp bench_second_half.cpp bench_render.cpp bench_editor.cpp)
-target_link_libraries(holorecon_bench PRIVATE holorecon_core benchmark::benchmark ${PCL_LIBRARIES} VTK::IOGeometry CGAL::CGAL holorecon_viewer holorecon_editor)
+target_link_libraries(holorecon_bench PRIVATE holorecon_alloc holorecon_core benchmark::benchmark ${PCL_LIBRARIES} VTK::IOGeometry CGAL::CGAL holorecon_viewer holorecon_editor)
 target_include_directories(holorecon_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_options(holorecon_bench PRIVATE ${HOLORECON_WARNINGS})
 
