@@ -269,28 +269,12 @@ void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, in
   ImGui::End();
 }
 
+// The file fields first, where a long list of walls cannot push them out of
+// sight; the figures wrapped to the panel's width; the per-segment coverage
+// in a region of its own that scrolls.
 void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, int height) {
   place_right(width, height, 2);
   ImGui::Begin("Stats and export", nullptr, kDocked);
-  ImGui::Text("surface %.1f m2: horizontal %.1f, wall %.1f, floor %.1f", m.total_area,
-              m.horizontal_area, m.wall_area, m.floor_area_seen);
-  if (m.has_shell) {
-    ImGui::Text("room: floor %.2f m2, height %.2f m, volume %.1f m3 (%s)", m.floor_area,
-                m.ceiling_height, m.volume, m.watertight ? "watertight" : "NOT watertight");
-    std::string walls;
-    for (const auto& [id, len] : m.wall_lengths) {
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%s %.2f  ", id.c_str(), len);
-      walls += buf;
-    }
-    ImGui::TextWrapped("walls: %s", walls.c_str());
-  }
-  for (const auto& seg : m.segments)
-    if (seg.coverage >= 0) {
-      ImGui::Text("%-8s seen", seg.id.c_str());
-      ImGui::SameLine(110);
-      ImGui::ProgressBar(float(seg.coverage), ImVec2(120, 0));
-    }
   ImGui::SetNextItemWidth(150);
   ImGui::InputText("##export", &f.export_path);
   ImGui::SameLine();
@@ -305,6 +289,28 @@ void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, 
   if (ImGui::Button("Save")) r.save_session = f.session_path;
   ImGui::SameLine();
   if (ImGui::Button("Load")) r.open_session = f.session_path;
+  ImGui::Separator();
+  ImGui::TextWrapped("surface %.1f m2: horizontal %.1f, wall %.1f, floor %.1f", m.total_area,
+                     m.horizontal_area, m.wall_area, m.floor_area_seen);
+  if (m.has_shell) {
+    ImGui::TextWrapped("room: floor %.2f m2, height %.2f m, volume %.1f m3 (%s)", m.floor_area,
+                       m.ceiling_height, m.volume, m.watertight ? "watertight" : "NOT watertight");
+    std::string walls;
+    for (const auto& [id, len] : m.wall_lengths) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%s %.2f  ", id.c_str(), len);
+      walls += buf;
+    }
+    ImGui::TextWrapped("walls: %s", walls.c_str());
+  }
+  ImGui::BeginChild("coverage");
+  for (const auto& seg : m.segments)
+    if (seg.coverage >= 0) {
+      ImGui::Text("%-8s seen", seg.id.c_str());
+      ImGui::SameLine(110);
+      ImGui::ProgressBar(float(seg.coverage), ImVec2(120, 0));
+    }
+  ImGui::EndChild();
   ImGui::End();
 }
 

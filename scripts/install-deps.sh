@@ -11,7 +11,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
-  xvfb xauth
+  xvfb xauth xdotool  # GUI tests in a real window, driven as a person would
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )
 

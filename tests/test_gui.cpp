@@ -130,6 +130,64 @@ TEST(Gui, WindowUnderXvfb) {
   check_outputs(r, "window");
 }
 
+// Typing as a person (or xdotool) does, faster than the frames: every key
+// reaches the text field, BackSpaces included, and a held key repeats. The
+// session field is at a fixed place in the 1280x800 layout (Stats and export,
+// bottom right); the test types a file name there and presses Save, again
+// until that file appears (a Save pressed before the typing is through writes
+// another name, which is not counted).
+TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0 ||
+      std::system("command -v xdotool >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  ScriptRun r;
+  write_script(r);
+  const std::string d = r.tmp.path("");
+  const std::string typed = d + "typed-";
+  const std::string driver = r.tmp.write(
+      "drive.sh",
+      "set -u\n"
+      "\"$1\" \"$2\" --size 1280x800 & app=$!\n"
+      "xdotool search --sync --name holorecon >/dev/null\n"
+      "sleep 3\n"
+      "xdotool mousemove 1010 582 click 1; sleep 0.3; xdotool key ctrl+a\n"
+      // 10 X to rub out, then 40 letters of which a held BackSpace takes some
+      // (X's key repeat: after 0.66 s, 25 a second).
+      "xdotool type --delay 3 '" +
+          typed +
+          "aaXXXXXXXXXX'\n"
+          "xdotool key --delay 3 --repeat 10 BackSpace\n"
+          "xdotool type --delay 3 'bcdefghijklmnopqrstuvwxyzbcdefghijklmnop'\n"
+          "sleep 1; xdotool keydown BackSpace; sleep 1; xdotool keyup BackSpace; sleep 0.5\n"
+          "xdotool type --delay 3 '.holorecon.json'\n"
+          "for i in $(seq 40); do\n"
+          "  sleep 0.5; xdotool mousemove 1115 582 click 1\n"
+          "  ls " +
+          d +
+          "typed-aa*.holorecon.json >/dev/null 2>&1 && break\n"
+          "done\n"
+          "kill $app; wait $app 2>/dev/null; exit 0\n");
+  const std::string cmd = state_env(r) + "xvfb-run -a -s '-screen 0 1280x800x24' sh " + driver +
+                          " " + HOLORECON_BINARY + " " + r.scan;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(d))
+    if (e.path().filename().string().rfind("typed-aa", 0) == 0)
+      names.push_back(e.path().filename().string());
+  ASSERT_FALSE(names.empty()) << "no session saved under the typed name";
+  // Every X went, every letter came; the held BackSpace repeated (took more
+  // than one letter) and was let go (the name kept its start).
+  std::string name;
+  for (const auto& n : names)
+    if (n.find('X') == std::string::npos) name = n;
+  ASSERT_FALSE(name.empty()) << names[0];
+  const std::string letters = name.substr(
+      std::string("typed-aa").size(), name.size() - std::string("typed-aa.holorecon.json").size());
+  EXPECT_EQ(std::string("bcdefghijklmnopqrstuvwxyzbcdefghijklmnop").rfind(letters, 0), 0u) << name;
+  EXPECT_LT(letters.size(), 38u) << name << ": the held BackSpace did not repeat";
+  EXPECT_GT(letters.size(), 0u) << name << ": the held BackSpace went on after it was let go";
+}
+
 TEST(Gui, NoDisplaySaysSoAndPointsAtTheHeadlessCommands) {
   TempDir tmp;
   const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HOLORECON_BINARY) +

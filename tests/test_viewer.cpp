@@ -1,6 +1,8 @@
 // The viewport camera and the generated parameter panel (no GL needed).
 #include <gtest/gtest.h>
+
 #include <imgui.h>
+#include "app/input_queue.h"
 
 #include <Eigen/Geometry>
 
@@ -82,4 +84,38 @@ TEST(ParamPanel, DrawsOneWidgetPerParameterAndReturnsNoEditWithoutInput) {
 }
 
 }  // namespace
+
+// Keys reach ImGui a frame's worth at a time, in order (viewer/app/input_queue.h).
+TEST(InputQueue, AFramesEventsStopAtASecondEventOfAnEditingKeyOrACharacterAfterIt) {
+  using E = view::InputEvent;
+  auto key = [](int k, E::Action a, bool printable = false, bool modifier = false) {
+    E e;
+    e.key = k, e.action = a, e.printable = printable, e.modifier = modifier;
+    return e;
+  };
+  auto chr = [](unsigned c) {
+    E e;
+    e.kind = E::Kind::kChar, e.codepoint = c;
+    return e;
+  };
+  constexpr int kBack = 259, kShift = 340, kX = 88;
+  view::InputQueue q;
+  // "x", BackSpace twice, Shift+"X": as typed within one frame.
+  for (const E& e : {key(kX, E::Action::kPress, true), chr('x'), key(kX, E::Action::kRelease, true),
+                     key(kBack, E::Action::kPress), key(kBack, E::Action::kRelease),
+                     key(kBack, E::Action::kPress), key(kBack, E::Action::kRelease),
+                     key(kShift, E::Action::kPress, false, true), chr('X'),
+                     key(kShift, E::Action::kRelease, false, true)})
+    q.push(e);
+  std::vector<size_t> per_frame;
+  for (int frame = 0; frame < 10 && !q.empty(); ++frame) {
+    size_t n = 0;
+    q.drain([&](const E&) { ++n; });
+    per_frame.push_back(n);
+  }
+  // Frame 1: x typed, BackSpace down. 2: up. 3: down again. 4: up, Shift, X
+  // (a modifier holds no character back), then Shift's release waits.
+  EXPECT_EQ(per_frame, (std::vector<size_t>{4, 1, 1, 3, 1}));
+}
+
 }  // namespace holo::testing

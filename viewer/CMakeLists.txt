@@ -38,6 +38,7 @@ add_library(holorecon_editor STATIC
   app/imgui_backend_glfw.cpp
   app/editor_app.cpp
   app/gui.cpp
+  app/input_queue.cpp
 )
 target_include_directories(holorecon_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(holorecon_editor PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)

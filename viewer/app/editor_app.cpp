@@ -38,6 +38,9 @@ EditorApp::EditorApp(int w, int h)
   ImGui::SetCurrentContext(imgui_);
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // a fixed layout: goldens and scripts see the same panels
+  // Held keys repeat at the window system's pace and after its delay (each
+  // GLFW_REPEAT is a new press, gui.cpp), not ImGui's on top of it.
+  io.KeyRepeatDelay = 1e9f;
   io.DisplaySize = ImVec2(float(w), float(h));
   ImGui::StyleColorsLight();
   ImGui::GetStyle().WindowRounding = 0;

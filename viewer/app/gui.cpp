@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <backends/imgui_impl_glfw.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "editor_app.h"
 #include "error.h"
 #include "import/import.h"
+#include "input_queue.h"
 #include "render/gl_api.h"
 #include "render/offscreen_context.h"
 #include "render/png_io.h"
@@ -95,6 +97,7 @@ struct WindowHost {
   // Draw only when something changed: input (a few frames, for ImGui's hover
   // and focus), news from the worker, or a script line.
   int pending = 3;
+  InputQueue keys;  // keys and characters, handed to ImGui a frame's worth at a time
 };
 
 WindowHost& host_of(GLFWwindow* w) {
@@ -134,11 +137,45 @@ void on_scroll(GLFWwindow* w, double, double dy) {
   if (!ImGui::GetIO().WantCaptureMouse) h.app.scroll(float(dy));
 }
 
-void on_key(GLFWwindow* w, int key, int, int action, int mods) {
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   WindowHost& h = host_of(w);
   h.pending = 3;
-  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
-  h.app.key({translate(key), (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+  InputEvent e;
+  e.key = key, e.scancode = scancode, e.mods = mods;
+  e.action = action == GLFW_PRESS     ? InputEvent::Action::kPress
+             : action == GLFW_RELEASE ? InputEvent::Action::kRelease
+                                      : InputEvent::Action::kRepeat;
+  e.printable = key >= GLFW_KEY_SPACE && key <= GLFW_KEY_GRAVE_ACCENT &&
+                !(mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER));
+  e.modifier = (key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER);
+  h.keys.push(e);
+}
+
+void on_char(GLFWwindow* w, unsigned codepoint) {
+  WindowHost& h = host_of(w);
+  h.pending = 3;
+  InputEvent e;
+  e.kind = InputEvent::Kind::kChar;
+  e.codepoint = codepoint;
+  h.keys.push(e);
+}
+
+// One frame's keys to ImGui (through its GLFW backend) and to the shortcuts.
+void hand_over_keys(GLFWwindow* w, WindowHost& h) {
+  h.keys.drain([&](const InputEvent& e) {
+    if (e.kind == InputEvent::Kind::kChar) return ImGui_ImplGlfw_CharCallback(w, e.codepoint);
+    const int action = e.action == InputEvent::Action::kPress     ? GLFW_PRESS
+                       : e.action == InputEvent::Action::kRelease ? GLFW_RELEASE
+                                                                  : GLFW_REPEAT;
+    ImGui_ImplGlfw_KeyCallback(w, e.key, e.scancode, action, e.mods);
+    ImGuiIO& io = ImGui::GetIO();
+    // A repeat is a new press to ImGui 1.86: its "just pressed" is a duration of 0.
+    if (action == GLFW_REPEAT && e.key >= 0 && e.key < IM_ARRAYSIZE(io.KeysDown))
+      io.KeysDownDuration[e.key] = -1.0f;
+    if (action != GLFW_RELEASE && !io.WantCaptureKeyboard)
+      h.app.key(
+          {translate(e.key), (e.mods & GLFW_MOD_CONTROL) != 0, (e.mods & GLFW_MOD_SHIFT) != 0});
+  });
 }
 
 void on_drop(GLFWwindow* w, int n, const char** paths) {
@@ -152,13 +189,13 @@ void on_drop(GLFWwindow* w, int n, const char** paths) {
   }
 }
 
-// Our callbacks first; ImGui's backend, installed after, chains to them.
+// Our callbacks first; ImGui's backend, installed after, chains to them. Keys
+// and characters go through our queue instead (hand_over_keys).
 void install_callbacks(GLFWwindow* win, WindowHost& host) {
   glfwSetWindowUserPointer(win, &host);
   glfwSetCursorPosCallback(win, on_cursor);
   glfwSetMouseButtonCallback(win, on_button);
   glfwSetScrollCallback(win, on_scroll);
-  glfwSetKeyCallback(win, on_key);
   glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { host_of(w).pending = 3; });
   glfwSetFramebufferSizeCallback(win, [](GLFWwindow* w, int, int) { host_of(w).pending = 3; });
   glfwSetDropCallback(win, on_drop);
@@ -170,6 +207,8 @@ void install_callbacks(GLFWwindow* win, WindowHost& host) {
     h.pending = 3;
   });
   ImGui_ImplGlfw_InitForOpenGL(win, true);
+  glfwSetKeyCallback(win, on_key);
+  glfwSetCharCallback(win, on_char);
 }
 
 // A GL 3.3 core window with the functions loaded, or null (said why on stderr).
@@ -221,6 +260,7 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
     app.resize(fw, fh);
+    hand_over_keys(win, host);
     ImGui_ImplGlfw_NewFrame();
     app.frame(1.0 / 60);
     app.present(fw, fh);
@@ -244,12 +284,13 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     const bool stale = app.stale();
     // Busy: the progress bars move 20 times a second; a finished stage
     // (the worker's empty event) and input wake the loop at once.
-    if (next < lines.size())
+    if (next < lines.size() || !host.keys.empty())
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(busy ? 0.05 : stale ? 0.03 : 0.25);
     const uint64_t gen = app.editor().worker().generation();
-    if (host.pending > 0 || busy || stale || gen != drawn_generation || next < lines.size()) {
+    if (host.pending > 0 || busy || stale || gen != drawn_generation || next < lines.size() ||
+        !host.keys.empty()) {
       draw();
       drawn_generation = gen;
       if (host.pending > 0) --host.pending;

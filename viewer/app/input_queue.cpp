@@ -1,0 +1,25 @@
+#include "input_queue.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace holo::view {
+
+void InputQueue::drain(const std::function<void(const InputEvent&)>& apply) {
+  std::vector<int> seen;  // editing keys with an event this frame
+  bool pressed = false;   // an editing key went down this frame
+  while (!q_.empty()) {
+    const InputEvent e = q_.front();
+    if (e.kind == InputEvent::Kind::kChar) {
+      if (pressed) break;
+    } else if (!e.printable) {
+      if (std::find(seen.begin(), seen.end(), e.key) != seen.end()) break;
+      seen.push_back(e.key);
+      if (e.action != InputEvent::Action::kRelease && !e.modifier) pressed = true;
+    }
+    q_.pop_front();
+    apply(e);
+  }
+}
+
+}  // namespace holo::view

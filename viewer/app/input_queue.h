@@ -1,0 +1,38 @@
+// Keyboard events queued for ImGui 1.86, which reads each key as held or not
+// once a frame: a press and its release within one frame (quick typing, a
+// slow frame, xdotool) are lost, and a held key's repeats do not count. Each
+// frame takes the events it can see in order and leaves the rest for the next:
+// one event per editing key (BackSpace, arrows, Enter...: a key whose state
+// ImGui reads), and no character after an editing key's press (ImGui takes a
+// frame's characters before its keys, so "x" then BackSpace would delete the
+// x first). Printable keys pass freely: their characters carry the text; a
+// modifier's press does not hold characters back (Shift before "X").
+#pragma once
+
+#include <deque>
+#include <functional>
+
+namespace holo::view {
+
+struct InputEvent {
+  enum class Kind { kKey, kChar } kind = Kind::kKey;
+  enum class Action { kPress, kRelease, kRepeat } action = Action::kPress;
+  int key = 0, scancode = 0, mods = 0;  // the window system's codes (GLFW's)
+  unsigned codepoint = 0;               // kChar
+  bool printable = false;  // kKey: a key that types a character, with no Ctrl/Alt/Super
+  bool modifier = false;   // kKey: Shift, Ctrl, Alt or Super (its press types nothing)
+};
+
+class InputQueue {
+ public:
+  void push(const InputEvent& e) { q_.push_back(e); }
+  bool empty() const { return q_.empty(); }
+  size_t size() const { return q_.size(); }
+  // Hands this frame's events to `apply` in order; the rest wait.
+  void drain(const std::function<void(const InputEvent&)>& apply);
+
+ private:
+  std::deque<InputEvent> q_;
+};
+
+}  // namespace holo::view
