@@ -2,16 +2,18 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace holo::panels {
 namespace {
 
-// The widget for one declaration; true when the user changed the value.
-bool value_widget(const ParamDecl& d, double value, double& next) {
+// The widget for one declaration, `width` wide; true when the user changed the value.
+bool value_widget(const ParamDecl& d, double value, double& next, float width) {
   if (d.allows_auto) {
     bool is_auto = std::isnan(value);
+    const float before = ImGui::GetCursorPosX();
     if (ImGui::Checkbox("auto", &is_auto)) {
       next = is_auto ? NAN : 0.5 * (d.min + d.max);
       return true;
@@ -22,7 +24,9 @@ bool value_widget(const ParamDecl& d, double value, double& next) {
       return false;
     }
     ImGui::SameLine();
+    width -= ImGui::GetCursorPosX() - before;  // the checkbox's share of the row
   }
+  ImGui::SetNextItemWidth(std::max(width, 60.0f));
   if (d.is_choice()) {
     const int i = static_cast<int>(value);
     bool changed = false;
@@ -54,12 +58,21 @@ bool value_widget(const ParamDecl& d, double value, double& next) {
 
 std::optional<ParamEdit> param_panel(const ParamSet& params, const std::string& stage) {
   std::optional<ParamEdit> edit;
+  // Widgets as wide as the panel leaves beside the longest label and the
+  // reset button, so that no label or button is cut at the panel's edge.
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float label = 0;
+  for (const ParamDecl& d : params.decls())
+    if (d.stage() == stage) label = std::max(label, ImGui::CalcTextSize(d.label.c_str()).x);
+  const float reset = ImGui::CalcTextSize("reset").x + 2 * st.FramePadding.x;
+  const float width =
+      ImGui::GetContentRegionAvail().x - label - reset - st.ItemInnerSpacing.x - st.ItemSpacing.x;
   for (const ParamDecl& d : params.decls()) {
     if (d.stage() != stage) continue;
     ImGui::PushID(d.id.c_str());
     const double value = params.get(d.id);
     double next = value;
-    const bool changed = value_widget(d, value, next);
+    const bool changed = value_widget(d, value, next, width);
     const bool released = ImGui::IsItemDeactivatedAfterEdit();
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%s\n%s  (%s)", d.help.c_str(), d.id.c_str(), d.describe_range().c_str());

@@ -148,8 +148,9 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
       "drive.sh",
       "set -u\n"
       "\"$1\" \"$2\" --size 1280x800 & app=$!\n"
-      "xdotool search --sync --name holorecon >/dev/null\n"
-      "sleep 3\n"
+      // The title names the scan from the first frame on: the panels are there.
+      "xdotool search --sync --name 'room.obj' >/dev/null\n"
+      "sleep 2\n"
       "xdotool mousemove 1010 582 click 1; sleep 0.3; xdotool key ctrl+a\n"
       // 10 X to rub out, then 40 letters of which a held BackSpace takes some
       // (X's key repeat: after 0.66 s, 25 a second).
@@ -174,7 +175,10 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
   for (const auto& e : std::filesystem::directory_iterator(d))
     if (e.path().filename().string().rfind("typed-aa", 0) == 0)
       names.push_back(e.path().filename().string());
-  ASSERT_FALSE(names.empty()) << "no session saved under the typed name";
+  std::string listing;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(d))
+    listing += " " + e.path().filename().string();
+  ASSERT_FALSE(names.empty()) << "no session saved under the typed name; saved:" << listing;
   // Every X went, every letter came; the held BackSpace repeated (took more
   // than one letter) and was let go (the name kept its start).
   std::string name;
@@ -186,6 +190,22 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
   EXPECT_EQ(std::string("bcdefghijklmnopqrstuvwxyzbcdefghijklmnop").rfind(letters, 0), 0u) << name;
   EXPECT_LT(letters.size(), 38u) << name << ": the held BackSpace did not repeat";
   EXPECT_GT(letters.size(), 0u) << name << ": the held BackSpace went on after it was let go";
+}
+
+// Recent files list what opened: a scan that fails to import stays out.
+TEST(Gui, AScanThatFailsToImportStaysOutOfRecent) {
+  ScriptRun r;
+  write_script(r);
+  const std::string empty = r.tmp.write("empty.obj", "");
+  const std::string quit = r.tmp.write("quit.txt", "wait\nquit\n");
+  for (const std::string& scan : {empty, r.scan}) {
+    const std::string cmd = state_env(r) + HOLORECON_BINARY + " " + scan +
+                            " --offscreen --size 640x480 --script " + quit + " 2>/dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  const std::string recent = read_file_bytes(r.tmp.path("state") + "/holorecon/recent.txt");
+  EXPECT_NE(recent.find(std::filesystem::absolute(r.scan).string()), std::string::npos) << recent;
+  EXPECT_EQ(recent.find("empty.obj"), std::string::npos) << recent;
 }
 
 TEST(Gui, NoDisplaySaysSoAndPointsAtTheHeadlessCommands) {

@@ -116,6 +116,11 @@ TEST(InputQueue, AFramesEventsStopAtASecondEventOfAnEditingKeyOrACharacterAfterI
   // Frame 1: x typed, BackSpace down. 2: up. 3: down again. 4: up, Shift, X
   // (a modifier holds no character back), then Shift's release waits.
   EXPECT_EQ(per_frame, (std::vector<size_t>{4, 1, 1, 3, 1}));
+  // A held key's repeats while the frames lag: one waits at a time.
+  q.push(key(kBack, E::Action::kPress));
+  for (int i = 0; i < 10; ++i) q.push(key(kBack, E::Action::kRepeat));
+  q.push(key(kBack, E::Action::kRelease));
+  EXPECT_EQ(q.size(), 3u);
 }
 
 }  // namespace holo::testing

@@ -70,7 +70,9 @@ void EditorApp::open(const std::string& path) {
     flags_.recovery = editor_.recovery_path();
   }
   flags_.pending.clear();
-  remember_recent(path);
+  // Into Recent once the scan has been read (a file that fails to import
+  // stays out: see note_import).
+  recent_candidate_ = path;
   camera_fitted_ = false;
   scene_ready_ = false;
   shown_stage_ = -1;
@@ -209,6 +211,17 @@ bool EditorApp::keep_picture(int can_show, int selected) {
   return now - *kept_since_ < std::chrono::milliseconds(500);
 }
 
+// The open scan's import, once it ended: a good one goes into Recent.
+void EditorApp::note_import(const std::vector<panels::StageStatus>& stages) {
+  if (recent_candidate_.empty() || stages.empty()) return;
+  if (stages[0].state == panels::StageStatus::State::kDone) {
+    remember_recent(recent_candidate_);
+    recent_candidate_.clear();
+  } else if (stages[0].state == panels::StageStatus::State::kFailed) {
+    recent_candidate_.clear();
+  }
+}
+
 bool EditorApp::stale() const {
   return !scene_ready_ || seen_generation_ != editor_.worker().generation() ||
          !(seen_state_ == editor_.state());
@@ -230,6 +243,7 @@ bool EditorApp::frame(double dt) {
   }
   if (stale()) rebuild_scene();
   if (editor_.worker().busy()) model_.stages = editor_.worker().status();
+  note_import(model_.stages);
   target_->bind(width_, height_);
   ViewState v;
   v.view = camera_.view();

@@ -70,6 +70,7 @@ class EditorApp {
   void save_session();
   void answer_dialogs(const panels::UiRequests& r);
   void remember_recent(const std::string& path);
+  void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);
   panels::Editor editor_;
   std::unique_ptr<Renderer> renderer_;
@@ -85,6 +86,7 @@ class EditorApp {
   // The stage the picture shows (-1: none), and since when it has been kept
   // while the worker reruns the stages up to it.
   int shown_stage_ = -1;
+  std::string recent_candidate_;  // opened, not yet known to import
   std::optional<std::chrono::steady_clock::time_point> kept_since_;
   panels::PanelModel model_;
   panels::PanelState flags_;

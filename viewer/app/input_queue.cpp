@@ -5,6 +5,15 @@
 
 namespace holo::view {
 
+void InputQueue::push(const InputEvent& e) {
+  if (e.kind == InputEvent::Kind::kKey && e.action == InputEvent::Action::kRepeat)
+    for (const InputEvent& q : q_)
+      if (q.kind == InputEvent::Kind::kKey && q.key == e.key &&
+          q.action == InputEvent::Action::kRepeat)
+        return;
+  q_.push_back(e);
+}
+
 void InputQueue::drain(const std::function<void(const InputEvent&)>& apply) {
   std::vector<int> seen;  // editing keys with an event this frame
   bool pressed = false;   // an editing key went down this frame

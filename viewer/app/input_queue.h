@@ -25,7 +25,10 @@ struct InputEvent {
 
 class InputQueue {
  public:
-  void push(const InputEvent& e) { q_.push_back(e); }
+  // A key's repeat while another of its repeats still waits is dropped: with
+  // frames slower than the key repeat, a held BackSpace would otherwise go on
+  // deleting long after it was let go.
+  void push(const InputEvent& e);
   bool empty() const { return q_.empty(); }
   size_t size() const { return q_.size(); }
   // Hands this frame's events to `apply` in order; the rest wait.
