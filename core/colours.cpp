@@ -51,4 +51,10 @@ std::vector<Rgb> label_colours(const SegmentLabels& labels) {
   return out;
 }
 
+Rgb height_colour(float t) {
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  const float mid = 1 - (2 * t - 1 < 0 ? 1 - 2 * t : 2 * t - 1);
+  return {uint8_t(40 + 200 * t), uint8_t(90 + 100 * mid), uint8_t(230 - 190 * t)};
+}
+
 }  // namespace holo

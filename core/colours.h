@@ -16,6 +16,8 @@ constexpr Rgb kNoSegmentColour{150, 150, 150};
 
 // floor, ceiling, wall-N, gap-N, door-N, window-N, object-N; grey for any other id.
 Rgb id_colour(const std::string& id);
+// The height colour scale, t from 0 (lowest) to 1 (highest): blue, green, red.
+Rgb height_colour(float t);
 // Per point, its segment's colour (grey for none).
 std::vector<Rgb> label_colours(const SegmentLabels& labels);
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "colours.h"
 #include "formats.h"
 #include "param_panel.h"
 #include "session_dialogs.h"
@@ -374,6 +375,51 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
   return s;
 }
 
+// What the viewport's colours mean, at the bottom of the viewport between the
+// two columns: the height scale, the normal axes, the walls no scan saw.
+void legend_window(const EditorState& s, const PanelModel& m, int width, int height) {
+  const bool heights = s.colour == ColourMode::kHeight && m.height_lo <= m.height_hi;
+  const bool normals = s.colour == ColourMode::kNormal;
+  bool gaps = false;
+  if (m.has_shell && s.stage >= Pipeline::stage_index("shell"))
+    for (const auto& [id, len] : m.wall_lengths) gaps = gaps || id.rfind("gap-", 0) == 0;
+  if (!heights && !normals && !gaps) return;
+  ImGui::SetNextWindowPos(ImVec2(float(width) / 2, float(height) - kGap), ImGuiCond_Always,
+                          ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("Legend", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+  if (heights) {
+    ImGui::Text("height %s: %.2f m", m.height_above_floor ? "above the floor" : "(y)",
+                double(m.height_lo));
+    ImGui::SameLine();
+    // The scale as the points are coloured (colours.h), drawn in 24 steps.
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float w = 160, h = ImGui::GetTextLineHeight();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    for (int i = 0; i < 24; ++i) {
+      const Rgb c = height_colour((float(i) + 0.5f) / 24);
+      dl->AddRectFilled(ImVec2(at.x + w * float(i) / 24, at.y),
+                        ImVec2(at.x + w * float(i + 1) / 24, at.y + h),
+                        IM_COL32(c[0], c[1], c[2], 255));
+    }
+    ImGui::Dummy(ImVec2(w, h));
+    ImGui::SameLine();
+    ImGui::Text("%.2f m", double(m.height_hi));
+  }
+  if (normals) {
+    ImGui::TextUnformatted("normal: red = x, green = y (up), blue = z, each -1 dark to +1 bright");
+  }
+  if (gaps) {
+    const Rgb c = id_colour("gap-1");
+    ImGui::ColorButton("##gap", rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+    ImGui::SameLine();
+    ImGui::TextUnformatted("gap-N: a wall the scan never saw, drawn across an unseen side");
+  }
+  ImGui::End();
+}
+
 UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelState& f, int width,
                               int height, bool can_undo, bool can_redo) {
   UiRequests r;
@@ -382,6 +428,7 @@ UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelSt
   segments_window(s, m, r, width, height);
   objects_window(s, m, r, width, height);
   stats_window(m, f, r, width, height);
+  legend_window(s, m, width, height);
   open_window(f, r);
   help_window(f);
   session_dialogs(f, r);

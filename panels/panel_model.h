@@ -49,6 +49,10 @@ struct PanelModel {
   std::vector<std::pair<std::string, double>> wall_lengths;
   std::vector<std::string> warnings;
   std::vector<std::string> unmatched;  // decisions naming no object found now ("object-3 (keep)")
+  // What the picture's height colours span (set by the viewer from its scene):
+  // lo > hi when nothing is coloured by height; metres above the floor if known.
+  float height_lo = 1e30f, height_hi = -1e30f;
+  bool height_above_floor = false;
 };
 
 PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& status);

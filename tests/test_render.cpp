@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "render/snapshot.h"
+#include "stages/floor_stage.h"
 #include "stages/stage.h"
 #include "testing/image_compare.h"
 #include "testing/test_support.h"
@@ -256,6 +257,23 @@ TEST(SceneBuilder, EveryStageHasSomethingToShowAndRespectsHiding) {
       EXPECT_EQ(it.ghost, room().get<FinalOut>().decisions.at(it.segment) == Decision::kDiscard)
           << it.segment;
     }
+}
+
+// The height colours' span, for the legend: from the floor to the ceiling
+// of the synthetic room (points a few cm off either), in metres above the floor.
+TEST(SceneBuilder, HeightColoursSpanFloorToCeiling) {
+  view::SceneOptions so;
+  so.stage = "walls";
+  so.colour = ColourMode::kHeight;
+  const view::Scene s = view::build_scene(room(), so);
+  ASSERT_TRUE(s.has_floor);
+  EXPECT_NEAR(s.height_lo, 0.0, 0.1);
+  const FloorOut& f = room().get<FloorOut>();
+  ASSERT_TRUE(f.floor && f.ceiling);
+  EXPECT_NEAR(s.height_hi, f.ceiling->level() - f.floor->level(), 0.1);
+  so.colour = ColourMode::kSegment;
+  const view::Scene seg = view::build_scene(room(), so);
+  EXPECT_GT(seg.height_lo, seg.height_hi);  // nothing coloured by height
 }
 
 }  // namespace

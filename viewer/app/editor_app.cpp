@@ -189,6 +189,9 @@ void EditorApp::rebuild_scene() {
       camera_fitted_ = true;
       last_view_ = s.view;
     }
+    model_.height_lo = scene.height_lo;
+    model_.height_hi = scene.height_hi;
+    model_.height_above_floor = scene.has_floor;
     renderer_->set_scene(std::move(scene));
     scene_ready_ = true;
   });

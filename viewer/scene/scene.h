@@ -34,7 +34,9 @@ struct Scene {
   Box3 bounds;  // of everything drawn
   Plane floor;  // scan frame, normal up (for the cutaway and the grid)
   bool has_floor = false;
-  std::vector<std::string> ids;                 // pick table: id i is drawn as colour i + 1
+  std::vector<std::string> ids;  // pick table: id i is drawn as colour i + 1
+  // What the height colours span, m above the floor (lo > hi: none coloured by height).
+  float height_lo = 1e30f, height_hi = -1e30f;
   int pick_index(const std::string& id) const;  // -1 if absent
 };
 

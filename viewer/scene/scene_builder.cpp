@@ -176,7 +176,7 @@ class Builder : public Display {
   }
 
   Rgba point_colour(const Vec3& pos, const Vec3& nrm, const std::string& seg, const CloudLayer& l,
-                    float lo, float hi) const {
+                    float lo, float hi) {
     ColourMode mode = o_.colour;
     if (mode == ColourMode::kSegment && seg.empty())
       mode = l.unlabelled == PointColour::kNormal   ? ColourMode::kNormal
@@ -187,9 +187,9 @@ class Builder : public Display {
         return {uint8_t(127.5f * (nrm.x() + 1)), uint8_t(127.5f * (nrm.y() + 1)),
                 uint8_t(127.5f * (nrm.z() + 1)), 255};
       case ColourMode::kHeight: {
-        const float t = std::clamp((pos.y() - lo) / std::max(hi - lo, 1e-3f), 0.0f, 1.0f);
-        return {uint8_t(40 + 200 * t), uint8_t(90 + 100 * (1 - std::abs(2 * t - 1))),
-                uint8_t(230 - 190 * t), 255};
+        scene_.height_lo = std::min(scene_.height_lo, lo - floor_y_);
+        scene_.height_hi = std::max(scene_.height_hi, hi - floor_y_);
+        return rgba(height_colour((pos.y() - lo) / std::max(hi - lo, 1e-3f)));
       }
       default: {
         if (seg.empty()) return grey(160);
