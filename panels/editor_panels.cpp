@@ -12,6 +12,7 @@
 #include "formats.h"
 #include "param_panel.h"
 #include "session_dialogs.h"
+#include "stages/stage.h"
 
 namespace holo::panels {
 namespace {
@@ -58,6 +59,16 @@ void stage_row(const EditorState& s, const StageStatus& st, int i, UiRequests& r
   std::snprintf(label, sizeof label, "%2d %-10s", i + 1, Pipeline::stage_id(i).c_str());
   if (ImGui::Selectable(label, s.stage == i, 0, ImVec2(150, 0)))
     r.actions.push_back(a::SelectStage{Pipeline::stage_id(i)});
+  if (ImGui::IsItemHovered()) {
+    const StageDef& d = Pipeline::stages()[size_t(i)];
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(380, 400));
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted(d.title.c_str());
+    ImGui::PushTextWrapPos(360);
+    ImGui::TextDisabled("%s", d.about.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
   ImGui::SameLine(160);
   if (st.state == StageStatus::State::kRunning) {
     ImGui::ProgressBar(float(st.progress), ImVec2(120, 0));

@@ -53,6 +53,7 @@ TEST(Pipeline, EveryStageHasADisplayAndAReportSection) {
   for (const StageDef& s : Pipeline::stages()) {
     ASSERT_TRUE(s.display) << s.id;
     ASSERT_TRUE(s.report) << s.id;
+    EXPECT_GT(s.about.size(), 20u) << s.id << " says nothing of what it does (editor tooltip)";
     CountingDisplay d;
     s.display(p, d);
     EXPECT_GE(d.layers, 1) << s.id << " shows nothing";

@@ -126,6 +126,9 @@ const OptionTable<AlignOptions>& align_options() {
 
 StageDef align_stage() {
   return Stage<AlignOptions, AlignOut>("align", "Align to gravity", align_options(), run_align)
+      .about(
+          "Levels the scan: the small tilt of gravity, measured on the horizontal surfaces, is "
+          "rotated out.")
       .report(report_align)
       .summary(summarise_align)
       .display(show_align);

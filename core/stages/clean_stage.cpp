@@ -332,6 +332,9 @@ const OptionTable<CleanOptions>& clean_options() {
 
 StageDef clean_stage() {
   return Stage<CleanOptions, CleanOut>("clean", "Clean", clean_options(), run_clean)
+      .about(
+          "Welds the seams between chunks and removes small or isolated pieces and outliers "
+          "(hallucinations).")
       .report(report_clean)
       .summary(summarise_clean)
       .files(write_clean)

@@ -68,6 +68,7 @@ const OptionTable<DownsampleOptions>& downsample_options() {
 StageDef downsample_stage() {
   return Stage<DownsampleOptions, DownsampleOut>("downsample", "Voxel downsample",
                                                  downsample_options(), run_downsample)
+      .about("Thins the points on a voxel grid: the working cloud of the stages after it.")
       .report(report_downsample)
       .files(write_downsample)
       .display(show_downsample);

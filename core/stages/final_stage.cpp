@@ -70,6 +70,7 @@ std::vector<std::string> export_final_model(const Pipeline& p, const std::string
 
 StageDef final_stage() {
   return Stage<NoOptions, FinalOut>("final", "Final model", no_options(), run_final)
+      .about("The shell with the objects marked keep: the model that is exported.")
       .shows_inside()
       .reads(kReadsDecisions)
       .report(report_final)

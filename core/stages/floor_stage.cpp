@@ -343,6 +343,9 @@ const OptionTable<FloorOptions>& floor_options() {
 
 StageDef floor_stage() {
   return Stage<FloorOptions, FloorOut>("floor", "Floor and ceiling", floor_options(), run_floor)
+      .about(
+          "Finds the horizontal planes and chooses the floor and the ceiling by seen area and by "
+          "where the rest of the scan lies.")
       .shows_inside()
       .report(report_floor)
       .summary(summarise_floor)

@@ -63,6 +63,7 @@ void show_import(const Pipeline&, const ImportOut& out, Display& d) {
 
 StageDef import_stage() {
   return Stage<NoOptions, ImportOut>("import", "Import", no_options(), run_import)
+      .about("Reads the scan (OBJ, .room, PLY, PCD): its triangles or points, each chunk a group.")
       .reads(kReadsScan)
       .report(report_import)
       .summary(summarise_import)

@@ -56,6 +56,7 @@ const OptionTable<InteriorOptions>& interior_options() {
 StageDef interior_stage() {
   return Stage<InteriorOptions, InteriorOut>("interior", "Interior points", interior_options(),
                                              run_interior)
+      .about("The points inside the shell and away from its faces: what stands in the room.")
       .shows_inside()
       .report(report_interior)
       .display(show_interior);

@@ -379,6 +379,9 @@ void show_outline(const Pipeline& p, Display& d) {
 
 StageDef layout_stage() {
   return Stage<LayoutOptions, LayoutOut>("layout", "Room layout", layout_options(), run_layout)
+      .about(
+          "The room's outline: wall lines regularised and continued across gaps, the polygon "
+          "chosen by seen floor, wall evidence and a cost per corner.")
       .shows_inside()
       .reads(kReadsExclusions)
       .report(report_layout)

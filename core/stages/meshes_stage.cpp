@@ -128,6 +128,7 @@ void show_object_meshes(const Pipeline& p, const MeshesOut& out, Display& d) {
 
 StageDef meshes_stage() {
   return Stage<MeshesOptions, MeshesOut>("meshes", "Object meshes", meshes_options(), run_meshes)
+      .about("A mesh per object: convex hull, alpha shape, Poisson, or the scan's own triangles.")
       .shows_inside()
       .report(report_meshes)
       .display(show_meshes);

@@ -143,10 +143,12 @@ void run_objects(const PipelineData& in, const ObjectsOptions& o, ObjectsOut& ou
   const std::vector<uint32_t>& interior = in.get<InteriorOut>().points;
   if (interior.empty()) return;
   const PointCloud& down = in.get<DownsampleOut>().cloud;
+  ctx.step(0.1);
   const auto found = clusters(down, interior, o);
-  ctx.step(0.7);
-  for (const auto& c : found)
-    out.objects.push_back(classify(down, interior, c, in.get<ShellOut>(), o));
+  for (size_t k = 0; k < found.size(); ++k) {
+    ctx.step(0.7 + 0.3 * double(k) / double(found.size()));
+    out.objects.push_back(classify(down, interior, found[k], in.get<ShellOut>(), o));
+  }
   // A fixed order for fresh ids: along x, then z, on a 10 cm grid.
   std::sort(out.objects.begin(), out.objects.end(), [](const RoomObject& a, const RoomObject& b) {
     const auto ka =
@@ -283,6 +285,9 @@ nlohmann::json object_json(const Pipeline& p, const RoomObject& o) {
 StageDef objects_stage() {
   return Stage<ObjectsOptions, ObjectsOut>("objects", "Interior objects", objects_options(),
                                            run_objects)
+      .about(
+          "Clusters of the interior points: furniture, pillars and clutter, each with a suggested "
+          "decision.")
       .shows_inside()
       .reads(kReadsObjectHints)
       .report(report_objects)

@@ -147,6 +147,7 @@ void show_footprint(const Pipeline& p, Display& d) {
 
 StageDef outline_stage() {
   return Stage<OutlineOptions, OutlineOut>("outline", "Outline", outline_options(), run_outline)
+      .about("The footprint: the concave outline of the points seen from above.")
       .report(report_outline)
       .summary(summarise_outline)
       .files(write_outline)

@@ -112,6 +112,9 @@ const OptionTable<PatchesOptions>& patches_options() {
 StageDef patches_stage() {
   return Stage<PatchesOptions, PatchesOut>("patches", "Plane patches", patches_options(),
                                            run_patches)
+      .about(
+          "What the scan saw of each plane: its points' concave outline on the plane, "
+          "triangulated.")
       .shows_inside()
       .report(report_patches)
       .files(write_patches)

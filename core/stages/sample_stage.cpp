@@ -136,6 +136,9 @@ const OptionTable<SampleOptions>& sample_options() {
 
 StageDef sample_stage() {
   return Stage<SampleOptions, SampleOut>("sample", "Sample points", sample_options(), run_sample)
+      .about(
+          "Points spread over the surface by area, with face normals: an even density whatever the "
+          "triangles' sizes.")
       .report(report_sample)
       .files(write_sample)
       .display(show_sample);

@@ -238,6 +238,9 @@ void show_shell_ghost(const Pipeline& p, Display& d) {
 
 StageDef shell_stage() {
   return Stage<ShellOptions, ShellOut>("shell", "Room shell", shell_options(), run_shell)
+      .about(
+          "The watertight room: the outline raised from floor to ceiling (or PolyFit); sides never "
+          "seen become gap walls.")
       .shows_inside()
       .reads(kReadsExclusions)
       .report(report_shell)

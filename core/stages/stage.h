@@ -48,6 +48,7 @@ struct SummaryLine {
 
 struct StageDef {
   std::string id, title;
+  std::string about;  // what it does, a sentence (the editor's stage tooltips)
   std::vector<ParamDecl> params;
   unsigned reads = kReadsNothing;  // Reads bits: the inputs besides parameters
   // What it shows lies inside the room, hidden from outside by the ceiling:
@@ -84,6 +85,10 @@ class Stage {
   }
   Stage& shows_inside() {
     def_.shows_inside = true;
+    return *this;
+  }
+  Stage& about(std::string text) {
+    def_.about = std::move(text);
     return *this;
   }
   Stage& report(void (*fn)(const Pipeline&, const Out&, nlohmann::json&)) {

@@ -452,6 +452,7 @@ const OptionTable<WallsOptions>& walls_options() {
 
 StageDef walls_stage() {
   return Stage<WallsOptions, WallsOut>("walls", "Walls", walls_options(), run_walls)
+      .about("Finds the vertical planes (RANSAC) and keeps the walls, not the fronts of furniture.")
       .shows_inside()
       .report(report_walls)
       .summary(summarise_walls)
