@@ -159,7 +159,7 @@ void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, Ui
 // The panels stand in two columns along the window's sides, placed every
 // frame from its size: nothing covers another or leaves the window on resize.
 constexpr ImGuiWindowFlags kDocked = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize;
-constexpr float kGap = 8, kRightWidth = 340;
+constexpr float kGap = 8, kLeftWidth = 300, kRightWidth = 340;
 
 // The right column's three panels share its height: segments, objects, stats.
 void place_right(int width, int height, int slot) {
@@ -175,7 +175,7 @@ void params_window(const EditorState& s, const PanelState& f, UiRequests& r, int
   // Below the pipeline panel (its height of the last frame), to the bottom.
   const float top = std::max(f.pipeline_bottom, 100.0f) + kGap;
   ImGui::SetNextWindowPos(ImVec2(kGap, top), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(300, std::max(120.0f, float(height) - top - kGap)),
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, std::max(120.0f, float(height) - top - kGap)),
                            ImGuiCond_Always);
   ImGui::Begin("Parameters", nullptr, kDocked);
   const std::string stage = Pipeline::stage_id(s.stage);
@@ -274,8 +274,13 @@ void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, in
     bool shown = !s.hidden.count(o.id);
     if (ImGui::Checkbox("##eye", &shown)) r.actions.push_back(a::SetHidden{o.id, !shown});
     ImGui::SameLine();
-    ImGui::Text("%-10s %-9s %5zu pts (suggest %s)", o.id.c_str(), kind_name(o.kind), o.points,
-                decision_name(o.suggestion));
+    // The row fits the column; the rest is in its tooltip. A mark where the
+    // decision is not what the objects stage suggested.
+    ImGui::Text("%-9s %-9s %4.2f m%s", o.id.c_str(), kind_name(o.kind), o.height,
+                o.decision != o.suggestion ? " *" : "");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s: %s, %zu points, %.2f m high\nsuggested: %s", o.id.c_str(),
+                        kind_name(o.kind), o.points, o.height, decision_name(o.suggestion));
     ImGui::PopID();
   }
   ImGui::End();
@@ -395,19 +400,24 @@ void legend_window(const EditorState& s, const PanelModel& m, int width, int hei
   if (m.has_shell && s.stage >= Pipeline::stage_index("shell"))
     for (const auto& [id, len] : m.wall_lengths) gaps = gaps || id.rfind("gap-", 0) == 0;
   if (!heights && !normals && !gaps) return;
-  ImGui::SetNextWindowPos(ImVec2(float(width) / 2, float(height) - kGap), ImGuiCond_Always,
+  // Between the two columns, as wide as the gap between them allows.
+  const float left = kGap + kLeftWidth + kGap, right = float(width) - kRightWidth - 2 * kGap;
+  const float room = std::max(right - left, 120.0f);
+  ImGui::SetNextWindowPos(ImVec2((left + right) / 2, float(height) - kGap), ImGuiCond_Always,
                           ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(room, float(height) / 3));
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("Legend", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + room - 2 * ImGui::GetStyle().WindowPadding.x);
   if (heights) {
-    ImGui::Text("height %s: %.2f m", m.height_above_floor ? "above the floor" : "(y)",
-                double(m.height_lo));
+    ImGui::Text("height %s:", m.height_above_floor ? "above the floor" : "(y)");
+    ImGui::Text("%.2f m", double(m.height_lo));
     ImGui::SameLine();
     // The scale as the points are coloured (colours.h), drawn in 24 steps.
     const ImVec2 at = ImGui::GetCursorScreenPos();
-    const float w = 160, h = ImGui::GetTextLineHeight();
+    const float w = std::clamp(room - 200, 40.0f, 200.0f), h = ImGui::GetTextLineHeight();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (int i = 0; i < 24; ++i) {
       const Rgb c = height_colour((float(i) + 0.5f) / 24);
@@ -420,14 +430,15 @@ void legend_window(const EditorState& s, const PanelModel& m, int width, int hei
     ImGui::Text("%.2f m", double(m.height_hi));
   }
   if (normals) {
-    ImGui::TextUnformatted("normal: red = x, green = y (up), blue = z, each -1 dark to +1 bright");
+    ImGui::TextWrapped("normal: red = x, green = y (up), blue = z, each -1 dark to +1 bright");
   }
   if (gaps) {
     const Rgb c = id_colour("gap-1");
     ImGui::ColorButton("##gap", rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
-    ImGui::TextUnformatted("gap-N: a wall the scan never saw, drawn across an unseen side");
+    ImGui::TextWrapped("gap-N: a wall the scan never saw, drawn across an unseen side");
   }
+  ImGui::PopTextWrapPos();
   ImGui::End();
 }
 

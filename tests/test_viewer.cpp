@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <imgui.h>
+#include "app/editor_app.h"
 #include "app/input_queue.h"
+#include "render/offscreen_context.h"
+#include "synth/synth_room.h"
 
 #include <Eigen/Geometry>
 
@@ -121,6 +124,42 @@ TEST(InputQueue, AFramesEventsStopAtASecondEventOfAnEditingKeyOrACharacterAfterI
   for (int i = 0; i < 10; ++i) q.push(key(kBack, E::Action::kRepeat));
   q.push(key(kBack, E::Action::kRelease));
   EXPECT_EQ(q.size(), 3u);
+}
+
+// The panels fit the window from 1024x700 to 2560x1440: none overlaps another
+// or leaves the window, with a real scan's worth of rows (walls, objects,
+// warnings) and the legend showing.
+TEST(EditorLayout, PanelsNeitherOverlapNorLeaveTheWindow) {
+  auto ctx = view::create_offscreen_context(2560, 1440);
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "office";
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  view::EditorApp app(1024, 700);
+  app.open(scan);
+  app.editor().apply(panels::action::SelectStage{"walls"});
+  app.editor().apply(panels::action::SetColour{ColourMode::kHeight});  // the legend shows
+  app.editor().worker().wait_idle();
+  for (const auto& [w, h] : {std::pair{1024, 700}, std::pair{1280, 800}, std::pair{2560, 1440}}) {
+    app.resize(w, h);
+    for (int i = 0; i < 4; ++i) app.frame(1.0 / 60);
+    const auto rects = app.panel_rects();
+    EXPECT_EQ(rects.size(), 6u) << w << "x" << h;  // five panels and the legend
+    for (size_t i = 0; i < rects.size(); ++i) {
+      const auto& a = rects[i];
+      EXPECT_GE(a.x, 0) << a.title << " at " << w << "x" << h;
+      EXPECT_GE(a.y, 0) << a.title << " at " << w << "x" << h;
+      EXPECT_LE(a.x + a.w, float(w)) << a.title << " at " << w << "x" << h;
+      EXPECT_LE(a.y + a.h, float(h)) << a.title << " at " << w << "x" << h;
+      for (size_t j = i + 1; j < rects.size(); ++j) {
+        const auto& b = rects[j];
+        const bool apart =
+            a.x + a.w <= b.x || b.x + b.w <= a.x || a.y + a.h <= b.y || b.y + b.h <= a.y;
+        EXPECT_TRUE(apart) << a.title << " overlaps " << b.title << " at " << w << "x" << h;
+      }
+    }
+  }
 }
 
 }  // namespace holo::testing

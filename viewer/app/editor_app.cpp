@@ -1,6 +1,7 @@
 #include "editor_app.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <backends/imgui_impl_opengl3.h>
 #include <algorithm>
@@ -271,6 +272,15 @@ bool EditorApp::frame(double dt) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   longest_frame_ms_ = std::max(longest_frame_ms_, ms);
   return true;
+}
+
+std::vector<EditorApp::PanelRect> EditorApp::panel_rects() const {
+  std::vector<PanelRect> out;
+  for (const ImGuiWindow* w : imgui_->Windows)
+    if (w->WasActive && !w->Hidden && !(w->Flags & ImGuiWindowFlags_ChildWindow) &&
+        !(w->Flags & ImGuiWindowFlags_Tooltip) && std::string(w->Name).rfind("Debug##", 0) != 0)
+      out.push_back({w->Name, w->Pos.x, w->Pos.y, w->Size.x, w->Size.y});
+  return out;
 }
 
 void EditorApp::apply(const panels::UiRequests& r) {

@@ -42,6 +42,13 @@ class EditorApp {
   // drawn, the panels drawn and their requests applied. Returns true if the
   // picture changed. Input comes from ImGui's IO (the window host feeds it).
   bool frame(double dt);
+  // The panels on screen after the last frame, by title: x, y, width, height
+  // in pixels (the layout tests check that none overlaps another or leaves the window).
+  struct PanelRect {
+    std::string title;
+    float x, y, w, h;
+  };
+  std::vector<PanelRect> panel_rects() const;
   // The picture lags the pipeline or the state: a stage finished (or an edit
   // came) since the scene was last built, e.g. while the worker held the
   // pipeline. The window host keeps drawing until it is not.
