@@ -369,7 +369,8 @@ void help_window(PanelState& f) {
   ImGui::Begin("Help", &f.show_help, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::TextUnformatted(
       "Mouse: left drag orbits, right drag pans, wheel zooms; a click on an object flips keep / "
-      "discard.");
+      "discard,\nelsewhere it says what is there and where; Shift+click two points to measure "
+      "their distance.");
   for (const auto& [key, what] : shortcuts()) ImGui::Text("%-16s %s", key.c_str(), what.c_str());
   ImGui::End();
 }

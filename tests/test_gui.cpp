@@ -173,7 +173,8 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(d))
-    if (e.path().filename().string().rfind("typed-aa", 0) == 0)
+    if (e.path().filename().string().rfind("typed-aa", 0) == 0 &&
+        e.path().filename().string().ends_with(".holorecon.json"))
       names.push_back(e.path().filename().string());
   std::string listing;
   for (const auto& e : std::filesystem::recursive_directory_iterator(d))

@@ -5,6 +5,8 @@
 #include "app/editor_app.h"
 #include "app/input_queue.h"
 #include "render/offscreen_context.h"
+#include "stages/align_stage.h"
+#include "stages/floor_stage.h"
 #include "synth/synth_room.h"
 
 #include <Eigen/Geometry>
@@ -116,9 +118,31 @@ TEST(InputQueue, AFramesEventsStopAtASecondEventOfAnEditingKeyOrACharacterAfterI
     q.drain([&](const E&) { ++n; });
     per_frame.push_back(n);
   }
-  // Frame 1: x typed, BackSpace down. 2: up. 3: down again. 4: up, Shift, X
-  // (a modifier holds no character back), then Shift's release waits.
-  EXPECT_EQ(per_frame, (std::vector<size_t>{4, 1, 1, 3, 1}));
+  // Frame 1: x typed, BackSpace down. 2: up. 3: down again. 4: up (Shift
+  // waits: a modifier after an editing key). 5: Shift, X (a modifier holds no
+  // character back). 6: Shift up.
+  EXPECT_EQ(per_frame, (std::vector<size_t>{4, 1, 1, 1, 2, 1}));
+  // Ctrl+A as xdotool sends it (Ctrl up before A): A is read with Ctrl down.
+  constexpr int kCtrl = 341, kA = 65;
+  for (const E& e : {key(kCtrl, E::Action::kPress, false, true), key(kA, E::Action::kPress),
+                     key(kCtrl, E::Action::kRelease, false, true),
+                     key(kA, E::Action::kRelease, true)})  // no Ctrl now: printable as sent
+    q.push(e);
+  std::vector<int> first;
+  q.drain([&](const E& e) { first.push_back(e.key); });
+  EXPECT_EQ(first, (std::vector<int>{kCtrl, kA}));
+  q.drain([](const E&) {});
+  EXPECT_TRUE(q.empty());
+  // Keys typed after a click wait for the frame after the click's.
+  E click;
+  click.kind = E::Kind::kClick;
+  q.push(click);
+  q.push(key(kBack, E::Action::kPress));
+  size_t n = 0;
+  q.drain([&](const E&) { ++n; });
+  EXPECT_EQ(n, 0u);
+  q.drain([&](const E&) { ++n; });
+  EXPECT_EQ(n, 1u);
   // A held key's repeats while the frames lag: one waits at a time.
   q.push(key(kBack, E::Action::kPress));
   for (int i = 0; i < 10; ++i) q.push(key(kBack, E::Action::kRepeat));
@@ -160,6 +184,37 @@ TEST(EditorLayout, PanelsNeitherOverlapNorLeaveTheWindow) {
       }
     }
   }
+}
+
+// Shift+click measures: the points lie on what is drawn there (the floor, from
+// above, with the ceiling cut away), and a third click starts again.
+TEST(EditorMeasure, ShiftClicksPickPointsOnTheSurfaceDrawnThere) {
+  auto ctx = view::create_offscreen_context(800, 600);
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "rect";
+  o.furniture = false;
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  view::EditorApp app(800, 600);
+  app.open(scan);
+  app.editor().apply(panels::action::SelectStage{"walls"});
+  app.editor().apply(panels::action::SetView{ViewPreset::kTop});
+  app.editor().apply(panels::action::SetCutaway{true, 1.0f});
+  app.editor().worker().wait_idle();
+  for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+  app.click(380, 280, true);
+  app.click(440, 330, true);
+  ASSERT_EQ(app.measured().size(), 2u);
+  Plane floor;
+  app.editor().worker().with([&](const Pipeline& p) {
+    floor = p.get<AlignOut>().to_scan(p.get<FloorOut>().floor->plane);
+  });
+  for (const Vec3& q : app.measured())
+    EXPECT_LT(std::abs(floor.signed_distance(q.cast<double>())), 0.04) << q.transpose();
+  EXPECT_GT((app.measured()[1] - app.measured()[0]).norm(), 0.1);
+  app.click(400, 300, true);
+  EXPECT_EQ(app.measured().size(), 1u);
 }
 
 }  // namespace holo::testing

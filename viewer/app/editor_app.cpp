@@ -74,6 +74,7 @@ void EditorApp::open(const std::string& path) {
   // Into Recent once the scan has been read (a file that fails to import
   // stays out: see note_import).
   recent_candidate_ = path;
+  measure_.clear();
   camera_fitted_ = false;
   scene_ready_ = false;
   shown_stage_ = -1;
@@ -190,6 +191,7 @@ void EditorApp::rebuild_scene() {
       camera_fitted_ = true;
       last_view_ = s.view;
     }
+    add_measure_overlay(scene);
     model_.height_lo = scene.height_lo;
     model_.height_hi = scene.height_hi;
     model_.height_above_floor = scene.has_floor;
@@ -343,10 +345,22 @@ void EditorApp::scroll(float dy) {
   camera_.zoom(dy > 0 ? 0.9f : 1.1f);
 }
 
-void EditorApp::click(int x, int y) {
+namespace {
+std::string at_text(const Vec3& p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f) m", double(p.x()), double(p.y()),
+                double(p.z()));
+  return buf;
+}
+}  // namespace
+
+void EditorApp::click(int x, int y, bool shift) {
+  if (shift) return measure(x, y);
   const std::string id = renderer_->pick(x, y);
   if (id.rfind("object-", 0) != 0) {
-    if (!id.empty()) flags_.message = id;
+    const auto p = renderer_->pick_point(x, y);
+    if (!id.empty() || p)
+      flags_.message = (id.empty() ? "scan" : id) + (p ? " at " + at_text(*p) : "");
     return;
   }
   Decision current = Decision::kDiscard;
@@ -355,6 +369,52 @@ void EditorApp::click(int x, int y) {
   const Decision next = current == Decision::kKeep ? Decision::kDiscard : Decision::kKeep;
   editor_.apply(panels::action::SetDecision{id, next});
   flags_.message = id + ": " + decision_name(next);
+}
+
+// Shift+click: a first point, then a second one and their distance, split
+// into its part along the floor's normal (vertical) and across it.
+void EditorApp::measure(int x, int y) {
+  const auto p = renderer_->pick_point(x, y);
+  if (!p) {
+    flags_.message = "measure: nothing drawn there";
+    return;
+  }
+  if (measure_.size() == 2) measure_.clear();
+  measure_.push_back(*p);
+  scene_ready_ = false;  // the overlay changes
+  if (measure_.size() == 1) {
+    flags_.message = "measure from " + at_text(*p) + ": Shift+click the second point";
+    return;
+  }
+  const Vec3 d = measure_[1] - measure_[0];
+  const Scene& sc = renderer_->scene();
+  const Vec3 up = sc.has_floor ? Vec3(sc.floor.normal.cast<float>()) : Vec3::UnitY();
+  const float v = std::abs(d.dot(up)), h = std::sqrt(std::max(d.squaredNorm() - v * v, 0.0f));
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "distance %.3f m (across %.3f m, vertical %.3f m)",
+                double(d.norm()), double(h), double(v));
+  flags_.message = buf;
+}
+
+// The measuring points and the line between them, over the scene (not framed).
+void EditorApp::add_measure_overlay(Scene& scene) const {
+  if (measure_.empty()) return;
+  DrawItem it;
+  it.kind = DrawItem::Kind::kLines;
+  it.key = "measure";
+  const float r = 0.05f;
+  auto seg = [&](const Vec3& a, const Vec3& b) {
+    it.indices.push_back(uint32_t(it.positions.size()));
+    it.positions.push_back(a);
+    it.indices.push_back(uint32_t(it.positions.size()));
+    it.positions.push_back(b);
+    it.colors.insert(it.colors.end(), 2, Rgba{220, 30, 30, 255});
+  };
+  for (const Vec3& p : measure_)
+    for (int k = 0; k < 3; ++k) seg(p - r * Vec3::Unit(k), p + r * Vec3::Unit(k));
+  if (measure_.size() == 2) seg(measure_[0], measure_[1]);
+  stamp(it);
+  scene.items.push_back(std::move(it));
 }
 
 void EditorApp::key(const KeyPress& k) {

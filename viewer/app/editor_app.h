@@ -61,7 +61,10 @@ class EditorApp {
   // Mouse in the viewport (pixels from the top left), when ImGui does not want it.
   void drag(int button, float dx, float dy);
   void scroll(float dy);
-  void click(int x, int y);  // picks: an object flips keep / discard
+  // Picks: an object flips keep / discard; anything else says what and where
+  // it is. With Shift, measures: two points give their distance.
+  void click(int x, int y, bool shift = false);
+  const std::vector<Vec3>& measured() const { return measure_; }
   void key(const KeyPress& k);
   bool quit_requested() const { return quit_; }
   std::string message() const { return flags_.message; }
@@ -94,6 +97,9 @@ class EditorApp {
   // while the worker reruns the stages up to it.
   int shown_stage_ = -1;
   std::string recent_candidate_;  // opened, not yet known to import
+  std::vector<Vec3> measure_;     // the measuring points (scan frame), 0-2
+  void measure(int x, int y);
+  void add_measure_overlay(Scene& scene) const;
   std::optional<std::chrono::steady_clock::time_point> kept_since_;
   panels::PanelModel model_;
   panels::PanelState flags_;

@@ -115,18 +115,22 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   h.y = y;
 }
 
-void on_button(GLFWwindow* w, int button, int action, int) {
+void on_button(GLFWwindow* w, int button, int action, int mods) {
   WindowHost& h = host_of(w);
   h.pending = 3;
   if (button > 1) return;
   if (action == GLFW_PRESS) {
+    InputEvent click;
+    click.kind = InputEvent::Kind::kClick;
+    h.keys.push(click);
     if (ImGui::GetIO().WantCaptureMouse) return;
     h.down[button] = true;
     h.press_x = h.x;
     h.press_y = h.y;
     h.moved = false;
   } else {
-    if (h.down[button] && !h.moved && button == 0) h.app.click(int(h.x), int(h.y));
+    if (h.down[button] && !h.moved && button == 0)
+      h.app.click(int(h.x), int(h.y), (mods & GLFW_MOD_SHIFT) != 0);
     h.down[button] = false;
   }
 }

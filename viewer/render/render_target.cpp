@@ -37,6 +37,24 @@ void RenderTarget::bind(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
 }
 
+std::vector<float> RenderTarget::read_depth(int x, int y, int r) const {
+  const int n = 2 * r + 1;
+  std::vector<float> out(size_t(n) * size_t(n), 1.0f);
+  // Clamped to the target: GL leaves pixels outside it undefined.
+  const int x0 = std::max(x - r, 0), x1 = std::min(x + r, w_ - 1);
+  const int y0 = std::max(y - r, 0), y1 = std::min(y + r, h_ - 1);
+  if (x0 > x1 || y0 > y1) return out;
+  std::vector<float> block(size_t(x1 - x0 + 1) * size_t(y1 - y0 + 1));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x0, h_ - 1 - y1, x1 - x0 + 1, y1 - y0 + 1, GL_DEPTH_COMPONENT, GL_FLOAT,
+               block.data());
+  for (int yy = y0; yy <= y1; ++yy)
+    for (int xx = x0; xx <= x1; ++xx)
+      out[size_t(yy - y + r) * size_t(n) + size_t(xx - x + r)] =
+          block[size_t(y1 - yy) * size_t(x1 - x0 + 1) + size_t(xx - x0)];
+  return out;
+}
+
 std::vector<uint8_t> RenderTarget::read_rgba() const {
   std::vector<uint8_t> px(size_t(w_) * size_t(h_) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

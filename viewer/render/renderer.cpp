@@ -165,10 +165,12 @@ void set_common(GLuint prog, const ViewState& v, const Scene& s) {
 }
 }  // namespace
 
-void Renderer::draw_item(const DrawItem& it, bool ids) {
+void Renderer::draw_item(const DrawItem& it, bool ids, bool surfaces) {
   const auto found = gpu_.find(it.key);
   if (found == gpu_.end() || found->second->count == 0) return;
-  if (ids && it.segment.empty()) return;  // grid, axes and outlines are not pickable
+  // Grid, axes and outlines are not pickable; the scan and unlabelled points
+  // only give depth (id 0) when asked for.
+  if (ids && it.segment.empty() && (!surfaces || it.kind == DrawItem::Kind::kLines)) return;
   const Gpu& g = *found->second;
   const GLenum mode = it.kind == DrawItem::Kind::kTriangles ? GL_TRIANGLES
                       : it.kind == DrawItem::Kind::kLines   ? GL_LINES
@@ -215,7 +217,7 @@ void Renderer::draw_item(const DrawItem& it, bool ids) {
   }
 }
 
-void Renderer::draw_items(bool ids) {
+void Renderer::draw_items(bool ids, bool surfaces) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_PROGRAM_POINT_SIZE);
@@ -229,7 +231,7 @@ void Renderer::draw_items(bool ids) {
       glDepthMask(GL_FALSE);
     }
     for (const DrawItem& it : scene_.items)
-      if (it.ghost == ghosts) draw_item(it, ids);
+      if (it.ghost == ghosts) draw_item(it, ids, surfaces);
     if (ghosts && !ids) {
       glDisable(GL_BLEND);
       glDepthMask(GL_TRUE);
@@ -284,12 +286,12 @@ Image Renderer::render_image() {
   return img;
 }
 
-std::vector<uint32_t> Renderer::render_ids() {
+std::vector<uint32_t> Renderer::render_ids(bool surfaces) {
   bind_target();
   glViewport(0, 0, view_.width, view_.height);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  draw_items(true);
+  draw_items(true, surfaces);
   const std::vector<uint8_t> px = target_->read_rgba();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   dirty_ = true;  // the id pass overwrote what was on screen
@@ -322,6 +324,30 @@ std::string Renderer::pick(int x, int y) {
       if (near.rfind("object-", 0) == 0) best = near, best_d2 = d2;
     }
   return best.empty() ? hit : best;
+}
+
+std::optional<Vec3> Renderer::pick_point(int x, int y) {
+  if (x < 0 || y < 0 || x >= view_.width || y >= view_.height) return std::nullopt;
+  render_ids(true);  // the id pass draws the scene's surfaces, with depth
+  bind_target();
+  // Points leave gaps between them: the nearest pixel drawn within a few.
+  constexpr int kReach = 4;
+  const std::vector<float> depth = target_->read_depth(x, y, kReach);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  int best = -1, best_d2 = 1 << 30;
+  for (int dy = -kReach; dy <= kReach; ++dy)
+    for (int dx = -kReach; dx <= kReach; ++dx) {
+      const int k = (dy + kReach) * (2 * kReach + 1) + dx + kReach;
+      if (depth[size_t(k)] < 1.0f && dx * dx + dy * dy < best_d2)
+        best = k, best_d2 = dx * dx + dy * dy;
+    }
+  if (best < 0) return std::nullopt;
+  const int px = x + best % (2 * kReach + 1) - kReach, py = y + best / (2 * kReach + 1) - kReach;
+  const Eigen::Vector4f ndc(2 * (float(px) + 0.5f) / float(view_.width) - 1,
+                            1 - 2 * (float(py) + 0.5f) / float(view_.height),
+                            2 * depth[size_t(best)] - 1, 1);
+  const Eigen::Vector4f w = (view_.projection * view_.view).inverse() * ndc;
+  return Vec3(w.head<3>() / w.w());
 }
 
 ViewState framed_view(const Scene& scene, Camera::Preset preset, int width, int height) {

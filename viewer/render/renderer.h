@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,9 +58,14 @@ class Renderer {
   // Offscreen: colour image of the scene, and the id pass (scene.ids index + 1
   // per pixel, 0 for the background).
   Image render_image();
-  std::vector<uint32_t> render_ids();
+  // With `surfaces`, items of no segment (the scan mesh, unlabelled points)
+  // are drawn too, as background ids: for depth, where a point is measured.
+  std::vector<uint32_t> render_ids(bool surfaces = false);
   // The id under a pixel (x, y from the top left), "" for none.
   std::string pick(int x, int y);
+  // The point of the scene drawn at a pixel (scan frame, metres): the id
+  // pass's depth unprojected; nothing where only the background is.
+  std::optional<Vec3> pick_point(int x, int y);
 
   const Scene& scene() const { return scene_; }
   size_t uploads() const { return uploads_; }  // items uploaded since creation
@@ -67,8 +73,8 @@ class Renderer {
  private:
   struct Gpu;
   struct Programs;
-  void draw_items(bool ids);
-  void draw_item(const DrawItem& it, bool ids);
+  void draw_items(bool ids, bool surfaces = false);
+  void draw_item(const DrawItem& it, bool ids, bool surfaces = false);
   void bind_target();  // the offscreen framebuffer, (re)made at the view's size
   std::unique_ptr<Programs> programs_;
   std::map<std::string, std::unique_ptr<Gpu>> gpu_;  // by item key
