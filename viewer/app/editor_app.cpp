@@ -359,8 +359,15 @@ void EditorApp::click(int x, int y, bool shift) {
   const std::string id = renderer_->pick(x, y);
   if (id.rfind("object-", 0) != 0) {
     const auto p = renderer_->pick_point(x, y);
-    if (!id.empty() || p)
-      flags_.message = (id.empty() ? "scan" : id) + (p ? " at " + at_text(*p) : "");
+    std::string what = id.empty() ? "scan" : id;
+    // A wall of the shell says its length (the layout's edge).
+    for (const auto& [wall, len] : model_.wall_lengths)
+      if (wall == id) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, " (%.2f m long)", len);
+        what += buf;
+      }
+    if (!id.empty() || p) flags_.message = what + (p ? " at " + at_text(*p) : "");
     return;
   }
   Decision current = Decision::kDiscard;
