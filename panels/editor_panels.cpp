@@ -218,8 +218,8 @@ void horizontal_planes(const EditorState& s, const PanelModel& m, UiRequests& r)
   ImGui::EndDisabled();
 }
 
-void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width,
-                     int height) {
+void segments_window(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
+                     int width, int height) {
   place_right(width, height, 0);
   ImGui::Begin("Segments", nullptr, kDocked);
   if (m.segments.empty()) ImGui::TextDisabled("none yet (floor and walls stages)");
@@ -241,14 +241,15 @@ void segments_window(const EditorState& s, const PanelModel& m, UiRequests& r, i
       ImGui::SetTooltip("part of the shell (untick to exclude a wrongly detected segment)");
     ImGui::SameLine();
     ImGui::Text("%-8s %6zu pts %5.1f m2", seg.id.c_str(), seg.points, seg.area);
+    if (ImGui::IsItemHovered()) f.hovered = seg.id;  // highlighted in the view
     ImGui::PopID();
   }
   horizontal_planes(s, m, r);
   ImGui::End();
 }
 
-void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, int width,
-                    int height) {
+void objects_window(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
+                    int width, int height) {
   place_right(width, height, 1);
   ImGui::Begin("Objects", nullptr, kDocked);
   auto bulk = [&](const char* label, Decision decision, ObjectKind kind) {
@@ -278,6 +279,7 @@ void objects_window(const EditorState& s, const PanelModel& m, UiRequests& r, in
     // decision is not what the objects stage suggested.
     ImGui::Text("%-9s %-9s %4.2f m%s", o.id.c_str(), kind_name(o.kind), o.height,
                 o.decision != o.suggestion ? " *" : "");
+    if (ImGui::IsItemHovered()) f.hovered = o.id;  // highlighted in the view
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%s: %s, %zu points, %.2f m high\nsuggested: %s", o.id.c_str(),
                         kind_name(o.kind), o.points, o.height, decision_name(o.suggestion));
@@ -446,10 +448,11 @@ void legend_window(const EditorState& s, const PanelModel& m, int width, int hei
 UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelState& f, int width,
                               int height, bool can_undo, bool can_redo) {
   UiRequests r;
+  f.hovered.clear();
   pipeline_panel(s, m, f, r, can_undo, can_redo);
   params_window(s, f, r, height);
-  segments_window(s, m, r, width, height);
-  objects_window(s, m, r, width, height);
+  segments_window(s, m, f, r, width, height);
+  objects_window(s, m, f, r, width, height);
   stats_window(m, f, r, width, height);
   legend_window(s, m, width, height);
   open_window(f, r);

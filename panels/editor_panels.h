@@ -37,6 +37,7 @@ struct PanelState {
   // waits on unsaved edits ("" for nothing, "quit", or the file to open).
   std::string recovery, pending;
   float pipeline_bottom = 0;  // where the pipeline panel ended last frame (the column below it)
+  std::string hovered;        // the segment or object whose list row the mouse is over
 };
 
 // Draws every panel for a window of this size (pixels) and returns the requests.

@@ -8,6 +8,7 @@ in vec4 v_color;
 uniform vec3 u_eye;
 uniform int u_flat;        // 1: flat shading
 uniform float u_alpha;     // ghosted items are drawn with alpha < 1
+uniform int u_highlight;   // 1: the item is the one a list row points at
 uniform vec4 u_clip;       // cutaway: fragments with dot(xyz, p) + w > 0 are dropped
 uniform vec4 u_tint;       // rgb multiplies the colour when a > 0 (wireframe: dark lines)
 
@@ -23,5 +24,6 @@ void main() {
   vec3 base = v_color.rgb;
   if (u_tint.a > 0.0) base *= u_tint.rgb;
   vec3 lit = base * (0.25 + 0.55 * head + 0.2 * sky);
-  frag_color = vec4(lit, v_color.a * u_alpha);
+  if (u_highlight == 1) lit = mix(lit, vec3(1.0, 0.85, 0.1), 0.6);
+  frag_color = vec4(lit, u_highlight == 1 ? max(v_color.a, 0.8) : v_color.a * u_alpha);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 
 #include "render/snapshot.h"
 #include "stages/floor_stage.h"
@@ -218,6 +219,36 @@ TEST(Renderer, TheEditorsPictureIsRedrawnOnlyWhenTheSceneOrViewChanged) {
   so.hidden = {"floor"};
   r.set_scene(view::build_scene(room(), so));
   EXPECT_TRUE(frame().first);
+}
+
+// A list row under the mouse highlights its item (the floor): its pixels change,
+// the rest of the picture does not.
+TEST(Renderer, AHighlightedItemIsDrawnBrighterAndNothingElseChanges) {
+  view::Renderer& r = shot().renderer();
+  view::SceneOptions so;
+  so.stage = "walls";
+  r.set_scene(view::build_scene(room(), so));
+  r.set_view(view::framed_view(r.scene(), view::Camera::Preset::kIso, kW, kH));
+  const view::Image plain = r.render_image();
+  r.set_highlight("floor");
+  EXPECT_TRUE(r.needs_redraw());
+  const view::Image lit = r.render_image();
+  r.set_highlight("");
+  const auto ids = r.render_ids();
+  const uint32_t wall = uint32_t(r.scene().pick_index("floor") + 1);
+  size_t changed_on = 0, changed_off = 0, on = 0;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const bool differs = std::memcmp(&plain.rgba[4 * i], &lit.rgba[4 * i], 3) != 0;
+    if (ids[i] == wall) {
+      ++on;
+      changed_on += differs;
+    } else {
+      changed_off += differs;
+    }
+  }
+  ASSERT_GT(on, 100u);
+  EXPECT_GT(double(changed_on), 0.5 * double(on));            // points overlap: not every one
+  EXPECT_LT(double(changed_off), 0.02 * double(ids.size()));  // point edges next to it
 }
 
 TEST(SceneBuilder, EveryStageHasSomethingToShowAndRespectsHiding) {

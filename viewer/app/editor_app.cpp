@@ -268,6 +268,7 @@ bool EditorApp::frame(double dt) {
       editor_.state(), model_, flags_, width_, height_, editor_.can_undo(), editor_.can_redo());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  renderer_->set_highlight(flags_.hovered);  // the next frame's picture
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   apply(r);
   const double ms =

@@ -144,6 +144,12 @@ size_t Renderer::set_scene(Scene scene) {
   return uploaded;
 }
 
+void Renderer::set_highlight(const std::string& id) {
+  if (id == highlight_) return;
+  highlight_ = id;
+  dirty_ = cache_dirty_ = true;
+}
+
 void Renderer::set_view(const ViewState& v) {
   if (!(v == view_)) dirty_ = cache_dirty_ = true;
   view_ = v;
@@ -187,6 +193,8 @@ void Renderer::draw_item(const DrawItem& it, bool ids, bool surfaces) {
                 float((id >> 8) & 255) / 255.0f, float((id >> 16) & 255) / 255.0f, 1.0f);
   } else {
     glUniform1f(glGetUniformLocation(prog, "u_alpha"), 1.0f);
+    glUniform1i(glGetUniformLocation(prog, "u_highlight"),
+                !highlight_.empty() && it.segment == highlight_ ? 1 : 0);
     if (prog == programs_->mesh) {
       glUniform4f(glGetUniformLocation(prog, "u_tint"), 1, 1, 1, 0);
       glUniform1i(glGetUniformLocation(prog, "u_flat"), it.flat ? 1 : 0);

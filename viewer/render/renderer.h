@@ -44,6 +44,9 @@ class Renderer {
   size_t set_scene(Scene scene);
   void set_view(const ViewState& v);
   bool needs_redraw() const { return dirty_; }
+  // Draws the items of this segment or object brighter ("" for none): the
+  // editor's list row under the mouse.
+  void set_highlight(const std::string& id);
 
   // Draws into the bound framebuffer (size from the view). Returns false, and
   // draws nothing, when nothing changed since the last draw and !force.
@@ -82,6 +85,7 @@ class Renderer {
   ViewState view_;
   bool dirty_ = true;
   bool cache_dirty_ = true;  // the picture draw_cached keeps is out of date
+  std::string highlight_;
   size_t uploads_ = 0;
   std::unique_ptr<RenderTarget> target_;
   std::unique_ptr<RenderTarget> cache_;  // draw_cached's picture
