@@ -153,9 +153,10 @@ void EditorApp::rebuild_scene() {
   const panels::EditorState& s = editor_.state();
   // Only when the pipeline is not mid-stage: the UI never waits for it.
   editor_.worker().try_with([&](const Pipeline& p) {
+    // The latest stage done up to the selected one (-1: none).
+    const int stage = std::min(s.stage, p.valid_count() - 1);
     // The picture and the panels stay as they are (stale: looked at again next frame).
-    if (p.valid_count() > 0 && keep_picture(std::min(s.stage, p.valid_count() - 1), s.stage))
-      return;
+    if (stage >= 0 && keep_picture(stage, s.stage)) return;
     // What this picture shows (taken first: a stage ending now is news for the next frame).
     seen_generation_ = editor_.worker().generation();
     seen_state_ = s;
@@ -169,7 +170,6 @@ void EditorApp::rebuild_scene() {
       shown_stage_ = -1;
       return;
     }
-    const int stage = std::min(s.stage, p.valid_count() - 1);
     shown_stage_ = stage;
     SceneOptions so;
     so.stage = Pipeline::stage_id(stage);

@@ -267,10 +267,7 @@ bool Renderer::draw_cached() {
       cache_dirty_ || cache_->width() != view_.width || cache_->height() != view_.height;
   if (redraw) {
     cache_->bind(view_.width, view_.height);
-    glViewport(0, 0, view_.width, view_.height);
-    glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw_items(false);
+    draw(true);
     cache_dirty_ = false;
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, cache_->framebuffer());
