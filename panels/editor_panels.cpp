@@ -140,6 +140,13 @@ void warnings(const PanelModel& m) {
     ImGui::TextColored(amber, "decision %s: no such object in this run, not applied", u.c_str());
 }
 
+// A greyed note wrapped to the panel's width (TextDisabled does not wrap).
+void disabled_wrapped(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
 void pipeline_panel(const EditorState& s, const PanelModel& m, PanelState& f, UiRequests& r,
                     bool can_undo, bool can_redo) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
@@ -263,7 +270,7 @@ void objects_window(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   ImGui::SameLine();
   bulk("Keep all pillars", Decision::kKeep, ObjectKind::kPillar);
   if (m.objects.empty())
-    ImGui::TextDisabled("none yet (objects stage); click one in the view to flip it");
+    disabled_wrapped("none yet (objects stage); click one in the view to flip it");
   for (const auto& o : m.objects) {
     ImGui::PushID(o.id.c_str());
     ImGui::ColorButton("##c", rgb(o.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
@@ -337,7 +344,17 @@ void open_window(PanelState& f, UiRequests& r) {
   if (!f.show_open) return;
   ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
   ImGui::Begin("Open a scan", &f.show_open);
-  ImGui::TextWrapped("%s", std::filesystem::absolute(f.browse_dir).c_str());
+  // A path typed (or pasted) and Enter, or a file picked below.
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(-60);
+  const bool typed =
+      ImGui::InputText("##open_path", &f.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Open") || typed) && !f.open_path.empty()) {
+    r.open_scan = f.open_path;
+    f.show_open = false;
+  }
+  ImGui::TextWrapped("%s", std::filesystem::absolute(f.browse_dir).lexically_normal().c_str());
   if (!f.recent.empty()) {
     ImGui::TextUnformatted("Recent:");
     for (const auto& p : f.recent)

@@ -26,6 +26,7 @@ struct PanelState {
   bool show_help = false;
   bool show_open = false;
   std::string browse_dir = ".";
+  std::string open_path;  // the Open window's path field
   std::vector<std::string> recent;
   std::string message;  // last error or notice, shown in the pipeline panel
   // The text fields of the Stats and export panel. session_path is where

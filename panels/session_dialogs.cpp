@@ -5,6 +5,11 @@
 namespace holo::panels {
 namespace {
 
+bool enter_pressed() {
+  return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));
+}
+
 void recovery_dialog(PanelState& f, UiRequests& r) {
   if (f.recovery.empty()) return;
   if (!ImGui::IsPopupOpen("Recover unsaved edits?")) ImGui::OpenPopup("Recover unsaved edits?");
@@ -12,7 +17,8 @@ void recovery_dialog(PanelState& f, UiRequests& r) {
     return;
   ImGui::TextUnformatted("Edits of this scan were not saved when holorecon last stopped.");
   ImGui::TextDisabled("%s", f.recovery.c_str());
-  if (ImGui::Button("Recover")) r.recover = UiRequests::kYes;
+  // Enter recovers: the answer that loses nothing is the one a key gives.
+  if (ImGui::Button("Recover (Enter)") || enter_pressed()) r.recover = UiRequests::kYes;
   ImGui::SameLine();
   if (ImGui::Button("Discard")) r.recover = UiRequests::kNo;
   if (r.recover != UiRequests::kNone) {
@@ -29,11 +35,13 @@ void unsaved_dialog(PanelState& f, UiRequests& r) {
   ImGui::Text("%s has unsaved edits.", f.session_path.c_str());
   ImGui::Text("%s", f.pending == "quit" ? "Save them before quitting?"
                                         : "Save them before opening another file?");
-  if (ImGui::Button("Save")) r.unsaved = UiRequests::kYes;
+  // Enter saves, Escape cancels; dropping the edits takes the button.
+  if (ImGui::Button("Save (Enter)") || enter_pressed()) r.unsaved = UiRequests::kYes;
   ImGui::SameLine();
   if (ImGui::Button("Discard")) r.unsaved = UiRequests::kNo;
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) r.unsaved = UiRequests::kCancel;
+  if (ImGui::Button("Cancel (Esc)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    r.unsaved = UiRequests::kCancel;
   if (r.unsaved != UiRequests::kNone) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }

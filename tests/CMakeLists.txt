@@ -6,7 +6,7 @@ include(GoogleTest)
 get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
 add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp
-            testing/outline_metrics.cpp)
+            testing/outline_metrics.cpp testing/panel_layout.cpp)
 target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest)
 target_compile_definitions(holorecon_testing PUBLIC
@@ -50,6 +50,8 @@ holorecon_test(test_editor)
 target_link_libraries(test_editor PRIVATE holorecon_panels)
 holorecon_test(test_gui)
 add_dependencies(test_gui holorecon)
+holorecon_test(test_gui_window)
+add_dependencies(test_gui_window holorecon)
 holorecon_test(test_objects)
 holorecon_test(test_export)
 target_link_libraries(test_export PRIVATE TinyGLTF::TinyGLTF ${PCL_LIBRARIES})

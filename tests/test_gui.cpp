@@ -51,6 +51,11 @@ void write_script(ScriptRun& r) {
                              "screenshot " +
                              d +
                              "final.png\n"
+                             // The same at the smallest size the panels are made for.
+                             "size 1024x700\n"
+                             "screenshot " +
+                             d +
+                             "final-1024x700.png\n"
                              "save-session " +
                              d +
                              "room.holorecon.json\n"
@@ -105,7 +110,7 @@ TEST(Gui, OffscreenScriptMatchesGoldens) {
                           " --offscreen --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "offscreen");
-  for (const char* shot : {"walls", "final"}) {
+  for (const char* shot : {"walls", "final", "final-1024x700"}) {
     const std::string problem = check_golden(view::read_png(r.tmp.path(std::string(shot) + ".png")),
                                              std::string("editor-") + shot, 40, 0.03);
     EXPECT_TRUE(problem.empty()) << problem;

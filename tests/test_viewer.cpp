@@ -14,6 +14,7 @@
 #include "camera.h"
 #include "param_panel.h"
 #include "pipeline.h"
+#include "testing/panel_layout.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -170,19 +171,9 @@ TEST(EditorLayout, PanelsNeitherOverlapNorLeaveTheWindow) {
     for (int i = 0; i < 4; ++i) app.frame(1.0 / 60);
     const auto rects = app.panel_rects();
     EXPECT_EQ(rects.size(), 6u) << w << "x" << h;  // five panels and the legend
-    for (size_t i = 0; i < rects.size(); ++i) {
-      const auto& a = rects[i];
-      EXPECT_GE(a.x, 0) << a.title << " at " << w << "x" << h;
-      EXPECT_GE(a.y, 0) << a.title << " at " << w << "x" << h;
-      EXPECT_LE(a.x + a.w, float(w)) << a.title << " at " << w << "x" << h;
-      EXPECT_LE(a.y + a.h, float(h)) << a.title << " at " << w << "x" << h;
-      for (size_t j = i + 1; j < rects.size(); ++j) {
-        const auto& b = rects[j];
-        const bool apart =
-            a.x + a.w <= b.x || b.x + b.w <= a.x || a.y + a.h <= b.y || b.y + b.h <= a.y;
-        EXPECT_TRUE(apart) << a.title << " overlaps " << b.title << " at " << w << "x" << h;
-      }
-    }
+    std::vector<PanelBox> boxes;
+    for (const auto& r : rects) boxes.push_back({r.title, r.x, r.y, r.w, r.h});
+    EXPECT_EQ(panel_layout_problems(boxes, w, h), std::vector<std::string>{});
   }
 }
 

@@ -43,7 +43,7 @@ Editor::Editor() = default;
 void Editor::open_scan(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
   EditorState s;
-  s.scan_path = std::filesystem::absolute(path).string();
+  s.scan_path = std::filesystem::absolute(path).lexically_normal().string();
   undo_.clear();
   redo_.clear();
   state_ = saved_ = s;
@@ -120,7 +120,7 @@ bool Editor::redo() {
 }
 
 void Editor::save_session(const std::string& path) {
-  const std::string abs = std::filesystem::absolute(path).string();
+  const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
   refresh_found_objects();
   write_file_atomic(abs, session_json(state_, scan_hash_, found_));
   std::error_code ec;
@@ -137,7 +137,7 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
   EditorState s = parse_session(path, warnings);
   if (!std::filesystem::exists(s.scan_path))
     throw InputError(path, "scan", "the session's scan " + s.scan_path + " does not exist");
-  session_path_ = std::filesystem::absolute(path).string();
+  session_path_ = std::filesystem::absolute(path).lexically_normal().string();
   undo_.clear();
   redo_.clear();
   state_ = saved_ = std::move(s);

@@ -25,6 +25,7 @@ void PipelineWorker::post(const EditorState& s) {
   {
     std::lock_guard<std::mutex> l(m_);
     wanted_ = s;
+    posted_at_ = std::chrono::steady_clock::now();
     ++posted_;
     busy_ = true;    // from now: the picture on screen is older than what was asked for
     cancel_ = true;  // a newer value cancels the run in flight
@@ -49,6 +50,11 @@ void PipelineWorker::notify() {
     fn = notify_;
   }
   if (fn) fn();
+}
+
+RunSummary PipelineWorker::last_run() const {
+  std::lock_guard<std::mutex> l(m_);
+  return last_run_;
 }
 
 std::vector<StageStatus> PipelineWorker::status() const {
@@ -93,7 +99,7 @@ void PipelineWorker::refresh_status() {
   }
 }
 
-bool PipelineWorker::run_stage(int i) {
+bool PipelineWorker::run_stage(int i, double& compute_ms) {
   std::unique_lock<std::mutex> pl(pipeline_mutex_);
   if (pipeline_.done(i)) return true;
   set_status(i, {StageStatus::State::kRunning, 0, 0, ""});
@@ -119,6 +125,7 @@ bool PipelineWorker::run_stage(int i) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (ms > longest_ms_) longest_ms_ = ms;
+  compute_ms += ms;
   pl.unlock();
   ++generation_;
   notify();
@@ -134,12 +141,14 @@ void PipelineWorker::loop() {
   for (;;) {
     EditorState want;
     uint64_t ticket = 0;
+    std::chrono::steady_clock::time_point posted_at;
     {
       std::unique_lock<std::mutex> l(m_);
       cv_.wait(l, [&] { return quit_ || done_ < posted_; });
       if (quit_) return;
       want = wanted_;
       ticket = posted_;
+      posted_at = posted_at_;
       cancel_ = false;
       busy_ = true;
     }
@@ -149,13 +158,27 @@ void PipelineWorker::loop() {
     }
     refresh_status();
     // One stage at a time, so each finished stage shows at once.
+    double compute_ms = 0;
+    int ran = 0, last = -1;
     if (!want.scan_path.empty())
-      for (int i = 0; i <= want.stage && i < Pipeline::stage_count() && run_stage(i); ++i) {
+      for (int i = 0; i <= want.stage && i < Pipeline::stage_count(); ++i) {
+        const double before = compute_ms;
+        const bool go_on = run_stage(i, compute_ms);
+        if (compute_ms > before) ++ran;
+        if (!go_on) break;
+        last = i;
       }
     {
       std::lock_guard<std::mutex> l(m_);
       if (done_ < ticket) done_ = ticket;
       busy_ = done_ < posted_;
+      // Gone through: nothing newer was posted meanwhile (that cancels it).
+      if (posted_ == ticket && !want.scan_path.empty()) {
+        const auto now = std::chrono::steady_clock::now();
+        last_run_ = {last_run_.run + 1, last,
+                     std::chrono::duration<double, std::milli>(now - posted_at).count(), compute_ms,
+                     ran};
+      }
     }
     idle_cv_.notify_all();
     notify();

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -21,6 +22,16 @@ struct StageStatus {
   enum class State { kStale, kRunning, kDone, kFailed } state = State::kStale;
   double time_ms = 0, progress = 0;
   std::string message;  // the error, for kFailed
+};
+
+// The last run that went through (not cancelled by a newer state): how long
+// after its state was posted it was ready, and how much of that it computed.
+struct RunSummary {
+  uint64_t run = 0;       // counts runs that went through; 0: none yet
+  int last_stage = -1;    // the stage it ran up to
+  double ready_ms = 0;    // from the post of its state to its end
+  double compute_ms = 0;  // its stages' own time
+  int stages_run = 0;     // stages it ran (0: all were up to date)
 };
 
 class PipelineWorker {
@@ -42,6 +53,7 @@ class PipelineWorker {
   void set_notify(std::function<void()> fn);
 
   std::vector<StageStatus> status() const;
+  RunSummary last_run() const;
   // Calls fn with the pipeline if it is not being run right now; false if busy.
   bool try_with(const std::function<void(const Pipeline&)>& fn);
   // Waits for the pipeline (never from the UI thread while a run is long).
@@ -56,7 +68,7 @@ class PipelineWorker {
   void apply(const EditorState& s);
   void refresh_status();  // from the pipeline, after the state was applied
   // Runs stage i if stale; false when it was cancelled or failed (stop there).
-  bool run_stage(int i);
+  bool run_stage(int i, double& compute_ms);
   void set_status(int stage, StageStatus s);
   void notify();
   Pipeline pipeline_;
@@ -70,7 +82,9 @@ class PipelineWorker {
   std::vector<StageStatus> status_;
   std::string scan_applied_;
   std::atomic<double> longest_ms_{0};
-  std::function<void()> notify_;  // guarded by m_
+  std::function<void()> notify_;                     // guarded by m_
+  std::chrono::steady_clock::time_point posted_at_;  // of wanted_, guarded by m_
+  RunSummary last_run_;                              // guarded by m_
   std::thread thread_;
 };
 

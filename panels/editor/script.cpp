@@ -2,8 +2,11 @@
 
 #include <fast_float/fast_float.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <thread>
 
 #include "error.h"
 #include "id_check.h"
@@ -82,6 +85,51 @@ void screenshot(Editor& e, const Words& w, const ScriptHost& host) {
   host.screenshot(w[1]);
 }
 
+// "1024x700": a window size in pixels.
+std::pair<int, int> window_size(const std::string& w) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(w.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || x != 'x' ||
+      width < 64 || height < 64 || width > 8192 || height > 8192)
+    throw Error("size expects WxH (64..8192), not '" + w + "'");
+  return {width, height};
+}
+
+void open_file(Editor& e, const Words& w, const ScriptHost& host) {
+  if (host.open) return host.open(w[1]);
+  if (w[1].ends_with(".holorecon.json"))
+    e.open_session(w[1]);
+  else
+    e.open_scan(w[1]);
+}
+
+// The window: its size and where its panels are.
+void add_window(std::map<std::string, Command>& c) {
+  c["open"] = act(open_file);
+  c["size"] = act([](Editor&, const Words& w, const ScriptHost& h) {
+    const auto [width, height] = window_size(w[1]);
+    if (!h.resize) throw Error("size needs a window or an offscreen context");
+    h.resize(width, height);
+    if (h.frame) h.frame();
+  });
+  // Time passes as for a person watching: frames drawn, the pipeline not waited for.
+  c["sleep"] = act([](Editor&, const Words& w, const ScriptHost& h) {
+    const double seconds = number(w[1]);
+    if (seconds < 0 || seconds > 600) throw Error("sleep takes 0 to 600 seconds");
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      if (h.pump) h.pump();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  c["panel-rects"] = act([](Editor& e, const Words& w, const ScriptHost& h) {
+    e.worker().wait_idle();
+    if (h.frame) h.frame();
+    if (!h.panel_rects) throw Error("panel-rects needs a window or an offscreen context");
+    h.panel_rects(w[1]);
+  });
+}
+
 // The edits, one per action of the action layer.
 void add_edits(std::map<std::string, Command>& c) {
   namespace a = action;
@@ -156,6 +204,7 @@ const std::map<std::string, Command>& commands() {
     add_edits(all);
     add_display(all);
     add_controls(all);
+    add_window(all);
     return all;
   }();
   return c;

@@ -4,7 +4,8 @@
 //   exclude ID | include ID | keep ID | discard ID | keep-all KIND | discard-all KIND
 //   view iso|top|front|side | cutaway H | cutaway off | undo | redo | wait
 //   shading flat|smooth | wireframe on|off | colour segment|normal|height | point-size N
-//   save-session FILE | open-session FILE | export FILE | screenshot FILE | quit
+//   save-session FILE | open-session FILE | open FILE | export FILE | screenshot FILE
+//   size WxH | panel-rects FILE | sleep SECONDS | quit
 // '#' starts a comment. Commands that read results wait for the pipeline first.
 #pragma once
 
@@ -26,6 +27,17 @@ struct ScriptHost {
   std::function<void(const std::string& path)> screenshot;
   // Draws a frame or more, so the UI catches up with the edits.
   std::function<void()> frame;
+  // Draws one frame without waiting for the pipeline (`sleep` keeps the
+  // window alive this way while a run goes on).
+  std::function<void()> pump;
+  // Opens a scan or a session as the Open window does (asking first when
+  // there are unsaved edits); without it, `open` opens through the editor.
+  std::function<void(const std::string& path)> open;
+  // Resizes the window (through the window system) or the offscreen picture.
+  std::function<void(int width, int height)> resize;
+  // Writes where the panels are (JSON: title, x, y, w, h in pixels), for
+  // layout checks and bug reports.
+  std::function<void(const std::string& path)> panel_rects;
 };
 
 // Runs one line; returns false for `quit`. Throws Error (with the line) on failure.

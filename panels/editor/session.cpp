@@ -1,5 +1,7 @@
 #include "session.h"
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -95,7 +97,13 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
   json j = read_json_object(path);
   EditorState s;
   try {
+    // A relative scan path (a session written by hand, or moved with its
+    // scan) is relative to the session's folder, not to where the editor runs.
     s.scan_path = j.value("scan", "");
+    if (!s.scan_path.empty() && std::filesystem::path(s.scan_path).is_relative())
+      s.scan_path = (std::filesystem::absolute(path).parent_path() / s.scan_path)
+                        .lexically_normal()
+                        .string();
     if (j.contains("params")) read_params_json(j["params"], path, s.params);
     for (const auto& e : j.value("exclude", json::array())) s.excluded.insert(e.get<std::string>());
     for (const auto& e : j.value("hidden", json::array())) s.hidden.insert(e.get<std::string>());

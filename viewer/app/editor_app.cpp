@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,13 +64,12 @@ void EditorApp::open(const std::string& path) {
   if (path.ends_with(".holorecon.json")) {
     const auto warnings = editor_.open_session(path);
     flags_.message = warnings.empty() ? "opened " + editor_.session_path() : warnings[0];
-    flags_.session_path = editor_.session_path();
   } else {
     editor_.open_scan(path);
-    const std::filesystem::path scan(editor_.state().scan_path);
-    flags_.session_path = (scan.parent_path() / scan.stem()).string() + ".holorecon.json";
+    flags_.message.clear();  // an earlier file's news is not this one's
     flags_.recovery = editor_.recovery_path();
   }
+  sync_session_field();
   flags_.pending.clear();
   // Into Recent once the scan has been read (a file that fails to import
   // stays out: see note_import).
@@ -127,9 +127,27 @@ void EditorApp::answer_dialogs(const panels::UiRequests& r) {
     open(next);
 }
 
+// The Save field follows the open session, or names one beside a scan opened
+// without: whichever way it was opened (panels, keys, scripts), Save never
+// writes into another scan's session. A name typed there (Save As) stays
+// until another file is opened.
+void EditorApp::sync_session_field() {
+  const std::string& scan = editor_.state().scan_path;
+  const std::string& session = editor_.session_path();
+  if (scan == field_scan_ && session == field_session_) return;
+  field_scan_ = scan;
+  field_session_ = session;
+  if (!session.empty()) {
+    flags_.session_path = session;
+  } else if (!scan.empty()) {
+    const std::filesystem::path p(scan);
+    flags_.session_path = (p.parent_path() / p.stem()).string() + ".holorecon.json";
+  }
+}
+
 void EditorApp::remember_recent(const std::string& path) {
   // Recent files: newest first, eight at most, kept between sessions.
-  const std::string abs = std::filesystem::absolute(path).string();
+  const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
   flags_.recent.erase(std::remove(flags_.recent.begin(), flags_.recent.end(), abs),
                       flags_.recent.end());
   flags_.recent.insert(flags_.recent.begin(), abs);
@@ -224,6 +242,8 @@ void EditorApp::note_import(const std::vector<panels::StageStatus>& stages) {
     remember_recent(recent_candidate_);
     recent_candidate_.clear();
   } else if (stages[0].state == panels::StageStatus::State::kFailed) {
+    // The view is empty (rebuild_scene); the status line says why.
+    flags_.message = "could not open " + editor_.state().scan_path + ": " + stages[0].message;
     recent_candidate_.clear();
   }
 }
@@ -247,6 +267,7 @@ bool EditorApp::frame(double dt) {
     camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
     last_view_ = editor_.state().view;
   }
+  sync_session_field();
   if (stale()) rebuild_scene();
   if (editor_.worker().busy()) model_.stages = editor_.worker().status();
   note_import(model_.stages);
@@ -274,7 +295,25 @@ bool EditorApp::frame(double dt) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   longest_frame_ms_ = std::max(longest_frame_ms_, ms);
+  log_news();
   return true;
+}
+
+// The status line's news, and each run that went through, go to the
+// terminal: a log of the session for whoever started the editor from one
+// (how long an edit took to show), and for the window tests.
+void EditorApp::log_news() {
+  if (flags_.message != logged_message_) {
+    logged_message_ = flags_.message;
+    if (!logged_message_.empty()) std::fprintf(stderr, "holorecon: %s\n", logged_message_.c_str());
+  }
+  const panels::RunSummary run = editor_.worker().last_run();
+  if (run.run == logged_run_) return;
+  logged_run_ = run.run;
+  if (run.stages_run > 0 && run.last_stage >= 0)
+    std::fprintf(
+        stderr, "holorecon: ran %d stage(s) up to %s in %.0f ms, ready %.0f ms after the edit\n",
+        run.stages_run, Pipeline::stage_id(run.last_stage).c_str(), run.compute_ms, run.ready_ms);
 }
 
 std::vector<EditorApp::PanelRect> EditorApp::panel_rects() const {

@@ -37,6 +37,8 @@ class EditorApp {
   // Opens now, or asks first when there are unsaved edits.
   void request_open(const std::string& path);
   void resize(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
 
   // One frame: scene rebuilt if the pipeline or the state changed, the viewport
   // drawn, the panels drawn and their requests applied. Returns true if the
@@ -80,6 +82,11 @@ class EditorApp {
   void save_session();
   void answer_dialogs(const panels::UiRequests& r);
   void remember_recent(const std::string& path);
+  void sync_session_field();
+  std::string field_scan_, field_session_;  // what the Save field was set from
+  std::string logged_message_;              // the status line last written to stderr
+  uint64_t logged_run_ = 0;                 // the worker's last run written to stderr
+  void log_news();
   void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);
   panels::Editor editor_;

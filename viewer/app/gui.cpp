@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "editor/script.h"
@@ -15,6 +16,7 @@
 #include "error.h"
 #include "import/import.h"
 #include "input_queue.h"
+#include "io/atomic_file.h"
 #include "render/gl_api.h"
 #include "render/offscreen_context.h"
 #include "render/png_io.h"
@@ -41,14 +43,34 @@ void settle(EditorApp& app) {
   for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
 }
 
+// The panels' rectangles and the window's size, as JSON.
+void write_panel_rects(const EditorApp& app, const std::string& path) {
+  nlohmann::json panels = nlohmann::json::array();
+  for (const auto& r : app.panel_rects())
+    panels.push_back({{"title", r.title}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}});
+  const nlohmann::json j = {{"width", app.width()}, {"height", app.height()}, {"panels", panels}};
+  write_file_atomic(path, j.dump(2) + "\n");
+}
+
+// What scripts ask of the app, whichever host draws it.
+panels::ScriptHost app_script_host(EditorApp& app) {
+  panels::ScriptHost host;
+  host.screenshot = [&app](const std::string& path) { write_png(path, app.read_window()); };
+  host.open = [&app](const std::string& path) { app.request_open(path); };
+  host.panel_rects = [&app](const std::string& path) { write_panel_rects(app, path); };
+  return host;
+}
+
 int run_offscreen(const GuiOptions& o, int w, int h) {
   auto ctx = create_offscreen_context(w, h);
   EditorApp app(w, h);
   if (!o.scan.empty()) app.open(o.scan);
   const auto lines = load_script(o.script);
-  panels::ScriptHost host;
+  panels::ScriptHost host = app_script_host(app);
   host.frame = [&] { settle(app); };
-  host.screenshot = [&](const std::string& path) { write_png(path, app.read_window()); };
+  host.pump = [&] { app.frame(1.0 / 60); };
+  // The app draws into its own framebuffer: the context's stays as it is.
+  host.resize = [&](int width, int height) { app.resize(width, height); };
   for (const auto& l : lines)
     if (!panels::run_script_line(app.editor(), l, host, o.script)) break;
   settle(app);
@@ -270,7 +292,7 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     app.present(fw, fh);
     glfwSwapBuffers(win);
   };
-  panels::ScriptHost script;
+  panels::ScriptHost script = app_script_host(app);
   script.frame = [&] {
     app.editor().worker().wait_idle();
     for (int i = 0; i < 3; ++i) {
@@ -278,7 +300,21 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
       draw();
     }
   };
-  script.screenshot = [&](const std::string& path) { write_png(path, app.read_window()); };
+  script.pump = [&] {
+    glfwPollEvents();
+    draw();
+  };
+  // Through the window system, as a user's resize: the framebuffer follows
+  // when the server says so (a second at most, then it goes on as it is).
+  script.resize = [&](int width, int height) {
+    glfwSetWindowSize(win, width, height);
+    for (int i = 0; i < 40; ++i) {
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(win, &fw, &fh);
+      if (fw == width && fh == height) break;
+      glfwWaitEventsTimeout(0.025);
+    }
+  };
   uint64_t drawn_generation = ~0ull;
   while (!glfwWindowShouldClose(win) && !app.quit_requested()) {
     // Idle: sleep until input or until the worker has news; busy: keep drawing progress.

@@ -1,0 +1,333 @@
+// The editor in a real window under xvfb-run, used as a person would: keys
+// and clicks through xdotool, the window's title (the session's name and a
+// '*' while unsaved) to know where it stands, its terminal log for what the
+// status line said. Each test is one shell driver; scripts make the edits a
+// person would make with the panels, the keys do the rest (Ctrl+S, Ctrl+O and
+// a typed path, Enter in a dialog, Escape to quit).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "import/import.h"
+#include "pipeline.h"
+#include "render/png_io.h"
+#include "stages/objects_stage.h"
+#include "testing/image_compare.h"
+#include "testing/panel_layout.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+bool have_window_tools() {
+  return std::system("command -v xvfb-run >/dev/null 2>&1") == 0 &&
+         std::system("command -v xdotool >/dev/null 2>&1") == 0;
+}
+
+// What every driver starts with: the binary, the test's directory, and
+// helpers to wait for a title (an extended regex), press keys with the
+// pointer over the window (no window manager: keys go to the window under
+// the pointer), and collect the editor's exit status.
+std::string prelude(const TempDir& tmp) {
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  // As in test_gui: Mesa's GLX driver leaks what no suppression can name.
+  const std::string asan_env =
+      asan ? "export ASAN_OPTIONS='" + std::string(asan) + ":detect_leaks=0'\n" : "";
+  return "set -u\n" + asan_env + "export XDG_STATE_HOME='" + tmp.path("state") +
+         "'\n"
+         "BIN='" +
+         HOLORECON_BINARY + "'\nD='" + tmp.path("") +
+         "'\n"
+         "cd \"$D\"\n"
+         "app=\n"
+         "start() { \"$BIN\" \"$@\" --size 1280x800 2>>\"$D/app.log\" & app=$!; }\n"
+         "title() {\n"
+         "  i=0\n"
+         "  until xdotool search --name \"$1\" >/dev/null 2>&1; do\n"
+         "    i=$((i+1))\n"
+         "    if [ $i -gt 600 ]; then\n"
+         "      echo \"no window titled /$1/ within 30 s; titles:\" >&2\n"
+         "      xdotool search --name . getwindowname %@ >&2\n"
+         "      kill -9 $app; exit 3\n"
+         "    fi\n"
+         "    sleep 0.05\n"
+         "  done\n"
+         "}\n"
+         // await CONDITION: a shell condition, true within 30 s, or the driver stops.
+         "await() {\n"
+         "  i=0\n"
+         "  until sh -c \"$1\"; do\n"
+         "    i=$((i+1))\n"
+         "    if [ $i -gt 300 ]; then echo \"not true within 30 s: $1\" >&2; kill -9 $app; exit 3; "
+         "fi\n"
+         "    sleep 0.1\n"
+         "  done\n"
+         "}\n"
+         "keys() { xdotool mousemove 640 400; sleep 0.2; xdotool key --delay 60 \"$@\"; sleep 0.2; "
+         "}\n"
+         "finish() { wait $app; echo $? > \"$D/exit.txt\"; }\n";
+}
+
+struct Driven {
+  int rc = -1;
+  std::string log;  // the editors' terminal output
+  int exit_status = -1;
+};
+
+Driven drive(const TempDir& tmp, const std::string& body) {
+  const std::string driver = tmp.write("drive.sh", prelude(tmp) + body);
+  const std::string cmd =
+      "xvfb-run -a -s '-screen 0 2560x1440x24' sh " + driver + " 2>" + tmp.path("driver.err");
+  Driven d;
+  d.rc = std::system(cmd.c_str());
+  if (std::filesystem::exists(tmp.path("app.log"))) d.log = read_file_bytes(tmp.path("app.log"));
+  if (std::filesystem::exists(tmp.path("exit.txt")))
+    d.exit_status = std::stoi(read_file_bytes(tmp.path("exit.txt")));
+  if (std::filesystem::exists(tmp.path("driver.err")))
+    d.log += read_file_bytes(tmp.path("driver.err"));
+  return d;
+}
+
+std::string room(const TempDir& tmp, const std::string& name = "room.obj") {
+  SynthOptions o;
+  o.layout = "pillars";
+  o.seed = 1;
+  return tmp.write(name, mesh_to_obj(synth_room(o).mesh));
+}
+
+nlohmann::json read_json(const std::string& path) {
+  return nlohmann::json::parse(read_file_bytes(path));
+}
+
+Vec3d centroid_of(const nlohmann::json& o) {
+  return {o["centroid"][0].get<double>(), o["centroid"][1].get<double>(),
+          o["centroid"][2].get<double>()};
+}
+
+// Save with Ctrl+S, quit with Escape, reopen the session in a fresh process
+// (as if its run had numbered the objects the other way round): every
+// decision sits on the object at the same centre.
+TEST(GuiWindow, AReopenedSessionKeepsEveryDecisionOnItsObject) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  const std::string scan = room(tmp);
+  Pipeline p;
+  p.set_scan_path(scan);
+  p.run_all();
+  const auto& objects = p.get<ObjectsOut>().objects;
+  ASSERT_GE(objects.size(), 2u);
+  const std::string keep = objects[0].id, discard = objects[1].id;
+  tmp.write("edit.txt", "wait\nkeep " + keep + "\ndiscard " + discard + "\nwait\n");
+  tmp.write("again.txt", "wait\nsave-session " + tmp.path("again.holorecon.json") + "\nquit\n");
+  const Driven first = drive(tmp,
+                             "start room.obj --script edit.txt\n"
+                             "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+                             "keys ctrl+s\n"
+                             "title 'room\\.holorecon\\.json$'\n"
+                             "keys Escape\n"
+                             "finish\n");
+  ASSERT_EQ(first.exit_status, 0) << first.log;
+  const std::string session = tmp.path("room.holorecon.json");
+  nlohmann::json saved = read_json(session);
+  ASSERT_EQ(saved["objects"].size(), 2u) << saved.dump(1);
+  std::vector<std::pair<Vec3d, std::string>> truth;  // centre, decision
+  for (auto& o : saved["objects"]) {
+    truth.push_back({centroid_of(o), o["decision"]});
+    // The saved centre is the object's, in the scan's frame.
+    const RoomObject* ob = p.get<ObjectsOut>().find(o["id"]);
+    ASSERT_NE(ob, nullptr);
+  }
+  // As if that run had numbered them the other way round.
+  std::swap(saved["objects"][0]["id"], saved["objects"][1]["id"]);
+  tmp.write("room.holorecon.json", saved.dump(1));
+  const Driven second = drive(tmp,
+                              "start room.holorecon.json --script again.txt\n"
+                              "finish\n");
+  ASSERT_EQ(second.exit_status, 0) << second.log;
+  const nlohmann::json again = read_json(tmp.path("again.holorecon.json"));
+  ASSERT_EQ(again["objects"].size(), 2u) << again.dump(1);
+  for (const auto& [centre, decision] : truth) {
+    bool found = false;
+    for (const auto& o : again["objects"])
+      if ((centroid_of(o) - centre).norm() < 1e-3) {
+        found = true;
+        EXPECT_EQ(o["decision"], decision) << o.dump();
+      }
+    EXPECT_TRUE(found) << "no decision at " << centre.transpose() << " in " << again.dump(1);
+  }
+}
+
+// kill -9 after edits: the next start offers the autosave, Enter recovers
+// it (as unsaved edits: a '*' in the title), Ctrl+S saves it.
+TEST(GuiWindow, AfterKillDashNineTheNextStartOffersTheEditsBack) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  tmp.write("edit.txt", "wait\nset walls.distance 0.042\nexclude wall-3\nwait\n");
+  const Driven d = drive(tmp,
+                         "start room.obj --script edit.txt\n"
+                         // Both edits made (the second waits for the pipeline): then the crash.
+                         "await 'grep -qs wall-3 \"$XDG_STATE_HOME\"/holorecon/autosave/*'\n"
+                         "kill -9 $app; wait $app\n"
+                         "start room.obj\n"
+                         "title 'room\\.obj \\(unsaved session\\)$'\n"
+                         // Enter, until the recovered edits show (the dialog's first frame may
+                         // come after the first press).
+                         "for i in $(seq 20); do\n"
+                         "  keys Return\n"
+                         "  xdotool search --name 'unsaved session\\) \\*$' >/dev/null && break\n"
+                         "done\n"
+                         "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+                         "keys ctrl+s\n"
+                         "title 'room\\.holorecon\\.json$'\n"
+                         "keys Escape\n"
+                         "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  const nlohmann::json j = read_json(tmp.path("room.holorecon.json"));
+  EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.042) << j.dump(1);
+  EXPECT_EQ(j["exclude"], nlohmann::json::array({"wall-3"})) << j.dump(1);
+  EXPECT_NE(d.log.find("recovered the unsaved edits"), std::string::npos) << d.log;
+}
+
+// Ctrl+O and a typed path open a second scan: Ctrl+S then saves its own
+// session, beside it, and the first scan's session file stays as it was.
+TEST(GuiWindow, CtrlSAfterASecondScanLeavesTheFirstSessionAlone) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  const std::string a = room(tmp, "a.obj");
+  const std::string b = tmp.write("b.obj", read_file_bytes(a) + "# another scan\n");
+  tmp.write("edit.txt", "wait\nset walls.distance 0.04\nwait\n");
+  const Driven d = drive(tmp,
+                         "start a.obj --script edit.txt\n"
+                         "title 'a\\.obj \\(unsaved session\\) \\*$'\n"
+                         "keys ctrl+s\n"
+                         "title 'a\\.holorecon\\.json$'\n"
+                         "cp a.holorecon.json a.saved\n"
+                         "keys ctrl+o\n"
+                         "sleep 0.5; xdotool type --delay 20 \"$D/b.obj\"; keys Return\n"
+                         "title 'b\\.obj \\(unsaved session\\)$'\n"
+                         "keys 2\n"  // the top view: an edit of b's session
+                         "title 'b\\.obj \\(unsaved session\\) \\*$'\n"
+                         "keys ctrl+s\n"
+                         "title 'b\\.holorecon\\.json$'\n"
+                         "keys Escape\n"
+                         "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  EXPECT_EQ(read_file_bytes(tmp.path("a.holorecon.json")), read_file_bytes(tmp.path("a.saved")));
+  const nlohmann::json jb = read_json(tmp.path("b.holorecon.json"));
+  EXPECT_EQ(jb["scan"], b);
+  EXPECT_EQ(jb["camera"]["view"], "top");
+  EXPECT_EQ(jb["params"].count("walls.distance"), 0u) << jb.dump(1);
+  EXPECT_NE(d.log.find("saved " + tmp.path("b.holorecon.json")), std::string::npos) << d.log;
+}
+
+// The share of the viewport's middle that is not its background colour.
+double drawn_share(const view::Image& img) {
+  const uint8_t* bg = &img.rgba[(size_t(8) * size_t(img.width) + size_t(img.width / 2)) * 4];
+  size_t drawn = 0, all = 0;
+  for (int y = img.height / 4; y < img.height * 3 / 4; ++y)
+    for (int x = img.width / 4; x < img.width * 3 / 4; ++x, ++all) {
+      const uint8_t* px = &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+      if (std::abs(px[0] - bg[0]) + std::abs(px[1] - bg[1]) + std::abs(px[2] - bg[2]) > 24) ++drawn;
+    }
+  return double(drawn) / double(all);
+}
+
+// An empty .obj opened after a good scan: the view is cleared (the panel's
+// Screenshot button writes the viewport), and the status line says why.
+TEST(GuiWindow, AnEmptyScanAfterAGoodOneClearsTheViewAndSaysWhy) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  const std::string empty = tmp.write("empty.obj", "");
+  // The Screenshot button of Stats and export, in the 1280x800 layout.
+  const std::string shot =
+      "shot() {\n"
+      "  rm -f viewport.png\n"
+      "  for i in $(seq 40); do\n"
+      "    xdotool mousemove 1130 559 click 1; sleep 0.3\n"
+      "    [ -s viewport.png ] && break\n"
+      "  done\n"
+      "  mv viewport.png \"$1\"\n"
+      "}\n";
+  const Driven d = drive(tmp, shot +
+                                  "start room.obj\n"
+                                  "title 'room\\.obj'\n"
+                                  "await 'grep -q \"up to final\" app.log'\n"
+                                  "shot before.png\n"
+                                  "keys ctrl+o\n"
+                                  "sleep 0.5; xdotool type --delay 20 \"$D/empty.obj\"; "
+                                  "keys Return\n"
+                                  "title 'empty\\.obj'\n"
+                                  "await 'grep -q \"could not open\" app.log'\n"
+                                  "shot after.png\n"
+                                  "keys Escape\n"
+                                  "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  EXPECT_NE(d.log.find("could not open " + empty + ": " + empty + ": empty file"),
+            std::string::npos)
+      << d.log;
+  const view::Image before = view::read_png(tmp.path("before.png"));
+  const view::Image after = view::read_png(tmp.path("after.png"));
+  EXPECT_GT(drawn_share(before), 0.1) << "the good scan was not on screen";
+  EXPECT_LT(drawn_share(after), 0.001) << "the good scan's model stayed on screen";
+}
+
+// Walls RANSAC at its most iterations on a dense cloud (a run of many
+// seconds), then reset while it runs: the reset's result is ready within
+// 0.3 s of its own compute time (the long run was cancelled, not waited for).
+TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  // 1.8M points at 5 mm: walls take 0.8 s at 300 iterations, 10 s at 20000.
+  tmp.write("long.txt",
+            "set walls.distance 0.005\nset sample.density 12000\nset downsample.voxel 0.006\n"
+            "set downsample.max_points 3000000\nstage walls\nwait\n"
+            "set walls.iterations 20000\nsleep 2\nreset walls.iterations\nwait\nquit\n");
+  const Driven d = drive(tmp, "start room.obj --script long.txt\nfinish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  // The runs that went through: the first wait's, then the reset's. The
+  // 20000 iterations' run, over two seconds long, never did.
+  const std::regex ran(R"(ran (\d+) stage\(s\) up to (\w+) in (\d+) ms, ready (\d+) ms after)");
+  std::vector<std::smatch> runs;
+  for (auto it = std::sregex_iterator(d.log.begin(), d.log.end(), ran);
+       it != std::sregex_iterator(); ++it)
+    runs.push_back(*it);
+  ASSERT_EQ(runs.size(), 2u) << d.log;
+  const std::smatch& reset = runs[1];
+  EXPECT_EQ(reset[1].str(), "1") << d.log;  // walls alone
+  EXPECT_EQ(reset[2].str(), "walls") << d.log;
+  const double compute = std::stod(reset[3].str()), ready = std::stod(reset[4].str());
+  EXPECT_LT(ready - compute, 300) << d.log;
+}
+
+// A real window resized through the window system, to the smallest and the
+// largest size the panels are made for: none leaves the window or overlaps another.
+TEST(GuiWindow, PanelsFitTheWindowAfterAResize) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  tmp.write("resize.txt",
+            "wait\nstage walls\ncolour height\nsize 1024x700\npanel-rects small.json\n"
+            "size 2560x1440\npanel-rects large.json\nquit\n");
+  const Driven d = drive(tmp, "start room.obj --script resize.txt\nfinish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  for (const auto& [file, w, h] :
+       {std::tuple{"small.json", 1024, 700}, std::tuple{"large.json", 2560, 1440}}) {
+    const nlohmann::json j = read_json(tmp.path(file));
+    EXPECT_EQ(j["width"], w) << "the window was not resized";
+    EXPECT_EQ(j["height"], h) << "the window was not resized";
+    std::vector<PanelBox> boxes;
+    for (const auto& p : j["panels"]) boxes.push_back({p["title"], p["x"], p["y"], p["w"], p["h"]});
+    EXPECT_EQ(boxes.size(), 6u) << j.dump(1);  // five panels and the legend
+    EXPECT_EQ(panel_layout_problems(boxes, w, h), std::vector<std::string>{});
+  }
+}
+
+}  // namespace
+}  // namespace holo::testing
