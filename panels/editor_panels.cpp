@@ -140,6 +140,19 @@ void warnings(const PanelModel& m) {
     ImGui::TextColored(amber, "decision %s: no such object in this run, not applied", u.c_str());
 }
 
+// The row of what the mouse points at in the view: a band behind it (drawn
+// first, under the row's widgets), scrolled into sight when it is new.
+void mark_pointed_row(PanelState& f, const std::string& id) {
+  if (f.pointed != id) return;
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const ImVec2 q(p.x + ImGui::GetContentRegionAvail().x, p.y + ImGui::GetFrameHeight());
+  ImGui::GetWindowDrawList()->AddRectFilled(p, q, ImGui::GetColorU32(ImGuiCol_HeaderHovered));
+  if (f.scroll_to_pointed) {
+    ImGui::SetScrollHereY(0.5f);
+    f.scroll_to_pointed = false;
+  }
+}
+
 // A greyed note wrapped to the panel's width (TextDisabled does not wrap).
 void disabled_wrapped(const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -231,6 +244,7 @@ void segments_window(const EditorState& s, const PanelModel& m, PanelState& f, U
   ImGui::Begin("Segments", nullptr, kDocked);
   if (m.segments.empty()) ImGui::TextDisabled("none yet (floor and walls stages)");
   for (const auto& seg : m.segments) {
+    mark_pointed_row(f, seg.id);
     ImGui::PushID(seg.id.c_str());
     ImGui::ColorButton("##c", rgb(seg.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
@@ -272,6 +286,7 @@ void objects_window(const EditorState& s, const PanelModel& m, PanelState& f, Ui
   if (m.objects.empty())
     disabled_wrapped("none yet (objects stage); click one in the view to flip it");
   for (const auto& o : m.objects) {
+    mark_pointed_row(f, o.id);
     ImGui::PushID(o.id.c_str());
     ImGui::ColorButton("##c", rgb(o.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();

@@ -39,6 +39,10 @@ struct PanelState {
   std::string recovery, pending;
   float pipeline_bottom = 0;  // where the pipeline panel ended last frame (the column below it)
   std::string hovered;        // the segment or object whose list row the mouse is over
+  // The segment or object the mouse points at in the view: its row is
+  // marked, and scrolled into sight once when it changes.
+  std::string pointed;
+  bool scroll_to_pointed = false;
 };
 
 // Draws every panel for a window of this size (pixels) and returns the requests.

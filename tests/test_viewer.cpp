@@ -208,4 +208,55 @@ TEST(EditorMeasure, ShiftClicksPickPointsOnTheSurfaceDrawnThere) {
   EXPECT_EQ(app.measured().size(), 1u);
 }
 
+// Pointing at an object in the view highlights it there and marks its row
+// in the Objects list; moving off the view takes both away.
+TEST(EditorPointing, AnItemUnderTheMouseIsHighlightedInTheViewAndItsRow) {
+  auto ctx = view::create_offscreen_context(1024, 700);
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "pillars";
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  view::EditorApp app(1024, 700);
+  app.open(scan);
+  app.editor().apply(panels::action::SetView{ViewPreset::kTop});
+  app.editor().worker().wait_idle();
+  for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+  auto frame_at = [&](float x, float y) {
+    ImGui::GetIO().MousePos = ImVec2(x, y);
+    app.frame(1.0 / 60);
+  };
+  // The viewport between the panel columns, swept until an object is under the mouse.
+  std::string id;
+  float at_x = 0, at_y = 0;
+  for (float y = 60; y < 640 && id.rfind("object-", 0) != 0; y += 12)
+    for (float x = 330; x < 670 && id.rfind("object-", 0) != 0; x += 12) {
+      frame_at(x, y);
+      id = app.pointed();
+      at_x = x, at_y = y;
+    }
+  ASSERT_EQ(id.rfind("object-", 0), 0u) << "no object under the mouse anywhere";
+  frame_at(at_x, at_y);
+  const view::Image pointed = app.read_window();
+  frame_at(-1, -1);  // off the window
+  frame_at(-1, -1);
+  EXPECT_EQ(app.pointed(), "");
+  const view::Image away = app.read_window();
+  auto changed_in = [&](float x0, float y0, float x1, float y1) {
+    size_t n = 0;
+    for (int y = int(y0); y < int(y1); ++y)
+      for (int x = int(x0); x < int(x1); ++x) {
+        const size_t k = (size_t(y) * size_t(pointed.width) + size_t(x)) * 4;
+        n += pointed.rgba[k] != away.rgba[k] || pointed.rgba[k + 1] != away.rgba[k + 1];
+      }
+    return n;
+  };
+  for (const auto& r : app.panel_rects()) {
+    if (r.title != "Objects") continue;
+    EXPECT_GT(changed_in(r.x, r.y, r.x + r.w, r.y + r.h), 200u) << "the row was not marked";
+  }
+  EXPECT_GT(changed_in(at_x - 20, at_y - 20, at_x + 20, at_y + 20), 50u)
+      << id << " was not highlighted in the view";
+}
+
 }  // namespace holo::testing

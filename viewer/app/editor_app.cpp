@@ -271,7 +271,6 @@ bool EditorApp::frame(double dt) {
   if (stale()) rebuild_scene();
   if (editor_.worker().busy()) model_.stages = editor_.worker().status();
   note_import(model_.stages);
-  target_->bind(width_, height_);
   ViewState v;
   v.view = camera_.view();
   v.projection = camera_.projection(float(width_) / float(height_));
@@ -281,6 +280,8 @@ bool EditorApp::frame(double dt) {
   v.cutaway = editor_.state().cutaway;
   v.cutaway_height = editor_.state().cutaway_height;
   renderer_->set_view(v);
+  point_at_view();
+  target_->bind(width_, height_);
   renderer_->draw_cached();  // the panels are drawn over it every frame
 
   ImGui_ImplOpenGL3_NewFrame();
@@ -289,7 +290,8 @@ bool EditorApp::frame(double dt) {
       editor_.state(), model_, flags_, width_, height_, editor_.can_undo(), editor_.can_redo());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  renderer_->set_highlight(flags_.hovered);  // the next frame's picture
+  // A row under the mouse first (the next frame's picture), else what the mouse points at.
+  renderer_->set_highlight(!flags_.hovered.empty() ? flags_.hovered : flags_.pointed);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   apply(r);
   const double ms =
@@ -314,6 +316,34 @@ void EditorApp::log_news() {
     std::fprintf(
         stderr, "holorecon: ran %d stage(s) up to %s in %.0f ms, ready %.0f ms after the edit\n",
         run.stages_run, Pipeline::stage_id(run.last_stage).c_str(), run.compute_ms, run.ready_ms);
+}
+
+// The segment or object under the mouse in the view (not over a panel, no
+// button held): highlighted there, and its row in the lists. Picked again
+// when the mouse moves (the pick draws a few pixels only).
+void EditorApp::point_at_view() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 m = io.MousePos;
+  const bool over_view = !io.WantCaptureMouse && !io.MouseDown[0] && !io.MouseDown[1] && m.x >= 0 &&
+                         m.y >= 0 && m.x < float(width_) && m.y < float(height_);
+  std::string id;
+  if (over_view) {
+    if (m.x == pointed_from_[0] && m.y == pointed_from_[1]) return;
+    id = renderer_->pick(int(m.x), int(m.y));
+    pointed_from_[0] = m.x;
+    pointed_from_[1] = m.y;
+  } else {
+    pointed_from_[0] = pointed_from_[1] = -1;
+  }
+  const bool has_row = std::any_of(model_.segments.begin(), model_.segments.end(),
+                                   [&](const auto& r) { return r.id == id; }) ||
+                       std::any_of(model_.objects.begin(), model_.objects.end(),
+                                   [&](const auto& r) { return r.id == id; });
+  if (!has_row) id.clear();  // the scan itself, or nothing
+  if (id == flags_.pointed) return;
+  flags_.pointed = id;
+  flags_.scroll_to_pointed = !id.empty();
+  if (flags_.hovered.empty()) renderer_->set_highlight(id);
 }
 
 std::vector<EditorApp::PanelRect> EditorApp::panel_rects() const {

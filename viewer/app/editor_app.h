@@ -67,6 +67,8 @@ class EditorApp {
   // it is. With Shift, measures: two points give their distance.
   void click(int x, int y, bool shift = false);
   const std::vector<Vec3>& measured() const { return measure_; }
+  // The segment or object the mouse points at in the view ("" for none).
+  const std::string& pointed() const { return flags_.pointed; }
   void key(const KeyPress& k);
   bool quit_requested() const { return quit_; }
   std::string message() const { return flags_.message; }
@@ -87,6 +89,8 @@ class EditorApp {
   std::string logged_message_;              // the status line last written to stderr
   uint64_t logged_run_ = 0;                 // the worker's last run written to stderr
   void log_news();
+  void point_at_view();
+  float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
   void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);
   panels::Editor editor_;

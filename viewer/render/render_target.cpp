@@ -55,6 +55,23 @@ std::vector<float> RenderTarget::read_depth(int x, int y, int r) const {
   return out;
 }
 
+std::vector<uint8_t> RenderTarget::read_rgba(int x, int y, int r) const {
+  const int n = 2 * r + 1;
+  std::vector<uint8_t> out(size_t(n) * size_t(n) * 4, 0);
+  const int x0 = std::max(x - r, 0), x1 = std::min(x + r, w_ - 1);
+  const int y0 = std::max(y - r, 0), y1 = std::min(y + r, h_ - 1);
+  if (x0 > x1 || y0 > y1) return out;
+  const int bw = x1 - x0 + 1;
+  std::vector<uint8_t> block(size_t(bw) * size_t(y1 - y0 + 1) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(x0, h_ - 1 - y1, bw, y1 - y0 + 1, GL_RGBA, GL_UNSIGNED_BYTE, block.data());
+  for (int yy = y0; yy <= y1; ++yy)
+    std::copy_n(block.begin() + long(size_t(y1 - yy) * size_t(bw) * 4), size_t(bw) * 4,
+                out.begin() + long((size_t(yy - y + r) * size_t(n) + size_t(x0 - x + r)) * 4));
+  return out;
+}
+
 std::vector<uint8_t> RenderTarget::read_rgba() const {
   std::vector<uint8_t> px(size_t(w_) * size_t(h_) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -22,6 +22,8 @@ class RenderTarget {
   // The depth buffer's values (0 near .. 1 far) of the (2r+1)^2 pixels around
   // one (x, y from the top left), top row first; 1 outside the target.
   std::vector<float> read_depth(int x, int y, int r) const;
+  // The same block of RGBA pixels (0 outside the target).
+  std::vector<uint8_t> read_rgba(int x, int y, int r) const;
   unsigned framebuffer() const { return fbo_; }
   int width() const { return w_; }
   int height() const { return h_; }

@@ -306,17 +306,36 @@ std::vector<uint32_t> Renderer::render_ids(bool surfaces) {
   return ids;
 }
 
+std::vector<uint32_t> Renderer::render_ids_near(int x, int y, int r, bool surfaces) {
+  bind_target();
+  glViewport(0, 0, view_.width, view_.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x - r, view_.height - 1 - (y + r), 2 * r + 1, 2 * r + 1);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_items(true, surfaces);
+  glDisable(GL_SCISSOR_TEST);
+  const std::vector<uint8_t> px = target_->read_rgba(x, y, r);
+  dirty_ = true;  // the id pass overwrote what was on screen
+  std::vector<uint32_t> ids(px.size() / 4);
+  for (size_t i = 0; i < ids.size(); ++i)
+    ids[i] = uint32_t(px[4 * i]) | uint32_t(px[4 * i + 1]) << 8 | uint32_t(px[4 * i + 2]) << 16;
+  return ids;
+}
+
 std::string Renderer::pick(int x, int y) {
   if (x < 0 || y < 0 || x >= view_.width || y >= view_.height) return "";
-  const std::vector<uint32_t> ids = render_ids();
-  auto id_at = [&](int px, int py) -> std::string {
-    if (px < 0 || py < 0 || px >= view_.width || py >= view_.height) return "";
-    const uint32_t id = ids[size_t(py) * size_t(view_.width) + size_t(px)];
-    return id == 0 || id > scene_.ids.size() ? "" : scene_.ids[id - 1];
-  };
   // A small object is hard to hit exactly and a miss lands on the wall
   // behind it: an object within a few pixels of the click wins, nearest first.
   constexpr int kReach = 6;
+  const std::vector<uint32_t> ids = render_ids_near(x, y, kReach, false);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  auto id_at = [&](int px, int py) -> std::string {
+    if (px < 0 || py < 0 || px >= view_.width || py >= view_.height) return "";
+    const uint32_t id =
+        ids[size_t(py - y + kReach) * size_t(2 * kReach + 1) + size_t(px - x + kReach)];
+    return id == 0 || id > scene_.ids.size() ? "" : scene_.ids[id - 1];
+  };
   const std::string hit = id_at(x, y);
   if (hit.rfind("object-", 0) == 0) return hit;
   std::string best;
@@ -333,10 +352,9 @@ std::string Renderer::pick(int x, int y) {
 
 std::optional<Vec3> Renderer::pick_point(int x, int y) {
   if (x < 0 || y < 0 || x >= view_.width || y >= view_.height) return std::nullopt;
-  render_ids(true);  // the id pass draws the scene's surfaces, with depth
-  bind_target();
   // Points leave gaps between them: the nearest pixel drawn within a few.
   constexpr int kReach = 4;
+  render_ids_near(x, y, kReach, true);  // the id pass draws the scene's surfaces, with depth
   const std::vector<float> depth = target_->read_depth(x, y, kReach);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   int best = -1, best_d2 = 1 << 30;

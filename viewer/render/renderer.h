@@ -64,7 +64,9 @@ class Renderer {
   // With `surfaces`, items of no segment (the scan mesh, unlabelled points)
   // are drawn too, as background ids: for depth, where a point is measured.
   std::vector<uint32_t> render_ids(bool surfaces = false);
-  // The id under a pixel (x, y from the top left), "" for none.
+  // The id under a pixel (x, y from the top left), "" for none; an object a
+  // few pixels away wins over the wall behind it. Cheap enough for every
+  // mouse move: only the pixels around it are drawn and read.
   std::string pick(int x, int y);
   // The point of the scene drawn at a pixel (scan frame, metres): the id
   // pass's depth unprojected; nothing where only the background is.
@@ -78,7 +80,11 @@ class Renderer {
   struct Programs;
   void draw_items(bool ids, bool surfaces = false);
   void draw_item(const DrawItem& it, bool ids, bool surfaces = false);
-  void bind_target();  // the offscreen framebuffer, (re)made at the view's size
+  void bind_target();
+  // The id pass drawn only within r pixels of (x, y), top row first, as render_ids.
+  std::vector<uint32_t> render_ids_near(
+      int x, int y, int r,
+      bool surfaces);  // the offscreen framebuffer, (re)made at the view's size
   std::unique_ptr<Programs> programs_;
   std::map<std::string, std::unique_ptr<Gpu>> gpu_;  // by item key
   Scene scene_;
