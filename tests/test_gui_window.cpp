@@ -279,14 +279,16 @@ TEST(GuiWindow, AnEmptyScanAfterAGoodOneClearsTheViewAndSaysWhy) {
 
 // Walls RANSAC at its most iterations on a dense cloud (a run of many
 // seconds), then reset while it runs: the reset's result is ready within
-// 0.3 s of its own compute time (the long run was cancelled, not waited for).
+// 0.3 s of its own compute time, under 1 s (the long run was cancelled, not
+// waited for).
 TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
   TempDir tmp;
   room(tmp);
-  // 1.8M points at 5 mm: walls take 0.8 s at 300 iterations, 10 s at 20000.
+  // 1.3M points, inliers within 5 mm: walls take 0.4 s at 300 iterations,
+  // 10 s at 20000 (this machine).
   tmp.write("long.txt",
-            "set walls.distance 0.005\nset sample.density 12000\nset downsample.voxel 0.006\n"
+            "set walls.distance 0.005\nset sample.density 9000\nset downsample.voxel 0.007\n"
             "set downsample.max_points 3000000\nstage walls\nwait\n"
             "set walls.iterations 20000\nsleep 2\nreset walls.iterations\nwait\nquit\n");
   const Driven d = drive(tmp, "start room.obj --script long.txt\nfinish\n");
@@ -304,6 +306,7 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   EXPECT_EQ(reset[2].str(), "walls") << d.log;
   const double compute = std::stod(reset[3].str()), ready = std::stod(reset[4].str());
   EXPECT_LT(ready - compute, 300) << d.log;
+  EXPECT_LT(ready, 1000) << d.log;
 }
 
 // A real window resized through the window system, to the smallest and the

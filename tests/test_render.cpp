@@ -84,6 +84,22 @@ TEST(Snapshot, RealScanMatchesItsGolden) {
   }
 }
 
+// A hard real room from above (the README shows both): the footprint the
+// shell followed before the layout stage (the seen floor, bitten into where
+// furniture hid it), and the layout's outline along the walls.
+TEST(Snapshot, AHardRealRoomBeforeAndAfterTheLayoutMatchesItsGoldens) {
+  const std::string path = shared_data("hololens_obj_indelens/SRMesh.obj");
+  if (path.empty()) GTEST_SKIP() << "../shared/data absent";
+  Pipeline p;
+  p.set_scan_path(path);
+  p.run_until(Pipeline::stage_index("layout"));
+  for (const char* stage : {"outline", "layout"}) {
+    const view::Image img = shot().render(p, options(stage, view::Camera::Preset::kTop));
+    const std::string problem = check_golden(img, std::string("real-indelens-") + stage);
+    EXPECT_TRUE(problem.empty()) << problem;
+  }
+}
+
 TEST(Snapshot, BlankRenderIsCaught) {
   // The blank check tells a drawn stage (here with floor, ceiling, grid and axes left out)
   // from a frame where nothing was drawn.
