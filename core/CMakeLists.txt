@@ -59,6 +59,8 @@ add_library(holorecon_core STATIC
   mesh/polyfit_shell.cpp
   export/export.cpp
   export/glb_writer.cpp
+  export/floor_plan.cpp
+  modules/module_loader.cpp
   decisions.cpp
   id_check.cpp
 )
@@ -111,8 +113,22 @@ target_compile_options(holorecon_poisson PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_poisson PRIVATE pcl_surface pcl_common Eigen3::Eigen)
 set_target_properties(holorecon_poisson PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                                                    CXX_VISIBILITY_PRESET hidden)
-# Only the loader needs the build tree's path (where the tests find the module).
-set_property(SOURCE mesh/poisson_module.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+# libholorecon_plan.so: the floor-plan writers, cairo (SVG, PDF) and dxflib
+# (DXF), loaded by core/export/floor_plan.cpp on first use only: cairo brings
+# its font and X libraries, a few milliseconds at every start otherwise. The
+# small helpers they use are compiled in (the module sees none of the program's).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET GLOBAL dxflib)
+add_library(holorecon_plan MODULE export/plan_module_entry.cpp export/plan_cairo.cpp
+            export/plan_dxf.cpp polygon2d.cpp io/atomic_file.cpp)
+target_include_directories(holorecon_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(holorecon_plan PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon_plan PRIVATE PkgConfig::CAIRO PkgConfig::DXFLIB Eigen3::Eigen)
+set_target_properties(holorecon_plan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                                CXX_VISIBILITY_PRESET hidden)
+# Only the loader needs the build tree's path (where the tests find the modules).
+set_property(SOURCE modules/module_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              HOLORECON_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(holorecon_core PRIVATE ${CMAKE_DL_LIBS})
-add_dependencies(holorecon_core holorecon_poisson)
+add_dependencies(holorecon_core holorecon_poisson holorecon_plan)

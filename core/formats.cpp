@@ -13,6 +13,9 @@ const std::vector<FileFormat>& file_formats() {
       {"pcd", "PCL point cloud", true, false},
       {"stl", "STL (binary)", false, true},
       {"glb", "glTF 2.0 binary", false, true},
+      {"svg", "floor plan (SVG)", false, false, true},
+      {"pdf", "floor plan (PDF)", false, false, true},
+      {"dxf", "floor plan (DXF, metres)", false, false, true},
   };
   return f;
 }
@@ -26,29 +29,39 @@ std::string extension_of(const std::string& path) {
 }
 
 namespace {
-bool has(const std::string& path, bool scans) {
+bool has(const std::string& path, bool FileFormat::*kind) {
   const std::string ext = extension_of(path);
   for (const auto& f : file_formats())
-    if (f.ext == ext && (scans ? f.scan : f.model)) return true;
+    if (f.ext == ext && f.*kind) return true;
   return false;
 }
-}  // namespace
 
-bool is_scan_file(const std::string& path) {
-  return has(path, true);
-}
-bool is_model_file(const std::string& path) {
-  return has(path, false);
-}
-
-std::string formats_list(bool scans) {
+std::string listed(bool FileFormat::*kind) {
   std::vector<std::string> exts;
   for (const auto& f : file_formats())
-    if (scans ? f.scan : f.model) exts.push_back("." + f.ext);
+    if (f.*kind) exts.push_back("." + f.ext);
   std::string s;
   for (size_t i = 0; i < exts.size(); ++i)
     s += (i == 0 ? "" : i + 1 == exts.size() ? " or " : ", ") + exts[i];
   return s;
+}
+}  // namespace
+
+bool is_scan_file(const std::string& path) {
+  return has(path, &FileFormat::scan);
+}
+bool is_model_file(const std::string& path) {
+  return has(path, &FileFormat::model);
+}
+bool is_plan_file(const std::string& path) {
+  return has(path, &FileFormat::plan);
+}
+
+std::string formats_list(bool scans) {
+  return listed(scans ? &FileFormat::scan : &FileFormat::model);
+}
+std::string plan_formats_list() {
+  return listed(&FileFormat::plan);
 }
 
 }  // namespace holo

@@ -12,6 +12,7 @@ struct FileFormat {
   std::string what;    // "Device Portal OBJ"
   bool scan = false;   // read as a scan
   bool model = false;  // written by export
+  bool plan = false;   // a floor plan written by export
 };
 
 const std::vector<FileFormat>& file_formats();
@@ -19,7 +20,9 @@ const std::vector<FileFormat>& file_formats();
 std::string extension_of(const std::string& path);
 bool is_scan_file(const std::string& path);
 bool is_model_file(const std::string& path);
+bool is_plan_file(const std::string& path);
 // ".obj, .room, .ply or .pcd" (scans) or ".obj, .ply, .stl or .glb" (models).
 std::string formats_list(bool scans);
+std::string plan_formats_list();  // ".svg, .pdf or .dxf"
 
 }  // namespace holo

@@ -24,4 +24,8 @@ Ring remove_collinear(const Ring& ring, double tolerance);
 
 Ring to_ring(const std::vector<Eigen::Vector2f>& pts);
 
+// The ring (counter-clockwise) grown outwards by d metres: each corner where
+// its two edges' offset lines meet (a wall's outer face from its inner one).
+Ring offset_ring(const Ring& ring, double d);
+
 }  // namespace holo

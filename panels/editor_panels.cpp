@@ -320,6 +320,9 @@ void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, 
   ImGui::InputText("##export", &f.export_path);
   ImGui::SameLine();
   if (ImGui::Button("Export")) r.export_path = f.export_path;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("by the extension: the model as %s, or the floor plan as %s",
+                      formats_list(false).c_str(), plan_formats_list().c_str());
   ImGui::SetNextItemWidth(150);
   ImGui::InputText("##shot", &f.screenshot_path);
   ImGui::SameLine();

@@ -11,6 +11,8 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
+  libcairo2-dev libdxflib-dev fonts-dejavu-core  # floor plans: SVG/PDF, DXF, the font drawn
+  librsvg2-bin poppler-utils  # the plan tests render SVG and PDF to PNG (rsvg-convert, pdftoppm)
   xvfb xauth xdotool  # GUI tests in a real window, driven as a person would
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )

@@ -1,9 +1,8 @@
 // PCL's Poisson surface reconstruction, in a module loaded on first use
 // (libholorecon_poisson.so). Its code is partly compiled into Debian's
 // libpcl_surface, which drags 30 VTK libraries in; loading that at every start
-// cost more than any run that never meshes by Poisson could gain. The module
-// is found beside the program, in its parent folder (the build tree's tests),
-// or in $HOLORECON_MODULE_DIR.
+// cost more than any run that never meshes by Poisson could gain. Where the
+// module is looked for: modules/module_loader.h.
 #pragma once
 
 #include <cstddef>

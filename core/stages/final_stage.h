@@ -22,9 +22,10 @@ struct FinalOut {
 
 StageDef final_stage();
 
-// Writes the final model in the scan's frame, the format by the extension;
-// returns the files written. Throws holo::Error when the final stage has not
-// run, or naming the file when it cannot be written.
-std::vector<std::string> export_final_model(const Pipeline& p, const std::string& path);
+// Writes the final model in the scan's frame (.obj, .ply, .stl, .glb), or the
+// room's floor plan (.svg, .pdf, .dxf: the layout and shell stages'), the
+// format by the extension; returns the files written. Throws holo::Error when
+// the stages it needs have not run, or naming the file when it cannot be written.
+std::vector<std::string> export_final(const Pipeline& p, const std::string& path);
 
 }  // namespace holo

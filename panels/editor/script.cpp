@@ -75,7 +75,7 @@ double number(const std::string& w) {
 
 void export_model(Editor& e, const Words& w, const ScriptHost&) {
   e.worker().wait_idle();
-  e.worker().with([&](const Pipeline& p) { export_final_model(p, w[1]); });
+  e.worker().with([&](const Pipeline& p) { export_final(p, w[1]); });
 }
 
 void screenshot(Editor& e, const Words& w, const ScriptHost& host) {

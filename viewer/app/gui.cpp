@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -272,13 +273,43 @@ GLFWwindow* open_window(int w, int h) {
   return win;
 }
 
+// What scripts ask of the window: frames drawn (after the pipeline, or not
+// waiting for it), and a resize through the window system, as a user's: the
+// framebuffer follows when the server says so (a second at most, then it
+// goes on as it is).
+panels::ScriptHost window_script_host(GLFWwindow* win, EditorApp& app,
+                                      const std::function<void()>& draw) {
+  panels::ScriptHost script = app_script_host(app);
+  script.frame = [&app, draw] {
+    app.editor().worker().wait_idle();
+    for (int i = 0; i < 3; ++i) {
+      glfwPollEvents();
+      draw();
+    }
+  };
+  script.pump = [draw] {
+    glfwPollEvents();
+    draw();
+  };
+  script.resize = [win](int width, int height) {
+    glfwSetWindowSize(win, width, height);
+    for (int i = 0; i < 40; ++i) {
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(win, &fw, &fh);
+      if (fw == width && fh == height) break;
+      glfwWaitEventsTimeout(0.025);
+    }
+  };
+  return script;
+}
+
 // The event loop: script lines one per frame, then input until the window closes.
 int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
   EditorApp& app = host.app;
   const auto lines = load_script(o.script);
   size_t next = 0;
   std::string title;
-  auto draw = [&] {
+  const std::function<void()> draw = [&] {
     if (app.title() != title) {
       title = app.title();
       glfwSetWindowTitle(win, title.c_str());
@@ -292,29 +323,7 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     app.present(fw, fh);
     glfwSwapBuffers(win);
   };
-  panels::ScriptHost script = app_script_host(app);
-  script.frame = [&] {
-    app.editor().worker().wait_idle();
-    for (int i = 0; i < 3; ++i) {
-      glfwPollEvents();
-      draw();
-    }
-  };
-  script.pump = [&] {
-    glfwPollEvents();
-    draw();
-  };
-  // Through the window system, as a user's resize: the framebuffer follows
-  // when the server says so (a second at most, then it goes on as it is).
-  script.resize = [&](int width, int height) {
-    glfwSetWindowSize(win, width, height);
-    for (int i = 0; i < 40; ++i) {
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(win, &fw, &fh);
-      if (fw == width && fh == height) break;
-      glfwWaitEventsTimeout(0.025);
-    }
-  };
+  const panels::ScriptHost script = window_script_host(win, app, draw);
   uint64_t drawn_generation = ~0ull;
   while (!glfwWindowShouldClose(win) && !app.quit_requested()) {
     // Idle: sleep until input or until the worker has news; busy: keep drawing progress.

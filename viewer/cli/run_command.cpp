@@ -56,7 +56,7 @@ int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
     write_file_atomic(report, report_json(p));
     files.push_back(report);
     if (!o.export_file.empty())
-      for (const auto& f : export_final_model(p, o.export_file)) files.push_back(f);
+      for (const auto& f : export_final(p, o.export_file)) files.push_back(f);
     if (!o.quiet) print_summary(p, o, files, report);
   } catch (const OutputError& e) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
@@ -159,7 +159,8 @@ void add_run_command(CLI::App& app) {
                   "decisions JSON: per-object keep/discard and excluded segments (as written to "
                   "DIR/decisions.json)");
   cmd->add_option("--export", o->export_file,
-                  "also write the final model here: " + formats_list(false));
+                  "also write the final model (" + formats_list(false) + ") or the floor plan (" +
+                      plan_formats_list() + ") here");
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")
       ->delimiter(',');
   cmd->add_option("--outputs", o->outputs,

@@ -1,0 +1,135 @@
+#include "floor_plan.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+
+#include "error.h"
+#include "formats.h"
+#include "modules/module_loader.h"
+#include "pipeline.h"
+#include "plan_module.h"
+#include "stages/layout_stage.h"
+#include "stages/shell_stage.h"
+
+namespace holo {
+namespace {
+
+V2 to_plan(const V2& aligned_xz) {
+  return {aligned_xz.x(), -aligned_xz.y()};
+}
+
+// Counter-clockwise in plan (x, y): the aligned (x, z) ring mirrored, reversed.
+Ring plan_ring(const Ring& aligned) {
+  Ring r;
+  for (const V2& q : aligned) r.push_back(to_plan(q));
+  if (signed_area(r) < 0) std::reverse(r.begin(), r.end());
+  return r;
+}
+
+std::string plan_date() {
+  std::time_t t = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"))
+    t = std::time_t(std::strtoll(epoch, nullptr, 10));
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+PlanRoom plan_room(const std::string& id, const Ring& aligned,
+                   const std::vector<std::string>& labels, const std::vector<double>& seen) {
+  PlanRoom room;
+  room.id = id;
+  // Mirroring reverses the ring's turn: edge i of the aligned ring (i -> i+1)
+  // is edge n-2-i of the reversed one (its ends swapped); its label goes with it.
+  Ring mirrored;
+  for (const V2& q : aligned) mirrored.push_back(to_plan(q));
+  const bool reverse = signed_area(mirrored) < 0;
+  room.outline = plan_ring(aligned);
+  const size_t n = room.outline.size();
+  for (size_t i = 0; i < n; ++i) {
+    PlanWall w;
+    w.a = room.outline[i];
+    w.b = room.outline[(i + 1) % n];
+    w.length = (w.b - w.a).norm();
+    const size_t src = reverse ? (2 * n - 2 - i) % n : i;  // the aligned edge it is
+    if (src < labels.size()) w.label = labels[src];
+    if (src < seen.size()) w.seen = seen[src];
+    room.perimeter += w.length;
+    room.walls.push_back(w);
+  }
+  room.area = signed_area(room.outline);
+  return room;
+}
+
+}  // namespace
+
+FloorPlan make_floor_plan(const Pipeline& p) {
+  const LayoutOut* lay = p.find<LayoutOut>();
+  const ShellOut* shell = p.find<ShellOut>();
+  if (!lay || !shell || !p.done("shell"))
+    throw Error(
+        "floor plan: the layout and shell stages have not run (run the pipeline through "
+        "the shell stage)");
+  FloorPlan plan;
+  const std::string& scan = p.inputs().scan_path;
+  plan.title = scan.empty() ? "scan" : std::filesystem::path(scan).filename().string();
+  plan.date = plan_date();
+  plan.ceiling_height = shell->ceiling_y - shell->floor_y;
+  plan.rooms.push_back(plan_room(lay->rooms.empty() ? "room-1" : lay->rooms[0].id, lay->polygon,
+                                 lay->edge_labels, lay->edge_seen));
+  for (size_t r = 1; r < lay->rooms.size(); ++r)
+    plan.rooms.push_back(plan_room(lay->rooms[r].id, lay->rooms[r].polygon, {}, {}));
+  const size_t n = lay->polygon.size();
+  for (const Opening& o : lay->openings) {
+    if (o.edge >= n) continue;
+    const V2 a = lay->polygon[o.edge], b = lay->polygon[(o.edge + 1) % n];
+    const V2 d = (b - a).normalized();
+    PlanOpening po;
+    po.id = o.id;
+    po.wall = o.wall;
+    po.door = o.door();
+    po.a = to_plan(a + o.offset * d);
+    po.b = to_plan(a + (o.offset + o.width) * d);
+    po.width = o.width;
+    po.sill = o.sill;
+    po.head = o.head;
+    plan.openings.push_back(po);
+  }
+  return plan;
+}
+
+namespace {
+void write_by_module(const FloorPlan& plan, const std::string& path, PlanFormat format) {
+  const auto write = reinterpret_cast<PlanWriter>(
+      module_function(kPlanModule, kPlanSymbol, "writing a floor plan",
+                      "build the holorecon_plan target, or export a model (.obj, .ply, .stl, "
+                      ".glb) instead"));
+  std::string error;
+  write(plan, path, format, error);
+  if (!error.empty()) throw Error(error);
+}
+}  // namespace
+
+void write_plan_svg(const FloorPlan& plan, const std::string& path) {
+  write_by_module(plan, path, PlanFormat::kSvg);
+}
+void write_plan_pdf(const FloorPlan& plan, const std::string& path) {
+  write_by_module(plan, path, PlanFormat::kPdf);
+}
+void write_plan_dxf(const FloorPlan& plan, const std::string& path) {
+  write_by_module(plan, path, PlanFormat::kDxf);
+}
+
+void write_floor_plan(const FloorPlan& plan, const std::string& path) {
+  const std::string ext = extension_of(path);
+  if (ext == "svg") return write_plan_svg(plan, path);
+  if (ext == "pdf") return write_plan_pdf(plan, path);
+  if (ext == "dxf") return write_plan_dxf(plan, path);
+  throw Error(path + ": a floor plan is written as .svg, .pdf or .dxf");
+}
+
+}  // namespace holo
