@@ -18,6 +18,7 @@ add_library(holorecon_readers STATIC
   io/json_file.cpp
   pipeline_inputs.cpp
   decisions_json.cpp
+  layout/layout_edits_json.cpp
 )
 target_include_directories(holorecon_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_readers PRIVATE ${HOLORECON_WARNINGS})
@@ -53,6 +54,7 @@ add_library(holorecon_core STATIC
   layout/min_cut.cpp
   layout/room_cells.cpp
   layout/openings.cpp
+  layout/apply_layout_edits.cpp
   mesh/mesh_ops.cpp
   mesh/poisson_module.cpp
   mesh/mesh_check.cpp

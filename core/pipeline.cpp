@@ -110,6 +110,12 @@ void Pipeline::set_object_hints(std::vector<ObjectHint> hints) {
   input_changed(kReadsObjectHints);
 }
 
+void Pipeline::set_layout_edits(std::vector<LayoutEdit> edits) {
+  if (edits == inputs_.layout_edits) return;
+  inputs_.layout_edits = std::move(edits);
+  input_changed(kReadsLayoutEdits);
+}
+
 void Pipeline::invalidate_from(int stage) {
   if (stage < valid_) valid_ = stage;
 }

@@ -53,6 +53,8 @@ class Pipeline {
   void set_decisions(std::map<std::string, Decision> decisions);
   // Where objects were in an earlier run (a decisions file), to keep their ids.
   void set_object_hints(std::vector<ObjectHint> hints);
+  // The technician's outline corrections (layout/layout_edits.h), applied by the layout stage.
+  void set_layout_edits(std::vector<LayoutEdit> edits);
 
   using Progress = std::function<void(int stage, double fraction)>;
   // Runs every stale stage up to and including `last`. A StageError or

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry.h"
+#include "layout/layout_edits.h"
 
 namespace holo {
 
@@ -37,6 +38,7 @@ struct PipelineInputs {
   std::set<std::string> excluded;             // segment ids the user turned off
   std::map<std::string, Decision> decisions;  // object id -> the user's decision
   std::vector<ObjectHint> object_hints;       // from a decisions file
+  std::vector<LayoutEdit> layout_edits;       // the technician's outline corrections
 };
 
 // The inputs a stage may read, as bits of StageDef::reads.
@@ -46,6 +48,7 @@ enum Reads : unsigned {
   kReadsExclusions = 2,
   kReadsDecisions = 4,
   kReadsObjectHints = 8,
+  kReadsLayoutEdits = 16,
 };
 
 }  // namespace holo

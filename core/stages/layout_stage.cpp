@@ -11,6 +11,7 @@
 #include "display.h"
 #include "downsample_stage.h"
 #include "floor_stage.h"
+#include "layout/apply_layout_edits.h"
 #include "layout/openings.h"
 #include "layout/room_cells.h"
 #include "outline_stage.h"
@@ -164,6 +165,51 @@ void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, L
   }
 }
 
+// The technician's corrections over the automatic outline (layout_edits.h):
+// their points from the scan frame to the aligned one, on the floor; the
+// openings kept by where they are and put back on the nearest wall.
+void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx) {
+  const AlignOut& al = in.get<AlignOut>();
+  const Plane floor = al.to_scan(in.get<FloorOut>().floor->plane);
+  const double y = std::abs(floor.normal.y()) > 1e-6 ? -floor.d / floor.normal.y() : 0;
+  auto aligned = [&](const Eigen::Vector2d& xz) {
+    const Vec3d a = al.to_aligned_frame(Vec3d(xz.x(), y, xz.y()));
+    return V2(a.x(), a.z());
+  };
+  EditableOutline eo{out.polygon, out.edge_labels, out.edge_seen, out.corner_seen, {}};
+  for (const Opening& op : out.openings) {
+    const V2 a = out.polygon[op.edge], b = out.polygon[(op.edge + 1) % out.polygon.size()];
+    eo.openings.push_back(
+        {op.id, a + (b - a).normalized() * (op.offset + op.width / 2), op.width, op.sill, op.head});
+  }
+  std::vector<PlacedEdit> placed;
+  for (const LayoutEdit& e : ctx.inputs.layout_edits)
+    placed.push_back({e, aligned(e.at), aligned(e.to)});
+  out.edit_results = apply_layout_edits(eo, placed);
+  for (size_t i = 0; i < out.edit_results.size(); ++i)
+    if (!out.edit_results[i].empty())
+      ctx.warn("layout edit " + std::to_string(i + 1) + " (" +
+               layout_edit_name(ctx.inputs.layout_edits[i].op) +
+               ") skipped: " + out.edit_results[i]);
+  out.polygon = eo.polygon;
+  out.edge_labels = eo.labels;
+  out.edge_seen = eo.seen;
+  out.corner_seen = eo.corner_seen;
+  out.rooms[0].polygon = eo.polygon;
+  out.rooms[0].area = signed_area(eo.polygon);
+  out.openings.clear();
+  for (const auto& op : eo.openings) {
+    size_t edge = 0;
+    double offset = 0;
+    if (!place_opening(out.polygon, op.centre, op.width, edge, offset)) {
+      ctx.warn(op.id + " no longer fits a wall of the edited outline: left out");
+      continue;
+    }
+    out.openings.push_back(
+        {op.id, out.edge_labels[edge], edge, offset, op.width, op.sill, op.head});
+  }
+}
+
 void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
                 const StageContext& ctx) {
   const FloorOut& fl = in.get<FloorOut>();
@@ -201,6 +247,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   label_edges(room, out.lines, walls.size(), out);
   mark_corners(room, out.lines, out);
   out.openings = find_openings(out.polygon, out.edge_labels, pts, h.top - h.floor, lo.near);
+  if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx);
   size_t gaps = 0;
   for (const auto& l : out.edge_labels) gaps += l.rfind("gap-", 0) == 0;
   if (gaps) ctx.warn(std::to_string(gaps) + " edge(s) of the outline follow no seen wall (gap-N)");
@@ -246,6 +293,11 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
                         {"width_m", o.width},
                         {"sill_m", o.sill},
                         {"head_m", o.head}});
+  nlohmann::json edits = nlohmann::json::array();
+  for (size_t i = 0; i < out.edit_results.size() && i < p.inputs().layout_edits.size(); ++i)
+    edits.push_back({{"op", layout_edit_name(p.inputs().layout_edits[i].op)},
+                     {"applied", out.edit_results[i].empty()},
+                     {"why_not", out.edit_results[i]}});
   nlohmann::json cand = nlohmann::json::array();
   for (const LayoutLine& l : out.lines)
     cand.push_back(
@@ -264,6 +316,7 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
                  {"corner_list", corners},
                  {"rooms", rooms},
                  {"openings", openings},
+                 {"edits", edits},
                  {"candidate_lines", out.lines.size()},
                  {"cells", out.cells},
                  {"cells_flipped_for_corners", out.flips}};
@@ -383,7 +436,7 @@ StageDef layout_stage() {
           "The room's outline: wall lines regularised and continued across gaps, the polygon "
           "chosen by seen floor, wall evidence and a cost per corner.")
       .shows_inside()
-      .reads(kReadsExclusions)
+      .reads(kReadsExclusions | kReadsLayoutEdits)
       .report(report_layout)
       .summary(summarise_layout)
       .display(show_layout);

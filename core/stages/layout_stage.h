@@ -58,6 +58,8 @@ struct LayoutOut {
   std::vector<bool> corner_seen;         // per corner i: two seen walls meet there
   std::vector<LayoutRoom> rooms;         // the room first, then rooms seen through its doors
   std::vector<Opening> openings;
+  // Per layout edit (PipelineInputs::layout_edits), "" when applied, else why it was skipped.
+  std::vector<std::string> edit_results;
   std::vector<LayoutLine> lines;      // the candidate lines
   std::vector<uint32_t> wall_points;  // the vertical surfaces' points (into DownsampleOut)
   std::vector<V2> directions;         // the dominant directions

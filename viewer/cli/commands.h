@@ -26,6 +26,7 @@ enum Exit : int {
 struct Settings {
   std::string params_file, decisions_file;
   std::vector<std::string> sets, exclude;
+  std::string layout_file;  // the technician's outline edits (layout/layout_edits.h)
 };
 // Applies them; prints the problem and returns a non-zero exit status on error.
 int configure(Pipeline& p, const Settings& s);

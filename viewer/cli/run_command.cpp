@@ -11,6 +11,7 @@
 #include "id_check.h"
 #include "io/atomic_file.h"
 #include "io/output_folder.h"
+#include "layout/layout_edits.h"
 #include "pipeline.h"
 #include "report.h"
 #include "stages/final_stage.h"
@@ -21,6 +22,7 @@ namespace {
 
 struct RunOptions {
   std::string scan, out, params_file, until, decisions_file, export_file, outputs = "model";
+  std::string layout_file;
   std::vector<std::string> sets, exclude;
   bool quiet = false, snapshots = false;
 };
@@ -77,7 +79,9 @@ int run(const RunOptions& o) {
     std::fprintf(stderr, "holorecon: %s\n", e.what());
     return kUsage;
   }
-  if (const int rc = configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude}); rc != kOk)
+  if (const int rc =
+          configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude, o.layout_file});
+      rc != kOk)
     return rc;
   // The folder is made and locked before the work, so that a bad --out fails at once.
   std::unique_ptr<OutputFolder> folder;
@@ -124,6 +128,7 @@ int configure(Pipeline& p, const Settings& s) {
   try {
     if (!s.params_file.empty()) load_params_file(s.params_file, p);
     if (!s.decisions_file.empty()) load_decisions_file(s.decisions_file, p);
+    if (!s.layout_file.empty()) p.set_layout_edits(load_layout_edits_file(s.layout_file));
     for (const auto& kv : s.sets) {
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw Error("--set expects id=value, got '" + kv + "'");
@@ -158,6 +163,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--decisions", o->decisions_file,
                   "decisions JSON: per-object keep/discard and excluded segments (as written to "
                   "DIR/decisions.json)");
+  cmd->add_option("--layout", o->layout_file,
+                  "outline edits JSON, applied over the automatic layout: {\"layout_edits\": "
+                  "[{\"op\": \"move_wall\", \"at\": [x, z], \"by\": 0.3}, ...]} (ops: "
+                  "move_corner, insert_corner, delete_corner, move_wall, delete_wall, "
+                  "add_opening, remove_opening; points in the scan frame, metres)");
   cmd->add_option("--export", o->export_file,
                   "also write the final model (" + formats_list(false) + ") or the floor plan (" +
                       plan_formats_list() + ") here");

@@ -1,0 +1,187 @@
+#include "apply_layout_edits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace holo {
+namespace {
+
+constexpr double kReach = 0.5;         // m: how near an edit's point must be to what it names
+constexpr double kOpeningReach = 0.3;  // m: an opening's centre to its wall
+
+size_t nearest_corner(const Ring& r, const V2& p, double& d) {
+  size_t best = 0;
+  d = 1e18;
+  for (size_t i = 0; i < r.size(); ++i)
+    if ((r[i] - p).norm() < d) d = (r[i] - p).norm(), best = i;
+  return best;
+}
+
+size_t nearest_edge(const Ring& r, const V2& p, double& d) {
+  size_t best = 0;
+  d = 1e18;
+  for (size_t i = 0; i < r.size(); ++i) {
+    const double di = distance_to_segment(p, r[i], r[(i + 1) % r.size()]);
+    if (di < d) d = di, best = i;
+  }
+  return best;
+}
+
+// Where the lines through (a, b) and (c, d) meet; none when parallel.
+std::optional<V2> meet(const V2& a, const V2& b, const V2& c, const V2& d) {
+  const V2 r = b - a, s = d - c;
+  const double cross = r.x() * s.y() - r.y() * s.x();
+  if (std::abs(cross) < 1e-9 * r.norm() * s.norm()) return std::nullopt;
+  const V2 q = c - a;
+  return a + r * ((q.x() * s.y() - q.y() * s.x()) / cross);
+}
+
+bool segments_cross(const V2& a, const V2& b, const V2& c, const V2& d) {
+  auto side = [](const V2& p, const V2& q, const V2& r) {
+    const double v = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    return v > 1e-12 ? 1 : v < -1e-12 ? -1 : 0;
+  };
+  return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+bool valid(const Ring& r) {
+  const size_t n = r.size();
+  if (n < 3 || signed_area(r) < 0.05) return false;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing corner
+      if (segments_cross(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n])) return false;
+    }
+  return true;
+}
+
+std::string at_text(const char* what, const V2& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "no %s within %.1f m of (%.2f, %.2f)", what, kReach, p.x(), p.y());
+  return buf;
+}
+
+// One edit on a copy; "" when done, else why not (the copy is then dropped).
+std::string apply_one(EditableOutline& o, const PlacedEdit& pe, int& next_label) {
+  using Op = LayoutEdit::Op;
+  Ring& r = o.polygon;
+  const size_t n = r.size();
+  double d = 0;
+  const LayoutEdit& e = pe.edit;
+  auto new_label = [&] { return "edit-" + std::to_string(next_label++); };
+  switch (e.op) {
+    case Op::kMoveCorner: {
+      const size_t i = nearest_corner(r, pe.at, d);
+      if (d > kReach) return at_text("corner", e.at);
+      r[i] = pe.to;
+      o.corner_seen[i] = false;
+      return "";
+    }
+    case Op::kInsertCorner: {
+      const size_t i = nearest_edge(r, pe.at, d);
+      if (d > kReach) return at_text("wall", e.at);
+      const V2 a = r[i], b = r[(i + 1) % n], dir = (b - a).normalized();
+      const V2 p = a + dir * std::clamp((pe.at - a).dot(dir), 0.0, (b - a).norm());
+      if ((p - a).norm() < 0.02 || (p - b).norm() < 0.02) return "the new corner is on a corner";
+      r.insert(r.begin() + long(i + 1), p);
+      o.labels.insert(o.labels.begin() + long(i + 1), new_label());
+      o.seen.insert(o.seen.begin() + long(i + 1), o.seen[i]);
+      o.corner_seen.insert(o.corner_seen.begin() + long(i + 1), false);
+      return "";
+    }
+    case Op::kDeleteCorner: {
+      if (n <= 3) return "a room keeps at least three corners";
+      const size_t i = nearest_corner(r, pe.at, d);
+      if (d > kReach) return at_text("corner", e.at);
+      const size_t before = (i + n - 1) % n;  // the edge into the corner becomes the joined one
+      o.labels[before] = new_label();
+      o.seen[before] = 0;
+      r.erase(r.begin() + long(i));
+      o.labels.erase(o.labels.begin() + long(i));
+      o.seen.erase(o.seen.begin() + long(i));
+      o.corner_seen.erase(o.corner_seen.begin() + long(i));
+      return "";
+    }
+    case Op::kMoveWall: {
+      const size_t i = nearest_edge(r, pe.at, d);
+      if (d > kReach) return at_text("wall", e.at);
+      const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
+      const V2 dir = (r[j] - r[i]).normalized(), out(dir.y(), -dir.x());
+      const V2 a = r[i] + e.by * out, b = r[j] + e.by * out;
+      // Each end slides along its neighbour's line (square corners stay square).
+      const auto na = meet(a, b, r[before], r[i]), nb = meet(a, b, r[j], r[after]);
+      r[i] = na ? *na : a;
+      r[j] = nb ? *nb : b;
+      o.corner_seen[i] = o.corner_seen[j] = false;
+      return "";
+    }
+    case Op::kDeleteWall: {
+      if (n <= 3) return "a room keeps at least three walls";
+      const size_t i = nearest_edge(r, pe.at, d);
+      if (d > kReach) return at_text("wall", e.at);
+      const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
+      const auto p = meet(r[before], r[i], r[j], r[after]);
+      if (!p) return "its neighbours are parallel: they never meet";
+      r[i] = *p;
+      o.corner_seen[i] = false;
+      r.erase(r.begin() + long(j));
+      o.corner_seen.erase(o.corner_seen.begin() + long(j));
+      o.labels.erase(o.labels.begin() + long(i));
+      o.seen.erase(o.seen.begin() + long(i));
+      return "";
+    }
+    case Op::kAddOpening: {
+      size_t edge = 0;
+      double offset = 0;
+      if (!place_opening(r, pe.at, e.width, edge, offset)) return at_text("wall it fits", e.at);
+      // The first free number of its kind.
+      const std::string kind = e.door ? "door-" : "window-";
+      int k = 1;
+      auto taken = [&](int n) {
+        return std::any_of(o.openings.begin(), o.openings.end(),
+                           [&](const auto& op) { return op.id == kind + std::to_string(n); });
+      };
+      while (taken(k)) ++k;
+      o.openings.push_back({kind + std::to_string(k), pe.at, e.width, e.sill, e.head});
+      return "";
+    }
+    case Op::kRemoveOpening:
+      for (size_t k = 0; k < o.openings.size(); ++k)
+        if (o.openings[k].id == e.id) {
+          o.openings.erase(o.openings.begin() + long(k));
+          return "";
+        }
+      return "no opening " + e.id;
+  }
+  return "unknown edit";
+}
+
+}  // namespace
+
+bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset) {
+  double d = 0;
+  edge = nearest_edge(polygon, c, d);
+  if (d > kOpeningReach) return false;
+  const V2 a = polygon[edge], b = polygon[(edge + 1) % polygon.size()];
+  const double len = (b - a).norm();
+  if (len < width) return false;
+  offset = std::clamp((c - a).dot((b - a) / len) - width / 2, 0.0, len - width);
+  return true;
+}
+
+std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vector<PlacedEdit>& e) {
+  std::vector<std::string> out;
+  int next_label = 1;
+  for (const PlacedEdit& pe : e) {
+    EditableOutline copy = o;
+    std::string why = apply_one(copy, pe, next_label);
+    if (why.empty() && !valid(copy.polygon)) why = "the outline would cross itself or vanish";
+    if (why.empty()) o = std::move(copy);
+    out.push_back(why);
+  }
+  return out;
+}
+
+}  // namespace holo

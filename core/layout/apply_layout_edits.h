@@ -1,0 +1,42 @@
+// The geometry of the technician's outline edits (layout_edits.h), on the
+// outline in the aligned frame's (x, z). Written by hand: each edit is a few
+// lines of line intersection on a polygon of a handful of corners.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "layout_edits.h"
+#include "polygon2d.h"
+
+namespace holo {
+
+struct EditableOutline {
+  Ring polygon;                     // counter-clockwise
+  std::vector<std::string> labels;  // per edge i -> i+1
+  std::vector<double> seen;         // per edge: share seen
+  std::vector<bool> corner_seen;    // per corner: two seen walls meet there
+  struct Opening {
+    std::string id;
+    V2 centre;  // on its wall
+    double width = 0, sill = 0, head = 0;
+  };
+  std::vector<Opening> openings;
+};
+
+// An edit with its points in the aligned frame (x, z).
+struct PlacedEdit {
+  LayoutEdit edit;
+  V2 at, to;
+};
+
+// Applies the edits in order; an edit that does not fit (nothing within half
+// a metre of its point, or an outline that would cross itself or vanish) is
+// skipped. Returns per edit "" when applied, else why not.
+std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vector<PlacedEdit>& e);
+
+// The edge an opening centred at c lies on (within 0.3 m) and its offset
+// from the edge's first corner; false when none is near or it does not fit.
+bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset);
+
+}  // namespace holo

@@ -1,0 +1,210 @@
+// The technician's outline edits over the automatic layout: each edit's
+// effect on the outline and on the recomputed shell (area, corners, a door
+// face), edits that no longer fit skipped with a warning, the JSON file read
+// and written, and `run --layout` headless.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "error.h"
+#include "layout/layout_edits.h"
+#include "report_helpers.h"
+#include "stages/layout_stage.h"
+#include "stages/shell_stage.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+using Op = LayoutEdit::Op;
+
+// A rectangular room, fully seen, run through the shell.
+struct Room {
+  std::unique_ptr<Pipeline> p;
+  Ring outline;                          // aligned (x, z), as the layout found it
+  double area = 0;                       // the shell's floor area
+  std::vector<Eigen::Vector2d> corners;  // the outline's corners in the scan frame (x, z)
+};
+
+Room rect_room() {
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  Room r;
+  r.p = std::move(run_synthetic(o).pipeline);
+  r.outline = r.p->get<LayoutOut>().polygon;
+  r.area = r.p->get<ShellOut>().floor_area;
+  for (const V2& q : r.outline) {
+    const Vec3d s = floor_point_in_scan(*r.p, q);
+    r.corners.emplace_back(s.x(), s.z());
+  }
+  return r;
+}
+
+Eigen::Vector2d mid(const Room& r, size_t i) {
+  return (r.corners[i] + r.corners[(i + 1) % r.corners.size()]) / 2;
+}
+
+void edit(Room& r, std::vector<LayoutEdit> edits) {
+  r.p->set_layout_edits(std::move(edits));
+  r.p->run_until(Pipeline::stage_index("shell"));
+}
+
+LayoutEdit make(Op op, Eigen::Vector2d at) {
+  LayoutEdit e;
+  e.op = op;
+  e.at = at;
+  return e;
+}
+
+TEST(LayoutEdits, MovingAWallOutGrowsTheShellByItsLengthTimesTheDistance) {
+  Room r = rect_room();
+  ASSERT_EQ(r.outline.size(), 4u);
+  const double len = (r.outline[1] - r.outline[0]).norm();
+  LayoutEdit e = make(Op::kMoveWall, mid(r, 0));
+  e.by = 0.5;
+  edit(r, {e});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  EXPECT_EQ(lay.polygon.size(), 4u);
+  EXPECT_EQ(lay.edit_results, std::vector<std::string>{""});
+  EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area + 0.5 * len, 0.02 * len);
+  EXPECT_TRUE(r.p->get<ShellOut>().watertight);
+}
+
+TEST(LayoutEdits, CornersCanBeMovedInsertedAndDeleted) {
+  Room r = rect_room();
+  // A corner pulled out diagonally by 0.5 m each way: a larger, non-right room.
+  const Eigen::Vector2d c = r.corners[2];
+  const Eigen::Vector2d away = (c - (r.corners[0] + r.corners[2]) / 2).normalized() * 0.7;
+  LayoutEdit move = make(Op::kMoveCorner, c + Eigen::Vector2d(0.1, -0.1));
+  move.to = c + away;
+  edit(r, {move});
+  EXPECT_GT(r.p->get<ShellOut>().floor_area, r.area + 0.5);
+  EXPECT_EQ(r.p->get<LayoutOut>().polygon.size(), 4u);
+  // A corner inserted in a wall and pulled in: five corners, a smaller room.
+  LayoutEdit insert = make(Op::kInsertCorner, mid(r, 1));
+  const Eigen::Vector2d centre = (r.corners[0] + r.corners[2]) / 2;
+  LayoutEdit pull = make(Op::kMoveCorner, mid(r, 1));
+  pull.to = mid(r, 1) + (centre - mid(r, 1)).normalized() * 1.0;
+  edit(r, {insert, pull});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  EXPECT_EQ(lay.polygon.size(), 5u);
+  EXPECT_LT(r.p->get<ShellOut>().floor_area, r.area - 0.5);
+  EXPECT_TRUE(r.p->get<ShellOut>().watertight);
+  // Deleting a corner of the rectangle leaves a triangle of half its area.
+  edit(r, {make(Op::kDeleteCorner, r.corners[1])});
+  EXPECT_EQ(r.p->get<LayoutOut>().polygon.size(), 3u);
+  EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area / 2, 0.03 * r.area);
+}
+
+TEST(LayoutEdits, AnAddedDoorIsAFaceOfTheShellAndEditsThatDoNotFitAreSkipped) {
+  Room r = rect_room();
+  LayoutEdit door = make(Op::kAddOpening, mid(r, 2));
+  door.width = 0.9;
+  door.head = 2.0;
+  LayoutEdit nowhere = make(Op::kMoveCorner, Eigen::Vector2d(40, 40));
+  LayoutEdit cross = make(Op::kMoveCorner, r.corners[0]);
+  cross.to = r.corners[2] + (r.corners[2] - r.corners[0]);  // past the opposite corner
+  LayoutEdit gone;
+  gone.op = Op::kRemoveOpening;
+  gone.id = "window-7";
+  edit(r, {door, nowhere, cross, gone});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  ASSERT_EQ(lay.edit_results.size(), 4u);
+  EXPECT_EQ(lay.edit_results[0], "");
+  EXPECT_NE(lay.edit_results[1].find("no corner within"), std::string::npos);
+  EXPECT_NE(lay.edit_results[2].find("cross itself"), std::string::npos);
+  EXPECT_NE(lay.edit_results[3].find("no opening window-7"), std::string::npos);
+  ASSERT_EQ(lay.openings.size(), 1u);
+  EXPECT_EQ(lay.openings[0].id, "door-1");
+  EXPECT_NEAR(lay.openings[0].width, 0.9, 1e-9);
+  const auto& groups = r.p->get<ShellOut>().mesh.group_names;
+  EXPECT_NE(std::find(groups.begin(), groups.end(), "door-1"), groups.end());
+  EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area, 1e-6);  // nothing else changed
+  size_t skipped = 0;
+  for (const auto& w : r.p->data().warnings.at("layout"))
+    skipped += w.find("skipped") != std::string::npos;
+  EXPECT_EQ(skipped, 3u);
+  // Removing it again.
+  LayoutEdit remove;
+  remove.op = Op::kRemoveOpening;
+  remove.id = "door-1";
+  edit(r, {door, remove});
+  EXPECT_TRUE(r.p->get<LayoutOut>().openings.empty());
+}
+
+TEST(LayoutEdits, DeletingAWallJoinsItsNeighbours) {
+  Room r = rect_room();
+  // An inserted corner pulled out makes a five-corner room; deleting one of the
+  // two new short walls extends its neighbours until they meet.
+  LayoutEdit insert = make(Op::kInsertCorner, mid(r, 0));
+  LayoutEdit pull = make(Op::kMoveCorner, mid(r, 0));
+  const Eigen::Vector2d centre = (r.corners[0] + r.corners[2]) / 2;
+  pull.to = mid(r, 0) + (mid(r, 0) - centre).normalized() * 0.4;
+  edit(r, {insert, pull, make(Op::kDeleteWall, (r.corners[0] + pull.to) / 2)});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  EXPECT_EQ(lay.edit_results, (std::vector<std::string>{"", "", ""}));
+  EXPECT_EQ(lay.polygon.size(), 4u);
+  EXPECT_TRUE(r.p->get<ShellOut>().watertight);
+}
+
+TEST(LayoutEdits, TheFileRoundTripsAndBadEntriesNameTheFileAndEntry) {
+  LayoutEdit a = make(Op::kMoveWall, Eigen::Vector2d(1.5, -2));
+  a.by = 0.25;
+  LayoutEdit b = make(Op::kAddOpening, Eigen::Vector2d(0, 3));
+  b.door = false;
+  b.width = 1.4;
+  b.sill = 0.8;
+  b.head = 2.0;
+  LayoutEdit c;
+  c.op = Op::kRemoveOpening;
+  c.id = "door-2";
+  LayoutEdit d = make(Op::kMoveCorner, Eigen::Vector2d(1, 1));
+  d.to = Eigen::Vector2d(1.5, 1.25);
+  const std::vector<LayoutEdit> edits{a, b, c, d};
+  EXPECT_EQ(parse_layout_edits(layout_edits_json(edits), "x.json"), edits);
+  for (const char* bad :
+       {R"({"layout_edits": [{"op": "fly"}]})",
+        R"({"layout_edits": [{"op": "move_wall", "at": [1]}]})",
+        R"({"layout_edits": [{"op": "move_corner", "at": [1, 2]}]})",
+        R"({"layout_edits": [{"op": "add_opening", "at": [1, 2], "kind": "arch"}]})",
+        R"({"layout_edits": [{"op": "move_wall", "at": [1, 2], "by": 1e9}]})",
+        R"({"layout_edits": 3})", "[1, 2]", "{"}) {
+    try {
+      parse_layout_edits(bad, "edits.json");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("edits.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(LayoutEdits, RunLayoutAppliesTheEditsHeadless) {
+  TempDir tmp;
+  Room r = rect_room();
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  LayoutEdit e = make(Op::kMoveWall, mid(r, 0));
+  e.by = 0.5;
+  const std::string file = tmp.write("edits.json", layout_edits_json({e}));
+  const std::string cmd = std::string(HOLORECON_BINARY) + " run " + scan + " --out " +
+                          tmp.path("out") + " -q --until shell --layout " + file;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto j = nlohmann::json::parse(read_file_bytes(tmp.path("out/report.json")));
+  EXPECT_EQ(j["layout"]["edits"][0]["applied"], true) << j["layout"]["edits"].dump();
+  edit(r, {e});
+  EXPECT_NEAR(j["layout"]["area_m2"].get<double>(), signed_area(r.p->get<LayoutOut>().polygon),
+              1e-3);
+  const std::string bad = tmp.write("bad.json", R"({"layout_edits": [{"op": "fly"}]})");
+  const std::string cmd2 = std::string(HOLORECON_BINARY) + " run " + scan + " --out " +
+                           tmp.path("out2") + " -q --layout " + bad + " 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd2.c_str())), 2);
+}
+
+}  // namespace
+}  // namespace holo::testing
