@@ -19,6 +19,9 @@
 #include "import/import.h"
 #include "panel_model.h"
 #include "report.h"
+#include "report_helpers.h"
+#include "stages/layout_stage.h"
+#include "stages/shell_stage.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -295,6 +298,51 @@ TEST(Session, AnEditSurvivesKillDashNine) {
   EXPECT_TRUE(f.unsaved());
   ASSERT_TRUE(f.undo());  // recovering is one undoable step
   EXPECT_DOUBLE_EQ(f.state().params.get("walls.distance"), 0.03);
+}
+
+// Outline edits through scripts: undoable, in the session, applied by the
+// pipeline after reopening (the shell grows as the wall moved out).
+TEST(Session, LayoutEditsAreUndoableSavedAndAppliedOnReopen) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  panels::Editor e;
+  e.open_scan(scan);
+  e.worker().wait_idle();
+  double before = 0;
+  Vec3d a{0, 0, 0}, b{0, 0, 0};
+  e.worker().with([&](const Pipeline& p) {
+    before = p.get<ShellOut>().floor_area;
+    const LayoutOut& lay = p.get<LayoutOut>();
+    a = floor_point_in_scan(p, lay.polygon[0]);
+    b = floor_point_in_scan(p, lay.polygon[1]);
+  });
+  const Vec3d m = (a + b) / 2;
+  const panels::ScriptHost host;
+  const std::string line =
+      "move-wall " + std::to_string(m.x()) + " " + std::to_string(m.z()) + " 0.5\n";
+  for (const auto& l : panels::parse_script(line, "s.txt"))
+    panels::run_script_line(e, l, host, "s.txt");
+  ASSERT_EQ(e.state().layout_edits.size(), 1u);
+  e.worker().wait_idle();
+  double moved = 0;
+  e.worker().with([&](const Pipeline& p) { moved = p.get<ShellOut>().floor_area; });
+  EXPECT_NEAR(moved, before + 0.5 * (b - a).norm(), 0.1);
+  const std::string session = tmp.path("room.holorecon.json");
+  e.save_session(session);
+  ASSERT_TRUE(e.undo());
+  EXPECT_TRUE(e.state().layout_edits.empty());
+  panels::Editor f;
+  f.open_session(session);
+  ASSERT_EQ(f.state().layout_edits.size(), 1u);
+  EXPECT_NEAR(f.state().layout_edits[0].by, 0.5, 1e-12);
+  f.worker().wait_idle();
+  f.worker().with(
+      [&](const Pipeline& p) { EXPECT_NEAR(p.get<ShellOut>().floor_area, moved, 1e-6); });
 }
 
 TEST(Script, BadLinesNameTheFileAndLine) {

@@ -63,6 +63,11 @@ struct SetColour {
 struct SetPointSize {
   float pixels = 2;  // 1 .. 20
 };
+// An outline correction over the automatic layout (layout/layout_edits.h).
+struct AddLayoutEdit {
+  LayoutEdit edit;
+};
+struct ClearLayoutEdits {};
 
 }  // namespace holo::panels::action
 
@@ -72,6 +77,7 @@ using Action =
     std::variant<action::SetParam, action::ResetParam, action::SelectStage, action::SetHidden,
                  action::Solo, action::SetExcluded, action::SetDecision, action::DecideKind,
                  action::SetView, action::SetCutaway, action::SetShading, action::SetWireframe,
-                 action::SetColour, action::SetPointSize>;
+                 action::SetColour, action::SetPointSize, action::AddLayoutEdit,
+                 action::ClearLayoutEdits>;
 
 }  // namespace holo::panels

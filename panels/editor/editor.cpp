@@ -95,6 +95,8 @@ void Editor::apply(const Action& a) {
                    if (x.pixels < 1 || x.pixels > 20) throw Error("point size is 1 .. 20 pixels");
                    s.point_size = x.pixels;
                  },
+                 [&](const action::AddLayoutEdit& x) { s.layout_edits.push_back(x.edit); },
+                 [&](const action::ClearLayoutEdits&) { s.layout_edits.clear(); },
              },
              a);
   commit(std::move(s));

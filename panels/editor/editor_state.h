@@ -25,6 +25,8 @@ struct EditorState {
   // Where the decided objects were when the session was saved (scan frame):
   // the objects stage gives those ids to the objects it finds there now.
   std::vector<ObjectHint> objects;
+  // The technician's outline corrections, applied by the layout stage.
+  std::vector<LayoutEdit> layout_edits;
   int stage = Pipeline::stage_count() - 1;  // shown in the viewport; runs up to here
   ViewPreset view = ViewPreset::kIso;
   bool cutaway = true;

@@ -165,6 +165,55 @@ void add_edits(std::map<std::string, Command>& c) {
   });
 }
 
+// The outline edits (layout/layout_edits.h): points as the scan frame's x z.
+LayoutEdit layout_edit(LayoutEdit::Op op, const Words& w) {
+  LayoutEdit e;
+  e.op = op;
+  if (op != LayoutEdit::Op::kRemoveOpening) e.at = {number(w[1]), number(w[2])};
+  return e;
+}
+
+void add_layout_edits(std::map<std::string, Command>& c) {
+  using Op = LayoutEdit::Op;
+  auto layout = [](std::function<LayoutEdit(const Words&)> make) {
+    return edit([make](const Words& w) -> Action { return action::AddLayoutEdit{make(w)}; });
+  };
+  auto plain = [&](Op op) { return layout([op](const Words& w) { return layout_edit(op, w); }); };
+  c["insert-corner"] = plain(Op::kInsertCorner);
+  c["delete-corner"] = plain(Op::kDeleteCorner);
+  c["delete-wall"] = plain(Op::kDeleteWall);
+  c["move-corner"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kMoveCorner, w);
+    e.to = {number(w[3]), number(w[4])};
+    return e;
+  });
+  c["move-wall"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kMoveWall, w);
+    e.by = number(w[3]);
+    return e;
+  });
+  c["add-door"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kAddOpening, w);
+    e.width = number(w[3]);
+    return e;
+  });
+  c["add-window"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kAddOpening, w);
+    e.door = false;
+    e.width = number(w[3]);
+    e.sill = number(w[4]);
+    e.head = number(w[5]);
+    if (e.head <= e.sill) throw Error("a window's head is above its sill");
+    return e;
+  });
+  c["remove-opening"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kRemoveOpening, w);
+    e.id = w[1];
+    return e;
+  });
+  c["clear-layout-edits"] = edit([](const Words&) -> Action { return action::ClearLayoutEdits{}; });
+}
+
 // The display settings.
 void add_display(std::map<std::string, Command>& c) {
   namespace a = action;
@@ -205,6 +254,7 @@ const std::map<std::string, Command>& commands() {
     add_display(all);
     add_controls(all);
     add_window(all);
+    add_layout_edits(all);
     return all;
   }();
   return c;

@@ -6,6 +6,9 @@
 //   shading flat|smooth | wireframe on|off | colour segment|normal|height | point-size N
 //   save-session FILE | open-session FILE | open FILE | export FILE | screenshot FILE
 //   size WxH | panel-rects FILE | sleep SECONDS | quit
+//   move-corner X Z TO_X TO_Z | insert-corner X Z | delete-corner X Z | move-wall X Z BY
+//   delete-wall X Z | add-door X Z WIDTH | add-window X Z WIDTH SILL HEAD
+//   remove-opening ID | clear-layout-edits     (outline edits: scan frame x, z in metres)
 // '#' starts a comment. Commands that read results wait for the pipeline first.
 #pragma once
 

@@ -8,14 +8,16 @@ namespace holo::panels {
 
 const std::map<std::string, size_t>& script_commands() {
   static const std::map<std::string, size_t> c = {
-      {"stage", 1},       {"set", 2},         {"reset", 1},        {"hide", 1},
-      {"show", 1},        {"solo", 1},        {"unsolo", 0},       {"exclude", 1},
-      {"include", 1},     {"keep", 1},        {"discard", 1},      {"keep-all", 1},
-      {"discard-all", 1}, {"view", 1},        {"cutaway", 1},      {"shading", 1},
-      {"wireframe", 1},   {"colour", 1},      {"point-size", 1},   {"undo", 0},
-      {"redo", 0},        {"wait", 0},        {"save-session", 1}, {"open-session", 1},
-      {"export", 1},      {"screenshot", 1},  {"quit", 0},         {"open", 1},
-      {"size", 1},        {"panel-rects", 1}, {"sleep", 1},
+      {"stage", 1},         {"set", 2},           {"reset", 1},          {"hide", 1},
+      {"show", 1},          {"solo", 1},          {"unsolo", 0},         {"exclude", 1},
+      {"include", 1},       {"keep", 1},          {"discard", 1},        {"keep-all", 1},
+      {"discard-all", 1},   {"view", 1},          {"cutaway", 1},        {"shading", 1},
+      {"wireframe", 1},     {"colour", 1},        {"point-size", 1},     {"undo", 0},
+      {"redo", 0},          {"wait", 0},          {"save-session", 1},   {"open-session", 1},
+      {"export", 1},        {"screenshot", 1},    {"quit", 0},           {"open", 1},
+      {"size", 1},          {"panel-rects", 1},   {"sleep", 1},          {"move-corner", 4},
+      {"insert-corner", 2}, {"delete-corner", 2}, {"move-wall", 3},      {"delete-wall", 2},
+      {"add-door", 3},      {"add-window", 5},    {"remove-opening", 1}, {"clear-layout-edits", 0},
   };
   return c;
 }

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "layout/layout_edits.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -66,6 +68,8 @@ std::string session_json(const EditorState& s, const std::string& scan_hash,
             {"solo", s.solo},
             {"objects", objects},
             {"stage", Pipeline::stage_id(s.stage)}};
+  // As a layout file has them: `holorecon run --layout SESSION` applies them too.
+  j["layout_edits"] = json::parse(layout_edits_json(s.layout_edits))["layout_edits"];
   j["camera"] = {
       {"view", view_name(s.view)}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
   j["display"] = {{"flat", s.flat},
@@ -101,9 +105,8 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
     // scan) is relative to the session's folder, not to where the editor runs.
     s.scan_path = j.value("scan", "");
     if (!s.scan_path.empty() && std::filesystem::path(s.scan_path).is_relative())
-      s.scan_path = (std::filesystem::absolute(path).parent_path() / s.scan_path)
-                        .lexically_normal()
-                        .string();
+      s.scan_path =
+          (std::filesystem::absolute(path).parent_path() / s.scan_path).lexically_normal().string();
     if (j.contains("params")) read_params_json(j["params"], path, s.params);
     for (const auto& e : j.value("exclude", json::array())) s.excluded.insert(e.get<std::string>());
     for (const auto& e : j.value("hidden", json::array())) s.hidden.insert(e.get<std::string>());
@@ -118,6 +121,8 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
       s.decisions = std::move(od.decisions);
       s.objects = std::move(od.hints);
     }
+    if (j.contains("layout_edits"))
+      s.layout_edits = parse_layout_edits(json{{"layout_edits", j["layout_edits"]}}.dump(), path);
     if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
     read_view(j, s);
   } catch (const InputError&) {
