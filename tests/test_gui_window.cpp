@@ -285,16 +285,16 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
   TempDir tmp;
   room(tmp);
-  // 1.3M points, inliers within 5 mm: walls take 0.4 s at 300 iterations,
-  // 10 s at 20000 (this machine).
+  // 575 thousand points, inliers within 5 mm: walls take 0.2 s at 300
+  // iterations, 3 s at 20000 (this machine, idle; more under load).
   tmp.write("long.txt",
-            "set walls.distance 0.005\nset sample.density 9000\nset downsample.voxel 0.007\n"
-            "set downsample.max_points 3000000\nstage walls\nwait\n"
-            "set walls.iterations 20000\nsleep 2\nreset walls.iterations\nwait\nquit\n");
+            "set walls.distance 0.005\nset sample.density 5000\nset downsample.voxel 0.01\n"
+            "stage walls\nwait\n"
+            "set walls.iterations 20000\nsleep 1.5\nreset walls.iterations\nwait\nquit\n");
   const Driven d = drive(tmp, "start room.obj --script long.txt\nfinish\n");
   ASSERT_EQ(d.exit_status, 0) << d.log;
   // The runs that went through: the first wait's, then the reset's. The
-  // 20000 iterations' run, over two seconds long, never did.
+  // 20000 iterations' run, longer than the 1.5 s it was given, never did.
   const std::regex ran(R"(ran (\d+) stage\(s\) up to (\w+) in (\d+) ms, ready (\d+) ms after)");
   std::vector<std::smatch> runs;
   for (auto it = std::sregex_iterator(d.log.begin(), d.log.end(), ran);
