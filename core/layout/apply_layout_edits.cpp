@@ -63,97 +63,114 @@ std::string at_text(const char* what, const V2& p) {
   return buf;
 }
 
-// One edit on a copy; "" when done, else why not (the copy is then dropped).
-std::string apply_one(EditableOutline& o, const PlacedEdit& pe, int& next_label) {
+// The corner edits: move, insert, delete.
+std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::string& label) {
   using Op = LayoutEdit::Op;
   Ring& r = o.polygon;
   const size_t n = r.size();
-  double d = 0;
   const LayoutEdit& e = pe.edit;
-  auto new_label = [&] { return "edit-" + std::to_string(next_label++); };
-  switch (e.op) {
-    case Op::kMoveCorner: {
-      const size_t i = nearest_corner(r, pe.at, d);
-      if (d > kReach) return at_text("corner", e.at);
-      r[i] = pe.to;
-      o.corner_seen[i] = false;
-      return "";
-    }
-    case Op::kInsertCorner: {
-      const size_t i = nearest_edge(r, pe.at, d);
-      if (d > kReach) return at_text("wall", e.at);
-      const V2 a = r[i], b = r[(i + 1) % n], dir = (b - a).normalized();
-      const V2 p = a + dir * std::clamp((pe.at - a).dot(dir), 0.0, (b - a).norm());
-      if ((p - a).norm() < 0.02 || (p - b).norm() < 0.02) return "the new corner is on a corner";
-      r.insert(r.begin() + long(i + 1), p);
-      o.labels.insert(o.labels.begin() + long(i + 1), new_label());
-      o.seen.insert(o.seen.begin() + long(i + 1), o.seen[i]);
-      o.corner_seen.insert(o.corner_seen.begin() + long(i + 1), false);
-      return "";
-    }
-    case Op::kDeleteCorner: {
-      if (n <= 3) return "a room keeps at least three corners";
-      const size_t i = nearest_corner(r, pe.at, d);
-      if (d > kReach) return at_text("corner", e.at);
-      const size_t before = (i + n - 1) % n;  // the edge into the corner becomes the joined one
-      o.labels[before] = new_label();
-      o.seen[before] = 0;
-      r.erase(r.begin() + long(i));
-      o.labels.erase(o.labels.begin() + long(i));
-      o.seen.erase(o.seen.begin() + long(i));
-      o.corner_seen.erase(o.corner_seen.begin() + long(i));
-      return "";
-    }
-    case Op::kMoveWall: {
-      const size_t i = nearest_edge(r, pe.at, d);
-      if (d > kReach) return at_text("wall", e.at);
-      const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
-      const V2 dir = (r[j] - r[i]).normalized(), out(dir.y(), -dir.x());
-      const V2 a = r[i] + e.by * out, b = r[j] + e.by * out;
-      // Each end slides along its neighbour's line (square corners stay square).
-      const auto na = meet(a, b, r[before], r[i]), nb = meet(a, b, r[j], r[after]);
-      r[i] = na ? *na : a;
-      r[j] = nb ? *nb : b;
-      o.corner_seen[i] = o.corner_seen[j] = false;
-      return "";
-    }
-    case Op::kDeleteWall: {
-      if (n <= 3) return "a room keeps at least three walls";
-      const size_t i = nearest_edge(r, pe.at, d);
-      if (d > kReach) return at_text("wall", e.at);
-      const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
-      const auto p = meet(r[before], r[i], r[j], r[after]);
-      if (!p) return "its neighbours are parallel: they never meet";
-      r[i] = *p;
-      o.corner_seen[i] = false;
-      r.erase(r.begin() + long(j));
-      o.corner_seen.erase(o.corner_seen.begin() + long(j));
-      o.labels.erase(o.labels.begin() + long(i));
-      o.seen.erase(o.seen.begin() + long(i));
-      return "";
-    }
-    case Op::kAddOpening: {
-      size_t edge = 0;
-      double offset = 0;
-      if (!place_opening(r, pe.at, e.width, edge, offset)) return at_text("wall it fits", e.at);
-      // The first free number of its kind.
-      const std::string kind = e.door ? "door-" : "window-";
-      int k = 1;
-      auto taken = [&](int n) {
-        return std::any_of(o.openings.begin(), o.openings.end(),
-                           [&](const auto& op) { return op.id == kind + std::to_string(n); });
-      };
-      while (taken(k)) ++k;
-      o.openings.push_back({kind + std::to_string(k), pe.at, e.width, e.sill, e.head});
-      return "";
-    }
+  double d = 0;
+  if (e.op == Op::kInsertCorner) {
+    const size_t i = nearest_edge(r, pe.at, d);
+    if (d > kReach) return at_text("wall", e.at);
+    const V2 a = r[i], b = r[(i + 1) % n], dir = (b - a).normalized();
+    const V2 p = a + dir * std::clamp((pe.at - a).dot(dir), 0.0, (b - a).norm());
+    if ((p - a).norm() < 0.02 || (p - b).norm() < 0.02) return "the new corner is on a corner";
+    r.insert(r.begin() + long(i + 1), p);
+    o.labels.insert(o.labels.begin() + long(i + 1), label);
+    o.seen.insert(o.seen.begin() + long(i + 1), o.seen[i]);
+    o.corner_seen.insert(o.corner_seen.begin() + long(i + 1), false);
+    return "";
+  }
+  if (e.op == Op::kDeleteCorner && n <= 3) return "a room keeps at least three corners";
+  const size_t i = nearest_corner(r, pe.at, d);
+  if (d > kReach) return at_text("corner", e.at);
+  if (e.op == Op::kMoveCorner) {
+    r[i] = pe.to;
+    o.corner_seen[i] = false;
+    return "";
+  }
+  const size_t before = (i + n - 1) % n;  // the edge into the corner becomes the joined one
+  o.labels[before] = label;
+  o.seen[before] = 0;
+  r.erase(r.begin() + long(i));
+  o.labels.erase(o.labels.begin() + long(i));
+  o.seen.erase(o.seen.begin() + long(i));
+  o.corner_seen.erase(o.corner_seen.begin() + long(i));
+  return "";
+}
+
+// The wall edits: move (its ends sliding along its neighbours' lines, so
+// square corners stay square), delete (its neighbours extended to meet).
+std::string wall_edit(EditableOutline& o, const PlacedEdit& pe) {
+  Ring& r = o.polygon;
+  const size_t n = r.size();
+  const LayoutEdit& e = pe.edit;
+  const bool remove = e.op == LayoutEdit::Op::kDeleteWall;
+  if (remove && n <= 3) return "a room keeps at least three walls";
+  double d = 0;
+  const size_t i = nearest_edge(r, pe.at, d);
+  if (d > kReach) return at_text("wall", e.at);
+  const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
+  if (!remove) {
+    const V2 dir = (r[j] - r[i]).normalized(), out(dir.y(), -dir.x());
+    const V2 a = r[i] + e.by * out, b = r[j] + e.by * out;
+    const auto na = meet(a, b, r[before], r[i]), nb = meet(a, b, r[j], r[after]);
+    r[i] = na ? *na : a;
+    r[j] = nb ? *nb : b;
+    o.corner_seen[i] = o.corner_seen[j] = false;
+    return "";
+  }
+  const auto p = meet(r[before], r[i], r[j], r[after]);
+  if (!p) return "its neighbours are parallel: they never meet";
+  r[i] = *p;
+  o.corner_seen[i] = false;
+  r.erase(r.begin() + long(j));
+  o.corner_seen.erase(o.corner_seen.begin() + long(j));
+  o.labels.erase(o.labels.begin() + long(i));
+  o.seen.erase(o.seen.begin() + long(i));
+  return "";
+}
+
+std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
+  const LayoutEdit& e = pe.edit;
+  if (e.op == LayoutEdit::Op::kRemoveOpening) {
+    for (size_t k = 0; k < o.openings.size(); ++k)
+      if (o.openings[k].id == e.id) {
+        o.openings.erase(o.openings.begin() + long(k));
+        return "";
+      }
+    return "no opening " + e.id;
+  }
+  size_t edge = 0;
+  double offset = 0;
+  if (!place_opening(o.polygon, pe.at, e.width, edge, offset)) return at_text("wall it fits", e.at);
+  // The first free number of its kind.
+  const std::string kind = e.door ? "door-" : "window-";
+  int k = 1;
+  auto taken = [&](int number) {
+    return std::any_of(o.openings.begin(), o.openings.end(),
+                       [&](const auto& op) { return op.id == kind + std::to_string(number); });
+  };
+  while (taken(k)) ++k;
+  o.openings.push_back({kind + std::to_string(k), pe.at, e.width, e.sill, e.head});
+  return "";
+}
+
+// One edit on a copy; "" when done, else why not (the copy is then dropped).
+std::string apply_one(EditableOutline& o, const PlacedEdit& pe, int& next_label) {
+  using Op = LayoutEdit::Op;
+  switch (pe.edit.op) {
+    case Op::kMoveCorner:
+    case Op::kInsertCorner:
+    case Op::kDeleteCorner:
+      return corner_edit(o, pe, "edit-" + std::to_string(next_label++));
+    case Op::kMoveWall:
+    case Op::kDeleteWall:
+      return wall_edit(o, pe);
+    case Op::kAddOpening:
     case Op::kRemoveOpening:
-      for (size_t k = 0; k < o.openings.size(); ++k)
-        if (o.openings[k].id == e.id) {
-          o.openings.erase(o.openings.begin() + long(k));
-          return "";
-        }
-      return "no opening " + e.id;
+      return opening_edit(o, pe);
   }
   return "unknown edit";
 }
