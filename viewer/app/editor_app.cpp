@@ -377,8 +377,7 @@ void EditorApp::apply(const panels::UiRequests& r) {
 
 void EditorApp::export_model(const std::string& path) {
   // Only when the pipeline is not mid-stage: the UI never waits for it.
-  const bool idle =
-      editor_.worker().try_with([&](const Pipeline& p) { export_final(p, path); });
+  const bool idle = editor_.worker().try_with([&](const Pipeline& p) { export_final(p, path); });
   flags_.message = idle ? "exported " + path : "export: the pipeline is still running";
 }
 
