@@ -122,9 +122,13 @@ void view_options(const EditorState& s, UiRequests& r) {
     ImGui::EndCombo();
   }
   float ps = s.point_size;
-  ImGui::SetNextItemWidth(120);
+  ImGui::SetNextItemWidth(90);
   ImGui::SliderFloat("Point size", &ps, 1, 8, "%.0f px");
   if (ImGui::IsItemDeactivatedAfterEdit()) r.actions.push_back(a::SetPointSize{ps});
+  ImGui::SameLine();
+  bool dims = s.dimensions;
+  if (ImGui::Checkbox("Dimensions", &dims)) r.actions.push_back(a::SetDimensions{dims});
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("each wall's length over the view (D)");
 }
 
 // What the stages warned of (report.json's "warnings") and decisions that no
@@ -424,6 +428,7 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
       {"1 2 3 4", "iso, top, front, side view"},
       {"F", "fit the view"},
       {"C", "cutaway on / off"},
+      {"D", "dimensions on / off"},
       {"F1", "this help"},
       {"Esc", "quit"}};
   return s;

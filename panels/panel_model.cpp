@@ -57,14 +57,21 @@ void segment_rows(const Pipeline& p, PanelModel& m) {
     for (const Segment& s : w->walls) row(s);
 }
 
-void room_numbers(const ShellOut& s, PanelModel& m) {
+void room_numbers(const Pipeline& p, const ShellOut& s, PanelModel& m) {
   m.has_shell = true;
   m.watertight = s.watertight;
   m.floor_area = s.floor_area;
   m.ceiling_height = s.height;
   m.volume = s.volume;
-  for (size_t i = 0; i < s.polygon.size(); ++i)
+  const AlignOut& al = p.get<AlignOut>();
+  const size_t n = s.polygon.size();
+  for (size_t i = 0; i < n; ++i) {
     m.wall_lengths.emplace_back(s.edge_labels[i], s.edge_length(i));
+    const V2 mid = (s.polygon[i] + s.polygon[(i + 1) % n]) / 2;
+    const Vec3d at = al.to_scan(Vec3d(mid.x(), (s.floor_y + s.ceiling_y) / 2, mid.y()));
+    m.wall_spans.push_back({s.edge_labels[i], s.edge_length(i), at});
+    m.perimeter += s.edge_length(i);
+  }
 }
 
 }  // namespace
@@ -82,7 +89,7 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
   std::sort(m.objects.begin(), m.objects.end(), [](const ObjectRow& a, const ObjectRow& b) {
     return a.id.size() != b.id.size() ? a.id.size() < b.id.size() : a.id < b.id;
   });
-  if (const ShellOut* s = p.find<ShellOut>()) room_numbers(*s, m);
+  if (const ShellOut* s = p.find<ShellOut>()) room_numbers(p, *s, m);
   m.warnings = warning_lines(p);
   return m;
 }

@@ -47,6 +47,15 @@ struct PanelModel {
   bool has_shell = false, watertight = false;
   double floor_area = 0, ceiling_height = 0, volume = 0;
   std::vector<std::pair<std::string, double>> wall_lengths;
+  // Per outline edge: its label, length and middle (half the room's height
+  // up, scan frame): where the dimensions overlay writes it.
+  struct WallSpan {
+    std::string id;
+    double length = 0;
+    Vec3d middle{0, 0, 0};
+  };
+  std::vector<WallSpan> wall_spans;
+  double perimeter = 0;
   std::vector<std::string> warnings;
   std::vector<std::string> unmatched;  // decisions naming no object found now ("object-3 (keep)")
   // What the picture's height colours span (set by the viewer from its scene):

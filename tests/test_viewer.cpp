@@ -259,4 +259,41 @@ TEST(EditorPointing, AnItemUnderTheMouseIsHighlightedInTheViewAndItsRow) {
       << id << " was not highlighted in the view";
 }
 
+// The dimensions overlay (D): each wall's length written over the view where
+// the wall is, the room's figures at the top; off again, the picture as it was.
+TEST(EditorDimensions, EachWallsLengthIsWrittenOverTheView) {
+  auto ctx = view::create_offscreen_context(1280, 800);
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "rect";
+  o.furniture = false;
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  view::EditorApp app(1280, 800);
+  app.open(scan);
+  app.editor().apply(panels::action::SetView{ViewPreset::kTop});
+  app.editor().worker().wait_idle();
+  auto settle = [&] {
+    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+  };
+  settle();
+  const view::Image off = app.read_window();
+  app.key({view::Key::kD, false, false});
+  EXPECT_TRUE(app.editor().state().dimensions);
+  settle();
+  const view::Image on = app.read_window();
+  // The labels: white boxes in the viewport, between the panel columns.
+  size_t changed = 0;
+  for (int y = 0; y < 800; ++y)
+    for (int x = 320; x < 920; ++x) {
+      const size_t k = (size_t(y) * 1280 + size_t(x)) * 4;
+      changed += off.rgba[k] != on.rgba[k] || off.rgba[k + 1] != on.rgba[k + 1];
+    }
+  EXPECT_GT(changed, 4000u) << "no labels drawn";
+  app.key({view::Key::kD, false, false});
+  settle();
+  const view::Image again = app.read_window();
+  EXPECT_EQ(again.rgba, off.rgba);
+}
+
 }  // namespace holo::testing

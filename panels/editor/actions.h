@@ -63,6 +63,9 @@ struct SetColour {
 struct SetPointSize {
   float pixels = 2;  // 1 .. 20
 };
+struct SetDimensions {
+  bool on = true;
+};
 // An outline correction over the automatic layout (layout/layout_edits.h).
 struct AddLayoutEdit {
   LayoutEdit edit;
@@ -78,6 +81,6 @@ using Action =
                  action::Solo, action::SetExcluded, action::SetDecision, action::DecideKind,
                  action::SetView, action::SetCutaway, action::SetShading, action::SetWireframe,
                  action::SetColour, action::SetPointSize, action::AddLayoutEdit,
-                 action::ClearLayoutEdits>;
+                 action::ClearLayoutEdits, action::SetDimensions>;
 
 }  // namespace holo::panels

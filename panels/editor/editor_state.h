@@ -35,6 +35,8 @@ struct EditorState {
   bool flat = true, wireframe = false;
   ColourMode colour = ColourMode::kSegment;
   float point_size = 2;
+  // The dimensions overlay: each wall's length over the view, the room's figures.
+  bool dimensions = false;
 
   bool operator==(const EditorState& o) const = default;
 };

@@ -227,6 +227,7 @@ void add_display(std::map<std::string, Command>& c) {
   });
   c["wireframe"] = edit([](const Words& w) { return a::SetWireframe{on_off(w[1])}; });
   c["colour"] = edit([](const Words& w) { return a::SetColour{parse_colour(w[1])}; });
+  c["dimensions"] = edit([](const Words& w) { return a::SetDimensions{on_off(w[1])}; });
   c["point-size"] = edit([](const Words& w) { return a::SetPointSize{float(number(w[1]))}; });
 }
 

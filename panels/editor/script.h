@@ -4,6 +4,7 @@
 //   exclude ID | include ID | keep ID | discard ID | keep-all KIND | discard-all KIND
 //   view iso|top|front|side | cutaway H | cutaway off | undo | redo | wait
 //   shading flat|smooth | wireframe on|off | colour segment|normal|height | point-size N
+//   dimensions on|off
 //   save-session FILE | open-session FILE | open FILE | export FILE | screenshot FILE
 //   size WxH | panel-rects FILE | sleep SECONDS | quit
 //   move-corner X Z TO_X TO_Z | insert-corner X Z | delete-corner X Z | move-wall X Z BY

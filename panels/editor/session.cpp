@@ -75,7 +75,8 @@ std::string session_json(const EditorState& s, const std::string& scan_hash,
   j["display"] = {{"flat", s.flat},
                   {"wireframe", s.wireframe},
                   {"colour", colour_name(s.colour)},
-                  {"point_size", s.point_size}};
+                  {"point_size", s.point_size},
+                  {"dimensions", s.dimensions}};
   return j.dump(2) + "\n";
 }
 
@@ -87,6 +88,7 @@ void read_view(const json& j, EditorState& s) {
     s.wireframe = j["display"].value("wireframe", false);
     s.colour = parse_colour(j["display"].value("colour", "segment"));
     s.point_size = j["display"].value("point_size", 2.0f);
+    s.dimensions = j["display"].value("dimensions", false);
   }
   if (j.contains("camera")) {
     s.view = parse_view(j["camera"].value("view", "iso"));

@@ -288,6 +288,7 @@ bool EditorApp::frame(double dt) {
   ImGui::NewFrame();
   const panels::UiRequests r = panels::draw_editor_panels(
       editor_.state(), model_, flags_, width_, height_, editor_.can_undo(), editor_.can_redo());
+  if (editor_.state().dimensions) draw_dimensions(v);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   // A row under the mouse first (the next frame's picture), else what the mouse points at.
@@ -316,6 +317,38 @@ void EditorApp::log_news() {
     std::fprintf(
         stderr, "holorecon: ran %d stage(s) up to %s in %.0f ms, ready %.0f ms after the edit\n",
         run.stages_run, Pipeline::stage_id(run.last_stage).c_str(), run.compute_ms, run.ready_ms);
+}
+
+// The dimensions overlay: each wall's label and length where the wall's
+// middle is on screen, and the room's figures at the top of the view; drawn
+// under the panels (ImGui's background list), in the window's screenshots.
+void EditorApp::draw_dimensions(const ViewState& v) const {
+  if (!model_.has_shell) return;
+  const Eigen::Matrix4f vp = v.projection * v.view;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  auto label = [&](const std::string& text, float x, float y) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 p0(x - size.x / 2 - 4, y - size.y / 2 - 2),
+        p1(x + size.x / 2 + 4, y + size.y / 2 + 2);
+    dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 225), 3);
+    dl->AddRect(p0, p1, IM_COL32(70, 70, 70, 255), 3);
+    dl->AddText(ImVec2(p0.x + 4, p0.y + 2), IM_COL32(20, 20, 20, 255), text.c_str());
+  };
+  char buf[160];
+  for (const auto& w : model_.wall_spans) {
+    const Eigen::Vector4f c =
+        vp * Eigen::Vector4f(float(w.middle.x()), float(w.middle.y()), float(w.middle.z()), 1.0f);
+    if (c.w() <= 1e-6f) continue;  // behind the camera
+    const float x = (c.x() / c.w() * 0.5f + 0.5f) * float(width_);
+    const float y = (0.5f - c.y() / c.w() * 0.5f) * float(height_);
+    if (x < 0 || y < 0 || x > float(width_) || y > float(height_)) continue;
+    std::snprintf(buf, sizeof buf, "%s %.2f m", w.id.c_str(), w.length);
+    label(buf, x, y);
+  }
+  std::snprintf(buf, sizeof buf,
+                "floor %.2f m2   perimeter %.2f m   ceiling %.2f m   volume %.1f m3",
+                model_.floor_area, model_.perimeter, model_.ceiling_height, model_.volume);
+  label(buf, float(width_) / 2, 22);
 }
 
 // The segment or object under the mouse in the view (not over a panel, no
@@ -519,6 +552,9 @@ void EditorApp::key(const KeyPress& k) {
         break;
       case Key::kC:
         editor_.apply(a::SetCutaway{!s.cutaway, s.cutaway_height});
+        break;
+      case Key::kD:
+        editor_.apply(a::SetDimensions{!s.dimensions});
         break;
       case Key::kPageUp:
         if (s.stage > 0) editor_.apply(a::SelectStage{Pipeline::stage_id(s.stage - 1)});

@@ -90,6 +90,7 @@ class EditorApp {
   uint64_t logged_run_ = 0;                 // the worker's last run written to stderr
   void log_news();
   void point_at_view();
+  void draw_dimensions(const ViewState& v) const;
   float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
   void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);

@@ -98,6 +98,8 @@ Key translate(int glfw_key) {
       return Key::kF;
     case GLFW_KEY_C:
       return Key::kC;
+    case GLFW_KEY_D:
+      return Key::kD;
     case GLFW_KEY_PAGE_UP:
       return Key::kPageUp;
     case GLFW_KEY_PAGE_DOWN:

@@ -15,6 +15,7 @@ enum class Key {
   k4,
   kF,
   kC,
+  kD,
   kPageUp,
   kPageDown,
   kF1,
