@@ -50,6 +50,10 @@ void toolbar(const EditorState& s, PanelState& f, UiRequests& r, bool can_undo, 
   if (ImGui::Button("Redo")) r.redo = true;
   ImGui::EndDisabled();
   ImGui::SameLine();
+  if (ImGui::Button(f.plan ? "3D" : "Plan")) r.toggle_plan = true;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the room from above: drag a corner of the outline to correct it (P)");
+  ImGui::SameLine();
   if (ImGui::Button("Help")) f.show_help = !f.show_help;
 }
 
@@ -429,6 +433,7 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
       {"F", "fit the view"},
       {"C", "cutaway on / off"},
       {"D", "dimensions on / off"},
+      {"P", "plan view on / off (drag a corner to move it)"},
       {"F1", "this help"},
       {"Esc", "quit"}};
   return s;

@@ -14,7 +14,7 @@ namespace holo::panels {
 
 struct UiRequests {
   std::vector<Action> actions;
-  bool undo = false, redo = false, fit = false, quit = false;
+  bool undo = false, redo = false, fit = false, quit = false, toggle_plan = false;
   std::string open_scan, save_session, open_session, export_path, screenshot_path;
   // Answers to the session dialogs (session_dialogs.h).
   enum Answer { kNone, kYes, kNo, kCancel };
@@ -25,6 +25,7 @@ struct UiRequests {
 struct PanelState {
   bool show_help = false;
   bool show_open = false;
+  bool plan = false;  // the viewport shows the plan view
   std::string browse_dir = ".";
   std::string open_path;  // the Open window's path field
   std::vector<std::string> recent;

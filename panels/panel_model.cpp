@@ -6,9 +6,11 @@
 
 #include "colours.h"
 #include "report.h"
+#include "report_helpers.h"
 #include "stages/align_stage.h"
 #include "stages/clean_stage.h"
 #include "stages/floor_stage.h"
+#include "stages/layout_stage.h"
 #include "stages/shell_stage.h"
 #include "stages/walls_stage.h"
 
@@ -90,6 +92,15 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
     return a.id.size() != b.id.size() ? a.id.size() < b.id.size() : a.id < b.id;
   });
   if (const ShellOut* s = p.find<ShellOut>()) room_numbers(p, *s, m);
+  if (const LayoutOut* lay = p.find<LayoutOut>(); lay && p.done("layout")) {
+    for (const V2& q : lay->polygon) m.outline.push_back(floor_point_in_scan(p, q));
+    const size_t n = lay->polygon.size();
+    for (const Opening& o : lay->openings) {
+      const V2 a = lay->polygon[o.edge], d = (lay->polygon[(o.edge + 1) % n] - a).normalized();
+      m.openings.emplace_back(floor_point_in_scan(p, a + o.offset * d),
+                              floor_point_in_scan(p, a + (o.offset + o.width) * d));
+    }
+  }
   m.warnings = warning_lines(p);
   return m;
 }

@@ -56,6 +56,13 @@ void write_script(ScriptRun& r) {
                              "screenshot " +
                              d +
                              "final-1024x700.png\n"
+                             // The plan view, at the usual size.
+                             "size 1280x800\n"
+                             "plan on\n"
+                             "screenshot " +
+                             d +
+                             "plan.png\n"
+                             "plan off\n"
                              "save-session " +
                              d +
                              "room.holorecon.json\n"
@@ -110,7 +117,7 @@ TEST(Gui, OffscreenScriptMatchesGoldens) {
                           " --offscreen --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "offscreen");
-  for (const char* shot : {"walls", "final", "final-1024x700"}) {
+  for (const char* shot : {"walls", "final", "final-1024x700", "plan"}) {
     const std::string problem = check_golden(view::read_png(r.tmp.path(std::string(shot) + ".png")),
                                              std::string("editor-") + shot, 40, 0.03);
     EXPECT_TRUE(problem.empty()) << problem;

@@ -7,6 +7,8 @@
 #include "render/offscreen_context.h"
 #include "stages/align_stage.h"
 #include "stages/floor_stage.h"
+#include "stages/layout_stage.h"
+#include "stages/shell_stage.h"
 #include "synth/synth_room.h"
 
 #include <Eigen/Geometry>
@@ -294,6 +296,67 @@ TEST(EditorDimensions, EachWallsLengthIsWrittenOverTheView) {
   settle();
   const view::Image again = app.read_window();
   EXPECT_EQ(again.rgba, off.rgba);
+}
+
+// The plan view: from above, orthographic, the outline's corners as handles.
+// A corner dragged outwards and let go is one undoable outline edit; the
+// shell recomputes larger; undo puts it back.
+TEST(EditorPlan, DraggingACornerMovesItAndTheShellFollows) {
+  auto ctx = view::create_offscreen_context(1280, 800);
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "rect";
+  o.furniture = false;
+  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  view::EditorApp app(1280, 800);
+  app.open(scan);
+  app.editor().worker().wait_idle();
+  auto settle = [&] {
+    app.editor().worker().wait_idle();
+    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+  };
+  settle();
+  double area = 0;
+  app.editor().worker().with([&](const Pipeline& p) { area = p.get<ShellOut>().floor_area; });
+  app.key({view::Key::kP, false, false});
+  ASSERT_TRUE(app.plan());
+  settle();
+  const auto corners = app.plan_corners();
+  ASSERT_EQ(corners.size(), 4u);
+  // The corners lie inside the view, around its middle, as a top view draws them.
+  float cx = 0, cy = 0;
+  for (const auto& c : corners) cx += c[0] / 4, cy += c[1] / 4;
+  EXPECT_NEAR(cx, 640, 200);
+  EXPECT_NEAR(cy, 400, 200);
+  EXPECT_FALSE(app.press(int(cx), int(cy)));  // not a handle: the camera's
+  const auto& c0 = corners[0];
+  const int x0 = int(std::lround(c0[0])), y0 = int(std::lround(c0[1]));
+  ASSERT_TRUE(app.press(x0 + 2, y0 - 1));
+  const int dx = c0[0] < cx ? -40 : 40, dy = c0[1] < cy ? -40 : 40;  // outwards
+  app.move_to(x0 + dx / 2, y0 + dy / 2);
+  app.release(x0 + dx, y0 + dy);
+  ASSERT_EQ(app.editor().state().layout_edits.size(), 1u);
+  EXPECT_EQ(app.editor().state().layout_edits[0].op, LayoutEdit::Op::kMoveCorner);
+  settle();
+  double moved = 0;
+  app.editor().worker().with([&](const Pipeline& p) {
+    moved = p.get<ShellOut>().floor_area;
+    EXPECT_EQ(p.get<LayoutOut>().edit_results, std::vector<std::string>{""});
+  });
+  EXPECT_GT(moved, area + 0.3);
+  // The handle is where it was dropped.
+  const auto after = app.plan_corners();
+  double nearest = 1e9;
+  for (const auto& c : after)
+    nearest = std::min(nearest, double(std::hypot(c[0] - float(x0 + dx), c[1] - float(y0 + dy))));
+  EXPECT_LT(nearest, 3.0);
+  ASSERT_TRUE(app.editor().undo());
+  settle();
+  app.editor().worker().with(
+      [&](const Pipeline& p) { EXPECT_NEAR(p.get<ShellOut>().floor_area, area, 1e-6); });
+  app.key({view::Key::kP, false, false});
+  EXPECT_FALSE(app.plan());
 }
 
 }  // namespace holo::testing

@@ -77,6 +77,15 @@ Eigen::Matrix4f Camera::projection(float aspect) const {
   const float f = distance_ + 2 * scene_radius_;
   const float t = 1.0f / std::tan(fov_y_ / 2);
   Eigen::Matrix4f m = Eigen::Matrix4f::Zero();
+  if (ortho_) {
+    const float half = distance_ / t;  // half the view's height at the target
+    m(0, 0) = 1 / (half * aspect);
+    m(1, 1) = 1 / half;
+    m(2, 2) = -2 / (f - n);
+    m(2, 3) = -(f + n) / (f - n);
+    m(3, 3) = 1;
+    return m;
+  }
   m(0, 0) = t / aspect;
   m(1, 1) = t;
   m(2, 2) = (f + n) / (n - f);

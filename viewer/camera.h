@@ -22,6 +22,10 @@ class Camera {
   // Frames the box (with a small margin) for a viewport of this aspect ratio.
   void fit(const Box3& box, float aspect);
   void set_preset(Preset p);
+  // Orthographic (the plan view: a map, no perspective), spanning what the
+  // perspective view shows at the target's distance.
+  void set_orthographic(bool on) { ortho_ = on; }
+  bool orthographic() const { return ortho_; }
 
   Vec3 eye() const;
   Vec3 target() const { return target_; }
@@ -36,6 +40,7 @@ class Camera {
   float yaw_ = 0.7f, pitch_ = 0.6f;
   float fov_y_ = 0.8f;      // radians
   float scene_radius_ = 5;  // for near/far planes
+  bool ortho_ = false;
 };
 
 }  // namespace holo::view

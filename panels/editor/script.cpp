@@ -122,6 +122,12 @@ void add_window(std::map<std::string, Command>& c) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   });
+  c["plan"] = act([](Editor&, const Words& w, const ScriptHost& h) {
+    const bool on = on_off(w[1]);
+    if (!h.plan) throw Error("plan needs a window or an offscreen context");
+    h.plan(on);
+    if (h.frame) h.frame();
+  });
   c["panel-rects"] = act([](Editor& e, const Words& w, const ScriptHost& h) {
     e.worker().wait_idle();
     if (h.frame) h.frame();

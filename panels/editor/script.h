@@ -4,7 +4,7 @@
 //   exclude ID | include ID | keep ID | discard ID | keep-all KIND | discard-all KIND
 //   view iso|top|front|side | cutaway H | cutaway off | undo | redo | wait
 //   shading flat|smooth | wireframe on|off | colour segment|normal|height | point-size N
-//   dimensions on|off
+//   dimensions on|off | plan on|off
 //   save-session FILE | open-session FILE | open FILE | export FILE | screenshot FILE
 //   size WxH | panel-rects FILE | sleep SECONDS | quit
 //   move-corner X Z TO_X TO_Z | insert-corner X Z | delete-corner X Z | move-wall X Z BY
@@ -39,6 +39,8 @@ struct ScriptHost {
   std::function<void(const std::string& path)> open;
   // Resizes the window (through the window system) or the offscreen picture.
   std::function<void(int width, int height)> resize;
+  // Shows the plan view (true) or the 3D view.
+  std::function<void(bool on)> plan;
   // Writes where the panels are (JSON: title, x, y, w, h in pixels), for
   // layout checks and bug reports.
   std::function<void(const std::string& path)> panel_rects;

@@ -203,11 +203,11 @@ void EditorApp::rebuild_scene() {
         if (it.segment.empty() || it.segment == s.solo) keep.push_back(std::move(it));
       scene.items = std::move(keep);
     }
-    if (!camera_fitted_ || last_view_ != s.view) {
-      camera_.set_preset(s.view);
+    if (!camera_fitted_ || last_view_ != shown_view()) {
+      camera_.set_preset(shown_view());
       camera_.fit(scene.bounds, float(width_) / float(height_));
       camera_fitted_ = true;
-      last_view_ = s.view;
+      last_view_ = shown_view();
     }
     add_measure_overlay(scene);
     model_.height_lo = scene.height_lo;
@@ -261,11 +261,11 @@ bool EditorApp::frame(double dt) {
   io.DeltaTime = float(dt > 0 ? dt : 1.0 / 60);
   // A view preset turns the camera at once, over the scene on screen, even
   // while a long stage holds the pipeline (the rebuild below must wait for it).
-  if (scene_ready_ && camera_fitted_ && last_view_ != editor_.state().view &&
+  if (scene_ready_ && camera_fitted_ && last_view_ != shown_view() &&
       renderer_->scene().bounds.valid()) {
-    camera_.set_preset(editor_.state().view);
+    camera_.set_preset(shown_view());
     camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
-    last_view_ = editor_.state().view;
+    last_view_ = shown_view();
   }
   sync_session_field();
   if (stale()) rebuild_scene();
@@ -277,9 +277,10 @@ bool EditorApp::frame(double dt) {
   v.eye = camera_.eye();
   v.width = width_;
   v.height = height_;
-  v.cutaway = editor_.state().cutaway;
+  v.cutaway = editor_.state().cutaway || plan_;  // the plan view is cut at a height
   v.cutaway_height = editor_.state().cutaway_height;
   renderer_->set_view(v);
+  view_ = v;
   point_at_view();
   target_->bind(width_, height_);
   renderer_->draw_cached();  // the panels are drawn over it every frame
@@ -288,7 +289,8 @@ bool EditorApp::frame(double dt) {
   ImGui::NewFrame();
   const panels::UiRequests r = panels::draw_editor_panels(
       editor_.state(), model_, flags_, width_, height_, editor_.can_undo(), editor_.can_redo());
-  if (editor_.state().dimensions) draw_dimensions(v);
+  if (editor_.state().dimensions || plan_) draw_dimensions(v);
+  if (plan_) draw_plan();
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   // A row under the mouse first (the next frame's picture), else what the mouse points at.
@@ -319,12 +321,114 @@ void EditorApp::log_news() {
         run.stages_run, Pipeline::stage_id(run.last_stage).c_str(), run.compute_ms, run.ready_ms);
 }
 
+namespace {
+// Where a point of the scene (scan frame) is drawn, in pixels from the top left.
+std::optional<ImVec2> on_screen(const ViewState& v, const Vec3d& p) {
+  const Eigen::Vector4f c =
+      v.projection * v.view * Eigen::Vector4f(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+  if (c.w() <= 1e-6f) return std::nullopt;  // behind the camera
+  return ImVec2((c.x() / c.w() * 0.5f + 0.5f) * float(v.width),
+                (0.5f - c.y() / c.w() * 0.5f) * float(v.height));
+}
+}  // namespace
+
+void EditorApp::toggle_plan() {
+  plan_ = !plan_;
+  dragged_corner_ = -1;
+  flags_.plan = plan_;
+  camera_.set_orthographic(plan_);
+  camera_.set_preset(shown_view());
+  last_view_ = shown_view();
+  if (renderer_->scene().bounds.valid())
+    camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
+  scene_ready_ = false;
+}
+
+std::vector<std::array<float, 2>> EditorApp::plan_corners() const {
+  std::vector<std::array<float, 2>> out;
+  for (const Vec3d& q : model_.outline)
+    if (const auto s = on_screen(view_, q)) out.push_back({s->x, s->y});
+  return out;
+}
+
+// The point of the floor under a pixel: the pixel's ray met with the floor plane.
+std::optional<Vec3> EditorApp::floor_under(int x, int y) const {
+  const Scene& sc = renderer_->scene();
+  if (!sc.has_floor) return std::nullopt;
+  const Eigen::Matrix4f inv = (view_.projection * view_.view).inverse();
+  const float nx = 2 * (float(x) + 0.5f) / float(view_.width) - 1;
+  const float ny = 1 - 2 * (float(y) + 0.5f) / float(view_.height);
+  const Eigen::Vector4f a = inv * Eigen::Vector4f(nx, ny, -1, 1),
+                        b = inv * Eigen::Vector4f(nx, ny, 1, 1);
+  const Eigen::Vector3d p = (a.head<3>() / a.w()).cast<double>(),
+                        q = (b.head<3>() / b.w()).cast<double>();
+  const double along = sc.floor.normal.dot(q - p);
+  if (std::abs(along) < 1e-9) return std::nullopt;
+  const double t = -(sc.floor.normal.dot(p) + sc.floor.d) / along;
+  return Vec3((p + t * (q - p)).cast<float>());
+}
+
+bool EditorApp::press(int x, int y) {
+  if (!plan_) return false;
+  const auto corners = plan_corners();
+  for (size_t i = 0; i < corners.size() && i < model_.outline.size(); ++i)
+    if (std::hypot(corners[i][0] - float(x), corners[i][1] - float(y)) <= 8) {
+      dragged_corner_ = int(i);
+      drag_to_ = model_.outline[i].cast<float>();
+      return true;
+    }
+  return false;
+}
+
+void EditorApp::move_to(int x, int y) {
+  if (dragged_corner_ < 0) return;
+  if (const auto p = floor_under(x, y)) drag_to_ = *p;
+}
+
+void EditorApp::release(int x, int y) {
+  if (dragged_corner_ < 0) return;
+  move_to(x, y);
+  const Vec3d from = model_.outline[size_t(dragged_corner_)];
+  dragged_corner_ = -1;
+  if ((drag_to_.cast<double>() - from).norm() < 0.01) return;  // a click, not a drag
+  LayoutEdit e;
+  e.op = LayoutEdit::Op::kMoveCorner;
+  e.at = {from.x(), from.z()};
+  e.to = {double(drag_to_.x()), double(drag_to_.z())};
+  editor_.apply(panels::action::AddLayoutEdit{e});
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "moved the corner at (%.2f, %.2f) to (%.2f, %.2f)", e.at.x(),
+                e.at.y(), e.to.x(), e.to.y());
+  flags_.message = buf;
+}
+
+// The outline over the plan: its edges, the openings in green, a handle per
+// corner; the corner being dragged follows the mouse.
+void EditorApp::draw_plan() const {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  std::vector<ImVec2> pts;
+  for (size_t i = 0; i < model_.outline.size(); ++i) {
+    const Vec3d q = int(i) == dragged_corner_ ? drag_to_.cast<double>() : model_.outline[i];
+    if (const auto s = on_screen(view_, q)) pts.push_back(*s);
+  }
+  if (pts.size() < 3) return;
+  dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(30, 80, 200, 255), ImDrawFlags_Closed,
+                  2.5f);
+  for (const auto& [a, b] : model_.openings) {
+    const auto sa = on_screen(view_, a), sb = on_screen(view_, b);
+    if (sa && sb) dl->AddLine(*sa, *sb, IM_COL32(20, 160, 60, 255), 5.0f);
+  }
+  for (const ImVec2& p : pts) {
+    dl->AddCircleFilled(p, 5.5f, IM_COL32(255, 255, 255, 255));
+    dl->AddCircle(p, 5.5f, IM_COL32(30, 80, 200, 255), 0, 2.0f);
+  }
+}
+
 // The dimensions overlay: each wall's label and length where the wall's
 // middle is on screen, and the room's figures at the top of the view; drawn
 // under the panels (ImGui's background list), in the window's screenshots.
 void EditorApp::draw_dimensions(const ViewState& v) const {
   if (!model_.has_shell) return;
-  const Eigen::Matrix4f vp = v.projection * v.view;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   auto label = [&](const std::string& text, float x, float y) {
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
@@ -336,12 +440,9 @@ void EditorApp::draw_dimensions(const ViewState& v) const {
   };
   char buf[160];
   for (const auto& w : model_.wall_spans) {
-    const Eigen::Vector4f c =
-        vp * Eigen::Vector4f(float(w.middle.x()), float(w.middle.y()), float(w.middle.z()), 1.0f);
-    if (c.w() <= 1e-6f) continue;  // behind the camera
-    const float x = (c.x() / c.w() * 0.5f + 0.5f) * float(width_);
-    const float y = (0.5f - c.y() / c.w() * 0.5f) * float(height_);
-    if (x < 0 || y < 0 || x > float(width_) || y > float(height_)) continue;
+    const auto at = on_screen(v, w.middle);
+    if (!at || at->x < 0 || at->y < 0 || at->x > float(width_) || at->y > float(height_)) continue;
+    const float x = at->x, y = at->y;
     std::snprintf(buf, sizeof buf, "%s %.2f m", w.id.c_str(), w.length);
     label(buf, x, y);
   }
@@ -402,6 +503,7 @@ void EditorApp::apply(const panels::UiRequests& r) {
     if (!r.open_session.empty()) request_open(r.open_session);
     if (!r.export_path.empty()) export_model(r.export_path);
     if (!r.screenshot_path.empty()) screenshot(r.screenshot_path);
+    if (r.toggle_plan) toggle_plan();
     if (r.quit) request_quit();
   } catch (const std::exception& e) {
     flags_.message = e.what();
@@ -437,7 +539,7 @@ void EditorApp::present(int fbw, int fbh) {
 }
 
 void EditorApp::drag(int button, float dx, float dy) {
-  if (button == 0)
+  if (button == 0 && !plan_)
     camera_.orbit(-dx * 0.01f, dy * 0.01f);
   else
     camera_.pan(-dx / float(height_), dy / float(height_));
@@ -555,6 +657,9 @@ void EditorApp::key(const KeyPress& k) {
         break;
       case Key::kD:
         editor_.apply(a::SetDimensions{!s.dimensions});
+        break;
+      case Key::kP:
+        toggle_plan();
         break;
       case Key::kPageUp:
         if (s.stage > 0) editor_.apply(a::SelectStage{Pipeline::stage_id(s.stage - 1)});

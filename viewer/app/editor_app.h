@@ -4,6 +4,7 @@
 // an OSMesa context (its own pixels, no display).
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -60,6 +61,19 @@ class EditorApp {
   // Copies the last frame to the bound (default) framebuffer of the window.
   void present(int fb_width, int fb_height);
 
+  // The plan view (P): the room from above, orthographic, with the outline's
+  // corners as handles; a corner dragged and let go is an outline edit
+  // (move_corner, undoable). The camera pans and zooms like a map.
+  void toggle_plan();
+  bool plan() const { return plan_; }
+  // A press on a corner handle starts dragging it: true when it did (the
+  // camera then stays); the release makes the edit.
+  bool press(int x, int y);
+  void move_to(int x, int y);
+  void release(int x, int y);
+  // The outline's corners on screen (pixels from the top left), as last drawn.
+  std::vector<std::array<float, 2>> plan_corners() const;
+
   // Mouse in the viewport (pixels from the top left), when ImGui does not want it.
   void drag(int button, float dx, float dy);
   void scroll(float dy);
@@ -91,6 +105,13 @@ class EditorApp {
   void log_news();
   void point_at_view();
   void draw_dimensions(const ViewState& v) const;
+  void draw_plan() const;
+  std::optional<Vec3> floor_under(int x, int y) const;
+  bool plan_ = false;
+  ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
+  int dragged_corner_ = -1;  // the corner being dragged in the plan view, -1: none
+  Vec3 drag_to_ = Vec3::Zero();
+  ViewState view_;                    // the last frame's, for the plan view's projections
   float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
   void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);

@@ -59,6 +59,9 @@ panels::ScriptHost app_script_host(EditorApp& app) {
   host.screenshot = [&app](const std::string& path) { write_png(path, app.read_window()); };
   host.open = [&app](const std::string& path) { app.request_open(path); };
   host.panel_rects = [&app](const std::string& path) { write_panel_rects(app, path); };
+  host.plan = [&app](bool on) {
+    if (app.plan() != on) app.toggle_plan();
+  };
   return host;
 }
 
@@ -100,6 +103,8 @@ Key translate(int glfw_key) {
       return Key::kC;
     case GLFW_KEY_D:
       return Key::kD;
+    case GLFW_KEY_P:
+      return Key::kP;
     case GLFW_KEY_PAGE_UP:
       return Key::kPageUp;
     case GLFW_KEY_PAGE_DOWN:
@@ -119,6 +124,7 @@ struct WindowHost {
   bool down[2] = {false, false};
   double x = 0, y = 0, press_x = 0, press_y = 0;
   bool moved = false;
+  bool dragging_corner = false;  // a plan-view corner follows the mouse
   // Draw only when something changed: input (a few frames, for ImGui's hover
   // and focus), news from the worker, or a script line.
   int pending = 3;
@@ -131,7 +137,9 @@ WindowHost& host_of(GLFWwindow* w) {
 
 void on_cursor(GLFWwindow* w, double x, double y) {
   WindowHost& h = host_of(w);
-  if (!ImGui::GetIO().WantCaptureMouse)
+  if (h.dragging_corner)
+    h.app.move_to(int(x), int(y));
+  else if (!ImGui::GetIO().WantCaptureMouse)
     for (int b = 0; b < 2; ++b)
       if (h.down[b]) h.app.drag(b, float(x - h.x), float(y - h.y));
   if (std::abs(x - h.press_x) + std::abs(y - h.press_y) > 3) h.moved = true;
@@ -149,11 +157,20 @@ void on_button(GLFWwindow* w, int button, int action, int mods) {
     click.kind = InputEvent::Kind::kClick;
     h.keys.push(click);
     if (ImGui::GetIO().WantCaptureMouse) return;
+    if (button == 0 && h.app.press(int(h.x), int(h.y))) {
+      h.dragging_corner = true;
+      return;
+    }
     h.down[button] = true;
     h.press_x = h.x;
     h.press_y = h.y;
     h.moved = false;
   } else {
+    if (button == 0 && h.dragging_corner) {
+      h.app.release(int(h.x), int(h.y));
+      h.dragging_corner = false;
+      return;
+    }
     if (h.down[button] && !h.moved && button == 0)
       h.app.click(int(h.x), int(h.y), (mods & GLFW_MOD_SHIFT) != 0);
     h.down[button] = false;

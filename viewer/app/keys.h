@@ -16,6 +16,7 @@ enum class Key {
   kF,
   kC,
   kD,
+  kP,
   kPageUp,
   kPageDown,
   kF1,
