@@ -7,10 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <sstream>
 
 #include "import/import.h"
 #include "pipeline.h"
@@ -295,16 +296,27 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   ASSERT_EQ(d.exit_status, 0) << d.log;
   // The runs that went through: the first wait's, then the reset's. The
   // 20000 iterations' run, longer than the 1.5 s it was given, never did.
-  const std::regex ran(R"(ran (\d+) stage\(s\) up to (\w+) in (\d+) ms, ready (\d+) ms after)");
-  std::vector<std::smatch> runs;
-  for (auto it = std::sregex_iterator(d.log.begin(), d.log.end(), ran);
-       it != std::sregex_iterator(); ++it)
-    runs.push_back(*it);
+  struct Run {
+    int stages = 0;
+    std::string last;
+    double compute = 0, ready = 0;
+  };
+  std::vector<Run> runs;
+  std::istringstream lines(d.log);
+  for (std::string line; std::getline(lines, line);) {
+    Run r;
+    char last[64] = {};
+    if (std::sscanf(line.c_str(), "holorecon: ran %d stage(s) up to %63s in %lf ms, ready %lf ms",
+                    &r.stages, last, &r.compute, &r.ready) == 4) {
+      r.last = last;
+      runs.push_back(r);
+    }
+  }
   ASSERT_EQ(runs.size(), 2u) << d.log;
-  const std::smatch& reset = runs[1];
-  EXPECT_EQ(reset[1].str(), "1") << d.log;  // walls alone
-  EXPECT_EQ(reset[2].str(), "walls") << d.log;
-  const double compute = std::stod(reset[3].str()), ready = std::stod(reset[4].str());
+  const Run& reset = runs[1];
+  EXPECT_EQ(reset.stages, 1) << d.log;  // walls alone
+  EXPECT_EQ(reset.last, "walls") << d.log;
+  const double compute = reset.compute, ready = reset.ready;
   EXPECT_LT(ready - compute, 300) << d.log;
   EXPECT_LT(ready, 1000) << d.log;
 }
