@@ -318,7 +318,7 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   EXPECT_EQ(reset.last, "walls") << d.log;
   const double compute = reset.compute, ready = reset.ready;
   EXPECT_LT(ready - compute, 300) << d.log;
-#ifndef __SANITIZE_ADDRESS__  // instrumented, every stage is several times slower
+#ifndef HOLORECON_SANITIZED  // instrumented, every stage is several times slower
   EXPECT_LT(ready, 1000) << d.log;
 #endif
 }
