@@ -153,18 +153,35 @@ TEST(InputQueue, AFramesEventsStopAtASecondEventOfAnEditingKeyOrACharacterAfterI
   EXPECT_EQ(q.size(), 3u);
 }
 
+// An editor drawing offscreen on a synthetic room, with a state directory of
+// its own (no other test's autosave is offered back). The GL context is
+// context_w x context_h (the window's size unless given: a test may resize up to it).
+struct EditorOnRoom {
+  EditorOnRoom(const std::string& layout, bool furniture, int w, int h, int context_w = 0,
+               int context_h = 0)
+      : state(set_state_dir(tmp)),
+        ctx(view::create_offscreen_context(context_w ? context_w : w, context_h ? context_h : h)),
+        app(w, h) {
+    SynthOptions o;
+    o.layout = layout;
+    o.furniture = furniture;
+    app.open(tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh)));
+  }
+  static bool set_state_dir(const TempDir& t) {
+    return setenv("XDG_STATE_HOME", t.path("state").c_str(), 1) == 0;
+  }
+  TempDir tmp;
+  bool state;
+  std::unique_ptr<view::OffscreenContext> ctx;
+  view::EditorApp app;
+};
+
 // The panels fit the window from 1024x700 to 2560x1440: none overlaps another
 // or leaves the window, with a real scan's worth of rows (walls, objects,
 // warnings) and the legend showing.
 TEST(EditorLayout, PanelsNeitherOverlapNorLeaveTheWindow) {
-  auto ctx = view::create_offscreen_context(2560, 1440);
-  TempDir tmp;
-  SynthOptions o;
-  o.layout = "office";
-  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  view::EditorApp app(1024, 700);
-  app.open(scan);
+  EditorOnRoom room("office", true, 1024, 700, 2560, 1440);
+  view::EditorApp& app = room.app;
   app.editor().apply(panels::action::SelectStage{"walls"});
   app.editor().apply(panels::action::SetColour{ColourMode::kHeight});  // the legend shows
   app.editor().worker().wait_idle();
@@ -182,15 +199,8 @@ TEST(EditorLayout, PanelsNeitherOverlapNorLeaveTheWindow) {
 // Shift+click measures: the points lie on what is drawn there (the floor, from
 // above, with the ceiling cut away), and a third click starts again.
 TEST(EditorMeasure, ShiftClicksPickPointsOnTheSurfaceDrawnThere) {
-  auto ctx = view::create_offscreen_context(800, 600);
-  TempDir tmp;
-  SynthOptions o;
-  o.layout = "rect";
-  o.furniture = false;
-  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  view::EditorApp app(800, 600);
-  app.open(scan);
+  EditorOnRoom room("rect", false, 800, 600);
+  view::EditorApp& app = room.app;
   app.editor().apply(panels::action::SelectStage{"walls"});
   app.editor().apply(panels::action::SetView{ViewPreset::kTop});
   app.editor().apply(panels::action::SetCutaway{true, 1.0f});
@@ -213,14 +223,8 @@ TEST(EditorMeasure, ShiftClicksPickPointsOnTheSurfaceDrawnThere) {
 // Pointing at an object in the view highlights it there and marks its row
 // in the Objects list; moving off the view takes both away.
 TEST(EditorPointing, AnItemUnderTheMouseIsHighlightedInTheViewAndItsRow) {
-  auto ctx = view::create_offscreen_context(1024, 700);
-  TempDir tmp;
-  SynthOptions o;
-  o.layout = "pillars";
-  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  view::EditorApp app(1024, 700);
-  app.open(scan);
+  EditorOnRoom room("pillars", true, 1024, 700);
+  view::EditorApp& app = room.app;
   app.editor().apply(panels::action::SetView{ViewPreset::kTop});
   app.editor().worker().wait_idle();
   for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
@@ -264,15 +268,8 @@ TEST(EditorPointing, AnItemUnderTheMouseIsHighlightedInTheViewAndItsRow) {
 // The dimensions overlay (D): each wall's length written over the view where
 // the wall is, the room's figures at the top; off again, the picture as it was.
 TEST(EditorDimensions, EachWallsLengthIsWrittenOverTheView) {
-  auto ctx = view::create_offscreen_context(1280, 800);
-  TempDir tmp;
-  SynthOptions o;
-  o.layout = "rect";
-  o.furniture = false;
-  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  view::EditorApp app(1280, 800);
-  app.open(scan);
+  EditorOnRoom room("rect", false, 1280, 800);
+  view::EditorApp& app = room.app;
   app.editor().apply(panels::action::SetView{ViewPreset::kTop});
   app.editor().worker().wait_idle();
   auto settle = [&] {
@@ -302,15 +299,8 @@ TEST(EditorDimensions, EachWallsLengthIsWrittenOverTheView) {
 // A corner dragged outwards and let go is one undoable outline edit; the
 // shell recomputes larger; undo puts it back.
 TEST(EditorPlan, DraggingACornerMovesItAndTheShellFollows) {
-  auto ctx = view::create_offscreen_context(1280, 800);
-  TempDir tmp;
-  SynthOptions o;
-  o.layout = "rect";
-  o.furniture = false;
-  const std::string scan = tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  view::EditorApp app(1280, 800);
-  app.open(scan);
+  EditorOnRoom room("rect", false, 1280, 800);
+  view::EditorApp& app = room.app;
   app.editor().worker().wait_idle();
   auto settle = [&] {
     app.editor().worker().wait_idle();

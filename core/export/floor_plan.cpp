@@ -1,5 +1,6 @@
 #include "floor_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -20,14 +21,6 @@ V2 to_plan(const V2& aligned_xz) {
   return {aligned_xz.x(), -aligned_xz.y()};
 }
 
-// Counter-clockwise in plan (x, y): the aligned (x, z) ring mirrored, reversed.
-Ring plan_ring(const Ring& aligned) {
-  Ring r;
-  for (const V2& q : aligned) r.push_back(to_plan(q));
-  if (signed_area(r) < 0) std::reverse(r.begin(), r.end());
-  return r;
-}
-
 std::string plan_date() {
   std::time_t t = std::time(nullptr);
   if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"))
@@ -43,12 +36,12 @@ PlanRoom plan_room(const std::string& id, const Ring& aligned,
                    const std::vector<std::string>& labels, const std::vector<double>& seen) {
   PlanRoom room;
   room.id = id;
-  // Mirroring reverses the ring's turn: edge i of the aligned ring (i -> i+1)
-  // is edge n-2-i of the reversed one (its ends swapped); its label goes with it.
-  Ring mirrored;
-  for (const V2& q : aligned) mirrored.push_back(to_plan(q));
-  const bool reverse = signed_area(mirrored) < 0;
-  room.outline = plan_ring(aligned);
+  // Counter-clockwise in plan (x, y): the aligned ring mirrored, and reversed
+  // when mirroring turned it; then edge i of the aligned ring (i -> i+1) is
+  // edge n-2-i of the reversed one (its ends swapped), its label with it.
+  for (const V2& q : aligned) room.outline.push_back(to_plan(q));
+  const bool reverse = signed_area(room.outline) < 0;
+  if (reverse) std::reverse(room.outline.begin(), room.outline.end());
   const size_t n = room.outline.size();
   for (size_t i = 0; i < n; ++i) {
     PlanWall w;

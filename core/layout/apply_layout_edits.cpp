@@ -63,6 +63,15 @@ std::string at_text(const char* what, const V2& p) {
   return buf;
 }
 
+// Drops a corner and an edge from the outline's parallel lists (the edge's
+// neighbours then meet at the corner that stays).
+void erase(EditableOutline& o, size_t corner, size_t edge) {
+  o.polygon.erase(o.polygon.begin() + long(corner));
+  o.corner_seen.erase(o.corner_seen.begin() + long(corner));
+  o.labels.erase(o.labels.begin() + long(edge));
+  o.seen.erase(o.seen.begin() + long(edge));
+}
+
 // The corner edits: move, insert, delete.
 std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::string& label) {
   using Op = LayoutEdit::Op;
@@ -93,10 +102,7 @@ std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::str
   const size_t before = (i + n - 1) % n;  // the edge into the corner becomes the joined one
   o.labels[before] = label;
   o.seen[before] = 0;
-  r.erase(r.begin() + long(i));
-  o.labels.erase(o.labels.begin() + long(i));
-  o.seen.erase(o.seen.begin() + long(i));
-  o.corner_seen.erase(o.corner_seen.begin() + long(i));
+  erase(o, i, i);
   return "";
 }
 
@@ -125,10 +131,7 @@ std::string wall_edit(EditableOutline& o, const PlacedEdit& pe) {
   if (!p) return "its neighbours are parallel: they never meet";
   r[i] = *p;
   o.corner_seen[i] = false;
-  r.erase(r.begin() + long(j));
-  o.corner_seen.erase(o.corner_seen.begin() + long(j));
-  o.labels.erase(o.labels.begin() + long(i));
-  o.seen.erase(o.seen.begin() + long(i));
+  erase(o, j, i);
   return "";
 }
 

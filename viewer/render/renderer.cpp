@@ -291,36 +291,38 @@ Image Renderer::render_image() {
   return img;
 }
 
-std::vector<uint32_t> Renderer::render_ids(bool surfaces) {
-  bind_target();
-  glViewport(0, 0, view_.width, view_.height);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  draw_items(true, surfaces);
-  const std::vector<uint8_t> px = target_->read_rgba();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  dirty_ = true;  // the id pass overwrote what was on screen
+namespace {
+// The id pass's pixels back to ids (scene.ids index + 1, 0 for the background).
+std::vector<uint32_t> ids_of(const std::vector<uint8_t>& px) {
   std::vector<uint32_t> ids(px.size() / 4);
   for (size_t i = 0; i < ids.size(); ++i)
     ids[i] = uint32_t(px[4 * i]) | uint32_t(px[4 * i + 1]) << 8 | uint32_t(px[4 * i + 2]) << 16;
   return ids;
 }
+}  // namespace
 
-std::vector<uint32_t> Renderer::render_ids_near(int x, int y, int r, bool surfaces) {
+void Renderer::draw_id_pass(bool surfaces) {
   bind_target();
   glViewport(0, 0, view_.width, view_.height);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x - r, view_.height - 1 - (y + r), 2 * r + 1, 2 * r + 1);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_items(true, surfaces);
-  glDisable(GL_SCISSOR_TEST);
-  const std::vector<uint8_t> px = target_->read_rgba(x, y, r);
   dirty_ = true;  // the id pass overwrote what was on screen
-  std::vector<uint32_t> ids(px.size() / 4);
-  for (size_t i = 0; i < ids.size(); ++i)
-    ids[i] = uint32_t(px[4 * i]) | uint32_t(px[4 * i + 1]) << 8 | uint32_t(px[4 * i + 2]) << 16;
-  return ids;
+}
+
+std::vector<uint32_t> Renderer::render_ids(bool surfaces) {
+  draw_id_pass(surfaces);
+  const std::vector<uint8_t> px = target_->read_rgba();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ids_of(px);
+}
+
+std::vector<uint32_t> Renderer::render_ids_near(int x, int y, int r, bool surfaces) {
+  glEnable(GL_SCISSOR_TEST);  // the clear and the draw stay within the block
+  glScissor(x - r, view_.height - 1 - (y + r), 2 * r + 1, 2 * r + 1);
+  draw_id_pass(surfaces);
+  glDisable(GL_SCISSOR_TEST);
+  return ids_of(target_->read_rgba(x, y, r));
 }
 
 std::string Renderer::pick(int x, int y) {

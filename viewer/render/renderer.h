@@ -81,6 +81,7 @@ class Renderer {
   void draw_items(bool ids, bool surfaces = false);
   void draw_item(const DrawItem& it, bool ids, bool surfaces = false);
   void bind_target();
+  void draw_id_pass(bool surfaces);  // into the target, bound after
   // The id pass drawn only within r pixels of (x, y), top row first, as render_ids.
   std::vector<uint32_t> render_ids_near(
       int x, int y, int r,
