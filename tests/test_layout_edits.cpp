@@ -171,7 +171,8 @@ TEST(LayoutEdits, TheFileRoundTripsAndBadEntriesNameTheFileAndEntry) {
         R"({"layout_edits": [{"op": "move_corner", "at": [1, 2]}]})",
         R"({"layout_edits": [{"op": "add_opening", "at": [1, 2], "kind": "arch"}]})",
         R"({"layout_edits": [{"op": "move_wall", "at": [1, 2], "by": 1e9}]})",
-        R"({"layout_edits": 3})", "[1, 2]", "{"}) {
+        R"({"layout_edits": [{"op": "add_opening", "at": [1, 2], "kind": 3}]})",
+        R"({"layout_edits": 3})", "[1, 2]", "{", "1e999"}) {
     try {
       parse_layout_edits(bad, "edits.json");
       ADD_FAILURE() << bad << " was accepted";

@@ -96,15 +96,22 @@ std::vector<LayoutEdit> parse_layout_edits(const std::string& text, const std::s
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path, "byte " + std::to_string(e.byte), "not JSON");
+  } catch (const json::exception& e) {  // a number too large for a double, say
+    throw InputError(path, "", std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) throw InputError(path, "top level", "expected a JSON object");
   std::vector<LayoutEdit> out;
   if (!j.contains("layout_edits")) return out;
   if (!j["layout_edits"].is_array())
     throw InputError(path, "layout_edits", "expected a list of edits");
-  for (size_t i = 0; i < j["layout_edits"].size(); ++i)
-    out.push_back(
-        parse_edit(j["layout_edits"][i], path, "layout_edits[" + std::to_string(i) + "]"));
+  for (size_t i = 0; i < j["layout_edits"].size(); ++i) {
+    const std::string where = "layout_edits[" + std::to_string(i) + "]";
+    try {
+      out.push_back(parse_edit(j["layout_edits"][i], path, where));
+    } catch (const json::exception& e) {  // a field of the wrong type ("kind": 3)
+      throw InputError(path, where, e.what());
+    }
+  }
   return out;
 }
 

@@ -1,7 +1,8 @@
 # libFuzzer harnesses (clang only), built by scripts/fuzz.sh with
 # -DHOLORECON_FUZZ=ON: the readers library with ASan, UBSan and coverage
 # instrumentation; each harness links libFuzzer's main.
-foreach(name fuzz_obj fuzz_room fuzz_ply fuzz_pcd fuzz_json fuzz_decisions fuzz_script fuzz_session)
+foreach(name fuzz_obj fuzz_room fuzz_ply fuzz_pcd fuzz_json fuzz_decisions fuzz_script fuzz_session
+             fuzz_layout_edits)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE holorecon_readers nlohmann_json::nlohmann_json)
   target_compile_options(${name} PRIVATE ${HOLORECON_WARNINGS})
