@@ -291,11 +291,11 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   tmp.write("long.txt",
             "set walls.distance 0.005\nset sample.density 5000\nset downsample.voxel 0.01\n"
             "stage walls\nwait\n"
-            "set walls.iterations 20000\nsleep 1.5\nreset walls.iterations\nwait\nquit\n");
+            "set walls.iterations 20000\nsleep 1\nreset walls.iterations\nwait\nquit\n");
   const Driven d = drive(tmp, "start room.obj --script long.txt\nfinish\n");
   ASSERT_EQ(d.exit_status, 0) << d.log;
   // The runs that went through: the first wait's, then the reset's. The
-  // 20000 iterations' run, longer than the 1.5 s it was given, never did.
+  // 20000 iterations' run, longer than the 1 s it was given, never did.
   struct Run {
     int stages = 0;
     std::string last;
@@ -312,7 +312,11 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
       runs.push_back(r);
     }
   }
+  // The opening run to the final model goes through too where the machine
+  // finishes it before the script's first edit (a fast one does, in 0.4 s).
+  if (!runs.empty() && runs.front().last == "final") runs.erase(runs.begin());
   ASSERT_EQ(runs.size(), 2u) << d.log;
+  EXPECT_GT(runs[0].stages, 1) << d.log;  // the first wait's: sample .. walls
   const Run& reset = runs[1];
   EXPECT_EQ(reset.stages, 1) << d.log;  // walls alone
   EXPECT_EQ(reset.last, "walls") << d.log;
