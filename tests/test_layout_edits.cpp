@@ -150,6 +150,53 @@ TEST(LayoutEdits, DeletingAWallJoinsItsNeighbours) {
   EXPECT_TRUE(r.p->get<ShellOut>().watertight);
 }
 
+// A short stroke across the room, a third of the way along it: carried on to
+// the walls both ways, it cuts the room, and the larger part stays.
+TEST(LayoutEdits, AWallDrawnAcrossTheRoomCutsItAndTheLargerPartStays) {
+  Room r = rect_room();
+  const Eigen::Vector2d c0 = r.corners[0], c1 = r.corners[1], c3 = r.corners[3];
+  const Eigen::Vector2d along = c1 - c0, across = c3 - c0;
+  LayoutEdit wall = make(Op::kDrawWall, c0 + along / 3 + across * 0.4);
+  wall.to = c0 + along / 3 + across * 0.6;  // 20 % of the room's depth, inside it
+  LayoutEdit outside = make(Op::kDrawWall, c0 - across * 3);
+  outside.to = c0 - across * 3 + along;  // parallel to a wall, far outside
+  edit(r, {wall, outside});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  ASSERT_EQ(lay.edit_results.size(), 2u);
+  EXPECT_EQ(lay.edit_results[0], "");
+  EXPECT_NE(lay.edit_results[1].find("crosses no part"), std::string::npos);
+  EXPECT_EQ(lay.polygon.size(), 4u);
+  EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area * 2 / 3, 0.01 * r.area);
+  EXPECT_TRUE(r.p->get<ShellOut>().watertight);
+  EXPECT_EQ(std::count(lay.edge_labels.begin(), lay.edge_labels.end(), "edit-1"), 1);
+}
+
+// A door added, then moved along its wall and widened, then its head lowered.
+TEST(LayoutEdits, AnOpeningMovesAndResizes) {
+  Room r = rect_room();
+  const Eigen::Vector2d a = r.corners[2], b = r.corners[3], dir = (b - a).normalized();
+  LayoutEdit door = make(Op::kAddOpening, mid(r, 2));
+  LayoutEdit move = make(Op::kEditOpening, mid(r, 2) + dir * 0.1);  // near, not on, its centre
+  move.to = mid(r, 2) + dir * 0.6;
+  move.width = 1.2;
+  move.head = 1.9;
+  LayoutEdit nothing = make(Op::kEditOpening, a);  // no opening near a corner
+  nothing.to = a;
+  edit(r, {door, move, nothing});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  ASSERT_EQ(lay.edit_results.size(), 3u);
+  EXPECT_EQ(lay.edit_results[0], "");
+  EXPECT_EQ(lay.edit_results[1], "");
+  EXPECT_NE(lay.edit_results[2].find("no opening within"), std::string::npos);
+  ASSERT_EQ(lay.openings.size(), 1u);
+  const Opening& o = lay.openings[0];
+  EXPECT_EQ(o.id, "door-1");
+  EXPECT_NEAR(o.width, 1.2, 1e-9);
+  EXPECT_NEAR(o.head, 1.9, 1e-9);
+  const double len = (b - a).norm();
+  EXPECT_NEAR(o.offset + o.width / 2, len / 2 + 0.6, 0.02);  // its centre went 0.6 m along
+}
+
 TEST(LayoutEdits, TheFileRoundTripsAndBadEntriesNameTheFileAndEntry) {
   LayoutEdit a = make(Op::kMoveWall, Eigen::Vector2d(1.5, -2));
   a.by = 0.25;
@@ -163,12 +210,20 @@ TEST(LayoutEdits, TheFileRoundTripsAndBadEntriesNameTheFileAndEntry) {
   c.id = "door-2";
   LayoutEdit d = make(Op::kMoveCorner, Eigen::Vector2d(1, 1));
   d.to = Eigen::Vector2d(1.5, 1.25);
-  const std::vector<LayoutEdit> edits{a, b, c, d};
+  LayoutEdit w = make(Op::kDrawWall, Eigen::Vector2d(0, 0));
+  w.to = Eigen::Vector2d(2, 0.5);
+  LayoutEdit o = make(Op::kEditOpening, Eigen::Vector2d(0.5, 3));
+  o.to = Eigen::Vector2d(1, 3);
+  o.width = 1.1;
+  o.head = 2.2;
+  const std::vector<LayoutEdit> edits{a, b, c, d, w, o};
   EXPECT_EQ(parse_layout_edits(layout_edits_json(edits), "x.json"), edits);
   for (const char* bad :
        {R"({"layout_edits": [{"op": "fly"}]})",
         R"({"layout_edits": [{"op": "move_wall", "at": [1]}]})",
         R"({"layout_edits": [{"op": "move_corner", "at": [1, 2]}]})",
+        R"({"layout_edits": [{"op": "draw_wall", "at": [1, 2]}]})",
+        R"({"layout_edits": [{"op": "edit_opening", "at": [1, 2], "to": [1, 2], "width": 0}]})",
         R"({"layout_edits": [{"op": "add_opening", "at": [1, 2], "kind": "arch"}]})",
         R"({"layout_edits": [{"op": "move_wall", "at": [1, 2], "by": 1e9}]})",
         R"({"layout_edits": [{"op": "add_opening", "at": [1, 2], "kind": 3}]})",

@@ -135,8 +135,104 @@ std::string wall_edit(EditableOutline& o, const PlacedEdit& pe) {
   return "";
 }
 
+// Where the line through `a` along `u` crosses the outline: t along the
+// line, the edge crossed and the point.
+struct Crossing {
+  double t = 0;
+  size_t edge = 0;
+  V2 p{0, 0};
+};
+
+std::vector<Crossing> crossings(const Ring& r, const V2& a, const V2& u) {
+  std::vector<Crossing> xs;
+  const size_t n = r.size();
+  for (size_t i = 0; i < n; ++i) {
+    const V2 p = r[i], q = r[(i + 1) % n];
+    const auto m = meet(a, a + u, p, q);
+    if (!m) continue;
+    const double s = (*m - p).dot(q - p) / (q - p).squaredNorm();
+    if (s >= 0 && s < 1) xs.push_back({(*m - a).dot(u), i, *m});
+  }
+  std::sort(xs.begin(), xs.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t; });
+  return xs;
+}
+
+// The outline from crossing `from` forwards to crossing `to`, closed by the
+// drawn wall (labelled `label`, not seen) from `to` back to `from`.
+EditableOutline piece(const EditableOutline& o, const Crossing& from, const Crossing& to,
+                      const std::string& label) {
+  const size_t n = o.polygon.size();
+  EditableOutline out;
+  out.openings = o.openings;
+  auto add = [&](const V2& p, size_t edge, bool seen_corner) {
+    if (!out.polygon.empty() && (out.polygon.back() - p).norm() < 0.01) {
+      // The line crossed at this corner: one point, the later edge out of it.
+      out.labels.back() = o.labels[edge], out.seen.back() = o.seen[edge];
+      out.corner_seen.back() = seen_corner;
+      return;
+    }
+    out.polygon.push_back(p);
+    out.labels.push_back(o.labels[edge]);
+    out.seen.push_back(o.seen[edge]);
+    out.corner_seen.push_back(seen_corner);
+  };
+  add(from.p, from.edge, false);
+  for (size_t k = (from.edge + 1) % n;; k = (k + 1) % n) {
+    add(o.polygon[k], k, o.corner_seen[k]);
+    if (k == to.edge) break;
+  }
+  if ((out.polygon.back() - to.p).norm() >= 0.01) {
+    out.polygon.push_back(to.p);
+    out.corner_seen.push_back(false);
+  } else {
+    out.labels.pop_back(), out.seen.pop_back();  // the wall line starts at that corner
+  }
+  out.labels.push_back(label);
+  out.seen.push_back(0);
+  return out;
+}
+
+// A wall drawn across the outline: the line carried on both ways to where it
+// leaves the room, the outline cut along it, the larger part kept (the room;
+// a corridor seen through a door stays out).
+std::string draw_wall(EditableOutline& o, const PlacedEdit& pe, const std::string& label) {
+  const V2 a = pe.at;
+  const double len = (pe.to - a).norm();
+  if (len < 0.05) return "the wall line is shorter than 5 cm";
+  const V2 u = (pe.to - a) / len;
+  const std::vector<Crossing> xs = crossings(o.polygon, a, u);
+  // Along the line, the stretches inside the room are every other one; the
+  // one nearest the drawn stroke is cut.
+  int best = -1;
+  double best_gap = 1e18;
+  for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+    const double gap = std::max({0.0, xs[k].t - len, -xs[k + 1].t});
+    if (gap < best_gap) best_gap = gap, best = int(k);
+  }
+  if (best < 0 || best_gap > kReach) return "the wall line crosses no part of the room";
+  const Crossing &p = xs[size_t(best)], &q = xs[size_t(best) + 1];
+  if (p.edge == q.edge) return "the wall line runs along a wall";
+  EditableOutline one = piece(o, p, q, label), other = piece(o, q, p, label);
+  o = signed_area(one.polygon) >= signed_area(other.polygon) ? std::move(one) : std::move(other);
+  return "";
+}
+
 std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
   const LayoutEdit& e = pe.edit;
+  if (e.op == LayoutEdit::Op::kEditOpening) {
+    EditableOutline::Opening* nearest = nullptr;
+    for (auto& op : o.openings)
+      if ((op.centre - pe.at).norm() <= kReach &&
+          (!nearest || (op.centre - pe.at).norm() < (nearest->centre - pe.at).norm()))
+        nearest = &op;
+    if (!nearest) return at_text("opening", e.at);
+    size_t edge = 0;
+    double offset = 0;
+    if (!place_opening(o.polygon, pe.to, e.width, edge, offset))
+      return "it does not fit a wall there";
+    *nearest = {nearest->id, pe.to, e.width, e.sill, e.head};
+    return "";
+  }
   if (e.op == LayoutEdit::Op::kRemoveOpening) {
     for (size_t k = 0; k < o.openings.size(); ++k)
       if (o.openings[k].id == e.id) {
@@ -171,8 +267,11 @@ std::string apply_one(EditableOutline& o, const PlacedEdit& pe, int& next_label)
     case Op::kMoveWall:
     case Op::kDeleteWall:
       return wall_edit(o, pe);
+    case Op::kDrawWall:
+      return draw_wall(o, pe, "edit-" + std::to_string(next_label++));
     case Op::kAddOpening:
     case Op::kRemoveOpening:
+    case Op::kEditOpening:
       return opening_edit(o, pe);
   }
   return "unknown edit";

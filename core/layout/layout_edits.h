@@ -24,13 +24,17 @@ struct LayoutEdit {
     kDeleteWall,     // the wall nearest `at` goes: its neighbours extended until they meet
     kAddOpening,     // a door or window centred at `at` on the nearest wall
     kRemoveOpening,  // the opening `id`
+    kDrawWall,       // a wall along the line from `at` to `to`, carried on to the outline
+                     // both ways: the outline is cut along it and the larger part kept
+    kEditOpening,    // the opening centred nearest `at` moves to `to` (on the nearest
+                     // wall) with `width`, `sill` and `head`
   };
   Op op = Op::kMoveCorner;
-  Eigen::Vector2d at{0, 0}, to{0, 0};  // scan frame (x, z), m
-  double by = 0;                       // m
-  bool door = true;                    // add_opening: door or window
-  double width = 0.9, sill = 0, head = 2.1;
-  std::string id;  // remove_opening
+  Eigen::Vector2d at{0, 0}, to{0, 0};        // scan frame (x, z), m
+  double by = 0;                             // m
+  bool door = true;                          // add_opening: door or window
+  double width = 0.9, sill = 0, head = 2.1;  // add_opening, edit_opening
+  std::string id;                            // remove_opening
   bool operator==(const LayoutEdit&) const = default;
 };
 

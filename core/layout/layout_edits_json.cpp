@@ -22,6 +22,8 @@ constexpr OpName kOps[] = {
     {LayoutEdit::Op::kDeleteWall, "delete_wall"},
     {LayoutEdit::Op::kAddOpening, "add_opening"},
     {LayoutEdit::Op::kRemoveOpening, "remove_opening"},
+    {LayoutEdit::Op::kDrawWall, "draw_wall"},
+    {LayoutEdit::Op::kEditOpening, "edit_opening"},
 };
 
 Eigen::Vector2d point(const json& e, const char* key, const std::string& path,
@@ -63,9 +65,10 @@ LayoutEdit parse_edit(const json& e, const std::string& path, const std::string&
     return ed;
   }
   ed.at = point(e, "at", path, where);
-  if (ed.op == Op::kMoveCorner) ed.to = point(e, "to", path, where);
+  if (ed.op == Op::kMoveCorner || ed.op == Op::kDrawWall || ed.op == Op::kEditOpening)
+    ed.to = point(e, "to", path, where);
   if (ed.op == Op::kMoveWall) ed.by = number(e, "by", 0, -20, 20, path, where);
-  if (ed.op == Op::kAddOpening) {
+  if (ed.op == Op::kAddOpening || ed.op == Op::kEditOpening) {
     const std::string kind = e.value("kind", "door");
     if (kind != "door" && kind != "window")
       throw InputError(path, where, "an opening's \"kind\" is door or window");
@@ -129,9 +132,10 @@ std::string layout_edits_json(const std::vector<LayoutEdit>& edits) {
     } else {
       j["at"] = point_json(e.at);
     }
-    if (e.op == Op::kMoveCorner) j["to"] = point_json(e.to);
+    if (e.op == Op::kMoveCorner || e.op == Op::kDrawWall || e.op == Op::kEditOpening)
+      j["to"] = point_json(e.to);
     if (e.op == Op::kMoveWall) j["by"] = e.by;
-    if (e.op == Op::kAddOpening) {
+    if (e.op == Op::kAddOpening || e.op == Op::kEditOpening) {
       j["kind"] = e.door ? "door" : "window";
       j["width"] = e.width;
       j["sill"] = e.sill;

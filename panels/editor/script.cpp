@@ -193,6 +193,20 @@ void add_layout_edits(std::map<std::string, Command>& c) {
     e.to = {number(w[3]), number(w[4])};
     return e;
   });
+  c["draw-wall"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kDrawWall, w);
+    e.to = {number(w[3]), number(w[4])};
+    return e;
+  });
+  c["edit-opening"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kEditOpening, w);
+    e.to = {number(w[3]), number(w[4])};
+    e.width = number(w[5]);
+    e.sill = number(w[6]);
+    e.head = number(w[7]);
+    if (e.head <= e.sill) throw Error("an opening's head is above its sill");
+    return e;
+  });
   c["move-wall"] = layout([](const Words& w) {
     LayoutEdit e = layout_edit(Op::kMoveWall, w);
     e.by = number(w[3]);
