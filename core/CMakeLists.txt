@@ -55,6 +55,8 @@ add_library(holorecon_core STATIC
   layout/room_cells.cpp
   layout/openings.cpp
   layout/apply_layout_edits.cpp
+  layout/plan_evidence.cpp
+  layout/plan_snap.cpp
   mesh/mesh_ops.cpp
   mesh/poisson_module.cpp
   mesh/mesh_check.cpp
