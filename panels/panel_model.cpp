@@ -76,7 +76,47 @@ void room_numbers(const Pipeline& p, const ShellOut& s, PanelModel& m) {
   }
 }
 
+void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
+  m.valid = true;
+  const AlignOut& al = p.get<AlignOut>();
+  m.to_scan = al.to_aligned.transpose();
+  const FloorOut* fl = p.find<FloorOut>();
+  m.floor_y = fl && fl->floor ? fl->floor->level() : 0.0;
+  if (fl && fl->floor) {  // as the layout stage reads an edit's point (apply_edits)
+    const Plane f = al.to_scan(fl->floor->plane);
+    if (std::abs(f.normal.y()) > 1e-6) m.scan_floor_y = -f.d / f.normal.y();
+  }
+  m.outline = lay.polygon;
+  m.labels = lay.edge_labels;
+  const size_t n = lay.polygon.size();
+  for (const Opening& o : lay.openings) {
+    const V2 a = lay.polygon[o.edge], d = (lay.polygon[(o.edge + 1) % n] - a).normalized();
+    m.openings.push_back(
+        {o.id, a + o.offset * d, a + (o.offset + o.width) * d, o.width, o.sill, o.head});
+  }
+  m.directions = lay.directions;
+  for (const LayoutLine& l : lay.lines)
+    if (!l.excluded &&
+        (l.source == LayoutLine::Source::kWall || l.source == LayoutLine::Source::kEvidence))
+      m.walls.push_back({l.point, l.dir, l.wall.empty() ? "a seen wall's line" : l.wall});
+  m.evidence = make_plan_evidence(p);
+}
+
 }  // namespace
+
+V2 PlanModel::plan_of(const Eigen::Vector2d& xz) const {
+  const Vec3d a = to_scan.transpose() * Vec3d(xz.x(), scan_floor_y, xz.y());
+  return {a.x(), a.z()};
+}
+
+Eigen::Vector2d PlanModel::edit_point(const V2& q) const {
+  // plan_of is affine in (x, z): solve it for q.
+  const Eigen::Matrix3d r = to_scan.transpose();
+  Eigen::Matrix2d m;
+  m << r(0, 0), r(0, 2), r(2, 0), r(2, 2);
+  const Eigen::Vector2d rhs(q.x() - r(0, 1) * scan_floor_y, q.y() - r(2, 1) * scan_floor_y);
+  return m.inverse() * rhs;
+}
 
 PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& status) {
   PanelModel m;
@@ -93,6 +133,7 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
   });
   if (const ShellOut* s = p.find<ShellOut>()) room_numbers(p, *s, m);
   if (const LayoutOut* lay = p.find<LayoutOut>(); lay && p.done("layout")) {
+    plan_model(p, *lay, m.plan);
     for (const V2& q : lay->polygon) m.outline.push_back(floor_point_in_scan(p, q));
     const size_t n = lay->polygon.size();
     for (const Opening& o : lay->openings) {

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "editor/pipeline_worker.h"
+#include "layout/plan_evidence.h"
+#include "layout/plan_snap.h"
 #include "pipeline.h"
 #include "segment.h"
 #include "stages/objects_stage.h"
@@ -37,6 +39,33 @@ struct HorizontalRow {
   std::string role, why;       // floor | ceiling | "", and why
 };
 
+// What the plan view draws and edits, in the layout's own frame: the
+// aligned floor plane's (x, z), where its edits are computed and snapped.
+struct PlanModel {
+  bool valid = false;
+  Eigen::Matrix3d to_scan = Eigen::Matrix3d::Identity();  // aligned frame -> scan frame
+  double floor_y = 0;                                     // the floor's height, aligned frame
+  Ring outline;                                           // counter-clockwise
+  std::vector<std::string> labels;                        // per edge i -> i+1
+  struct Opening {
+    std::string id;
+    V2 a{0, 0}, b{0, 0};  // its ends on its wall
+    double width = 0, sill = 0, head = 0;
+    bool door() const { return id.rfind("door-", 0) == 0; }
+  };
+  std::vector<Opening> openings;
+  std::vector<V2> directions;   // the room's dominant directions
+  std::vector<SnapLine> walls;  // the detected walls' lines (a dragged corner snaps to them)
+  PlanEvidence evidence;
+  double scan_floor_y = 0;  // the floor's height at the scan's origin, scan frame
+  // A point of the plan on the floor, in the scan frame (where it is drawn).
+  Vec3d scan(const V2& q) const { return to_scan * Vec3d(q.x(), floor_y, q.y()); }
+  // Edits name points by the scan frame's (x, z), which the layout stage
+  // takes at the floor's height at the origin: the two ways between them.
+  V2 plan_of(const Eigen::Vector2d& xz) const;
+  Eigen::Vector2d edit_point(const V2& q) const;
+};
+
 struct PanelModel {
   std::vector<StageStatus> stages;
   std::vector<SegmentRow> segments;
@@ -60,6 +89,7 @@ struct PanelModel {
   // what the plan view draws and lets the technician drag.
   std::vector<Vec3d> outline;
   std::vector<std::pair<Vec3d, Vec3d>> openings;
+  PlanModel plan;
   std::vector<std::string> warnings;
   std::vector<std::string> unmatched;  // decisions naming no object found now ("object-3 (keep)")
   // What the picture's height colours span (set by the viewer from its scene):

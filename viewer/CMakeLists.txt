@@ -24,6 +24,7 @@ add_library(holorecon_viewer STATIC
   render/renderer.cpp
   render/render_target.cpp
   render/png_io.cpp
+  render/texture.cpp
   render/snapshot.cpp
   ${HOLORECON_SHADER_CPP}
 )
@@ -39,6 +40,8 @@ add_library(holorecon_editor STATIC
   app/editor_app.cpp
   app/gui.cpp
   app/input_queue.cpp
+  app/plan_view.cpp
+  app/plan_view_draw.cpp
 )
 target_include_directories(holorecon_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(holorecon_editor PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)

@@ -128,6 +128,12 @@ void add_window(std::map<std::string, Command>& c) {
     h.plan(on);
     if (h.frame) h.frame();
   });
+  c["plan-geometry"] = act([](Editor& e, const Words& w, const ScriptHost& h) {
+    e.worker().wait_idle();
+    if (h.frame) h.frame();
+    if (!h.plan_geometry) throw Error("plan-geometry needs a window or an offscreen context");
+    h.plan_geometry(w[1]);
+  });
   c["panel-rects"] = act([](Editor& e, const Words& w, const ScriptHost& h) {
     e.worker().wait_idle();
     if (h.frame) h.frame();

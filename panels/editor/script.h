@@ -6,10 +6,11 @@
 //   shading flat|smooth | wireframe on|off | colour segment|normal|height | point-size N
 //   dimensions on|off | plan on|off
 //   save-session FILE | open-session FILE | open FILE | export FILE | screenshot FILE
-//   size WxH | panel-rects FILE | sleep SECONDS | quit
+//   size WxH | panel-rects FILE | plan-geometry FILE | sleep SECONDS | quit
 //   move-corner X Z TO_X TO_Z | insert-corner X Z | delete-corner X Z | move-wall X Z BY
 //   delete-wall X Z | add-door X Z WIDTH | add-window X Z WIDTH SILL HEAD
-//   remove-opening ID | clear-layout-edits     (outline edits: scan frame x, z in metres)
+//   remove-opening ID | draw-wall X Z TO_X TO_Z | edit-opening X Z TO_X TO_Z WIDTH SILL HEAD
+//   clear-layout-edits                          (outline edits: scan frame x, z in metres)
 // '#' starts a comment. Commands that read results wait for the pipeline first.
 #pragma once
 
@@ -44,6 +45,8 @@ struct ScriptHost {
   // Writes where the panels are (JSON: title, x, y, w, h in pixels), for
   // layout checks and bug reports.
   std::function<void(const std::string& path)> panel_rects;
+  // Writes where the plan view shows the outline (PlanView::geometry, JSON).
+  std::function<void(const std::string& path)> plan_geometry;
 };
 
 // Runs one line; returns false for `quit`. Throws Error (with the line) on failure.

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "editor/state_dir.h"
 #include "error.h"
@@ -179,6 +180,7 @@ void EditorApp::rebuild_scene() {
     seen_generation_ = editor_.worker().generation();
     seen_state_ = s;
     model_ = panels::build_panel_model(p, editor_.worker().status());
+    underlay_stale_ = true;
     model_.unmatched = panels::unmatched_decisions(p, s.decisions);
     if (p.valid_count() == 0) {
       // Nothing run yet, or the import failed: no model of an earlier scan
@@ -280,7 +282,7 @@ bool EditorApp::frame(double dt) {
   v.cutaway = editor_.state().cutaway || plan_;  // the plan view is cut at a height
   v.cutaway_height = editor_.state().cutaway_height;
   renderer_->set_view(v);
-  view_ = v;
+  if (plan_) plan_view_.update(model_.plan, v);
   point_at_view();
   target_->bind(width_, height_);
   renderer_->draw_cached();  // the panels are drawn over it every frame
@@ -289,8 +291,15 @@ bool EditorApp::frame(double dt) {
   ImGui::NewFrame();
   const panels::UiRequests r = panels::draw_editor_panels(
       editor_.state(), model_, flags_, width_, height_, editor_.can_undo(), editor_.can_redo());
+  if (plan_) {
+    if (underlay_stale_ && !model_.plan.evidence.empty())
+      underlay_.upload(evidence_image(model_.plan.evidence));
+    underlay_stale_ = false;
+    plan_view_.draw(ImGui::GetBackgroundDrawList(),
+                    underlay_.empty() ? nullptr : (void*)(intptr_t)underlay_.id());
+  }
   if (editor_.state().dimensions || plan_) draw_dimensions(v);
-  if (plan_) draw_plan();
+  if (plan_) apply_plan_edit(plan_view_.draw_menu());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   // A row under the mouse first (the next frame's picture), else what the mouse points at.
@@ -334,7 +343,7 @@ std::optional<ImVec2> on_screen(const ViewState& v, const Vec3d& p) {
 
 void EditorApp::toggle_plan() {
   plan_ = !plan_;
-  dragged_corner_ = -1;
+  plan_view_.cancel();
   flags_.plan = plan_;
   camera_.set_orthographic(plan_);
   camera_.set_preset(shown_view());
@@ -346,82 +355,37 @@ void EditorApp::toggle_plan() {
 
 std::vector<std::array<float, 2>> EditorApp::plan_corners() const {
   std::vector<std::array<float, 2>> out;
-  for (const Vec3d& q : model_.outline)
-    if (const auto s = on_screen(view_, q)) out.push_back({s->x, s->y});
+  for (const V2& q : model_.plan.outline) out.push_back(plan_view_.on_screen(q));
   return out;
 }
 
-// The point of the floor under a pixel: the pixel's ray met with the floor plane.
-std::optional<Vec3> EditorApp::floor_under(int x, int y) const {
-  const Scene& sc = renderer_->scene();
-  if (!sc.has_floor) return std::nullopt;
-  const Eigen::Matrix4f inv = (view_.projection * view_.view).inverse();
-  const float nx = 2 * (float(x) + 0.5f) / float(view_.width) - 1;
-  const float ny = 1 - 2 * (float(y) + 0.5f) / float(view_.height);
-  const Eigen::Vector4f a = inv * Eigen::Vector4f(nx, ny, -1, 1),
-                        b = inv * Eigen::Vector4f(nx, ny, 1, 1);
-  const Eigen::Vector3d p = (a.head<3>() / a.w()).cast<double>(),
-                        q = (b.head<3>() / b.w()).cast<double>();
-  const double along = sc.floor.normal.dot(q - p);
-  if (std::abs(along) < 1e-9) return std::nullopt;
-  const double t = -(sc.floor.normal.dot(p) + sc.floor.d) / along;
-  return Vec3((p + t * (q - p)).cast<float>());
+void EditorApp::write_plan_geometry(const std::string& path) const {
+  if (!plan_) throw Error("plan-geometry: the plan view is not on (plan on)");
+  write_file_atomic(path, plan_view_.geometry().dump(1) + "\n");
 }
 
 bool EditorApp::press(int x, int y) {
-  if (!plan_) return false;
-  const auto corners = plan_corners();
-  for (size_t i = 0; i < corners.size() && i < model_.outline.size(); ++i)
-    if (std::hypot(corners[i][0] - float(x), corners[i][1] - float(y)) <= 8) {
-      dragged_corner_ = int(i);
-      drag_to_ = model_.outline[i].cast<float>();
-      return true;
-    }
-  return false;
+  return plan_ && plan_view_.press(float(x), float(y));
 }
 
-void EditorApp::move_to(int x, int y) {
-  if (dragged_corner_ < 0) return;
-  if (const auto p = floor_under(x, y)) drag_to_ = *p;
+void EditorApp::move_to(int x, int y, bool free) {
+  if (plan_) plan_view_.move_to(float(x), float(y), free);
 }
 
-void EditorApp::release(int x, int y) {
-  if (dragged_corner_ < 0) return;
-  move_to(x, y);
-  const Vec3d from = model_.outline[size_t(dragged_corner_)];
-  dragged_corner_ = -1;
-  if ((drag_to_.cast<double>() - from).norm() < 0.01) return;  // a click, not a drag
-  LayoutEdit e;
-  e.op = LayoutEdit::Op::kMoveCorner;
-  e.at = {from.x(), from.z()};
-  e.to = {double(drag_to_.x()), double(drag_to_.z())};
-  editor_.apply(panels::action::AddLayoutEdit{e});
-  char buf[120];
-  std::snprintf(buf, sizeof buf, "moved the corner at (%.2f, %.2f) to (%.2f, %.2f)", e.at.x(),
-                e.at.y(), e.to.x(), e.to.y());
-  flags_.message = buf;
+void EditorApp::release(int x, int y, bool free) {
+  if (plan_) apply_plan_edit(plan_view_.release(float(x), float(y), free));
 }
 
-// The outline over the plan: its edges, the openings in green, a handle per
-// corner; the corner being dragged follows the mouse.
-void EditorApp::draw_plan() const {
-  ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  std::vector<ImVec2> pts;
-  for (size_t i = 0; i < model_.outline.size(); ++i) {
-    const Vec3d q = int(i) == dragged_corner_ ? drag_to_.cast<double>() : model_.outline[i];
-    if (const auto s = on_screen(view_, q)) pts.push_back(*s);
-  }
-  if (pts.size() < 3) return;
-  dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(30, 80, 200, 255), ImDrawFlags_Closed,
-                  2.5f);
-  for (const auto& [a, b] : model_.openings) {
-    const auto sa = on_screen(view_, a), sb = on_screen(view_, b);
-    if (sa && sb) dl->AddLine(*sa, *sb, IM_COL32(20, 160, 60, 255), 5.0f);
-  }
-  for (const ImVec2& p : pts) {
-    dl->AddCircleFilled(p, 5.5f, IM_COL32(255, 255, 255, 255));
-    dl->AddCircle(p, 5.5f, IM_COL32(30, 80, 200, 255), 0, 2.0f);
-  }
+void EditorApp::context_menu(int x, int y) {
+  if (plan_) plan_view_.open_menu(float(x), float(y));
+}
+
+// An edit the plan view made goes through the action layer (undo, sessions,
+// the worker); the status line says what it was.
+void EditorApp::apply_plan_edit(const std::optional<LayoutEdit>& e) {
+  if (!e) return;
+  editor_.apply(panels::action::AddLayoutEdit{*e});
+  flags_.message = plan_view_.message();
 }
 
 // The dimensions overlay: each wall's label and length where the wall's
@@ -632,6 +596,15 @@ void EditorApp::key(const KeyPress& k) {
   namespace a = panels::action;
   const auto& s = editor_.state();
   try {
+    if (plan_ && !k.ctrl) {
+      bool used = false;
+      const auto e = plan_view_.key(k.key, k.shift, used);
+      if (used) {
+        apply_plan_edit(e);
+        if (!e) flags_.message = plan_view_.message();
+        return;
+      }
+    }
     switch (k.key) {
       case Key::kZ:
         if (k.ctrl) k.shift ? editor_.redo() : editor_.undo();

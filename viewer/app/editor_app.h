@@ -14,7 +14,9 @@
 #include "editor/editor.h"
 #include "editor_panels.h"
 #include "keys.h"
+#include "plan_view.h"
 #include "render/renderer.h"
+#include "render/texture.h"
 
 struct ImGuiContext;
 
@@ -66,13 +68,18 @@ class EditorApp {
   // (move_corner, undoable). The camera pans and zooms like a map.
   void toggle_plan();
   bool plan() const { return plan_; }
-  // A press on a corner handle starts dragging it: true when it did (the
-  // camera then stays); the release makes the edit.
+  // A press on a corner, a wall or an opening starts dragging it, or places
+  // a drawn wall's end: true when it did (the camera then stays); the release
+  // makes the edit. `free` (Alt held): no snapping. The mouse moving over the
+  // view (move_to) also says what a key or a right click would act on.
   bool press(int x, int y);
-  void move_to(int x, int y);
-  void release(int x, int y);
+  void move_to(int x, int y, bool free = false);
+  void release(int x, int y, bool free = false);
+  void context_menu(int x, int y);  // a right click in the plan view
   // The outline's corners on screen (pixels from the top left), as last drawn.
   std::vector<std::array<float, 2>> plan_corners() const;
+  // Where the plan is on screen, for scripts and tests (PlanView::geometry).
+  void write_plan_geometry(const std::string& path) const;
 
   // Mouse in the viewport (pixels from the top left), when ImGui does not want it.
   void drag(int button, float dx, float dy);
@@ -105,13 +112,12 @@ class EditorApp {
   void log_news();
   void point_at_view();
   void draw_dimensions(const ViewState& v) const;
-  void draw_plan() const;
-  std::optional<Vec3> floor_under(int x, int y) const;
+  void apply_plan_edit(const std::optional<LayoutEdit>& e);
   bool plan_ = false;
   ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
-  int dragged_corner_ = -1;  // the corner being dragged in the plan view, -1: none
-  Vec3 drag_to_ = Vec3::Zero();
-  ViewState view_;                    // the last frame's, for the plan view's projections
+  PlanView plan_view_;
+  Texture underlay_;  // the plan's evidence image
+  bool underlay_stale_ = true;
   float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
   void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);

@@ -59,6 +59,7 @@ panels::ScriptHost app_script_host(EditorApp& app) {
   host.screenshot = [&app](const std::string& path) { write_png(path, app.read_window()); };
   host.open = [&app](const std::string& path) { app.request_open(path); };
   host.panel_rects = [&app](const std::string& path) { write_panel_rects(app, path); };
+  host.plan_geometry = [&app](const std::string& path) { app.write_plan_geometry(path); };
   host.plan = [&app](bool on) {
     if (app.plan() != on) app.toggle_plan();
   };
@@ -113,6 +114,15 @@ Key translate(int glfw_key) {
       return Key::kF1;
     case GLFW_KEY_ESCAPE:
       return Key::kEscape;
+    case GLFW_KEY_W:
+      return Key::kW;
+    case GLFW_KEY_I:
+      return Key::kI;
+    case GLFW_KEY_INSERT:
+      return Key::kInsert;
+    case GLFW_KEY_DELETE:
+    case GLFW_KEY_BACKSPACE:
+      return Key::kDelete;
     default:
       return Key::kOther;
   }
@@ -135,11 +145,17 @@ WindowHost& host_of(GLFWwindow* w) {
   return *static_cast<WindowHost*>(glfwGetWindowUserPointer(w));
 }
 
+// Alt held: a plan-view corner or wall goes where the mouse is, unsnapped.
+bool alt_held(GLFWwindow* w) {
+  return glfwGetKey(w, GLFW_KEY_LEFT_ALT) == GLFW_PRESS ||
+         glfwGetKey(w, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS;
+}
+
 void on_cursor(GLFWwindow* w, double x, double y) {
   WindowHost& h = host_of(w);
-  if (h.dragging_corner)
-    h.app.move_to(int(x), int(y));
-  else if (!ImGui::GetIO().WantCaptureMouse)
+  if (h.dragging_corner || !ImGui::GetIO().WantCaptureMouse)
+    h.app.move_to(int(x), int(y), alt_held(w));  // a drag in the plan, or what is under the mouse
+  if (!h.dragging_corner && !ImGui::GetIO().WantCaptureMouse)
     for (int b = 0; b < 2; ++b)
       if (h.down[b]) h.app.drag(b, float(x - h.x), float(y - h.y));
   if (std::abs(x - h.press_x) + std::abs(y - h.press_y) > 3) h.moved = true;
@@ -167,12 +183,13 @@ void on_button(GLFWwindow* w, int button, int action, int mods) {
     h.moved = false;
   } else {
     if (button == 0 && h.dragging_corner) {
-      h.app.release(int(h.x), int(h.y));
+      h.app.release(int(h.x), int(h.y), alt_held(w));
       h.dragging_corner = false;
       return;
     }
     if (h.down[button] && !h.moved && button == 0)
       h.app.click(int(h.x), int(h.y), (mods & GLFW_MOD_SHIFT) != 0);
+    if (h.down[button] && !h.moved && button == 1) h.app.context_menu(int(h.x), int(h.y));
     h.down[button] = false;
   }
 }

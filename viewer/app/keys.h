@@ -21,6 +21,12 @@ enum class Key {
   kPageDown,
   kF1,
   kEscape,
+  // The plan view's edits: W draws a wall, I or Insert inserts a corner,
+  // Delete or BackSpace deletes what the mouse is over.
+  kW,
+  kI,
+  kInsert,
+  kDelete,
 };
 
 struct KeyPress {

@@ -1,0 +1,98 @@
+// The plan view's gestures and drawing: the room from above with the scan's
+// evidence under the outline (where walls and floor were seen), corner
+// handles, wall labels, openings and a scale bar; the mouse and keys make
+// outline edits (layout/layout_edits.h) that the caller applies through the
+// action layer. Works in the layout's own frame (the aligned floor plane's
+// x, z), where the edits are computed and snapped; draws with ImGui's lists
+// and touches no GL itself (the evidence image comes as a texture id).
+#pragma once
+
+#include <array>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "keys.h"
+#include "layout/layout_edits.h"
+#include "panel_model.h"
+#include "render/renderer.h"
+
+struct ImDrawList;
+
+namespace holo::view {
+
+// The evidence as an RGBA image, row j = cell row j (least z first): seen
+// floor light blue, vertical surfaces dark by how many points the cell holds.
+Image evidence_image(const PlanEvidence& ev);
+
+class PlanView {
+ public:
+  // The plan to edit and the view it was last drawn in (orthographic, from above).
+  void update(const panels::PlanModel& plan, const ViewState& view);
+  // What the mouse is over: a corner, an opening or a wall, by pixels.
+  struct Hit {
+    enum class Kind { kNone, kCorner, kOpening, kEdge } kind = Kind::kNone;
+    int index = -1;
+  };
+  Hit hit(float x, float y) const;
+  void hover(float x, float y);
+  // A press on a corner, a wall or an opening starts dragging it; in wall
+  // drawing (W), a press places the wall's next end. True when it did (the
+  // camera then stays).
+  bool press(float x, float y);
+  // `free`: no snapping (Alt held).
+  void move_to(float x, float y, bool free);
+  std::optional<LayoutEdit> release(float x, float y, bool free);
+  // Delete / I / O (Shift+O: a window) / W over what the mouse is on; Escape
+  // ends drawing a wall. Returns the edit, if the key made one; `used` says
+  // whether the key was the plan view's.
+  std::optional<LayoutEdit> key(Key k, bool shift, bool& used);
+  void open_menu(float x, float y);  // a right click: what can be done there
+  bool drawing_wall() const { return drawing_; }
+  void cancel();
+  const std::string& message() const { return message_; }
+
+  // Under the panels: the evidence (`underlay`, an ImGui texture id; null:
+  // none), the outline with its handles and what is being dragged or drawn,
+  // the scale bar.
+  void draw(ImDrawList* dl, void* underlay) const;
+  // The right-click menu (an ImGui popup), drawn in the frame; it may make an edit.
+  std::optional<LayoutEdit> draw_menu();
+  // Where the plan is on screen: the affine map from an edit's scan (x, z)
+  // to pixels, and the outline's corners, wall middles and openings in both.
+  nlohmann::json geometry() const;
+
+  std::array<float, 2> on_screen(const V2& q) const;
+  V2 under(float x, float y) const;  // the plan point under a pixel
+  double pixels_per_metre() const;
+
+ private:
+  LayoutEdit edit(LayoutEdit::Op op, const V2& at) const;
+  std::optional<LayoutEdit> finish_drag(const V2& to);
+  V2 dragged_corner(const V2& mouse, bool free);
+  double dragged_wall(const V2& mouse, bool free);
+  V2 dragged_opening(const V2& mouse) const;
+  void draw_outline(ImDrawList* dl) const;
+  void draw_scale_bar(ImDrawList* dl) const;
+  std::optional<LayoutEdit> menu_items();
+
+  panels::PlanModel plan_;
+  ViewState view_;
+  // Screen = a * (x, z, 1) of the plan: the orthographic view from above is affine.
+  Eigen::Matrix<double, 2, 3> to_screen_ = Eigen::Matrix<double, 2, 3>::Zero();
+  float mouse_[2] = {-1, -1};
+  Hit hovered_, dragged_, menu_;
+  V2 menu_at_{0, 0};
+  bool menu_requested_ = false;
+  V2 drag_from_{0, 0}, drag_to_{0, 0};  // plan points: where the drag started, where it is now
+  double wall_by_ = 0;                  // a dragged wall's offset outwards, m
+  std::vector<std::string> snapped_;    // what the dragged corner snapped to
+  bool drawing_ = false;                // W: placing a wall's two ends
+  std::optional<V2> wall_from_;
+  V2 wall_to_{0, 0};
+  std::string message_;
+  float menu_width_ = 0.9f, menu_sill_ = 0, menu_head_ = 2.1f;
+};
+
+}  // namespace holo::view
