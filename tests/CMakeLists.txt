@@ -6,7 +6,7 @@ include(GoogleTest)
 get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
 add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp
-            testing/outline_metrics.cpp testing/panel_layout.cpp)
+            testing/outline_metrics.cpp testing/panel_layout.cpp testing/window_driver.cpp)
 target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest)
 target_compile_definitions(holorecon_testing PUBLIC
@@ -52,6 +52,8 @@ holorecon_test(test_gui)
 add_dependencies(test_gui holorecon)
 holorecon_test(test_gui_window)
 add_dependencies(test_gui_window holorecon)
+holorecon_test(test_gui_plan_window)
+add_dependencies(test_gui_plan_window holorecon)
 if(HOLORECON_SANITIZE)
   # Its time bounds on the whole editor hold for an optimised build only.
   target_compile_definitions(test_gui_window PRIVATE HOLORECON_SANITIZED=1)

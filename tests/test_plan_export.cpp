@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "error.h"
 #include "export/floor_plan.h"
@@ -157,6 +158,21 @@ TEST(PlanExport, TheDxfReadsBackWithTheOutlineTheOpeningsAndTheDimensions) {
       EXPECT_TRUE(found) << w.label << " " << w.length;
     }
   EXPECT_EQ(got.dimensions.size(), walls_total);
+  // Every dimension's arrow flags (group codes 74, 75) written as 0, not
+  // whatever dxflib's constructor left there: a plan exports to the same bytes.
+  std::istringstream text(read_file_bytes(path));
+  std::string code, value;
+  size_t flags = 0;
+  bool in_dimension = false;
+  while (std::getline(text, code) && std::getline(text, value)) {
+    if (code == "  0") in_dimension = false;
+    if (code == "100" && value == "AcDbDimension") in_dimension = true;
+    if (in_dimension && (code == " 74" || code == " 75")) {
+      ++flags;
+      EXPECT_EQ(value, "0") << "group code" << code;
+    }
+  }
+  EXPECT_EQ(flags, 2 * walls_total);
   bool titled = false;
   for (const auto& t : got.texts) titled |= t.find(plan.title + "  2026-01-01") == 0;
   EXPECT_TRUE(titled);

@@ -83,6 +83,9 @@ void entities(DL_Dxf& dxf, DL_WriterA& dw, const FloorPlan& plan) {
       // Type 1: aligned; the text ("") is the measured length.
       DL_DimensionData data(line.x(), line.y(), 0.0, 0.0, 0.0, 0.0, 1, 5, 1, 1.0, "", "Standard",
                             0.0, 1.0, 1.0);
+      // dxflib 3.17's constructor leaves these unset, and writes them (codes
+      // 74, 75): garbage that made two exports of one plan differ.
+      data.arrow1Flipped = data.arrow2Flipped = false;
       dxf.writeDimAligned(dw, data, DL_DimAlignedData(w.a.x(), w.a.y(), 0.0, w.b.x(), w.b.y(), 0.0),
                           dim);
     }

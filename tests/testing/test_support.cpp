@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <cstdlib>
 #include "test_support.h"
 
 #include <cmath>
@@ -16,6 +18,11 @@ TempDir::TempDir() {
 }
 
 TempDir::~TempDir() {
+  // HOLORECON_KEEP_TEMP=1 keeps it, to look at what a failing test left.
+  if (const char* keep = std::getenv("HOLORECON_KEEP_TEMP"); keep && std::string(keep) == "1") {
+    std::fprintf(stderr, "kept %s\n", dir_.c_str());
+    return;
+  }
   std::error_code ec;
   std::filesystem::remove_all(dir_, ec);
 }

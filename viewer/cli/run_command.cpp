@@ -167,7 +167,7 @@ void add_run_command(CLI::App& app) {
                   "outline edits JSON, applied over the automatic layout: {\"layout_edits\": "
                   "[{\"op\": \"move_wall\", \"at\": [x, z], \"by\": 0.3}, ...]} (ops: "
                   "move_corner, insert_corner, delete_corner, move_wall, delete_wall, "
-                  "add_opening, remove_opening; points in the scan frame, metres)");
+                  "add_opening, remove_opening, draw_wall, edit_opening; points in the scan frame, metres)");
   cmd->add_option("--export", o->export_file,
                   "also write the final model (" + formats_list(false) + ") or the floor plan (" +
                       plan_formats_list() + ") here");
