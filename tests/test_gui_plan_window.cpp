@@ -31,10 +31,9 @@ Mesh without_inner_corner(const SynthRoom& room) {
   out.group_names = room.mesh.group_names;
   for (size_t t = 0; t < room.mesh.triangles.size(); ++t) {
     const Tri& f = room.mesh.triangles[t];
-    const Vec3d c = ((room.mesh.vertices[f[0]] + room.mesh.vertices[f[1]] +
-                      room.mesh.vertices[f[2]]) /
-                     3)
-                        .cast<double>();
+    const Vec3d c =
+        ((room.mesh.vertices[f[0]] + room.mesh.vertices[f[1]] + room.mesh.vertices[f[2]]) / 3)
+            .cast<double>();
     const Vec3d p = gt.rotation.transpose() * c + gt.head;  // room frame
     if (std::abs(p.x() - inner.x()) + std::abs(p.z() - inner.y()) < 2.0) continue;
     out.triangles.push_back(f);
@@ -122,13 +121,13 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
     const Eigen::Vector2d s = scan_xz(gt, x, z);
     targets[name] = {s.x(), s.y()};
   };
-  target("SIDE", x1, z1);           // a corner inserted on the wall x = x1 ...
-  target("TOP", x2, z2);            // ... and one on the wall z = z2
-  target("OUTER", x1, z2);          // the corner the gap wall's deletion made
-  target("INNER", x2, z1);          // where it goes: the true inner corner
-  target("CUT1", x2 * 0.25, cut);   // a wall drawn across the arm
+  target("SIDE", x1, z1);          // a corner inserted on the wall x = x1 ...
+  target("TOP", x2, z2);           // ... and one on the wall z = z2
+  target("OUTER", x1, z2);         // the corner the gap wall's deletion made
+  target("INNER", x2, z1);         // where it goes: the true inner corner
+  target("CUT1", x2 * 0.25, cut);  // a wall drawn across the arm
   target("CUT2", x2 * 0.75, cut);
-  target("DOOR", x1 / 2, 0);        // a door in the long wall
+  target("DOOR", x1 / 2, 0);  // a door in the long wall
   tmp.write("targets.json", targets.dump());
   tmp.write("targets.py", kTargetsPy);
   tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
@@ -149,8 +148,9 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
 
   // Reopened in a fresh process, its floor plan; the same edits headless.
   tmp.write("again.txt", "wait\nexport plan.dxf\nquit\n");
-  const Driven again = drive(tmp, "export SOURCE_DATE_EPOCH=0\n"
-                                  "start cut.holorecon.json --script again.txt\nfinish\n");
+  const Driven again = drive(tmp,
+                             "export SOURCE_DATE_EPOCH=0\n"
+                             "start cut.holorecon.json --script again.txt\nfinish\n");
   ASSERT_EQ(again.exit_status, 0) << again.log;
   const std::string headless = "cd '" + tmp.path("") + "' && SOURCE_DATE_EPOCH=0 '" +
                                HOLORECON_BINARY + "' run cut.obj --layout " + session +
@@ -164,8 +164,8 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
   const double area = x1 * z1 + x2 * (cut - z1);
   EXPECT_NEAR(report["shell"]["floor_area_m2"].get<double>(), area, 0.02 * area);
   EXPECT_TRUE(report["shell"]["watertight"].get<bool>());
-  const std::vector<Eigen::Vector2d> expected{scan_xz(gt, 0, 0),   scan_xz(gt, x1, 0),
-                                              scan_xz(gt, x1, z1), scan_xz(gt, x2, z1),
+  const std::vector<Eigen::Vector2d> expected{scan_xz(gt, 0, 0),    scan_xz(gt, x1, 0),
+                                              scan_xz(gt, x1, z1),  scan_xz(gt, x2, z1),
                                               scan_xz(gt, x2, cut), scan_xz(gt, 0, cut)};
   const auto& corners = report["layout"]["corner_list"];
   ASSERT_EQ(corners.size(), expected.size()) << report["layout"].dump(1);

@@ -22,6 +22,7 @@ class Camera {
   // Frames the box (with a small margin) for a viewport of this aspect ratio.
   void fit(const Box3& box, float aspect);
   void set_preset(Preset p);
+  void set_yaw(float yaw) { yaw_ = yaw; }  // radians around +Y from +Z
   // Orthographic (the plan view: a map, no perspective), spanning what the
   // perspective view shows at the target's distance.
   void set_orthographic(bool on) { ortho_ = on; }

@@ -1,6 +1,6 @@
+#include "test_support.h"
 #include <cstdio>
 #include <cstdlib>
-#include "test_support.h"
 
 #include <cmath>
 #include <fstream>

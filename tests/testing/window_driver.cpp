@@ -54,7 +54,6 @@ std::string window_prelude(const TempDir& tmp) {
          "finish() { wait $app; echo $? > \"$D/exit.txt\"; }\n";
 }
 
-
 Driven drive(const TempDir& tmp, const std::string& body) {
   const std::string driver = tmp.write("drive.sh", window_prelude(tmp) + body);
   const std::string cmd =

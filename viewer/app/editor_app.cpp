@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -206,7 +207,7 @@ void EditorApp::rebuild_scene() {
       scene.items = std::move(keep);
     }
     if (!camera_fitted_ || last_view_ != shown_view()) {
-      camera_.set_preset(shown_view());
+      set_camera_preset();
       camera_.fit(scene.bounds, float(width_) / float(height_));
       camera_fitted_ = true;
       last_view_ = shown_view();
@@ -265,7 +266,7 @@ bool EditorApp::frame(double dt) {
   // while a long stage holds the pipeline (the rebuild below must wait for it).
   if (scene_ready_ && camera_fitted_ && last_view_ != shown_view() &&
       renderer_->scene().bounds.valid()) {
-    camera_.set_preset(shown_view());
+    set_camera_preset();
     camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
     last_view_ = shown_view();
   }
@@ -341,12 +342,28 @@ std::optional<ImVec2> on_screen(const ViewState& v, const Vec3d& p) {
 }
 }  // namespace
 
+// The view preset; the plan view turns north-up so the room's dominant
+// direction runs across the screen (its walls level or upright: corners
+// are dragged along the mouse's axes), by the smallest turn that does.
+void EditorApp::set_camera_preset() {
+  camera_.set_preset(shown_view());
+  if (!plan_ || model_.plan.directions.empty()) return;
+  const V2 d = model_.plan.directions[0];
+  const Vec3d s = model_.plan.to_scan * Vec3d(d.x(), 0, d.y());
+  float best = 0;
+  for (int k = 0; k < 4; ++k) {
+    const float yaw = float(std::remainder(std::atan2(-s.z(), s.x()) + k * M_PI / 2, 2 * M_PI));
+    if (k == 0 || std::abs(yaw) < std::abs(best)) best = yaw;
+  }
+  camera_.set_yaw(best);
+}
+
 void EditorApp::toggle_plan() {
   plan_ = !plan_;
   plan_view_.cancel();
   flags_.plan = plan_;
   camera_.set_orthographic(plan_);
-  camera_.set_preset(shown_view());
+  set_camera_preset();
   last_view_ = shown_view();
   if (renderer_->scene().bounds.valid())
     camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));

@@ -113,6 +113,7 @@ class EditorApp {
   void point_at_view();
   void draw_dimensions(const ViewState& v) const;
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
+  void set_camera_preset();
   bool plan_ = false;
   ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
   PlanView plan_view_;
