@@ -124,6 +124,23 @@ TEST(Gui, OffscreenScriptMatchesGoldens) {
   }
 }
 
+// A real HoloLens room in the plan view: the evidence under the outline
+// (walls seen dark, floor seen blue, furniture fronts), wall labels, the
+// room's figures and the scale bar.
+TEST(Gui, ARealScanInThePlanViewMatchesItsGolden) {
+  const std::string scan = shared_data("hololens_obj_indelens/SRMesh.obj");
+  if (scan.empty()) GTEST_SKIP() << "../shared/data absent";
+  ScriptRun r;
+  r.script =
+      r.tmp.write("plan.txt", "wait\nplan on\nscreenshot " + r.tmp.path("plan.png") + "\nquit\n");
+  const std::string cmd = state_env(r) + HOLORECON_BINARY + " " + scan +
+                          " --offscreen --size 1280x800 --script " + r.script;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string problem =
+      check_golden(view::read_png(r.tmp.path("plan.png")), "editor-plan-real-indelens", 40, 0.03);
+  EXPECT_TRUE(problem.empty()) << problem;
+}
+
 TEST(Gui, WindowUnderXvfb) {
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "xvfb-run not installed";

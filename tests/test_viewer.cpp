@@ -295,6 +295,80 @@ TEST(EditorDimensions, EachWallsLengthIsWrittenOverTheView) {
   EXPECT_EQ(again.rgba, off.rgba);
 }
 
+// The plan view's keys act on what the mouse is over (I inserts a corner on
+// a wall, Delete removes the corner, O adds a door), W and two clicks draw a
+// wall across the room, and Shift+click measures on the floor.
+TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
+  EditorOnRoom room("rect", false, 1280, 800);
+  view::EditorApp& app = room.app;
+  auto settle = [&] {
+    app.editor().worker().wait_idle();
+    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+  };
+  settle();
+  app.key({view::Key::kP, false, false});
+  settle();
+  auto corners = app.plan_corners();
+  ASSERT_EQ(corners.size(), 4u);
+  auto middle = [&](size_t i) {
+    const auto &a = corners[i], &b = corners[(i + 1) % corners.size()];
+    return std::array<int, 2>{int((a[0] + b[0]) / 2), int((a[1] + b[1]) / 2)};
+  };
+  using Op = LayoutEdit::Op;
+  const auto& edits = app.editor().state().layout_edits;
+  const auto m0 = middle(0);
+  app.move_to(m0[0], m0[1]);
+  app.key({view::Key::kI, false, false});
+  settle();
+  ASSERT_EQ(edits.size(), 1u);
+  EXPECT_EQ(edits.back().op, Op::kInsertCorner);
+  EXPECT_EQ(app.plan_corners().size(), 5u);
+  app.move_to(m0[0], m0[1]);  // the new corner
+  app.key({view::Key::kDelete, false, false});
+  settle();
+  ASSERT_EQ(edits.size(), 2u);
+  EXPECT_EQ(edits.back().op, Op::kDeleteCorner);
+  corners = app.plan_corners();
+  ASSERT_EQ(corners.size(), 4u);
+  const auto m1 = middle(1);
+  app.move_to(m1[0], m1[1]);
+  app.key({view::Key::kO, false, false});
+  settle();
+  ASSERT_EQ(edits.size(), 3u);
+  EXPECT_EQ(edits.back().op, Op::kAddOpening);
+  // Measured on the floor between two corners: the wall's length.
+  double length = 0, area = 0;
+  app.editor().worker().with([&](const Pipeline& p) {
+    EXPECT_EQ(p.get<LayoutOut>().openings.size(), 1u);
+    length = p.get<LayoutOut>().edge_length(0);
+    area = p.get<ShellOut>().floor_area;
+  });
+  app.click(int(std::lround(corners[0][0])), int(std::lround(corners[0][1])), true);
+  app.click(int(std::lround(corners[1][0])), int(std::lround(corners[1][1])), true);
+  ASSERT_EQ(app.measured().size(), 2u);
+  EXPECT_NEAR((app.measured()[1] - app.measured()[0]).norm(), length, 0.05);
+  // W, then a click at a quarter and one at three quarters across the room,
+  // a third of the way along wall 0: the room loses a third.
+  auto along = [&](double s, double t) {  // s along wall 0, t across towards wall 2
+    const auto &a = corners[0], &b = corners[1], &d = corners[3];
+    return std::array<int, 2>{int(a[0] + s * (b[0] - a[0]) + t * (d[0] - a[0])),
+                              int(a[1] + s * (b[1] - a[1]) + t * (d[1] - a[1]))};
+  };
+  app.key({view::Key::kW, false, false});
+  for (const auto& q : {along(1.0 / 3, 0.25), along(1.0 / 3, 0.75)}) {
+    app.move_to(q[0], q[1]);
+    ASSERT_TRUE(app.press(q[0], q[1]));
+    app.release(q[0], q[1]);
+  }
+  settle();
+  ASSERT_EQ(edits.size(), 4u);
+  EXPECT_EQ(edits.back().op, Op::kDrawWall);
+  app.editor().worker().with([&](const Pipeline& p) {
+    EXPECT_EQ(p.get<LayoutOut>().edit_results.back(), "");
+    EXPECT_NEAR(p.get<ShellOut>().floor_area, area * 2 / 3, 0.03 * area);
+  });
+}
+
 // The plan view: from above, orthographic, the outline's corners as handles.
 // A corner dragged outwards and let go is one undoable outline edit; the
 // shell recomputes larger; undo puts it back.

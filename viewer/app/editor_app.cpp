@@ -548,8 +548,8 @@ void EditorApp::click(int x, int y, bool shift) {
     // A wall of the shell says its length (the layout's edge).
     for (const auto& [wall, len] : model_.wall_lengths)
       if (wall == id) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, " (%.2f m long)", len);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (%.2f m long, %.2f m high)", len, model_.ceiling_height);
         what += buf;
       }
     if (!id.empty() || p) flags_.message = what + (p ? " at " + at_text(*p) : "");
@@ -566,7 +566,11 @@ void EditorApp::click(int x, int y, bool shift) {
 // Shift+click: a first point, then a second one and their distance, split
 // into its part along the floor's normal (vertical) and across it.
 void EditorApp::measure(int x, int y) {
-  const auto p = renderer_->pick_point(x, y);
+  // In the plan view, on the floor: a plan's distances are across the room.
+  const auto p = plan_ && model_.plan.valid
+                     ? std::optional<Vec3>(
+                           model_.plan.scan(plan_view_.under(float(x), float(y))).cast<float>())
+                     : renderer_->pick_point(x, y);
   if (!p) {
     flags_.message = "measure: nothing drawn there";
     return;
