@@ -433,7 +433,12 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
       {"F", "fit the view"},
       {"C", "cutaway on / off"},
       {"D", "dimensions on / off"},
-      {"P", "plan view on / off (drag a corner to move it)"},
+      {"P", "plan view on / off"},
+      {"  drag", "plan: a corner, a wall or an opening (Alt: no snapping)"},
+      {"  W, two clicks", "plan: draw a wall; the room is cut along it"},
+      {"  I / O / Shift+O", "plan: insert a corner / add a door / a window here"},
+      {"  Delete", "plan: delete the corner, wall or opening here"},
+      {"  right click", "plan: a menu of these; an opening's sizes"},
       {"F1", "this help"},
       {"Esc", "quit"}};
   return s;
