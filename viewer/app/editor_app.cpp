@@ -613,19 +613,23 @@ void EditorApp::add_measure_overlay(Scene& scene) const {
   scene.items.push_back(std::move(it));
 }
 
+// The plan view's own keys (W, I, O, Delete, Esc while drawing): true when
+// the key was one of them.
+bool EditorApp::plan_key(const KeyPress& k) {
+  if (!plan_ || k.ctrl) return false;
+  bool used = false;
+  const auto e = plan_view_.key(k.key, k.shift, used);
+  if (!used) return false;
+  apply_plan_edit(e);
+  if (!e) flags_.message = plan_view_.message();
+  return true;
+}
+
 void EditorApp::key(const KeyPress& k) {
   namespace a = panels::action;
   const auto& s = editor_.state();
   try {
-    if (plan_ && !k.ctrl) {
-      bool used = false;
-      const auto e = plan_view_.key(k.key, k.shift, used);
-      if (used) {
-        apply_plan_edit(e);
-        if (!e) flags_.message = plan_view_.message();
-        return;
-      }
-    }
+    if (plan_key(k)) return;
     switch (k.key) {
       case Key::kZ:
         if (k.ctrl) k.shift ? editor_.redo() : editor_.undo();

@@ -114,6 +114,7 @@ class EditorApp {
   void draw_dimensions(const ViewState& v) const;
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
   void set_camera_preset();
+  bool plan_key(const KeyPress& k);
   bool plan_ = false;
   ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
   PlanView plan_view_;
