@@ -163,11 +163,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--decisions", o->decisions_file,
                   "decisions JSON: per-object keep/discard and excluded segments (as written to "
                   "DIR/decisions.json)");
-  cmd->add_option("--layout", o->layout_file,
-                  "outline edits JSON, applied over the automatic layout: {\"layout_edits\": "
-                  "[{\"op\": \"move_wall\", \"at\": [x, z], \"by\": 0.3}, ...]} (ops: "
-                  "move_corner, insert_corner, delete_corner, move_wall, delete_wall, "
-                  "add_opening, remove_opening, draw_wall, edit_opening; points in the scan frame, metres)");
+  cmd->add_option(
+      "--layout", o->layout_file,
+      "outline edits JSON, applied over the automatic layout: {\"layout_edits\": "
+      "[{\"op\": \"move_wall\", \"at\": [x, z], \"by\": 0.3}, ...]} (ops: "
+      "move_corner, insert_corner, delete_corner, move_wall, delete_wall, "
+      "add_opening, remove_opening, draw_wall, edit_opening; points in the scan frame, metres)");
   cmd->add_option("--export", o->export_file,
                   "also write the final model (" + formats_list(false) + ") or the floor plan (" +
                       plan_formats_list() + ") here");
