@@ -367,6 +367,17 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
     EXPECT_EQ(p.get<LayoutOut>().edit_results.back(), "");
     EXPECT_NEAR(p.get<ShellOut>().floor_area, area * 2 / 3, 0.03 * area);
   });
+  // The outline changing under a drag (an undo here; a slider's run alike)
+  // ends the drag: its release makes no edit, and a menu opened before shows none.
+  corners = app.plan_corners();
+  const int cx0 = int(std::lround(corners[0][0])), cy0 = int(std::lround(corners[0][1]));
+  app.context_menu(cx0, cy0);
+  ASSERT_TRUE(app.press(cx0, cy0));
+  ASSERT_TRUE(app.editor().undo());
+  settle();
+  app.release(cx0 + 30, cy0 + 30);
+  settle();
+  EXPECT_EQ(edits.size(), 3u);
 }
 
 // The plan view: from above, orthographic, the outline's corners as handles.

@@ -58,6 +58,14 @@ Image evidence_image(const PlanEvidence& ev) {
 }
 
 void PlanView::update(const panels::PlanModel& plan, const ViewState& view) {
+  // A run that went through mid-gesture (an earlier edit's, or a slider's)
+  // changes the outline under the mouse: what was picked by number is no
+  // longer what it named.
+  if (plan.outline != plan_.outline || plan.openings.size() != plan_.openings.size()) {
+    if (dragged_.kind != Hit::Kind::kNone) message_ = "the outline changed while dragging";
+    dragged_ = {};
+    menu_ = {};
+  }
   plan_ = plan;
   view_ = view;
   // Three plan points on screen give the affine map (exact for the
@@ -333,6 +341,11 @@ void PlanView::open_menu(float x, float y) {
 std::optional<LayoutEdit> PlanView::menu_items() {
   using Op = LayoutEdit::Op;
   const size_t i = size_t(menu_.index);
+  const size_t n = menu_.kind == Hit::Kind::kOpening ? plan_.openings.size() : plan_.outline.size();
+  if (menu_.kind == Hit::Kind::kNone || i >= n) {
+    ImGui::TextDisabled("the outline changed");
+    return std::nullopt;
+  }
   if (menu_.kind == Hit::Kind::kCorner) {
     if (ImGui::MenuItem("Delete corner", "Del")) return edit(Op::kDeleteCorner, plan_.outline[i]);
     return std::nullopt;
