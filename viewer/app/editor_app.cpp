@@ -393,6 +393,10 @@ void EditorApp::release(int x, int y, bool free) {
   if (plan_) apply_plan_edit(plan_view_.release(float(x), float(y), free));
 }
 
+void EditorApp::mouse_over_panel() {
+  plan_view_.hover(-1e4f, -1e4f);
+}
+
 void EditorApp::context_menu(int x, int y) {
   if (plan_) plan_view_.open_menu(float(x), float(y));
 }

@@ -76,6 +76,7 @@ class EditorApp {
   void move_to(int x, int y, bool free = false);
   void release(int x, int y, bool free = false);
   void context_menu(int x, int y);  // a right click in the plan view
+  void mouse_over_panel();          // nothing of the plan is under the mouse
   // The outline's corners on screen (pixels from the top left), as last drawn.
   std::vector<std::array<float, 2>> plan_corners() const;
   // Where the plan is on screen, for scripts and tests (PlanView::geometry).

@@ -155,6 +155,8 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   WindowHost& h = host_of(w);
   if (h.dragging_corner || !ImGui::GetIO().WantCaptureMouse)
     h.app.move_to(int(x), int(y), alt_held(w));  // a drag in the plan, or what is under the mouse
+  else
+    h.app.mouse_over_panel();  // a key then acts on nothing of the plan beneath it
   if (!h.dragging_corner && !ImGui::GetIO().WantCaptureMouse)
     for (int b = 0; b < 2; ++b)
       if (h.down[b]) h.app.drag(b, float(x - h.x), float(y - h.y));
