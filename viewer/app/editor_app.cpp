@@ -199,6 +199,7 @@ void EditorApp::rebuild_scene() {
     so.wireframe = s.wireframe;
     so.point_size = s.point_size;
     so.colour = s.colour;
+    so.grid = !plan_;  // the plan has its scale bar; the scan frame's grid would lie askew
     Scene scene = build_scene(p, so);
     if (!s.solo.empty()) {
       std::vector<DrawItem> keep;
