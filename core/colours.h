@@ -13,6 +13,9 @@ struct SegmentLabels;
 using Rgb = std::array<uint8_t, 3>;
 
 constexpr Rgb kNoSegmentColour{150, 150, 150};
+// The plan view's evidence: vertical surfaces seen above the eyes (walls),
+// seen only lower (furniture, or a wall behind it), and the floor seen.
+constexpr Rgb kPlanSeenHigh{15, 15, 15}, kPlanSeenLow{105, 105, 105}, kPlanFloor{150, 190, 235};
 
 // floor, ceiling, wall-N, gap-N, door-N, window-N, object-N; grey for any other id.
 Rgb id_colour(const std::string& id);

@@ -446,13 +446,14 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
 
 // What the viewport's colours mean, at the bottom of the viewport between the
 // two columns: the height scale, the normal axes, the walls no scan saw.
-void legend_window(const EditorState& s, const PanelModel& m, int width, int height) {
-  const bool heights = s.colour == ColourMode::kHeight && m.height_lo <= m.height_hi;
-  const bool normals = s.colour == ColourMode::kNormal;
+void legend_window(const EditorState& s, const PanelModel& m, bool plan, int width, int height) {
+  const bool heights = s.colour == ColourMode::kHeight && m.height_lo <= m.height_hi && !plan;
+  const bool normals = s.colour == ColourMode::kNormal && !plan;
   bool gaps = false;
   if (m.has_shell && s.stage >= Pipeline::stage_index("shell"))
     for (const auto& [id, len] : m.wall_lengths) gaps = gaps || id.rfind("gap-", 0) == 0;
-  if (!heights && !normals && !gaps) return;
+  const bool evidence = plan && m.plan.valid && !m.plan.evidence.empty();
+  if (!heights && !normals && !gaps && !evidence) return;
   // Between the two columns, as wide as the gap between them allows.
   const float left = kGap + kLeftWidth + kGap, right = float(width) - kRightWidth - 2 * kGap;
   const float room = std::max(right - left, 120.0f);
@@ -485,6 +486,17 @@ void legend_window(const EditorState& s, const PanelModel& m, int width, int hei
   if (normals) {
     ImGui::TextWrapped("normal: red = x, green = y (up), blue = z, each -1 dark to +1 bright");
   }
+  if (evidence) {
+    for (const auto& [c, what] :
+         {std::pair{kPlanSeenHigh, "wall seen above 1.8 m"},
+          std::pair{kPlanSeenLow, "seen lower only"}, std::pair{kPlanFloor, "floor seen"}}) {
+      ImGui::ColorButton(what, rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+      ImGui::SameLine();
+      ImGui::TextUnformatted(what);
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+  }
   if (gaps) {
     const Rgb c = id_colour("gap-1");
     ImGui::ColorButton("##gap", rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
@@ -504,7 +516,7 @@ UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelSt
   segments_window(s, m, f, r, width, height);
   objects_window(s, m, f, r, width, height);
   stats_window(m, f, r, width, height);
-  legend_window(s, m, width, height);
+  legend_window(s, m, f.plan, width, height);
   open_window(f, r);
   help_window(f);
   session_dialogs(f, r);

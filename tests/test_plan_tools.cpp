@@ -57,6 +57,33 @@ TEST(PlanEvidence, SeenWallsLieAlongTheOutlineAndTheFloorInsideIt) {
   EXPECT_EQ(outside, 0u);
 }
 
+// With furniture: its fronts are vertical surfaces away from the walls, but
+// none reaches above the eyes; what was seen up there lies along the walls.
+TEST(PlanEvidence, WhatWasSeenAboveTheEyesIsWalls) {
+  SynthOptions o;
+  o.layout = "pillars";
+  o.seed = 2;
+  const auto run = run_synthetic(o);
+  const Pipeline& p = *run.pipeline;
+  const PlanEvidence ev = make_plan_evidence(p);
+  ASSERT_EQ(ev.high.size(), ev.vertical.size());
+  const Ring& r = p.get<LayoutOut>().polygon;
+  size_t high = 0, high_off = 0, low_off = 0;
+  for (int j = 0; j < ev.height; ++j)
+    for (int i = 0; i < ev.width; ++i) {
+      const size_t k = ev.index(i, j);
+      const V2 c = ev.origin + V2((i + 0.5) * ev.cell, (j + 0.5) * ev.cell);
+      const bool off = distance_to_ring(r, c) > 0.15;
+      high += ev.high[k];
+      high_off += off ? ev.high[k] : 0;
+      low_off += off ? ev.vertical[k] - ev.high[k] : 0;
+    }
+  ASSERT_GT(high, 500u);
+  EXPECT_GT(low_off, 200u) << "no furniture or pillar fronts seen";
+  // Pillars reach the ceiling: they are the only tall things off the walls.
+  EXPECT_LT(double(high_off) / double(high), 0.25);
+}
+
 TEST(PlanEvidence, EmptyBeforeTheLayoutHasRun) {
   Pipeline p;
   EXPECT_TRUE(make_plan_evidence(p).empty());

@@ -40,6 +40,7 @@ PlanEvidence make_plan_evidence(const Pipeline& p, double cell) {
   ev.height = std::max(1, int(std::ceil((hi.y() - lo.y()) / cell)));
   ev.vertical.assign(size_t(ev.width) * size_t(ev.height), 0);
   ev.floor.assign(ev.vertical.size(), 0);
+  ev.high.assign(ev.vertical.size(), 0);
   auto count = [&](std::vector<uint16_t>& into, uint32_t k) {
     int i = 0, j = 0;
     if (k < cloud.size() && ev.cell_of(xz(k), i, j)) {
@@ -47,7 +48,11 @@ PlanEvidence make_plan_evidence(const Pipeline& p, double cell) {
       if (c < UINT16_MAX) ++c;
     }
   };
-  for (uint32_t k : lay->wall_points) count(ev.vertical, k);
+  const double floor_level = fl && fl->floor ? fl->floor->level() : -1e9;
+  for (uint32_t k : lay->wall_points) {
+    count(ev.vertical, k);
+    if (k < cloud.size() && cloud.positions[k].y() - floor_level >= 1.8) count(ev.high, k);
+  }
   if (fl && fl->floor)
     for (uint32_t k : fl->floor->inliers) count(ev.floor, k);
   return ev;

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "colours.h"
+
 namespace holo::view {
 namespace {
 
@@ -43,15 +45,16 @@ Image evidence_image(const PlanEvidence& ev) {
   for (int j = 0; j < ev.height; ++j)
     for (int i = 0; i < ev.width; ++i) {
       uint8_t* px = &img.rgba[ev.index(i, j) * 4];
-      const uint16_t v = ev.vertical[ev.index(i, j)], f = ev.floor[ev.index(i, j)];
+      const size_t k = ev.index(i, j);
+      const uint16_t v = ev.vertical[k], f = ev.floor[k], h = ev.high.empty() ? 0 : ev.high[k];
       if (v > 0) {
-        // A cell of a wall seen over its height holds tens of points; a
-        // furniture front's, fewer: darker where more was seen.
+        // Darker where more was seen; black where it was seen above the
+        // eyes (a wall), grey where only lower (furniture, or a wall behind it).
         const double a = std::min(1.0, 0.35 + 0.65 * std::min(1.0, v / 12.0));
-        px[0] = px[1] = px[2] = 25;
-        px[3] = uint8_t(255 * a);
+        const Rgb& c = h > 0 ? kPlanSeenHigh : kPlanSeenLow;
+        px[0] = c[0], px[1] = c[1], px[2] = c[2], px[3] = uint8_t(255 * a);
       } else if (f > 0 || seen_floor_near(ev, i, j)) {
-        px[0] = 150, px[1] = 190, px[2] = 235, px[3] = 200;
+        px[0] = kPlanFloor[0], px[1] = kPlanFloor[1], px[2] = kPlanFloor[2], px[3] = 200;
       }
     }
   return img;
