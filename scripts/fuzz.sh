@@ -19,6 +19,10 @@ for h in "${harnesses[@]}"; do
   rm -f build-fuzz/findings/"$h"-*  # an earlier run's finding (kept in tests/data/bad_inputs)
   seeds=(tests/fuzz/seeds/"$h")
   case "$h" in obj | room | ply | pcd) seeds+=(tests/data/bad_inputs) ;; esac
+  if [ ! -x "build-fuzz/tests/fuzz/fuzz_$h" ]; then
+    echo "fuzz: no harness '$h' (harnesses are named as tests/fuzz/seeds/ names them)" >&2
+    exit 2
+  fi
   echo "fuzz: $h for ${seconds}s"
   # -rss_limit_mb: a reader must not need more than 1 GB for any input of this size.
   "build-fuzz/tests/fuzz/fuzz_$h" "$corpus" "${seeds[@]}" -max_total_time="$seconds" \
