@@ -133,6 +133,13 @@ TEST(LayoutEdits, AnAddedDoorIsAFaceOfTheShellAndEditsThatDoNotFitAreSkipped) {
   remove.id = "door-1";
   edit(r, {door, remove});
   EXPECT_TRUE(r.p->get<LayoutOut>().openings.empty());
+  // And by where it is, as the plan view removes it (a new run may renumber
+  // doors; it does not move them); nothing within reach elsewhere.
+  LayoutEdit there = make(Op::kRemoveOpening, mid(r, 2) + Eigen::Vector2d(0.05, 0));
+  LayoutEdit nowhere_near = make(Op::kRemoveOpening, r.corners[0]);
+  edit(r, {door, nowhere_near, there});
+  EXPECT_TRUE(r.p->get<LayoutOut>().openings.empty());
+  EXPECT_NE(r.p->get<LayoutOut>().edit_results[1].find("no opening within"), std::string::npos);
 }
 
 TEST(LayoutEdits, DeletingAWallJoinsItsNeighbours) {
@@ -216,13 +223,15 @@ TEST(LayoutEdits, TheFileRoundTripsAndBadEntriesNameTheFileAndEntry) {
   o.to = Eigen::Vector2d(1, 3);
   o.width = 1.1;
   o.head = 2.2;
-  const std::vector<LayoutEdit> edits{a, b, c, d, w, o};
+  LayoutEdit at = make(Op::kRemoveOpening, Eigen::Vector2d(2, 3));
+  const std::vector<LayoutEdit> edits{a, b, c, d, w, o, at};
   EXPECT_EQ(parse_layout_edits(layout_edits_json(edits), "x.json"), edits);
   for (const char* bad :
        {R"({"layout_edits": [{"op": "fly"}]})",
         R"({"layout_edits": [{"op": "move_wall", "at": [1]}]})",
         R"({"layout_edits": [{"op": "move_corner", "at": [1, 2]}]})",
         R"({"layout_edits": [{"op": "draw_wall", "at": [1, 2]}]})",
+        R"({"layout_edits": [{"op": "remove_opening"}]})",
         R"({"layout_edits": [{"op": "edit_opening", "at": [1, 2], "to": [1, 2], "width": 0}]})",
         R"({"layout_edits": [{"op": "add_opening", "at": [1, 2], "kind": "arch"}]})",
         R"({"layout_edits": [{"op": "move_wall", "at": [1, 2], "by": 1e9}]})",

@@ -217,14 +217,20 @@ std::string draw_wall(EditableOutline& o, const PlacedEdit& pe, const std::strin
   return "";
 }
 
+// The opening centred nearest `at`, within reach; null for none.
+EditableOutline::Opening* opening_near(EditableOutline& o, const V2& at) {
+  EditableOutline::Opening* nearest = nullptr;
+  for (auto& op : o.openings)
+    if ((op.centre - at).norm() <= kReach &&
+        (!nearest || (op.centre - at).norm() < (nearest->centre - at).norm()))
+      nearest = &op;
+  return nearest;
+}
+
 std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
   const LayoutEdit& e = pe.edit;
   if (e.op == LayoutEdit::Op::kEditOpening) {
-    EditableOutline::Opening* nearest = nullptr;
-    for (auto& op : o.openings)
-      if ((op.centre - pe.at).norm() <= kReach &&
-          (!nearest || (op.centre - pe.at).norm() < (nearest->centre - pe.at).norm()))
-        nearest = &op;
+    EditableOutline::Opening* nearest = opening_near(o, pe.at);
     if (!nearest) return at_text("opening", e.at);
     size_t edge = 0;
     double offset = 0;
@@ -234,8 +240,14 @@ std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
     return "";
   }
   if (e.op == LayoutEdit::Op::kRemoveOpening) {
+    // By where it is (what a new run cannot renumber), or by its id.
+    const EditableOutline::Opening* gone = nullptr;
+    if (e.id.empty()) {
+      gone = opening_near(o, pe.at);
+      if (!gone) return at_text("opening", e.at);
+    }
     for (size_t k = 0; k < o.openings.size(); ++k)
-      if (o.openings[k].id == e.id) {
+      if (gone ? &o.openings[k] == gone : o.openings[k].id == e.id) {
         o.openings.erase(o.openings.begin() + long(k));
         return "";
       }

@@ -23,7 +23,7 @@ struct LayoutEdit {
                      // its neighbours stretched along their own lines
     kDeleteWall,     // the wall nearest `at` goes: its neighbours extended until they meet
     kAddOpening,     // a door or window centred at `at` on the nearest wall
-    kRemoveOpening,  // the opening `id`
+    kRemoveOpening,  // the opening centred nearest `at` (or, with `id` set, that opening)
     kDrawWall,       // a wall along the line from `at` to `to`, carried on to the outline
                      // both ways: the outline is cut along it and the larger part kept
     kEditOpening,    // the opening centred nearest `at` moves to `to` (on the nearest

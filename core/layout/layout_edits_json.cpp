@@ -58,9 +58,10 @@ LayoutEdit parse_edit(const json& e, const std::string& path, const std::string&
     if (op == o.name) ed.op = o.op, known = true;
   if (!known) throw InputError(path, where, "unknown op '" + op + "'");
   using Op = LayoutEdit::Op;
-  if (ed.op == Op::kRemoveOpening) {
-    if (!e.contains("id") || !e["id"].is_string())
-      throw InputError(path, where, "remove_opening needs the opening's \"id\"");
+  if (ed.op == Op::kRemoveOpening && !e.contains("at")) {
+    if (!e.contains("id") || !e["id"].is_string() || e["id"].get<std::string>().empty())
+      throw InputError(path, where,
+                       "remove_opening needs where the opening is (\"at\") or its \"id\"");
     ed.id = e["id"].get<std::string>();
     return ed;
   }
@@ -127,7 +128,7 @@ std::string layout_edits_json(const std::vector<LayoutEdit>& edits) {
   for (const LayoutEdit& e : edits) {
     json j = {{"op", layout_edit_name(e.op)}};
     using Op = LayoutEdit::Op;
-    if (e.op == Op::kRemoveOpening) {
+    if (e.op == Op::kRemoveOpening && !e.id.empty()) {
       j["id"] = e.id;
     } else {
       j["at"] = point_json(e.at);

@@ -314,11 +314,9 @@ std::optional<LayoutEdit> PlanView::key(Key k, bool shift, bool& used) {
         return edit(Op::kDeleteCorner, plan_.outline[size_t(h.index)]);
       }
       if (h.kind == Hit::Kind::kOpening) {
-        LayoutEdit e;
-        e.op = Op::kRemoveOpening;
-        e.id = plan_.openings[size_t(h.index)].id;
-        message_ = "removed " + e.id;
-        return e;
+        const auto& o = plan_.openings[size_t(h.index)];
+        message_ = "removed " + o.id;
+        return edit(Op::kRemoveOpening, (o.a + o.b) / 2);
       }
       if (!on_edge) break;
       message_ = "deleted " + label;
@@ -370,12 +368,7 @@ std::optional<LayoutEdit> PlanView::menu_items() {
       e.width = menu_width_, e.sill = menu_sill_, e.head = menu_head_;
       return e;
     }
-    if (ImGui::MenuItem("Remove", "Del")) {
-      LayoutEdit e;
-      e.op = Op::kRemoveOpening;
-      e.id = o.id;
-      return e;
-    }
+    if (ImGui::MenuItem("Remove", "Del")) return edit(Op::kRemoveOpening, (o.a + o.b) / 2);
     return std::nullopt;
   }
   ImGui::TextUnformatted(plan_.labels[i].c_str());
