@@ -643,7 +643,10 @@ void EditorApp::key(const KeyPress& k) {
         if (k.ctrl) save_session();
         break;
       case Key::kO:
-        if (k.ctrl) flags_.show_open = true;
+        if (k.ctrl) {
+          flags_.show_open = true;
+          flags_.message = "open: type or paste the path of a scan or a session, then Enter";
+        }
         break;
       case Key::k1:
       case Key::k2:
