@@ -134,13 +134,6 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
   if (const ShellOut* s = p.find<ShellOut>()) room_numbers(p, *s, m);
   if (const LayoutOut* lay = p.find<LayoutOut>(); lay && p.done("layout")) {
     plan_model(p, *lay, m.plan);
-    for (const V2& q : lay->polygon) m.outline.push_back(floor_point_in_scan(p, q));
-    const size_t n = lay->polygon.size();
-    for (const Opening& o : lay->openings) {
-      const V2 a = lay->polygon[o.edge], d = (lay->polygon[(o.edge + 1) % n] - a).normalized();
-      m.openings.emplace_back(floor_point_in_scan(p, a + o.offset * d),
-                              floor_point_in_scan(p, a + (o.offset + o.width) * d));
-    }
   }
   m.warnings = warning_lines(p);
   return m;

@@ -85,11 +85,7 @@ struct PanelModel {
   };
   std::vector<WallSpan> wall_spans;
   double perimeter = 0;
-  // The layout's outline on the floor (scan frame) and its openings' ends:
-  // what the plan view draws and lets the technician drag.
-  std::vector<Vec3d> outline;
-  std::vector<std::pair<Vec3d, Vec3d>> openings;
-  PlanModel plan;
+  PlanModel plan;  // what the plan view draws and lets the technician edit
   std::vector<std::string> warnings;
   std::vector<std::string> unmatched;  // decisions naming no object found now ("object-3 (keep)")
   // What the picture's height colours span (set by the viewer from its scene):

@@ -316,24 +316,22 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
   };
   using Op = LayoutEdit::Op;
   const auto& edits = app.editor().state().layout_edits;
+  auto key_over = [&](const std::array<int, 2>& at, view::Key k) {
+    app.move_to(at[0], at[1]);
+    app.key({k, false, false});
+    settle();
+  };
   const auto m0 = middle(0);
-  app.move_to(m0[0], m0[1]);
-  app.key({view::Key::kI, false, false});
-  settle();
+  key_over(m0, view::Key::kI);
   ASSERT_EQ(edits.size(), 1u);
   EXPECT_EQ(edits.back().op, Op::kInsertCorner);
   EXPECT_EQ(app.plan_corners().size(), 5u);
-  app.move_to(m0[0], m0[1]);  // the new corner
-  app.key({view::Key::kDelete, false, false});
-  settle();
+  key_over(m0, view::Key::kDelete);  // over the new corner
   ASSERT_EQ(edits.size(), 2u);
   EXPECT_EQ(edits.back().op, Op::kDeleteCorner);
   corners = app.plan_corners();
   ASSERT_EQ(corners.size(), 4u);
-  const auto m1 = middle(1);
-  app.move_to(m1[0], m1[1]);
-  app.key({view::Key::kO, false, false});
-  settle();
+  key_over(middle(1), view::Key::kO);
   ASSERT_EQ(edits.size(), 3u);
   EXPECT_EQ(edits.back().op, Op::kAddOpening);
   // Measured on the floor between two corners: the wall's length.

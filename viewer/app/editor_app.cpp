@@ -335,11 +335,9 @@ void EditorApp::log_news() {
 namespace {
 // Where a point of the scene (scan frame) is drawn, in pixels from the top left.
 std::optional<ImVec2> on_screen(const ViewState& v, const Vec3d& p) {
-  const Eigen::Vector4f c =
-      v.projection * v.view * Eigen::Vector4f(float(p.x()), float(p.y()), float(p.z()), 1.0f);
-  if (c.w() <= 1e-6f) return std::nullopt;  // behind the camera
-  return ImVec2((c.x() / c.w() * 0.5f + 0.5f) * float(v.width),
-                (0.5f - c.y() / c.w() * 0.5f) * float(v.height));
+  const auto px = to_pixels(v, p);
+  if (!px) return std::nullopt;
+  return ImVec2(float(px->x()), float(px->y()));
 }
 }  // namespace
 

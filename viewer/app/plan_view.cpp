@@ -64,22 +64,19 @@ void PlanView::update(const panels::PlanModel& plan, const ViewState& view) {
   // A run that went through mid-gesture (an earlier edit's, or a slider's)
   // changes the outline under the mouse: what was picked by number is no
   // longer what it named.
-  if (plan.outline != plan_.outline || plan.openings.size() != plan_.openings.size()) {
+  if (plan.outline != seen_outline_ || plan.openings.size() != seen_openings_) {
     if (dragged_.kind != Hit::Kind::kNone) message_ = "the outline changed while dragging";
     dragged_ = {};
     menu_ = {};
+    seen_outline_ = plan.outline;
+    seen_openings_ = plan.openings.size();
   }
-  plan_ = plan;
+  plan_ = &plan;
   view_ = view;
   // Three plan points on screen give the affine map (exact for the
   // orthographic view from above).
   auto project = [&](const V2& q) {
-    const Vec3d s = plan.scan(q);
-    const Eigen::Vector4f c =
-        view.projection * view.view * Eigen::Vector4f(float(s.x()), float(s.y()), float(s.z()), 1);
-    const float w = std::abs(c.w()) > 1e-9f ? c.w() : 1e-9f;
-    return Eigen::Vector2d((c.x() / w * 0.5 + 0.5) * view.width,
-                           (0.5 - c.y() / w * 0.5) * view.height);
+    return to_pixels(view, plan.scan(q)).value_or(Eigen::Vector2d::Zero());
   };
   const Eigen::Vector2d o = project(V2(0, 0));
   to_screen_.col(0) = project(V2(1, 0)) - o;
@@ -104,13 +101,13 @@ double PlanView::pixels_per_metre() const {
 }
 
 PlanView::Hit PlanView::hit(float x, float y) const {
-  const Ring& r = plan_.outline;
+  const Ring& r = plan_->outline;
   auto px = [&](const V2& q) { return Eigen::Vector2d(on_screen(q)[0], on_screen(q)[1]); };
   const Eigen::Vector2d m(x, y);
   for (size_t i = 0; i < r.size(); ++i)
     if ((px(r[i]) - m).norm() <= kCornerPx) return {Hit::Kind::kCorner, int(i)};
-  for (size_t i = 0; i < plan_.openings.size(); ++i)
-    if (distance_to_segment(m, px(plan_.openings[i].a), px(plan_.openings[i].b)) <= kLinePx)
+  for (size_t i = 0; i < plan_->openings.size(); ++i)
+    if (distance_to_segment(m, px(plan_->openings[i].a), px(plan_->openings[i].b)) <= kLinePx)
       return {Hit::Kind::kOpening, int(i)};
   for (size_t i = 0; i < r.size(); ++i)
     if (distance_to_segment(m, px(r[i]), px(r[(i + 1) % r.size()])) <= kLinePx)
@@ -126,12 +123,12 @@ void PlanView::hover(float x, float y) {
 LayoutEdit PlanView::edit(LayoutEdit::Op op, const V2& at) const {
   LayoutEdit e;
   e.op = op;
-  e.at = plan_.edit_point(at);
+  e.at = plan_->edit_point(at);
   return e;
 }
 
 bool PlanView::press(float x, float y) {
-  if (!plan_.valid) return false;
+  if (!plan_->valid) return false;
   const V2 q = under(x, y);
   if (drawing_) {
     if (!wall_from_) {
@@ -144,9 +141,9 @@ bool PlanView::press(float x, float y) {
   hovered_ = hit(x, y);
   if (hovered_.kind == Hit::Kind::kNone) return false;
   dragged_ = hovered_;
-  drag_from_ = dragged_.kind == Hit::Kind::kCorner ? plan_.outline[size_t(dragged_.index)] : q;
+  drag_from_ = dragged_.kind == Hit::Kind::kCorner ? plan_->outline[size_t(dragged_.index)] : q;
   if (dragged_.kind == Hit::Kind::kOpening) {
-    const auto& o = plan_.openings[size_t(dragged_.index)];
+    const auto& o = plan_->openings[size_t(dragged_.index)];
     drag_from_ = (o.a + o.b) / 2;
   }
   drag_to_ = drag_from_;
@@ -159,7 +156,7 @@ V2 PlanView::dragged_corner(const V2& mouse, bool free) {
   snapped_.clear();
   if (free) return mouse;
   const auto lines =
-      corner_snap_lines(plan_.outline, size_t(dragged_.index), plan_.directions, plan_.walls);
+      corner_snap_lines(plan_->outline, size_t(dragged_.index), plan_->directions, plan_->walls);
   const Snapped s = snap_point(mouse, lines, kSnapPx / std::max(pixels_per_metre(), 1e-6));
   snapped_ = s.onto;
   return s.at;
@@ -168,15 +165,15 @@ V2 PlanView::dragged_corner(const V2& mouse, bool free) {
 // A wall dragged across itself, snapping onto a seen wall's line parallel to it.
 double PlanView::dragged_wall(const V2& mouse, bool free) {
   const size_t i = size_t(dragged_.index);
-  const V2 out = outward(plan_.outline, i);
+  const V2 out = outward(plan_->outline, i);
   double by = (mouse - drag_from_).dot(out);
   snapped_.clear();
   if (free) return by;
   const double reach = kSnapPx / std::max(pixels_per_metre(), 1e-6);
   const V2 dir(-out.y(), out.x());
-  for (const SnapLine& l : plan_.walls) {
+  for (const SnapLine& l : plan_->walls) {
     if (std::abs(l.dir.dot(dir)) < std::cos(2 * M_PI / 180)) continue;
-    const double to_line = (l.point - plan_.outline[i]).dot(out);
+    const double to_line = (l.point - plan_->outline[i]).dot(out);
     if (std::abs(to_line - by) <= reach) {
       by = to_line;
       snapped_ = {l.what};
@@ -188,7 +185,7 @@ double PlanView::dragged_wall(const V2& mouse, bool free) {
 
 // An opening slides along the wall nearest the mouse.
 V2 PlanView::dragged_opening(const V2& mouse) const {
-  const Ring& r = plan_.outline;
+  const Ring& r = plan_->outline;
   V2 best = mouse;
   double d = 1e18;
   for (size_t i = 0; i < r.size(); ++i) {
@@ -203,7 +200,7 @@ void PlanView::move_to(float x, float y, bool free) {
   mouse_[0] = x, mouse_[1] = y;
   const V2 q = under(x, y);
   if (drawing_ && wall_from_) {
-    wall_to_ = free ? q : snap_direction(*wall_from_, q, plan_.directions, 5);
+    wall_to_ = free ? q : snap_direction(*wall_from_, q, plan_->directions, 5);
     return;
   }
   switch (dragged_.kind) {
@@ -234,7 +231,7 @@ std::optional<LayoutEdit> PlanView::finish_drag(const V2& to) {
     LayoutEdit e = edit(Op::kMoveWall, drag_from_);
     e.by = wall_by_;
     char buf[96];
-    std::snprintf(buf, sizeof buf, "moved %s %.2f m %s", plan_.labels[size_t(d.index)].c_str(),
+    std::snprintf(buf, sizeof buf, "moved %s %.2f m %s", plan_->labels[size_t(d.index)].c_str(),
                   std::abs(wall_by_), wall_by_ > 0 ? "out" : "in");
     message_ = buf + onto;
     return e;
@@ -242,13 +239,13 @@ std::optional<LayoutEdit> PlanView::finish_drag(const V2& to) {
   if (moved_px < 2) return std::nullopt;
   if (d.kind == Hit::Kind::kCorner) {
     LayoutEdit e = edit(Op::kMoveCorner, drag_from_);
-    e.to = plan_.edit_point(to);
+    e.to = plan_->edit_point(to);
     message_ = "moved the corner at " + at_text(e.at) + " to " + at_text(e.to) + onto;
     return e;
   }
-  const auto& o = plan_.openings[size_t(d.index)];
+  const auto& o = plan_->openings[size_t(d.index)];
   LayoutEdit e = edit(Op::kEditOpening, drag_from_);
-  e.to = plan_.edit_point(to);
+  e.to = plan_->edit_point(to);
   e.width = o.width, e.sill = o.sill, e.head = o.head;
   message_ = "moved " + o.id + " to " + at_text(e.to);
   return e;
@@ -260,7 +257,7 @@ std::optional<LayoutEdit> PlanView::release(float x, float y, bool free) {
     if (!wall_from_ || (wall_to_ - *wall_from_).norm() * pixels_per_metre() < 4)
       return std::nullopt;  // the first click's release
     LayoutEdit e = edit(LayoutEdit::Op::kDrawWall, *wall_from_);
-    e.to = plan_.edit_point(wall_to_);
+    e.to = plan_->edit_point(wall_to_);
     message_ = "drew a wall from " + at_text(e.at) + " to " + at_text(e.to);
     drawing_ = false;
     wall_from_.reset();
@@ -282,7 +279,7 @@ std::optional<LayoutEdit> PlanView::key(Key k, bool shift, bool& used) {
   const V2 q = under(mouse_[0], mouse_[1]);
   const Hit h = hit(mouse_[0], mouse_[1]);
   const bool on_edge = h.kind == Hit::Kind::kEdge;
-  const std::string label = on_edge ? plan_.labels[size_t(h.index)] : "";
+  const std::string label = on_edge ? plan_->labels[size_t(h.index)] : "";
   switch (k) {
     case Key::kW:
       cancel();
@@ -296,7 +293,7 @@ std::optional<LayoutEdit> PlanView::key(Key k, bool shift, bool& used) {
     case Key::kI:
     case Key::kInsert:
       if (!on_edge) break;
-      message_ = "inserted a corner on " + label + " at " + at_text(plan_.edit_point(q));
+      message_ = "inserted a corner on " + label + " at " + at_text(plan_->edit_point(q));
       return edit(Op::kInsertCorner, q);
     case Key::kO:
       if (!on_edge) break;
@@ -310,11 +307,11 @@ std::optional<LayoutEdit> PlanView::key(Key k, bool shift, bool& used) {
     case Key::kDelete:
       if (h.kind == Hit::Kind::kCorner) {
         message_ =
-            "deleted the corner at " + at_text(plan_.edit_point(plan_.outline[size_t(h.index)]));
-        return edit(Op::kDeleteCorner, plan_.outline[size_t(h.index)]);
+            "deleted the corner at " + at_text(plan_->edit_point(plan_->outline[size_t(h.index)]));
+        return edit(Op::kDeleteCorner, plan_->outline[size_t(h.index)]);
       }
       if (h.kind == Hit::Kind::kOpening) {
-        const auto& o = plan_.openings[size_t(h.index)];
+        const auto& o = plan_->openings[size_t(h.index)];
         message_ = "removed " + o.id;
         return edit(Op::kRemoveOpening, (o.a + o.b) / 2);
       }
@@ -334,7 +331,7 @@ void PlanView::open_menu(float x, float y) {
   menu_at_ = under(x, y);
   menu_requested_ = menu_.kind != Hit::Kind::kNone;
   if (menu_.kind == Hit::Kind::kOpening) {
-    const auto& o = plan_.openings[size_t(menu_.index)];
+    const auto& o = plan_->openings[size_t(menu_.index)];
     menu_width_ = float(o.width), menu_sill_ = float(o.sill), menu_head_ = float(o.head);
   }
 }
@@ -342,17 +339,18 @@ void PlanView::open_menu(float x, float y) {
 std::optional<LayoutEdit> PlanView::menu_items() {
   using Op = LayoutEdit::Op;
   const size_t i = size_t(menu_.index);
-  const size_t n = menu_.kind == Hit::Kind::kOpening ? plan_.openings.size() : plan_.outline.size();
+  const size_t n =
+      menu_.kind == Hit::Kind::kOpening ? plan_->openings.size() : plan_->outline.size();
   if (menu_.kind == Hit::Kind::kNone || i >= n) {
     ImGui::TextDisabled("the outline changed");
     return std::nullopt;
   }
   if (menu_.kind == Hit::Kind::kCorner) {
-    if (ImGui::MenuItem("Delete corner", "Del")) return edit(Op::kDeleteCorner, plan_.outline[i]);
+    if (ImGui::MenuItem("Delete corner", "Del")) return edit(Op::kDeleteCorner, plan_->outline[i]);
     return std::nullopt;
   }
   if (menu_.kind == Hit::Kind::kOpening) {
-    const auto& o = plan_.openings[i];
+    const auto& o = plan_->openings[i];
     ImGui::TextUnformatted(o.id.c_str());
     bool changed = false;
     ImGui::DragFloat("width (m)", &menu_width_, 0.01f, 0.3f, 5.0f, "%.2f");
@@ -371,7 +369,7 @@ std::optional<LayoutEdit> PlanView::menu_items() {
     if (ImGui::MenuItem("Remove", "Del")) return edit(Op::kRemoveOpening, (o.a + o.b) / 2);
     return std::nullopt;
   }
-  ImGui::TextUnformatted(plan_.labels[i].c_str());
+  ImGui::TextUnformatted(plan_->labels[i].c_str());
   if (ImGui::MenuItem("Insert corner here", "I")) return edit(Op::kInsertCorner, menu_at_);
   if (ImGui::MenuItem("Add door here", "O")) return edit(Op::kAddOpening, menu_at_);
   if (ImGui::MenuItem("Add window here", "Shift+O")) {

@@ -28,7 +28,8 @@ Image evidence_image(const PlanEvidence& ev);
 
 class PlanView {
  public:
-  // The plan to edit and the view it was last drawn in (orthographic, from above).
+  // The plan to edit (kept by the caller, alive while this view is used) and
+  // the view it was last drawn in (orthographic, from above).
   void update(const panels::PlanModel& plan, const ViewState& view);
   // What the mouse is over: a corner, an opening or a wall, by pixels.
   struct Hit {
@@ -77,7 +78,12 @@ class PlanView {
   void draw_scale_bar(ImDrawList* dl) const;
   std::optional<LayoutEdit> menu_items();
 
-  panels::PlanModel plan_;
+  // The caller's (EditorApp's model), not a copy: its evidence image is
+  // large and the plan is drawn every frame. What it was last is kept apart.
+  const panels::PlanModel* plan_ = &kNoPlan;
+  static inline const panels::PlanModel kNoPlan{};
+  Ring seen_outline_;
+  size_t seen_openings_ = 0;
   ViewState view_;
   // Screen = a * (x, z, 1) of the plan: the orthographic view from above is affine.
   Eigen::Matrix<double, 2, 3> to_screen_ = Eigen::Matrix<double, 2, 3>::Zero();

@@ -22,8 +22,8 @@ ImVec2 im(const std::array<float, 2>& p) {
 }  // namespace
 
 void PlanView::draw(ImDrawList* dl, void* underlay) const {
-  if (!plan_.valid) return;
-  const PlanEvidence& ev = plan_.evidence;
+  if (!plan_->valid) return;
+  const PlanEvidence& ev = plan_->evidence;
   if (underlay && !ev.empty()) {
     const V2 o = ev.origin, x(ev.width * ev.cell, 0), z(0, ev.height * ev.cell);
     dl->AddImageQuad(underlay, im(on_screen(o)), im(on_screen(o + x)), im(on_screen(o + x + z)),
@@ -34,7 +34,7 @@ void PlanView::draw(ImDrawList* dl, void* underlay) const {
 }
 
 void PlanView::draw_outline(ImDrawList* dl) const {
-  Ring r = plan_.outline;
+  Ring r = plan_->outline;
   if (r.size() < 3) return;
   const bool corner = dragged_.kind == Hit::Kind::kCorner, wall = dragged_.kind == Hit::Kind::kEdge;
   if (corner) r[size_t(dragged_.index)] = drag_to_;
@@ -49,8 +49,8 @@ void PlanView::draw_outline(ImDrawList* dl) const {
   const Hit hot = dragged_.kind != Hit::Kind::kNone ? dragged_ : hovered_;
   if (hot.kind == Hit::Kind::kEdge)
     dl->AddLine(pts[size_t(hot.index)], pts[(size_t(hot.index) + 1) % pts.size()], kHot, 4.0f);
-  for (size_t k = 0; k < plan_.openings.size(); ++k) {
-    const auto& o = plan_.openings[k];
+  for (size_t k = 0; k < plan_->openings.size(); ++k) {
+    const auto& o = plan_->openings[k];
     V2 a = o.a, b = o.b;
     if (dragged_.kind == Hit::Kind::kOpening && dragged_.index == int(k)) {
       const V2 shift = drag_to_ - (a + b) / 2;
@@ -96,7 +96,7 @@ void PlanView::draw_scale_bar(ImDrawList* dl) const {
 nlohmann::json PlanView::geometry() const {
   using nlohmann::json;
   // The map from an edit's scan (x, z) to pixels, affine like the plan's own.
-  const V2 o = plan_.plan_of({0, 0}), ex = plan_.plan_of({1, 0}), ez = plan_.plan_of({0, 1});
+  const V2 o = plan_->plan_of({0, 0}), ex = plan_->plan_of({1, 0}), ez = plan_->plan_of({0, 1});
   const auto so = on_screen(o), sx = on_screen(ex), sz = on_screen(ez);
   json j = {{"width", view_.width},
             {"height", view_.height},
@@ -105,20 +105,20 @@ nlohmann::json PlanView::geometry() const {
              {{sx[0] - so[0], sz[0] - so[0], so[0]}, {sx[1] - so[1], sz[1] - so[1], so[1]}}}};
   auto point = [&](const V2& q) {
     const auto s = on_screen(q);
-    const Eigen::Vector2d e = plan_.edit_point(q);
+    const Eigen::Vector2d e = plan_->edit_point(q);
     return json{{"x", e.x()}, {"z", e.y()}, {"px", s[0]}, {"py", s[1]}};
   };
-  const Ring& r = plan_.outline;
+  const Ring& r = plan_->outline;
   j["corners"] = json::array();
   j["walls"] = json::array();
   for (size_t i = 0; i < r.size(); ++i) {
     j["corners"].push_back(point(r[i]));
     json w = point((r[i] + r[(i + 1) % r.size()]) / 2);
-    w["label"] = plan_.labels[i];
+    w["label"] = plan_->labels[i];
     j["walls"].push_back(w);
   }
   j["openings"] = json::array();
-  for (const auto& op : plan_.openings) {
+  for (const auto& op : plan_->openings) {
     json w = point((op.a + op.b) / 2);
     w["id"] = op.id;
     j["openings"].push_back(w);

@@ -8,6 +8,14 @@
 
 namespace holo::view {
 
+std::optional<Eigen::Vector2d> to_pixels(const ViewState& v, const Vec3d& p) {
+  const Eigen::Vector4f c =
+      v.projection * v.view * Eigen::Vector4f(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+  if (c.w() <= 1e-6f) return std::nullopt;
+  return Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * v.width,
+                         (0.5 - c.y() / c.w() * 0.5) * v.height);
+}
+
 using namespace holo::gl;
 
 namespace {

@@ -28,6 +28,10 @@ struct ViewState {
   }
 };
 
+// Where a point of the scene (scan frame) is drawn, in pixels from the top
+// left; none when it is behind the camera.
+std::optional<Eigen::Vector2d> to_pixels(const ViewState& v, const Vec3d& p);
+
 struct Image {
   int width = 0, height = 0;
   std::vector<uint8_t> rgba;  // top row first
