@@ -14,6 +14,7 @@
 #include "report.h"
 #include "testing/image_compare.h"
 #include "testing/test_support.h"
+#include "testing/window_driver.h"
 
 namespace holo::testing {
 namespace {
@@ -153,7 +154,7 @@ TEST(Gui, WindowUnderXvfb) {
   // the offscreen tests, in process.
   const char* asan = std::getenv("ASAN_OPTIONS");
   const std::string no_leaks = asan ? "ASAN_OPTIONS=" + std::string(asan) + ":detect_leaks=0 " : "";
-  const std::string cmd = state_env(r) + no_leaks + "xvfb-run -a -s '-screen 0 1280x800x24' " +
+  const std::string cmd = state_env(r) + no_leaks + xvfb_run() + "-s '-screen 0 1280x800x24' " +
                           HOLORECON_BINARY + " " + r.scan + " --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "window");
@@ -197,7 +198,7 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
           "typed-aa*.holorecon.json >/dev/null 2>&1 && break\n"
           "done\n"
           "kill $app; wait $app 2>/dev/null; exit 0\n");
-  const std::string cmd = state_env(r) + "xvfb-run -a -s '-screen 0 1280x800x24' sh " + driver +
+  const std::string cmd = state_env(r) + xvfb_run() + "-s '-screen 0 1280x800x24' sh " + driver +
                           " " + HOLORECON_BINARY + " " + r.scan;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::vector<std::string> names;

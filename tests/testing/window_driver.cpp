@@ -2,8 +2,14 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 
 namespace holo::testing {
+
+std::string xvfb_run() {
+  std::random_device rd;
+  return "xvfb-run -a -n " + std::to_string(100 + rd() % 9000) + " ";
+}
 
 bool have_window_tools() {
   return std::system("command -v xvfb-run >/dev/null 2>&1") == 0 &&
@@ -57,7 +63,7 @@ std::string window_prelude(const TempDir& tmp) {
 Driven drive(const TempDir& tmp, const std::string& body) {
   const std::string driver = tmp.write("drive.sh", window_prelude(tmp) + body);
   const std::string cmd =
-      "xvfb-run -a -s '-screen 0 2560x1440x24' sh " + driver + " 2>" + tmp.path("driver.err");
+      xvfb_run() + "-s '-screen 0 2560x1440x24' sh " + driver + " 2>" + tmp.path("driver.err");
   Driven d;
   d.rc = std::system(cmd.c_str());
   if (std::filesystem::exists(tmp.path("app.log"))) d.log = read_file_bytes(tmp.path("app.log"));

@@ -11,6 +11,12 @@ namespace holo::testing {
 
 bool have_window_tools();  // xvfb-run and xdotool
 
+// "xvfb-run -a -n N ": the search for a free display starts at a random
+// number, so that tests run in parallel do not race for the same one (two
+// plain `xvfb-run -a` started together can both pick :99, and one editor then
+// finds no display).
+std::string xvfb_run();
+
 // What every driver starts with: the binary, the test's directory, and
 // helpers: `start ARGS` (the editor at 1280x800, its stderr to app.log),
 // `title REGEX`, `await CONDITION`, `keys KEY...` (the pointer over the
