@@ -272,6 +272,36 @@ TEST(RoomCells, WhatIsSeenBehindAWallFromTheWearersSideStaysOutside) {
   EXPECT_GT(total, 16.0);
 }
 
+TEST(RoomCells, AWallTheWearerWalkedPastPartsTheRoomBeyondAtItsDoor) {
+  // A 4 x 3 room and a 3 x 3 room beyond its right wall (x = 4). The wearer
+  // started in the first, went through the door (1.4 m, y 0.8 .. 2.2) and saw
+  // the wall only from the far side, up to 2.1 m (not near the ceiling).
+  const Ring both = rect(0, 0, 7, 3);
+  std::vector<LayoutLine> lines = seen_from_inside(walls_along(both, {}, false));
+  LayoutLine mid = walls_along(rect(4, 0, 4.1, 3), {}, false)[3];  // x = 4, from (4, 3) down
+  mid.point = V2(4, 0);
+  mid.dir = V2(0, 1);
+  std::fill(mid.seen.begin() + 16, mid.seen.begin() + 44, 0);  // the door
+  mid.front = V2(1, 0);                                        // seen from the room beyond
+  mid.top = 2.1;
+  lines.push_back(mid);
+  const Ring fp = shrunk(both, 0.05);
+  const CellRooms parted = choose_rooms(lines, fp, kCells, V2(2, 1.5));
+  ASSERT_EQ(parted.rooms.size(), 2u);
+  EXPECT_NEAR(parted.rooms[0].area, 12.0, 1e-6);
+  EXPECT_NEAR(parted.rooms[1].area, 9.0, 1e-6);
+  EXPECT_EQ(parted.rooms[0].polygon.size(), 4u);
+  // Without a viewpoint (a scan from elsewhere), one space.
+  EXPECT_EQ(choose_rooms(lines, fp, kCells).rooms.size(), 1u);
+  // Seen only below the eyes (a counter's back): looked over, one space.
+  lines.back().top = 1.2;
+  EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms.size(), 1u);
+  // An opening wider than any door (2.4 m): an open plan, one space.
+  lines.back().top = 2.1;
+  std::fill(lines.back().seen.begin() + 6, lines.back().seen.begin() + 54, 0);
+  EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms.size(), 1u);
+}
+
 TEST(RoomCells, TheFarEndBetweenTwoWallsFacingEachOtherIsRoomThoughUnseen) {
   // A 4 x 3 room: the right wall seen its whole length, the left wall only in
   // its lower half, facing each other; nothing at all seen in the upper left

@@ -25,6 +25,7 @@ struct RealCase {
   // reaches at least (issue 9 asks 0.9 of every scan: see the README's table).
   double min_iou = 0.9;
   double max_corner_ratio = 1.5;  // found corners per annotated corner, at most
+  size_t rooms = 1;               // rooms the layout parts the scan into
 };
 
 class RealScan : public ::testing::TestWithParam<RealCase> {
@@ -128,6 +129,7 @@ TEST_P(RealScan, OutlineMatchesTheAnnotation) {
   std::cout << "  " << folder << ": " << sc.describe() << "\n";
   EXPECT_GE(sc.iou, c.min_iou) << sc.describe();
   EXPECT_LE(double(sc.corners), c.max_corner_ratio * double(sc.true_corners)) << sc.describe();
+  EXPECT_EQ(p.get<LayoutOut>().rooms.size(), c.rooms);
 }
 
 std::string name(const ::testing::TestParamInfo<RealCase>& i) {
@@ -142,8 +144,17 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // min_iou / max_corner_ratio below 0.9 / 1.5: what the layout reaches
         // today (issue 9 is open on these two), as a floor against regressions.
-        RealCase{
-            "hololens_mrtk_example_room/ExampleSpatialMesh.room", true, 3, 20, {}, -1.0, 0.78, 1.7},
+        // mrtk: the space right of its right wall, where the wearer went
+        // through a door and looked back at the wall, is room-2.
+        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room",
+                 true,
+                 3,
+                 20,
+                 {},
+                 -1.0,
+                 0.88,
+                 1.5,
+                 2},
         RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8},
         RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2},
         RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1, 0.8},

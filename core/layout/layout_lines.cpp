@@ -58,19 +58,6 @@ double refine_angle(const std::vector<std::pair<double, double>>& aw, double aro
   return a < 0 ? a + kPi : a;
 }
 
-void fill_gaps(std::vector<uint8_t>& f, size_t max_gap) {
-  size_t i = 0;
-  while (i < f.size() && !f[i]) ++i;
-  while (i < f.size()) {
-    size_t j = i;
-    while (j < f.size() && f[j]) ++j;
-    size_t k = j;
-    while (k < f.size() && !f[k]) ++k;
-    if (k < f.size() && k - j <= max_gap) std::fill(f.begin() + long(j), f.begin() + long(k), 1);
-    i = k;
-  }
-}
-
 // Where along the line vertical points were seen (any height, and high).
 void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions& o, double tmin,
              double tmax) {
@@ -144,6 +131,19 @@ std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
 }
 
 }  // namespace
+
+void fill_gaps(std::vector<uint8_t>& f, size_t max_gap) {
+  size_t i = 0;
+  while (i < f.size() && !f[i]) ++i;
+  while (i < f.size()) {
+    size_t j = i;
+    while (j < f.size() && f[j]) ++j;
+    size_t k = j;
+    while (k < f.size() && !f[k]) ++k;
+    if (k < f.size() && k - j <= max_gap) std::fill(f.begin() + long(j), f.begin() + long(k), 1);
+    i = k;
+  }
+}
 
 bool LayoutLine::seen_at(const V2& q) const {
   const double k = std::floor((t_of(q) - t0) / step);

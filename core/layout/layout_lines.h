@@ -49,6 +49,10 @@ struct LayoutLine {
   double seen_share(double ta, double tb, bool high_only = false) const;
 };
 
+// Fills the runs of zeros up to max_gap samples long between two ones (a
+// door's gap in a wall seen on both sides of it).
+void fill_gaps(std::vector<uint8_t>& seen, size_t max_gap);
+
 struct LineOptions {
   double snap_angle = 1.0;     // deg: detected walls this close to a dominant direction snap to it
   double footprint_snap = 12;  // deg: footprint edges this close snap

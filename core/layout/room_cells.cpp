@@ -154,6 +154,7 @@ class Cells {
     lo_ = lo - V2(1, 1);
     hi_ = hi + V2(1, 1);
     build_arrangement();
+    mark_parting();
     for (const LayoutLine& l : lines_) {
       Extent e;
       for (const V2& q : footprint) {
@@ -227,6 +228,7 @@ class Cells {
   bool enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const;
   void mark_enclosed(Raster& ras) const;
   void mark_shadows(Raster& ras) const;
+  void mark_parting();
   bool blocked(const V2& p, const V2& foot, size_t wall) const;
   size_t reduce_corners(std::vector<bool>& in) const;
   size_t fill_notches(std::vector<bool>& in) const;
@@ -236,17 +238,27 @@ class Cells {
   int corners_at(Arr::Vertex_const_handle v, const std::vector<bool>& in) const;
 
   bool inside(int cell, const std::vector<bool>& in) const { return cell >= 0 && in[size_t(cell)]; }
-  // A wall seen up to the ceiling along most of the edge parts two rooms.
+  // A wall seen up to the ceiling along most of the edge parts two rooms; so
+  // does one the wearer walked past (see mark_parting).
   bool parts(const Edge& e) const {
     if (e.line < 0) return false;
     const LayoutLine& l = lines_[size_t(e.line)];
-    const double ta = l.t_of(e.p), tb = l.t_of(e.q);
-    return l.seen_share(std::min(ta, tb), std::max(ta, tb), true) >= 0.5;
+    const double ta = std::min(l.t_of(e.p), l.t_of(e.q)), tb = std::max(l.t_of(e.p), l.t_of(e.q));
+    if (l.seen_share(ta, tb, true) >= 0.5) return true;
+    const std::vector<uint8_t>& f = parting_[size_t(e.line)];
+    if (f.empty()) return false;
+    const long k0 = long(std::floor((ta - l.t0) / l.step)),
+               k1 = long(std::ceil((tb - l.t0) / l.step));
+    long on = 0;
+    for (long k = k0; k < k1; ++k) on += k >= 0 && k < long(f.size()) && f[size_t(k)];
+    return k1 > k0 && 2 * on >= k1 - k0;
   }
 
   const std::vector<LayoutLine>& lines_;
   CellOptions o_;
   std::optional<V2> viewpoint_;
+  // Per line: where it parts rooms though not seen up to the ceiling (empty: nowhere).
+  std::vector<std::vector<uint8_t>> parting_;
   mutable std::vector<V2> facing_;  // enclosed()'s scratch space
   // Per line, the footprint's extent along it and across it.
   struct Extent {
@@ -407,6 +419,29 @@ void Cells::mark_shadows(Raster& ras) const {
         if (behind < 0.05 || behind > o_.shadow_depth || !l.seen_at(p)) continue;
         if (!blocked(p, p + behind * l.front, w)) ras.shadow[size_t(j * ras.nx + i)] = 1;
       }
+  }
+}
+
+// The widest door a wearer walks through (a double door, or a door whose
+// open leaf hides part of the wall beside it).
+constexpr double kWidestDoor = 1.6;  // m
+
+// A wall seen only from the side away from where the scan started, higher
+// than the wearer's eyes: the wearer walked past it, through a door in it,
+// into the space beyond, a room of its own. Where it was seen, and across
+// gaps up to the widest door, it parts the rooms (the min cut keeps the space
+// beyond, the wearer saw it; it is room-2, not part of room-1).
+void Cells::mark_parting() {
+  parting_.assign(lines_.size(), {});
+  if (!viewpoint_) return;
+  for (size_t i = 0; i < lines_.size(); ++i) {
+    const LayoutLine& l = lines_[i];
+    if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
+        l.excluded || !l.seen_from_one_side() || l.top < kEyeHeight ||
+        l.front.dot(*viewpoint_ - l.point) >= 0)
+      continue;
+    parting_[i] = l.seen;
+    fill_gaps(parting_[i], size_t(std::round(kWidestDoor / l.step)));
   }
 }
 
