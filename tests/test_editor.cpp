@@ -7,8 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -67,6 +69,38 @@ TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
   // The autosave has every edit.
   const auto j = nlohmann::json::parse(read_file_bytes(e.autosave_path()));
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.04);
+}
+
+// The window's first picture of a scan: the UI asks for the pipeline while a
+// long run holds it (try_with fails between stages almost always), and gets it
+// at the next stage's end, long before the run is over.
+TEST(Editor, TheUiGetsThePipelineAtTheNextStageEndWhenItAsks) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  panels::Editor e;
+  e.open_scan(room_file(tmp));
+  e.worker().wait_idle();
+  // A rerun from the sample stage on of many seconds: dense samples, thin
+  // inlier bands, walls RANSAC at its most iterations.
+  e.apply(a::SetParam{"walls.iterations", 20000});
+  e.apply(a::SetParam{"walls.distance", 0.005});
+  e.apply(a::SetParam{"downsample.voxel", 0.01});
+  e.apply(a::SetParam{"sample.density", 5000});
+  const int walls = Pipeline::stage_index("walls");
+  int valid = -1;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (e.worker().busy() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {
+    int v = -1;
+    const bool got = e.worker().try_with([&](const Pipeline& p) { v = p.valid_count(); });
+    if (got && e.worker().busy() && v < walls) {  // mid-run: the stages before walls done
+      valid = v;
+      break;
+    }
+    if (!got) e.worker().want_turn();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_GT(valid, Pipeline::stage_index("sample")) << "no turn before the walls stage";
+  EXPECT_TRUE(e.worker().busy()) << "the run ended before the UI got its turn";
 }
 
 TEST(Editor, ASliderDragIsOneUndoStepAndTheLastValueWins) {

@@ -31,6 +31,8 @@ void PipelineWorker::post(const EditorState& s) {
     cancel_ = true;  // a newer value cancels the run in flight
   }
   cv_.notify_all();
+  { std::lock_guard<std::mutex> t(turn_m_); }  // a turn waited for ends now (lost-wakeup safe)
+  turn_cv_.notify_all();
 }
 
 void PipelineWorker::wait_idle() {
@@ -65,8 +67,25 @@ std::vector<StageStatus> PipelineWorker::status() const {
 bool PipelineWorker::try_with(const std::function<void(const Pipeline&)>& fn) {
   std::unique_lock<std::mutex> l(pipeline_mutex_, std::try_to_lock);
   if (!l.owns_lock()) return false;
+  if (turn_wanted_) {
+    {
+      std::lock_guard<std::mutex> t(turn_m_);
+      turn_wanted_ = false;
+    }
+    turn_cv_.notify_all();
+  }
   fn(pipeline_);
   return true;
+}
+
+void PipelineWorker::want_turn() {
+  turn_wanted_ = true;
+}
+
+void PipelineWorker::give_turn() {
+  std::unique_lock<std::mutex> t(turn_m_);
+  turn_cv_.wait_for(t, kTurnWait, [&] { return !turn_wanted_ || cancel_ || quit_; });
+  turn_wanted_ = false;  // one turn per request: unanswered, the run goes on
 }
 
 void PipelineWorker::with(const std::function<void(const Pipeline&)>& fn) {
@@ -130,6 +149,7 @@ bool PipelineWorker::run_stage(int i, double& compute_ms) {
   pl.unlock();
   ++generation_;
   notify();
+  if (go_on && turn_wanted_) give_turn();
   return go_on;
 }
 

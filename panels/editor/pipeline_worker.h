@@ -56,6 +56,12 @@ class PipelineWorker {
   RunSummary last_run() const;
   // Calls fn with the pipeline if it is not being run right now; false if busy.
   bool try_with(const std::function<void(const Pipeline&)>& fn);
+  // Asks for the pipeline between two stages of the run in flight: the worker
+  // waits a moment (kTurnWait) after the next stage for a try_with to take it.
+  // For the first picture of a scan (the import, while the rest runs), which
+  // a try_with between stages would otherwise almost never catch.
+  void want_turn();
+  static constexpr std::chrono::milliseconds kTurnWait{100};
   // Waits for the pipeline (never from the UI thread while a run is long).
   void with(const std::function<void(const Pipeline&)>& fn);
   // The longest the pipeline lock was held by one stage since the last reset,
@@ -71,6 +77,7 @@ class PipelineWorker {
   bool run_stage(int i, double& compute_ms);
   void set_status(int stage, StageStatus s);
   void notify();
+  void give_turn();  // after a stage, if the UI wants the pipeline
   Pipeline pipeline_;
   std::mutex pipeline_mutex_;
   mutable std::mutex m_;
@@ -82,6 +89,11 @@ class PipelineWorker {
   std::vector<StageStatus> status_;
   std::string scan_applied_;
   std::atomic<double> longest_ms_{0};
+  // want_turn's handshake: its own mutex, as try_with holds the pipeline's
+  // (refresh_status takes m_ then the pipeline's: m_ here could deadlock).
+  std::atomic<bool> turn_wanted_{false};
+  std::mutex turn_m_;
+  std::condition_variable turn_cv_;
   std::function<void()> notify_;                     // guarded by m_
   std::chrono::steady_clock::time_point posted_at_;  // of wanted_, guarded by m_
   RunSummary last_run_;                              // guarded by m_

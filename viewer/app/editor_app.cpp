@@ -172,7 +172,8 @@ void EditorApp::resize(int w, int h) {
 void EditorApp::rebuild_scene() {
   const panels::EditorState& s = editor_.state();
   // Only when the pipeline is not mid-stage: the UI never waits for it.
-  editor_.worker().try_with([&](const Pipeline& p) {
+  std::optional<Scene> built;  // shown once the pipeline is let go (uploading holds no lock)
+  const bool got = editor_.worker().try_with([&](const Pipeline& p) {
     // The latest stage done up to the selected one (-1: none).
     const int stage = std::min(s.stage, p.valid_count() - 1);
     // The picture and the panels stay as they are (stale: looked at again next frame).
@@ -200,27 +201,36 @@ void EditorApp::rebuild_scene() {
     so.point_size = s.point_size;
     so.colour = s.colour;
     so.grid = !plan_;  // the plan has its scale bar; the scan frame's grid would lie askew
-    Scene scene = build_scene(p, so);
-    if (!s.solo.empty()) {
-      std::vector<DrawItem> keep;
-      for (auto& it : scene.items)
-        if (it.segment.empty() || it.segment == s.solo) keep.push_back(std::move(it));
-      scene.items = std::move(keep);
-    }
-    if (!camera_fitted_ || last_view_ != shown_view()) {
-      set_camera_preset();
-      camera_.fit(scene.bounds, float(width_) / float(height_));
-      camera_fitted_ = true;
-      last_view_ = shown_view();
-    }
-    add_measure_overlay(scene);
-    model_.height_lo = scene.height_lo;
-    model_.height_hi = scene.height_hi;
-    model_.height_above_floor = scene.has_floor;
-    renderer_->set_scene(std::move(scene));
-    scene_ready_ = true;
+    built = build_scene(p, so);
   });
+  if (built) show_scene(std::move(*built));
+  // Nothing of this scan on screen yet while its run goes on: the worker
+  // hands over the pipeline after its next stage (the import shows, not an
+  // empty view until the final model).
+  if (!got && shown_stage_ < 0 && editor_.worker().busy()) editor_.worker().want_turn();
   if (!editor_.worker().busy()) model_.stages = editor_.worker().status();
+}
+
+void EditorApp::show_scene(Scene scene) {
+  const panels::EditorState& s = editor_.state();
+  if (!s.solo.empty()) {
+    std::vector<DrawItem> keep;
+    for (auto& it : scene.items)
+      if (it.segment.empty() || it.segment == s.solo) keep.push_back(std::move(it));
+    scene.items = std::move(keep);
+  }
+  if (!camera_fitted_ || last_view_ != shown_view()) {
+    set_camera_preset();
+    camera_.fit(scene.bounds, float(width_) / float(height_));
+    camera_fitted_ = true;
+    last_view_ = shown_view();
+  }
+  add_measure_overlay(scene);
+  model_.height_lo = scene.height_lo;
+  model_.height_hi = scene.height_hi;
+  model_.height_above_floor = scene.has_floor;
+  renderer_->set_scene(std::move(scene));
+  scene_ready_ = true;
 }
 
 // While the worker reruns the stages up to the one on screen (a slider

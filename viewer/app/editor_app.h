@@ -100,6 +100,7 @@ class EditorApp {
  private:
   void apply(const panels::UiRequests& r);
   void rebuild_scene();
+  void show_scene(Scene scene);  // the rest of rebuild_scene, without the pipeline
   bool keep_picture(int can_show, int selected);
   void ensure_target();
   void export_model(const std::string& path);
