@@ -329,6 +329,40 @@ TEST(RoomCells, TheFarEndBetweenTwoWallsFacingEachOtherIsRoomThoughUnseen) {
   EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(2, 1)).rooms[0].area, 9.0, 1e-6);
 }
 
+TEST(RoomCells, TheUnseenCornerBetweenTwoSidesNeverSeenIsRoom) {
+  // A 4 x 3 room: the bottom and left walls seen, the top and right never;
+  // no floor seen in its top right corner (x > 2.5, y > 1.8: a bite of
+  // 1.8 m2 the alpha shape took). Where the scan saw the room (its extent
+  // bands) says 4 x 3: a person draws the rectangle.
+  const Ring room = rect(0, 0, 4, 3);
+  std::vector<LayoutLine> lines = seen_from_inside(walls_along(room, {1, 2}));
+  const Ring fp = {V2(0.05, 0.05), V2(3.95, 0.05), V2(3.95, 1.8),
+                   V2(2.5, 1.8),   V2(2.5, 2.95),  V2(0.05, 2.95)};
+  for (const auto& [at, dir] : {std::pair{V2(4, 0), V2(0, 1)}, std::pair{V2(0, 3), V2(1, 0)},
+                                std::pair{V2(2.5, 0), V2(0, 1)}, std::pair{V2(0, 1.8), V2(1, 0)}}) {
+    LayoutLine l;  // the footprint's sides, and the bands' ends
+    l.point = at;
+    l.dir = dir;
+    lines.push_back(l);
+  }
+  const std::vector<ExtentBand> extent = {{V2(1, 0), 0, 4}, {V2(0, 1), 0, 3}};
+  const CellRooms cr = choose_rooms(lines, fp, kCells, V2(1, 1), extent);
+  ASSERT_EQ(cr.rooms.size(), 1u);
+  EXPECT_EQ(cr.rooms[0].polygon.size(), 4u);
+  EXPECT_NEAR(cr.rooms[0].area, 12.0, 1e-6);
+  // Without the bands, or without a viewpoint (the box is the wearer's room:
+  // no telling without one), the bite stays out.
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(1, 1)).rooms[0].area, 10.2, 1e-6);
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, std::nullopt, extent).rooms[0].area, 10.2, 1e-6);
+  // Past a wall seen above the eyes from where the wearer stood (x = 2.5,
+  // for y > 1.8: the corner is another room's), the box is no room.
+  LayoutLine wall =
+      seen_from_inside(walls_along(rect(2.5, 1.8, 4, 3)))[3];  // x = 2.5, from y = 3 down
+  wall.front = V2(-1, 0);                                      // seen from the wearer's side
+  lines.push_back(wall);
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(1, 1), extent).rooms[0].area, 10.2, 1e-6);
+}
+
 TEST(RoomCells, NoFootprintIsAnError) {
   EXPECT_THROW(choose_rooms(walls_along(rect(0, 0, 1, 1)), {}, kCells), Error);
 }
@@ -355,6 +389,48 @@ TEST(LayoutLines, DominantDirectionsAndEvidenceLines) {
     EXPECT_NEAR(std::abs(l.offset_of(first ? V2(0, 0) : 4 * u)), 0.0, 0.01);
     EXPECT_GT(l.support, first ? 3.5 : 2.5);
   }
+}
+
+TEST(LayoutLines, TheRoomsExtentIgnoresStraySurfacesAndReachesItsWalls) {
+  // Surfaces near the floor over a 4 x 3 room, a few stray ones 1.5 m out
+  // (a spike of floor seen through a door).
+  std::vector<V2> low;
+  for (double x = 0.02; x < 4; x += 0.04)
+    for (double y = 0.02; y < 3; y += 0.04) low.emplace_back(x, y);
+  for (int k = 0; k < 20; ++k) low.emplace_back(5.5, 1.5);
+  const std::vector<V2> dirs = {V2(1, 0), V2(0, 1)};
+  std::vector<ExtentBand> e = room_extent(low, dirs);
+  ASSERT_EQ(e.size(), 2u);
+  // Band 0 is across direction 0 (its normal (0, 1)): y from 0 to 3.
+  EXPECT_NEAR(e[0].lo, 0.0, 0.05);
+  EXPECT_NEAR(e[0].hi, 3.0, 0.05);
+  EXPECT_NEAR(e[1].lo, -4.0, 0.05);  // x, by its normal (-1, 0): -4 .. 0
+  EXPECT_NEAR(e[1].hi, 0.0, 0.05);
+  // The footprint's far extent and the bands' ends are both on offer.
+  const Ring fp = {V2(0, 0), V2(5.5, 0), V2(5.5, 3), V2(0, 3)};
+  size_t at_band = 0;
+  for (const LayoutLine& l : footprint_lines(fp, dirs, LineOptions{}, e))
+    if (std::abs(l.dir.x()) < 0.1 && std::abs(l.point.x() - 4.0) < 0.05) ++at_band;
+  EXPECT_EQ(at_band, 1u);
+  // A wall seen (from the wearer's side, up to 2.4 m) on to y = 3.6, past
+  // the surfaces near the floor: the room reaches it, with a side there.
+  LayoutLine w = seen_from_inside(walls_along(rect(0, 0, 4, 3.6)))[1];  // x = 4, upwards
+  w.front = V2(-1, 0);
+  w.support = 3.6;
+  std::vector<LayoutLine> lines = {w};
+  const V2 vp(1, 1);
+  extend_to_walls(e, dirs, lines, &vp);
+  EXPECT_NEAR(e[0].hi, 3.6, 0.06);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NEAR(lines[1].point.y(), 3.6, 0.06);
+  EXPECT_NEAR(std::abs(lines[1].dir.x()), 1.0, 1e-9);
+  // Seen from the far side (the next room's wall): no extension.
+  std::vector<ExtentBand> e2 = room_extent(low, dirs);
+  lines = {w};
+  lines[0].front = V2(1, 0);
+  extend_to_walls(e2, dirs, lines, &vp);
+  EXPECT_NEAR(e2[0].hi, 3.0, 0.05);
+  EXPECT_EQ(lines.size(), 1u);
 }
 
 TEST(LayoutLines, ADoorWidthGapIsFilledAWiderOneIsNot) {

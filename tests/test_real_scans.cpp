@@ -22,7 +22,7 @@ struct RealCase {
   std::vector<std::pair<std::string, std::string>> sets = {};  // what a technician would tune
   double floor_y = 0;  // expected floor height (scan frame) where SOURCE.md states one, or 0
   // The outline against tests/data/annotations/<folder>.json: the IoU it
-  // reaches at least (issue 9 asks 0.9 of every scan: see the README's table).
+  // reaches at least (issue 9 asks 0.9 of every scan; see the README's table).
   double min_iou = 0.9;
   double max_corner_ratio = 1.5;  // found corners per annotated corner, at most
   size_t rooms = 1;               // rooms the layout parts the scan into
@@ -142,24 +142,15 @@ std::string name(const ::testing::TestParamInfo<RealCase>& i) {
 INSTANTIATE_TEST_SUITE_P(
     Shared, RealScan,
     ::testing::Values(
-        // min_iou / max_corner_ratio below 0.9 / 1.5: what the layout reaches
-        // today (issue 9 is open on these two), as a floor against regressions.
         // mrtk: the space right of its right wall, where the wearer went
         // through a door and looked back at the wall, is room-2.
-        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room",
-                 true,
-                 3,
-                 20,
-                 {},
-                 -1.0,
-                 0.88,
-                 1.5,
-                 2},
+        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room", true, 3, 20, {}, -1.0, 0.9,
+                 1.5, 2},
         RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8},
         RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2},
-        RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1, 0.8},
+        RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1},
         // A partial scan that saw under 1 m2 of floor: found with the defaults.
-        RealCase{"hololens_obj_reality/SpatialMapping.obj", false, 0, 0.5, {}, -1.1, 0.9}),
+        RealCase{"hololens_obj_reality/SpatialMapping.obj", false, 0, 0.5, {}, -1.1}),
     name);
 
 // Point clouds from other sensors still load and run without a crash.

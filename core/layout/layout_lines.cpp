@@ -241,7 +241,8 @@ std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
 }
 
 std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector<V2>& directions,
-                                        const LineOptions& o) {
+                                        const LineOptions& o,
+                                        const std::vector<ExtentBand>& extent) {
   std::vector<LayoutLine> out;
   const Ring r = simplify_ring(footprint, 0.1);
   for (size_t i = 0; i < r.size(); ++i) {
@@ -263,22 +264,91 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
   // A side never seen has no wall and often no straight footprint edge (the
   // floor seen there frays out diagonally): offer the straight side a person
   // would draw, along each dominant direction at the footprint's far extent.
-  for (const V2& d : directions) {
-    const V2 n(-d.y(), d.x());
+  for (size_t k = 0; k < directions.size(); ++k) {
+    const V2 d = directions[k], n(-d.y(), d.x());
     size_t lo = 0, hi = 0;
     for (size_t i = 1; i < footprint.size(); ++i) {
       if (footprint[i].dot(n) < footprint[lo].dot(n)) lo = i;
       if (footprint[i].dot(n) > footprint[hi].dot(n)) hi = i;
     }
-    for (size_t i : {lo, hi}) {
+    std::vector<V2> at = {footprint[lo], footprint[hi]};
+    // And at the ends of the band where the scan saw the room: past a narrow
+    // spike of floor (seen through a door, under a table, a meshing whisker),
+    // or out to where little was seen. The far extent stays on offer too: an
+    // acute corner's tip is its far extent, which the band would cut off.
+    if (k < extent.size() && extent[k].main) {
+      at.push_back(extent[k].normal * extent[k].lo);
+      at.push_back(extent[k].normal * extent[k].hi);
+    }
+    for (const V2& p : at) {
       LayoutLine l;
       l.source = LayoutLine::Source::kFootprint;
-      l.point = footprint[i];
+      l.point = p;
       l.dir = d;
       out.push_back(l);
     }
   }
   return out;
+}
+
+std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vector<V2>& directions,
+                                    double share) {
+  std::vector<ExtentBand> out;
+  if (low.size() < 100) return out;
+  std::vector<double> off(low.size());
+  for (const V2& d : directions) {
+    ExtentBand b;
+    // The room's two main directions: a third (a slanted wall) would cut the
+    // corners of the box.
+    const double c = std::abs(d.dot(directions[0]));
+    b.main = c > 0.996 || c < 0.087;
+    b.normal = V2(-d.y(), d.x());
+    for (size_t i = 0; i < low.size(); ++i) off[i] = low[i].dot(b.normal);
+    const size_t a = size_t(double(off.size() - 1) * share), z = off.size() - 1 - a;
+    std::nth_element(off.begin(), off.begin() + long(a), off.end());
+    b.lo = off[a];
+    std::nth_element(off.begin(), off.begin() + long(z), off.end());
+    b.hi = off[z];
+    out.push_back(b);
+  }
+  return out;
+}
+
+void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
+                     std::vector<LayoutLine>& lines, const V2* viewpoint) {
+  constexpr double kEyes = 1.8;  // m above the floor: a wall seen this high is no furniture
+  const std::vector<ExtentBand> before = extent;
+  for (const LayoutLine& l : lines) {
+    if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
+        l.excluded || !l.seen_from_one_side() || l.top < kEyes || l.support < 1.0 ||
+        (viewpoint && l.front.dot(*viewpoint - l.point) <= 0))
+      continue;
+    const auto first = std::find(l.seen.begin(), l.seen.end(), 1);
+    if (first == l.seen.end()) continue;
+    const auto last = std::find(l.seen.rbegin(), l.seen.rend(), 1);
+    for (const double t : {l.t0 + l.step * double(first - l.seen.begin()),
+                           l.t0 + l.step * double(l.seen.rend() - last)}) {
+      const V2 q = l.point + t * l.dir;
+      for (ExtentBand& b : extent) {
+        if (std::abs(b.normal.dot(l.dir)) < 0.9) continue;  // along this band only
+        b.lo = std::min(b.lo, q.dot(b.normal));
+        b.hi = std::max(b.hi, q.dot(b.normal));
+      }
+    }
+  }
+  for (size_t k = 0; k < extent.size() && k < directions.size(); ++k)
+    for (const auto& [now, was] :
+         {std::pair{extent[k].lo, before[k].lo}, std::pair{extent[k].hi, before[k].hi}}) {
+      if (std::abs(now - was) < 0.05) continue;  // a few centimetres: no side of its own
+      LayoutLine e;
+      e.source = LayoutLine::Source::kFootprint;
+      e.point = extent[k].normal * now;
+      e.dir = directions[k];
+      // Unless a line runs there already (as footprint lines merge).
+      if (std::none_of(lines.begin(), lines.end(),
+                       [&](const LayoutLine& m) { return same_line(m, e, 8 * kDeg, 0.2); }))
+        lines.push_back(e);
+    }
 }
 
 std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vector<V2>& directions,

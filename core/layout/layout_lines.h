@@ -75,9 +75,35 @@ std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& we
 std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
                                        const std::vector<V2>& directions, const LineOptions& o);
 
-// The footprint's edges longer than 0.5 m, snapped to a dominant direction when close.
+// Where the scan saw the room along one dominant direction: the offsets
+// (q . normal) between which all but a small share of its surfaces near the
+// floor lie.
+struct ExtentBand {
+  V2 normal;
+  double lo = 0, hi = 0;
+  bool main = true;  // along the room's main direction or its perpendicular
+  bool holds(const V2& q) const { return q.dot(normal) >= lo && q.dot(normal) <= hi; }
+};
+
+// Per dominant direction, the band holding all but `share` (at each end) of
+// `low`: the points of the surfaces from just under the floor to 2 m above
+// it (floor, furniture, the foot of the walls; not what was seen over them).
+std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vector<V2>& directions,
+                                    double share = 0.005);
+
+// Widens each band to the ends of where the room's walls were seen (lines
+// seen from one side, from the wearer's when there is a viewpoint, higher
+// than the eyes, over a metre): a wall seen past the surfaces near the floor
+// is still the room's. A band's end that moves gets a line of its own.
+void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
+                     std::vector<LayoutLine>& lines, const V2* viewpoint);
+
+// The footprint's edges longer than 0.5 m, snapped to a dominant direction
+// when close; and a side at each end of each extent band (where a side never
+// seen would be drawn; without bands, at the footprint's far extent).
 std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector<V2>& directions,
-                                        const LineOptions& o);
+                                        const LineOptions& o,
+                                        const std::vector<ExtentBand>& extent = {});
 
 // Snaps detected walls that are nearly along a dominant direction; merges
 // collinear lines (a detected wall over evidence over the footprint); then

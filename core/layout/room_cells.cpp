@@ -31,6 +31,9 @@ K::Point_2 to_point(const V2& p) {
   return K::Point_2(p.x(), p.y());
 }
 
+// Above a standing wearer's eyes: a wall seen this high could not be looked over.
+constexpr double kEyeHeight = 1.8;  // m above the floor
+
 // The footprint on a raster, grown by the margin: what "covered" means.
 struct Raster {
   V2 origin;
@@ -147,8 +150,8 @@ struct Edge {
 class Cells {
  public:
   Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o,
-        const std::optional<V2>& viewpoint)
-      : lines_(lines), o_(o), viewpoint_(viewpoint) {
+        const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent)
+      : lines_(lines), o_(o), viewpoint_(viewpoint), room_extent_(extent) {
     V2 lo = footprint[0], hi = footprint[0];
     for (const V2& p : footprint) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     lo_ = lo - V2(1, 1);
@@ -229,6 +232,7 @@ class Cells {
   void mark_enclosed(Raster& ras) const;
   void mark_shadows(Raster& ras) const;
   void mark_parting();
+  bool in_sight(const V2& p) const;
   bool blocked(const V2& p, const V2& foot, size_t wall) const;
   size_t reduce_corners(std::vector<bool>& in) const;
   size_t fill_notches(std::vector<bool>& in) const;
@@ -257,6 +261,7 @@ class Cells {
   const std::vector<LayoutLine>& lines_;
   CellOptions o_;
   std::optional<V2> viewpoint_;
+  std::vector<ExtentBand> room_extent_;
   // Per line: where it parts rooms though not seen up to the ceiling (empty: nowhere).
   std::vector<std::vector<uint8_t>> parting_;
   mutable std::vector<V2> facing_;  // enclosed()'s scratch space
@@ -355,6 +360,21 @@ bool Cells::enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) con
   return false;
 }
 
+// Whether the way from where the wearer stood to p crosses no wall seen
+// higher than the eyes (where it was seen, door gaps filled): p is in the
+// wearer's room, not past a wall in the next one. False without a viewpoint.
+bool Cells::in_sight(const V2& p) const {
+  if (!viewpoint_) return false;
+  const V2 v = *viewpoint_;
+  for (const LayoutLine& l : lines_) {
+    if (l.source != LayoutLine::Source::kWall || l.excluded || l.top < kEyeHeight) continue;
+    const double a = l.offset_of(v), b = l.offset_of(p);
+    if ((a > 0) == (b > 0) || a == b) continue;
+    if (l.seen_at(v + (p - v) * (a / (a - b)))) return false;
+  }
+  return true;
+}
+
 // Marks the raster's pixels off the footprint that seen walls enclose, on
 // blocks of 2 x 2 pixels (the test is per line; a block is 10 cm by default).
 void Cells::mark_enclosed(Raster& ras) const {
@@ -364,7 +384,12 @@ void Cells::mark_enclosed(Raster& ras) const {
   std::vector<std::pair<V2, double>> sides;
   for (int j = 0; j < ras.ny; j += 2)
     for (int i = 0; i < ras.nx; i += 2) {
-      if (ras.at(i, j) || !enclosed(ras.origin + ras.cell * V2(i + 1, j + 1), sides)) continue;
+      const V2 c = ras.origin + ras.cell * V2(i + 1, j + 1);
+      const bool in_box = !room_extent_.empty() &&
+                          std::all_of(room_extent_.begin(), room_extent_.end(),
+                                      [&](const ExtentBand& b) { return b.holds(c); }) &&
+                          in_sight(c);
+      if (ras.at(i, j) || (!in_box && !enclosed(c, sides))) continue;
       for (int dj = 0; dj < 2 && j + dj < ras.ny; ++dj)
         for (int di = 0; di < 2 && i + di < ras.nx; ++di)
           ras.enclosed[size_t((j + dj) * ras.nx + i + di)] = 1;
@@ -398,9 +423,6 @@ bool Cells::blocked(const V2& p, const V2& foot, size_t wall) const {
   return false;
 }
 
-// Above a standing wearer's eyes: a wall seen this high could not be looked over.
-constexpr double kEyeHeight = 1.8;  // m above the floor
-
 // Marks the pixels behind each detected wall seen from the viewpoint's side
 // and higher than the wearer's eyes, where it was seen (door-width gaps
 // filled), up to the shadow depth.
@@ -425,6 +447,7 @@ void Cells::mark_shadows(Raster& ras) const {
 // The widest door a wearer walks through (a double door, or a door whose
 // open leaf hides part of the wall beside it).
 constexpr double kWidestDoor = 1.6;  // m
+constexpr double kTwiceApart = 0.2;  // m: two parallel lines this close may be one wall
 
 // A wall seen only from the side away from where the scan started, higher
 // than the wearer's eyes: the wearer walked past it, through a door in it,
@@ -441,8 +464,26 @@ void Cells::mark_parting() {
         l.front.dot(*viewpoint_ - l.point) >= 0)
       continue;
     parting_[i] = l.seen;
-    fill_gaps(parting_[i], size_t(std::round(kWidestDoor / l.step)));
   }
+  // One wall found twice a few centimetres apart (surfaces are biased by
+  // that much): each parts where either does, or the thin strip between the
+  // two would join the rooms around one's end.
+  const std::vector<std::vector<uint8_t>> own = parting_;
+  for (size_t i = 0; i < lines_.size(); ++i)
+    for (size_t j = 0; j < lines_.size(); ++j) {
+      const LayoutLine &a = lines_[i], &b = lines_[j];
+      if (i == j || own[i].empty() || own[j].empty() || std::abs(a.dir.dot(b.dir)) < 0.999 ||
+          a.front.dot(b.front) < 0.999 || std::abs(a.offset_of(b.point)) > kTwiceApart)
+        continue;
+      for (size_t k = 0; k < own[j].size(); ++k) {
+        if (!own[j][k]) continue;
+        const double t = a.t_of(b.point + b.dir * (b.t0 + (double(k) + 0.5) * b.step));
+        const long m = long(std::floor((t - a.t0) / a.step));
+        if (m >= 0 && m < long(parting_[i].size())) parting_[i][size_t(m)] = 1;
+      }
+    }
+  for (size_t i = 0; i < lines_.size(); ++i)
+    fill_gaps(parting_[i], size_t(std::round(kWidestDoor / lines_[i].step)));
 }
 
 void Cells::measure_edges() {
@@ -714,9 +755,10 @@ void Cells::straighten(RoomShape& s) const {
 }  // namespace
 
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
-                       const CellOptions& o, const std::optional<V2>& viewpoint) {
+                       const CellOptions& o, const std::optional<V2>& viewpoint,
+                       const std::vector<ExtentBand>& extent) {
   if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
-  Cells cells(lines, footprint, o, viewpoint);
+  Cells cells(lines, footprint, o, viewpoint, extent);
   CellRooms out;
   out.cells = cells.count();
   const std::vector<bool> in = cells.label(out.flips);

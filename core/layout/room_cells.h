@@ -48,8 +48,13 @@ struct CellRooms {
 
 // `viewpoint`: where the wearer stood (a HoloLens scan's origin). Walls seen
 // from its side cast shadows (CellOptions::shadow_depth); without one, none do.
+// `extent`: where the scan saw the room (room_extent): a pixel off the
+// footprint inside every band, and in sight of the viewpoint past no wall
+// seen above the eyes, counts as enclosed (CellOptions::enclosed_cover): the
+// unseen corner between two sides never seen is room, as a person draws it.
 // Throws holo::Error when no cell is inside.
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
-                       const CellOptions& o, const std::optional<V2>& viewpoint = std::nullopt);
+                       const CellOptions& o, const std::optional<V2>& viewpoint = std::nullopt,
+                       const std::vector<ExtentBand>& extent = {});
 
 }  // namespace holo

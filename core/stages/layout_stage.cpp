@@ -76,7 +76,9 @@ LineOptions line_options(const LayoutOptions& o, const Heights& h) {
 // lines of the vertical surfaces, the footprint's edges.
 std::vector<LayoutLine> candidate_lines(const std::vector<Segment>& walls, const Ring& footprint,
                                         const std::vector<WallPoint>& pts, const LineOptions& lo,
-                                        const StageContext& ctx, std::vector<V2>& directions) {
+                                        const StageContext& ctx, std::vector<V2>& directions,
+                                        const std::vector<V2>& low,
+                                        std::vector<ExtentBand>& extent) {
   std::vector<LayoutLine> lines;
   std::vector<std::pair<V2, double>> weighted;
   for (const Segment& w : walls) {
@@ -91,8 +93,9 @@ std::vector<LayoutLine> candidate_lines(const std::vector<Segment>& walls, const
     lines.push_back(l);
   }
   directions = dominant_directions(weighted, pts);
+  extent = room_extent(low, directions);
   for (auto& l : evidence_lines(pts, directions, lo)) lines.push_back(l);
-  for (auto& l : footprint_lines(footprint, directions, lo)) lines.push_back(l);
+  for (auto& l : footprint_lines(footprint, directions, lo, extent)) lines.push_back(l);
   return regularize(std::move(lines), directions, pts, lo);
 }
 
@@ -222,14 +225,22 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   const LineOptions lo = line_options(o, h);
   const Ring footprint = to_ring(ol.footprint[0]);
   const auto& walls = in.get<WallsOut>().walls;
-  out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions);
+  // Where the scan saw the room: the surfaces from just under the floor to
+  // 2 m above it, and the room's walls.
+  std::vector<V2> low;
+  for (const Vec3& q : down.positions)
+    if (q.y() > h.floor - 0.1 && q.y() < h.floor + 2.0) low.emplace_back(q.x(), q.z());
+  std::vector<ExtentBand> extent;
+  out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions, low, extent);
+  const V2 origin(0, 0);
+  extend_to_walls(extent, out.directions, out.lines, fl.head_at_origin ? &origin : nullptr);
   ctx.step(0.3);
   CellRooms cr;
   try {
     CellOptions co{o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area};
     co.shadow_depth = o.shadow_depth;
     cr = choose_rooms(out.lines, footprint, co,
-                      fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt);
+                      fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt, extent);
   } catch (const StageError&) {
     throw;
   } catch (const Error& e) {
