@@ -293,6 +293,9 @@ TEST(RoomCells, AWallTheWearerWalkedPastPartsTheRoomBeyondAtItsDoor) {
   EXPECT_EQ(parted.rooms[0].polygon.size(), 4u);
   // Without a viewpoint (a scan from elsewhere), one space.
   EXPECT_EQ(choose_rooms(lines, fp, kCells).rooms.size(), 1u);
+  // The head 0.3 m behind it (leaning over furniture whose front it is):
+  // which side it was seen from says nothing, one space.
+  EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(3.7, 1.5)).rooms.size(), 1u);
   // Seen only below the eyes (a counter's back): looked over, one space.
   lines.back().top = 1.2;
   EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms.size(), 1u);

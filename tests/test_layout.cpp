@@ -112,6 +112,10 @@ std::vector<Case> hard_cases() {
   std::vector<Case> cs;
   for (const auto& l : synth_hard_layouts())
     for (uint32_t seed : {11u, 12u, 13u, 14u}) cs.push_back({l, seed});
+  // The scan starts with the head 0.3 m behind a wardrobe's front (over the
+  // counter beside it): that front, seen from the room, is no wall the wearer
+  // walked past (once parted the room there; seeds 15-40 all pass).
+  cs.push_back({"office", 25});
   return cs;
 }
 

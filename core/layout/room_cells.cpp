@@ -448,6 +448,10 @@ void Cells::mark_shadows(Raster& ras) const {
 // open leaf hides part of the wall beside it).
 constexpr double kWidestDoor = 1.6;  // m
 constexpr double kTwiceApart = 0.2;  // m: two parallel lines this close may be one wall
+// How far behind such a wall the scan must start for the wearer to have gone
+// past it: closer, the head may be over furniture whose front it is (the
+// wearer leant over a counter), and which side it was seen from says nothing.
+constexpr double kWellPast = 1.0;  // m
 
 // A wall seen only from the side away from where the scan started, higher
 // than the wearer's eyes: the wearer walked past it, through a door in it,
@@ -461,7 +465,7 @@ void Cells::mark_parting() {
     const LayoutLine& l = lines_[i];
     if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
         l.excluded || !l.seen_from_one_side() || l.top < kEyeHeight ||
-        l.front.dot(*viewpoint_ - l.point) >= 0)
+        l.front.dot(*viewpoint_ - l.point) > -kWellPast)
       continue;
     parting_[i] = l.seen;
   }
