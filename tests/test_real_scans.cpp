@@ -144,8 +144,15 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // mrtk: the space right of its right wall, where the wearer went
         // through a door and looked back at the wall, is room-2.
-        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room", true, 3, 20, {}, -1.0, 0.9,
-                 1.5, 2},
+        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room",
+                 true,
+                 3,
+                 20,
+                 {},
+                 -1.0,
+                 0.9,
+                 1.5,
+                 2},
         RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8},
         RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2},
         RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1},
