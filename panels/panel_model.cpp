@@ -94,6 +94,8 @@ void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
     m.openings.push_back(
         {o.id, a + o.offset * d, a + (o.offset + o.width) * d, o.width, o.sill, o.head});
   }
+  for (size_t i = 1; i < lay.rooms.size(); ++i)
+    m.other_rooms.push_back({lay.rooms[i].id, lay.rooms[i].polygon, lay.rooms[i].area});
   m.directions = lay.directions;
   for (const LayoutLine& l : lay.lines)
     if (!l.excluded &&

@@ -54,6 +54,13 @@ struct PlanModel {
     bool door() const { return id.rfind("door-", 0) == 0; }
   };
   std::vector<Opening> openings;
+  // The rooms seen through its doors (room-2 ...): drawn, not edited or closed.
+  struct OtherRoom {
+    std::string id;
+    Ring polygon;
+    double area = 0;
+  };
+  std::vector<OtherRoom> other_rooms;
   std::vector<V2> directions;   // the room's dominant directions
   std::vector<SnapLine> walls;  // the detected walls' lines (a dragged corner snaps to them)
   PlanEvidence evidence;

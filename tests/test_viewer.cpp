@@ -12,6 +12,7 @@
 #include "synth/synth_room.h"
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include "camera.h"
 #include "param_panel.h"
@@ -376,6 +377,51 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
   app.release(cx0 + 30, cy0 + 30);
   settle();
   EXPECT_EQ(edits.size(), 3u);
+}
+
+// A room seen through a door (the corridor beyond it, room-2) is drawn in
+// the plan, thin and grey with its name, beside the room the shell closes.
+TEST(EditorPlan, ARoomSeenThroughADoorIsDrawnAndNamed) {
+  EditorOnRoom room("corridor", false, 1280, 800);
+  view::EditorApp& app = room.app;
+  auto settle = [&] {
+    app.editor().worker().wait_idle();
+    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+  };
+  settle();
+  app.key({view::Key::kP, false, false});
+  settle();
+  size_t rooms = 0;
+  app.editor().worker().with([&](const Pipeline& p) { rooms = p.get<LayoutOut>().rooms.size(); });
+  ASSERT_GE(rooms, 2u) << "the corridor was not found as a room of its own";
+  const std::string path = room.tmp.path("plan.json");
+  app.write_plan_geometry(path);
+  const nlohmann::json g = nlohmann::json::parse(read_file_bytes(path));
+  ASSERT_EQ(g["other_rooms"].size(), rooms - 1);
+  EXPECT_EQ(g["other_rooms"][0]["id"], "room-2");
+  // Its sides are drawn in grey: one in the viewport between the panel
+  // columns (0 .. 308 and 932 .. 1280 at this size), not on room-1's outline.
+  const auto& c = g["other_rooms"][0]["corners"];
+  ASSERT_GE(c.size(), 3u);
+  int x = -1, y = -1;
+  for (size_t i = 0; i < c.size() && x < 0; ++i) {
+    const auto &a = c[i], &b = c[(i + 1) % c.size()];
+    const double mx = (a["px"].get<double>() + b["px"].get<double>()) / 2,
+                 my = (a["py"].get<double>() + b["py"].get<double>()) / 2;
+    if (mx > 320 && mx < 920 && my > 40 && my < 700 &&
+        std::abs(a["py"].get<double>() - b["py"].get<double>()) < 2)  // a side across the view
+      x = int(mx), y = int(my);
+  }
+  ASSERT_GE(x, 0) << "no side of room-2 in the viewport: " << c.dump();
+  const view::Image img = app.read_window();
+  bool grey = false;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const uint8_t* px = &img.rgba[(size_t(y + dy) * 1280 + size_t(x + dx)) * 4];
+      grey |=
+          std::abs(px[0] - 110) < 30 && std::abs(px[1] - 110) < 30 && std::abs(px[2] - 130) < 30;
+    }
+  EXPECT_TRUE(grey) << "room-2's side is not drawn at " << x << ", " << y;
 }
 
 // The plan view: from above, orthographic, the outline's corners as handles.

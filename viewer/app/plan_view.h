@@ -74,6 +74,7 @@ class PlanView {
   V2 dragged_corner(const V2& mouse, bool free);
   double dragged_wall(const V2& mouse, bool free);
   V2 dragged_opening(const V2& mouse) const;
+  void draw_other_rooms(ImDrawList* dl) const;
   void draw_outline(ImDrawList* dl) const;
   void draw_scale_bar(ImDrawList* dl) const;
   std::optional<LayoutEdit> menu_items();

@@ -13,7 +13,7 @@ namespace {
 
 constexpr ImU32 kOutline = IM_COL32(30, 80, 200, 255), kHot = IM_COL32(240, 120, 0, 255),
                 kDoor = IM_COL32(20, 160, 60, 255), kWindow = IM_COL32(0, 170, 190, 255),
-                kInk = IM_COL32(20, 20, 20, 255);
+                kInk = IM_COL32(20, 20, 20, 255), kOther = IM_COL32(110, 110, 130, 255);
 
 ImVec2 im(const std::array<float, 2>& p) {
   return ImVec2(p[0], p[1]);
@@ -29,8 +29,29 @@ void PlanView::draw(ImDrawList* dl, void* underlay) const {
     dl->AddImageQuad(underlay, im(on_screen(o)), im(on_screen(o + x)), im(on_screen(o + x + z)),
                      im(on_screen(o + z)), ImVec2(0, 0), ImVec2(1, 0), ImVec2(1, 1), ImVec2(0, 1));
   }
+  draw_other_rooms(dl);
   draw_outline(dl);
   draw_scale_bar(dl);
+}
+
+// The rooms seen through the room's doors, thin and grey with their names:
+// what the scan saw there is not this room's, and the shell does not close it.
+void PlanView::draw_other_rooms(ImDrawList* dl) const {
+  for (const auto& room : plan_->other_rooms) {
+    if (room.polygon.size() < 3) continue;
+    std::vector<ImVec2> pts;
+    ImVec2 mid(0, 0);
+    for (const V2& q : room.polygon) {
+      pts.push_back(im(on_screen(q)));
+      mid.x += pts.back().x / float(room.polygon.size());
+      mid.y += pts.back().y / float(room.polygon.size());
+    }
+    dl->AddPolyline(pts.data(), int(pts.size()), kOther, ImDrawFlags_Closed, 1.5f);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s %.1f m2 (not closed)", room.id.c_str(), room.area);
+    const ImVec2 size = ImGui::CalcTextSize(buf);
+    dl->AddText(ImVec2(mid.x - size.x / 2, mid.y - size.y / 2), kOther, buf);
+  }
 }
 
 void PlanView::draw_outline(ImDrawList* dl) const {
@@ -122,6 +143,12 @@ nlohmann::json PlanView::geometry() const {
     json w = point((op.a + op.b) / 2);
     w["id"] = op.id;
     j["openings"].push_back(w);
+  }
+  j["other_rooms"] = json::array();
+  for (const auto& room : plan_->other_rooms) {
+    json c = json::array();
+    for (const V2& q : room.polygon) c.push_back(point(q));
+    j["other_rooms"].push_back({{"id", room.id}, {"area_m2", room.area}, {"corners", c}});
   }
   return j;
 }
