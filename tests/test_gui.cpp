@@ -154,8 +154,9 @@ TEST(Gui, WindowUnderXvfb) {
   // the offscreen tests, in process.
   const char* asan = std::getenv("ASAN_OPTIONS");
   const std::string no_leaks = asan ? "ASAN_OPTIONS=" + std::string(asan) + ":detect_leaks=0 " : "";
-  const std::string cmd = state_env(r) + no_leaks + xvfb_run() + "-s '-screen 0 1280x800x24' " +
-                          HOLORECON_BINARY + " " + r.scan + " --size 1280x800 --script " + r.script;
+  const std::string cmd = state_env(r) + no_leaks + xvfb_run() +
+                          "-s '-screen 0 1280x800x24 -noreset' " + HOLORECON_BINARY + " " + r.scan +
+                          " --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "window");
 }
@@ -198,8 +199,8 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
           "typed-aa*.holorecon.json >/dev/null 2>&1 && break\n"
           "done\n"
           "kill $app; wait $app 2>/dev/null; exit 0\n");
-  const std::string cmd = state_env(r) + xvfb_run() + "-s '-screen 0 1280x800x24' sh " + driver +
-                          " " + HOLORECON_BINARY + " " + r.scan;
+  const std::string cmd = state_env(r) + xvfb_run() + "-s '-screen 0 1280x800x24 -noreset' sh " +
+                          driver + " " + HOLORECON_BINARY + " " + r.scan;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(d))

@@ -6,6 +6,9 @@
 
 namespace holo::testing {
 
+// Xvfb runs with -noreset: by default it resets when its last client leaves
+// (the editor killed with kill -9, no xdotool connected), and an editor
+// started during the reset found no display (seen under a parallel ctest).
 std::string xvfb_run() {
   std::random_device rd;
   return "xvfb-run -a -n " + std::to_string(100 + rd() % 9000) + " ";
@@ -62,8 +65,8 @@ std::string window_prelude(const TempDir& tmp) {
 
 Driven drive(const TempDir& tmp, const std::string& body) {
   const std::string driver = tmp.write("drive.sh", window_prelude(tmp) + body);
-  const std::string cmd =
-      xvfb_run() + "-s '-screen 0 2560x1440x24' sh " + driver + " 2>" + tmp.path("driver.err");
+  const std::string cmd = xvfb_run() + "-s '-screen 0 2560x1440x24 -noreset' sh " + driver + " 2>" +
+                          tmp.path("driver.err");
   Driven d;
   d.rc = std::system(cmd.c_str());
   if (std::filesystem::exists(tmp.path("app.log"))) d.log = read_file_bytes(tmp.path("app.log"));
