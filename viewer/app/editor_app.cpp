@@ -169,6 +169,9 @@ void EditorApp::resize(int w, int h) {
   height_ = std::max(h, 16);
 }
 
+// How long a run may leave the view empty before the UI asks for a turn.
+constexpr std::chrono::milliseconds kTurnAfter{250};
+
 void EditorApp::rebuild_scene() {
   const panels::EditorState& s = editor_.state();
   // Only when the pipeline is not mid-stage: the UI never waits for it.
@@ -206,8 +209,15 @@ void EditorApp::rebuild_scene() {
   if (built) show_scene(std::move(*built));
   // Nothing of this scan on screen yet while its run goes on: the worker
   // hands over the pipeline after its next stage (the import shows, not an
-  // empty view until the final model).
-  if (!got && shown_stage_ < 0 && editor_.worker().busy()) editor_.worker().want_turn();
+  // empty view until the final model). Not in a run's first quarter second:
+  // a short open shows its final model as soon without it (a turn costs the
+  // run the time the picture takes to build: 60 ms at 300k triangles).
+  const auto now = std::chrono::steady_clock::now();
+  if (shown_stage_ >= 0 || !editor_.worker().busy())
+    empty_since_.reset();
+  else if (!empty_since_)
+    empty_since_ = now;
+  if (!got && empty_since_ && now - *empty_since_ > kTurnAfter) editor_.worker().want_turn();
   if (!editor_.worker().busy()) model_.stages = editor_.worker().status();
 }
 

@@ -144,6 +144,8 @@ class EditorApp {
   void measure(int x, int y);
   void add_measure_overlay(Scene& scene) const;
   std::optional<std::chrono::steady_clock::time_point> kept_since_;
+  // Since when the view has had nothing of the scan while its run goes on.
+  std::optional<std::chrono::steady_clock::time_point> empty_since_;
   panels::PanelModel model_;
   panels::PanelState flags_;
   bool quit_ = false;
