@@ -38,6 +38,18 @@ std::string room_file(const TempDir& tmp, const char* layout = "pillars") {
   return tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
 }
 
+// An editor with its state (autosaves, recent files) in the test's own
+// directory, the synthetic room open and its run done.
+struct OpenRoom {
+  OpenRoom() {
+    setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+    e.open_scan(room_file(tmp));
+    e.worker().wait_idle();
+  }
+  TempDir tmp;
+  panels::Editor e;
+};
+
 double walls_distance(panels::Editor& e) {
   double v = 0;
   e.worker().with([&](const Pipeline& p) { v = p.params().get("walls.distance"); });
@@ -45,11 +57,8 @@ double walls_distance(panels::Editor& e) {
 }
 
 TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
-  TempDir tmp;
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  panels::Editor e;
-  e.open_scan(room_file(tmp));
-  e.worker().wait_idle();
+  OpenRoom room;
+  panels::Editor& e = room.e;
   e.worker().with([&](const Pipeline& p) { EXPECT_TRUE(p.done(Pipeline::stage_index("final"))); });
   e.apply(a::SetParam{"walls.distance", 0.04});
   e.apply(a::SetHidden{"wall-1", true});
@@ -75,11 +84,8 @@ TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
 // long run holds it (try_with fails between stages almost always), and gets it
 // at the next stage's end, long before the run is over.
 TEST(Editor, TheUiGetsThePipelineAtTheNextStageEndWhenItAsks) {
-  TempDir tmp;
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  panels::Editor e;
-  e.open_scan(room_file(tmp));
-  e.worker().wait_idle();
+  OpenRoom room;
+  panels::Editor& e = room.e;
   // A rerun from the sample stage on of many seconds: dense samples, thin
   // inlier bands, walls RANSAC at its most iterations.
   e.apply(a::SetParam{"walls.iterations", 20000});
@@ -120,11 +126,8 @@ TEST(Editor, ASliderDragIsOneUndoStepAndTheLastValueWins) {
 }
 
 TEST(Editor, DecisionsAndBulkActionsReachTheFinalModel) {
-  TempDir tmp;
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  panels::Editor e;
-  e.open_scan(room_file(tmp));
-  e.worker().wait_idle();
+  OpenRoom room;
+  panels::Editor& e = room.e;
   size_t pillars = 0, before = 0;
   e.worker().with([&](const Pipeline& p) {
     before = p.get<FinalOut>().model.triangle_count();
@@ -218,11 +221,9 @@ TEST(Session, RoundTripAndAChangedScanWarns) {
 // Sessions name objects as a fresh run will not: a decision goes with the
 // object's centre and box, not its number.
 TEST(Session, ADecisionFollowsTheObjectNotItsNumber) {
-  TempDir tmp;
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  panels::Editor e;
-  e.open_scan(room_file(tmp));
-  e.worker().wait_idle();
+  OpenRoom room;
+  panels::Editor& e = room.e;
+  const TempDir& tmp = room.tmp;
   std::vector<std::string> ids;
   e.worker().with([&](const Pipeline& p) {
     for (const auto& o : p.get<ObjectsOut>().objects) ids.push_back(o.id);
@@ -401,11 +402,8 @@ TEST(Script, TheSyntaxTableAndTheRunnersAgree) {
 
 // A typo in an id would otherwise do nothing, silently.
 TEST(Script, UnknownIdsAreErrorsNamingTheId) {
-  TempDir tmp;
-  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
-  panels::Editor e;
-  e.open_scan(room_file(tmp));
-  e.worker().wait_idle();
+  OpenRoom room;
+  panels::Editor& e = room.e;
   const panels::ScriptHost host;
   auto run = [&](const std::string& text) {
     for (const auto& l : panels::parse_script(text, "s.txt"))

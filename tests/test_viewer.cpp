@@ -296,19 +296,21 @@ TEST(EditorDimensions, EachWallsLengthIsWrittenOverTheView) {
   EXPECT_EQ(again.rgba, off.rgba);
 }
 
+// The worker's run done and a few frames drawn: the panels and the picture caught up.
+void settle(view::EditorApp& app) {
+  app.editor().worker().wait_idle();
+  for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
+}
+
 // The plan view's keys act on what the mouse is over (I inserts a corner on
 // a wall, Delete removes the corner, O adds a door), W and two clicks draw a
 // wall across the room, and Shift+click measures on the floor.
 TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
   EditorOnRoom room("rect", false, 1280, 800);
   view::EditorApp& app = room.app;
-  auto settle = [&] {
-    app.editor().worker().wait_idle();
-    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
-  };
-  settle();
+  settle(app);
   app.key({view::Key::kP, false, false});
-  settle();
+  settle(app);
   auto corners = app.plan_corners();
   ASSERT_EQ(corners.size(), 4u);
   auto middle = [&](size_t i) {
@@ -320,7 +322,7 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
   auto key_over = [&](const std::array<int, 2>& at, view::Key k) {
     app.move_to(at[0], at[1]);
     app.key({k, false, false});
-    settle();
+    settle(app);
   };
   const auto m0 = middle(0);
   key_over(m0, view::Key::kI);
@@ -359,7 +361,7 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
     ASSERT_TRUE(app.press(q[0], q[1]));
     app.release(q[0], q[1]);
   }
-  settle();
+  settle(app);
   ASSERT_EQ(edits.size(), 4u);
   EXPECT_EQ(edits.back().op, Op::kDrawWall);
   app.editor().worker().with([&](const Pipeline& p) {
@@ -373,9 +375,9 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
   app.context_menu(cx0, cy0);
   ASSERT_TRUE(app.press(cx0, cy0));
   ASSERT_TRUE(app.editor().undo());
-  settle();
+  settle(app);
   app.release(cx0 + 30, cy0 + 30);
-  settle();
+  settle(app);
   EXPECT_EQ(edits.size(), 3u);
 }
 
@@ -384,13 +386,9 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
 TEST(EditorPlan, ARoomSeenThroughADoorIsDrawnAndNamed) {
   EditorOnRoom room("corridor", false, 1280, 800);
   view::EditorApp& app = room.app;
-  auto settle = [&] {
-    app.editor().worker().wait_idle();
-    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
-  };
-  settle();
+  settle(app);
   app.key({view::Key::kP, false, false});
-  settle();
+  settle(app);
   size_t rooms = 0;
   app.editor().worker().with([&](const Pipeline& p) { rooms = p.get<LayoutOut>().rooms.size(); });
   ASSERT_GE(rooms, 2u) << "the corridor was not found as a room of its own";
@@ -431,16 +429,12 @@ TEST(EditorPlan, DraggingACornerMovesItAndTheShellFollows) {
   EditorOnRoom room("rect", false, 1280, 800);
   view::EditorApp& app = room.app;
   app.editor().worker().wait_idle();
-  auto settle = [&] {
-    app.editor().worker().wait_idle();
-    for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
-  };
-  settle();
+  settle(app);
   double area = 0;
   app.editor().worker().with([&](const Pipeline& p) { area = p.get<ShellOut>().floor_area; });
   app.key({view::Key::kP, false, false});
   ASSERT_TRUE(app.plan());
-  settle();
+  settle(app);
   const auto corners = app.plan_corners();
   ASSERT_EQ(corners.size(), 4u);
   // The corners lie inside the view, around its middle, as a top view draws them.
@@ -457,7 +451,7 @@ TEST(EditorPlan, DraggingACornerMovesItAndTheShellFollows) {
   app.release(x0 + dx, y0 + dy);
   ASSERT_EQ(app.editor().state().layout_edits.size(), 1u);
   EXPECT_EQ(app.editor().state().layout_edits[0].op, LayoutEdit::Op::kMoveCorner);
-  settle();
+  settle(app);
   double moved = 0;
   app.editor().worker().with([&](const Pipeline& p) {
     moved = p.get<ShellOut>().floor_area;
@@ -471,7 +465,7 @@ TEST(EditorPlan, DraggingACornerMovesItAndTheShellFollows) {
     nearest = std::min(nearest, double(std::hypot(c[0] - float(x0 + dx), c[1] - float(y0 + dy))));
   EXPECT_LT(nearest, 3.0);
   ASSERT_TRUE(app.editor().undo());
-  settle();
+  settle(app);
   app.editor().worker().with(
       [&](const Pipeline& p) { EXPECT_NEAR(p.get<ShellOut>().floor_area, area, 1e-6); });
   app.key({view::Key::kP, false, false});

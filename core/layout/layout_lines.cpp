@@ -106,12 +106,8 @@ std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
                                        const std::vector<V2>& directions) {
   std::vector<LayoutLine> out;
   for (const LayoutLine& l : lines) {
-    if (l.source != LayoutLine::Source::kWall || l.support < 1.0) continue;
-    const auto first = std::find(l.seen.begin(), l.seen.end(), 1);
-    if (first == l.seen.end()) continue;
-    const auto last = std::find(l.seen.rbegin(), l.seen.rend(), 1);
-    const double ta = l.t0 + l.step * double(first - l.seen.begin());
-    const double tb = l.t0 + l.step * double(l.seen.rend() - last);
+    double ta = 0, tb = 0;
+    if (l.source != LayoutLine::Source::kWall || l.support < 1.0 || !l.seen_ends(ta, tb)) continue;
     V2 across = l.normal();
     double best = 0;
     for (const V2& d : directions)
@@ -150,8 +146,7 @@ bool LayoutLine::seen_at(const V2& q) const {
   return k >= 0 && k < double(seen.size()) && seen[size_t(k)];
 }
 
-double LayoutLine::seen_share(double ta, double tb, bool high_only) const {
-  const auto& f = high_only ? high : seen;
+double share_marked(const std::vector<uint8_t>& f, double t0, double step, double ta, double tb) {
   if (f.empty() || tb <= ta) return 0;
   const long k0 = long(std::floor((ta - t0) / step)), k1 = long(std::ceil((tb - t0) / step));
   long total = 0, on = 0;
@@ -160,6 +155,15 @@ double LayoutLine::seen_share(double ta, double tb, bool high_only) const {
     if (k >= 0 && k < long(f.size()) && f[size_t(k)]) ++on;
   }
   return total > 0 ? double(on) / double(total) : 0;
+}
+
+bool LayoutLine::seen_ends(double& ta, double& tb) const {
+  const auto first = std::find(seen.begin(), seen.end(), 1);
+  if (first == seen.end()) return false;
+  const auto last = std::find(seen.rbegin(), seen.rend(), 1);
+  ta = t0 + step * double(first - seen.begin());
+  tb = t0 + step * double(seen.rend() - last);
+  return true;
 }
 
 std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& weighted_dirs,
@@ -315,19 +319,15 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
 }
 
 void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
-                     std::vector<LayoutLine>& lines, const V2* viewpoint) {
-  constexpr double kEyes = 1.8;  // m above the floor: a wall seen this high is no furniture
+                     std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint) {
   const std::vector<ExtentBand> before = extent;
   for (const LayoutLine& l : lines) {
+    double ta = 0, tb = 0;
     if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
-        l.excluded || !l.seen_from_one_side() || l.top < kEyes || l.support < 1.0 ||
-        (viewpoint && l.front.dot(*viewpoint - l.point) <= 0))
+        l.excluded || !l.seen_from_one_side() || l.top < kEyeHeight || l.support < 1.0 ||
+        (viewpoint && l.front.dot(*viewpoint - l.point) <= 0) || !l.seen_ends(ta, tb))
       continue;
-    const auto first = std::find(l.seen.begin(), l.seen.end(), 1);
-    if (first == l.seen.end()) continue;
-    const auto last = std::find(l.seen.rbegin(), l.seen.rend(), 1);
-    for (const double t : {l.t0 + l.step * double(first - l.seen.begin()),
-                           l.t0 + l.step * double(l.seen.rend() - last)}) {
+    for (const double t : {ta, tb}) {
       const V2 q = l.point + t * l.dir;
       for (ExtentBand& b : extent) {
         if (std::abs(b.normal.dot(l.dir)) < 0.9) continue;  // along this band only

@@ -7,12 +7,16 @@
 // vertical surfaces were seen, with gaps up to a door's width filled.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "polygon2d.h"
 
 namespace holo {
+
+// The share of [ta, tb] that samples `f` (every `step` from t0) mark.
+double share_marked(const std::vector<uint8_t>& f, double t0, double step, double ta, double tb);
 
 // A point of a vertical surface seen from above.
 struct WallPoint {
@@ -46,8 +50,16 @@ struct LayoutLine {
   bool seen_at(const V2& q) const;
   double t_of(const V2& q) const { return (q - point).dot(dir); }
   // Share of [ta, tb] seen (high: seen near the ceiling).
-  double seen_share(double ta, double tb, bool high_only = false) const;
+  double seen_share(double ta, double tb, bool high_only = false) const {
+    return share_marked(high_only ? high : seen, t0, step, ta, tb);
+  }
+  // Where it was first and last seen (t); false when nowhere.
+  bool seen_ends(double& ta, double& tb) const;
 };
+
+// Above a standing wearer's eyes: a wall seen this high could not be looked
+// over, and is no furniture.
+constexpr double kEyeHeight = 1.8;  // m above the floor
 
 // Fills the runs of zeros up to max_gap samples long between two ones (a
 // door's gap in a wall seen on both sides of it).
@@ -96,7 +108,7 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
 // than the eyes, over a metre): a wall seen past the surfaces near the floor
 // is still the room's. A band's end that moves gets a line of its own.
 void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
-                     std::vector<LayoutLine>& lines, const V2* viewpoint);
+                     std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint);
 
 // The footprint's edges longer than 0.5 m, snapped to a dominant direction
 // when close; and a side at each end of each extent band (where a side never

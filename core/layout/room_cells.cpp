@@ -31,9 +31,6 @@ K::Point_2 to_point(const V2& p) {
   return K::Point_2(p.x(), p.y());
 }
 
-// Above a standing wearer's eyes: a wall seen this high could not be looked over.
-constexpr double kEyeHeight = 1.8;  // m above the floor
-
 // The footprint on a raster, grown by the margin: what "covered" means.
 struct Raster {
   V2 origin;
@@ -248,14 +245,8 @@ class Cells {
     if (e.line < 0) return false;
     const LayoutLine& l = lines_[size_t(e.line)];
     const double ta = std::min(l.t_of(e.p), l.t_of(e.q)), tb = std::max(l.t_of(e.p), l.t_of(e.q));
-    if (l.seen_share(ta, tb, true) >= 0.5) return true;
-    const std::vector<uint8_t>& f = parting_[size_t(e.line)];
-    if (f.empty()) return false;
-    const long k0 = long(std::floor((ta - l.t0) / l.step)),
-               k1 = long(std::ceil((tb - l.t0) / l.step));
-    long on = 0;
-    for (long k = k0; k < k1; ++k) on += k >= 0 && k < long(f.size()) && f[size_t(k)];
-    return k1 > k0 && 2 * on >= k1 - k0;
+    return l.seen_share(ta, tb, true) >= 0.5 ||
+           share_marked(parting_[size_t(e.line)], l.t0, l.step, ta, tb) >= 0.5;
   }
 
   const std::vector<LayoutLine>& lines_;
@@ -384,12 +375,13 @@ void Cells::mark_enclosed(Raster& ras) const {
   std::vector<std::pair<V2, double>> sides;
   for (int j = 0; j < ras.ny; j += 2)
     for (int i = 0; i < ras.nx; i += 2) {
+      if (ras.at(i, j)) continue;
       const V2 c = ras.origin + ras.cell * V2(i + 1, j + 1);
       const bool in_box = !room_extent_.empty() &&
                           std::all_of(room_extent_.begin(), room_extent_.end(),
                                       [&](const ExtentBand& b) { return b.holds(c); }) &&
                           in_sight(c);
-      if (ras.at(i, j) || (!in_box && !enclosed(c, sides))) continue;
+      if (!in_box && !enclosed(c, sides)) continue;
       for (int dj = 0; dj < 2 && j + dj < ras.ny; ++dj)
         for (int di = 0; di < 2 && i + di < ras.nx; ++di)
           ras.enclosed[size_t((j + dj) * ras.nx + i + di)] = 1;

@@ -232,15 +232,16 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
     if (q.y() > h.floor - 0.1 && q.y() < h.floor + 2.0) low.emplace_back(q.x(), q.z());
   std::vector<ExtentBand> extent;
   out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions, low, extent);
-  const V2 origin(0, 0);
-  extend_to_walls(extent, out.directions, out.lines, fl.head_at_origin ? &origin : nullptr);
+  // Where the wearer stood: a HoloLens scan's origin.
+  const std::optional<V2> viewpoint =
+      fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt;
+  extend_to_walls(extent, out.directions, out.lines, viewpoint);
   ctx.step(0.3);
   CellRooms cr;
   try {
     CellOptions co{o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area};
     co.shadow_depth = o.shadow_depth;
-    cr = choose_rooms(out.lines, footprint, co,
-                      fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt, extent);
+    cr = choose_rooms(out.lines, footprint, co, viewpoint, extent);
   } catch (const StageError&) {
     throw;
   } catch (const Error& e) {
