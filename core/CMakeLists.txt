@@ -36,7 +36,6 @@ add_library(holorecon_core STATIC
   plane_fit.cpp
   voxel_grid.cpp
   report.cpp
-  report_helpers.cpp
   segment.cpp
   colours.cpp
   display.cpp
@@ -55,7 +54,6 @@ add_library(holorecon_core STATIC
   layout/room_cells.cpp
   layout/openings.cpp
   layout/apply_layout_edits.cpp
-  layout/plan_evidence.cpp
   layout/plan_snap.cpp
   mesh/mesh_ops.cpp
   mesh/poisson_module.cpp
@@ -64,9 +62,11 @@ add_library(holorecon_core STATIC
   export/export.cpp
   export/glb_writer.cpp
   export/floor_plan.cpp
+  export/pipeline_exports.cpp
   modules/module_loader.cpp
   decisions.cpp
   id_check.cpp
+  ids.cpp
 )
 if(HOLORECON_SANITIZE)
   # CGAL's Arrangement_2 reaches its DCEL records through its own Halfedge and

@@ -1,5 +1,8 @@
 #include "colours.h"
 
+#include <algorithm>
+
+#include "ids.h"
 #include "segment.h"
 
 namespace holo {
@@ -10,33 +13,36 @@ const Rgb kPalette[] = {{214, 39, 40},   {31, 119, 180},  {44, 160, 44},   {255,
                         {23, 190, 207},  {255, 187, 120}, {152, 223, 138}, {197, 176, 213}};
 constexpr size_t kPaletteSize = sizeof kPalette / sizeof kPalette[0];
 
-int number_after(const std::string& id, size_t at) {
-  try {
-    return std::stoi(id.substr(at));
-  } catch (...) {
-    return 0;
-  }
-}
-
 }  // namespace
 
 Rgb id_colour(const std::string& id) {
-  if (id == "floor") return {200, 180, 120};
-  if (id == "ceiling") return {120, 170, 220};
-  if (id.rfind("wall-", 0) == 0)
-    return kPalette[size_t(std::max(0, number_after(id, 5) - 1)) % kPaletteSize];
-  if (id.rfind("gap-", 0) == 0) return {230, 160, 60};
-  if (id.rfind("door-", 0) == 0) return {150, 100, 60};
-  if (id.rfind("window-", 0) == 0) return {160, 210, 235};
-  if (id.rfind("object-", 0) == 0) {
-    // A step of 5 through 12 colours visits all of them before repeating;
-    // each further round of 12 is darker, then lighter.
-    const size_t n = size_t(std::max(0, number_after(id, 7)));
-    Rgb c = kPalette[(2 + 5 * n) % kPaletteSize];
-    const size_t round = (n / kPaletteSize) % 3;
-    for (auto& v : c)
-      v = round == 1 ? uint8_t(v * 0.6) : round == 2 ? uint8_t(v + (255 - v) * 0.45) : v;
-    return c;
+  const size_t n = size_t(std::max(0, id_number(id)));
+  switch (id_kind(id)) {
+    case IdKind::kFloor:
+      return {200, 180, 120};
+    case IdKind::kCeiling:
+      return {120, 170, 220};
+    case IdKind::kWall:
+      return kPalette[(std::max<size_t>(n, 1) - 1) % kPaletteSize];
+    case IdKind::kGap:
+      return kGapColour;
+    case IdKind::kDoor:
+      return {150, 100, 60};
+    case IdKind::kWindow:
+      return {160, 210, 235};
+    case IdKind::kObject: {
+      // A step of 5 through 12 colours visits all of them before repeating;
+      // each further round of 12 is darker, then lighter.
+      Rgb c = kPalette[(2 + 5 * n) % kPaletteSize];
+      const size_t round = (n / kPaletteSize) % 3;
+      for (auto& v : c)
+        v = round == 1 ? uint8_t(v * 0.6) : round == 2 ? uint8_t(v + (255 - v) * 0.45) : v;
+      return c;
+    }
+    case IdKind::kEdit:
+    case IdKind::kRoom:
+    case IdKind::kOther:
+      break;
   }
   return kNoSegmentColour;
 }

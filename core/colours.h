@@ -13,6 +13,8 @@ struct SegmentLabels;
 using Rgb = std::array<uint8_t, 3>;
 
 constexpr Rgb kNoSegmentColour{150, 150, 150};
+// Walls no scan saw (gap-N: the layout's inference).
+constexpr Rgb kGapColour{230, 160, 60};
 // The plan view's evidence: vertical surfaces seen above the eyes (walls),
 // seen only lower (furniture, or a wall behind it), and the floor seen.
 constexpr Rgb kPlanSeenHigh{15, 15, 15}, kPlanSeenLow{105, 105, 105}, kPlanFloor{150, 190, 235};

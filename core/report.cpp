@@ -4,7 +4,6 @@
 
 #include "error.h"
 #include "io/json_file.h"
-#include "io/output_files.h"
 #include "params_json.h"
 #include "pipeline.h"
 #include "stages/stage.h"
@@ -72,14 +71,6 @@ std::string params_json(const Pipeline& p) {
   json j = {{"params", changed_params_json(p.params())},
             {"exclude", std::vector<std::string>(p.excluded().begin(), p.excluded().end())}};
   return j.dump(2) + "\n";
-}
-
-std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::string& dir,
-                                             bool intermediates) {
-  OutputFiles files(dir, intermediates);
-  for (int i = 0; i < p.valid_count(); ++i)
-    if (const auto& write = Pipeline::stages()[size_t(i)].files) write(p, files);
-  return files.written();
 }
 
 }  // namespace holo

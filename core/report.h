@@ -1,5 +1,6 @@
-// report.json, the CLI summary, the params file, and each stage's output
-// files: each iterates over the stages, which say what they contribute.
+// report.json, the CLI summary and the params file: each iterates over the
+// stages, which say what they contribute. (The output folder's files:
+// export/pipeline_exports.h.)
 #pragma once
 
 #include <string>
@@ -26,9 +27,5 @@ void load_params_file(const std::string& path, Pipeline& p);
 
 // The params file text for the pipeline's current values (changed ones only).
 std::string params_json(const Pipeline& p);
-
-// Writes each finished stage's output files into dir; returns the paths.
-std::vector<std::string> write_stage_outputs(const Pipeline& p, const std::string& dir,
-                                             bool intermediates = true);
 
 }  // namespace holo

@@ -4,6 +4,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(holorecon_panels STATIC
   param_panel.cpp
   panel_model.cpp
+  plan_evidence.cpp
   editor_panels.cpp
   session_dialogs.cpp
   editor/pipeline_worker.cpp

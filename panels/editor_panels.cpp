@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "colours.h"
+#include "enum_names.h"
 #include "formats.h"
 #include "param_panel.h"
 #include "session_dialogs.h"
@@ -23,18 +24,10 @@ ImVec4 rgb(const std::array<uint8_t, 3>& c) {
   return ImVec4(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1);
 }
 
-const char* state_name(StageStatus::State s) {
-  switch (s) {
-    case StageStatus::State::kDone:
-      return "done";
-    case StageStatus::State::kRunning:
-      return "running";
-    case StageStatus::State::kFailed:
-      return "FAILED";
-    default:
-      return "stale";
-  }
-}
+constexpr EnumName<StageStatus::State> kStates[] = {{StageStatus::State::kStale, "stale"},
+                                                    {StageStatus::State::kRunning, "running"},
+                                                    {StageStatus::State::kDone, "done"},
+                                                    {StageStatus::State::kFailed, "FAILED"}};
 
 void toolbar(const EditorState& s, PanelState& f, UiRequests& r, bool can_undo, bool can_redo) {
   ImGui::TextUnformatted(s.scan_path.empty()
@@ -81,7 +74,7 @@ void stage_row(const EditorState& s, const StageStatus& st, int i, UiRequests& r
   } else {
     ImGui::TextColored(st.state == StageStatus::State::kFailed ? ImVec4(0.9f, 0.2f, 0.2f, 1)
                                                                : ImVec4(0.5f, 0.5f, 0.5f, 1),
-                       "%s", state_name(st.state));
+                       "%s", name_in(kStates, st.state));
   }
   if (st.state == StageStatus::State::kFailed && ImGui::IsItemHovered())
     ImGui::SetTooltip("%s", st.message.c_str());
@@ -348,7 +341,7 @@ void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, 
     ImGui::TextWrapped("room: floor %.2f m2, height %.2f m, volume %.1f m3 (%s)", m.floor_area,
                        m.ceiling_height, m.volume, m.watertight ? "watertight" : "NOT watertight");
     std::string walls;
-    for (const auto& [id, len] : m.wall_lengths) {
+    for (const auto& [id, kind, len] : m.wall_lengths) {
       char buf[48];
       std::snprintf(buf, sizeof buf, "%s %.2f  ", id.c_str(), len);
       walls += buf;
@@ -451,7 +444,7 @@ void legend_window(const EditorState& s, const PanelModel& m, bool plan, int wid
   const bool normals = s.colour == ColourMode::kNormal && !plan;
   bool gaps = false;
   if (m.has_shell && s.stage >= Pipeline::stage_index("shell"))
-    for (const auto& [id, len] : m.wall_lengths) gaps = gaps || id.rfind("gap-", 0) == 0;
+    for (const auto& w : m.wall_lengths) gaps = gaps || w.kind == EdgeKind::kGap;
   const bool evidence = plan && m.plan.valid && !m.plan.evidence.empty();
   if (!heights && !normals && !gaps && !evidence) return;
   // Between the two columns, as wide as the gap between them allows.
@@ -498,7 +491,7 @@ void legend_window(const EditorState& s, const PanelModel& m, bool plan, int wid
     ImGui::NewLine();
   }
   if (gaps) {
-    const Rgb c = id_colour("gap-1");
+    const Rgb c = kGapColour;
     ImGui::ColorButton("##gap", rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     ImGui::TextWrapped("gap-N: a wall the scan never saw, drawn across an unseen side");

@@ -6,11 +6,11 @@
 
 #include "colours.h"
 #include "report.h"
-#include "report_helpers.h"
 #include "stages/align_stage.h"
 #include "stages/clean_stage.h"
 #include "stages/floor_stage.h"
 #include "stages/layout_stage.h"
+#include "stages/scan_frame_json.h"
 #include "stages/shell_stage.h"
 #include "stages/walls_stage.h"
 
@@ -68,10 +68,10 @@ void room_numbers(const Pipeline& p, const ShellOut& s, PanelModel& m) {
   const AlignOut& al = p.get<AlignOut>();
   const size_t n = s.polygon.size();
   for (size_t i = 0; i < n; ++i) {
-    m.wall_lengths.emplace_back(s.edge_labels[i], s.edge_length(i));
+    m.wall_lengths.push_back({s.edges[i].label, s.edges[i].kind, s.edge_length(i)});
     const V2 mid = (s.polygon[i] + s.polygon[(i + 1) % n]) / 2;
     const Vec3d at = al.to_scan(Vec3d(mid.x(), (s.floor_y + s.ceiling_y) / 2, mid.y()));
-    m.wall_spans.push_back({s.edge_labels[i], s.edge_length(i), at});
+    m.wall_spans.push_back({s.edges[i].label, s.edge_length(i), at});
     m.perimeter += s.edge_length(i);
   }
 }
@@ -87,12 +87,12 @@ void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
     if (std::abs(f.normal.y()) > 1e-6) m.scan_floor_y = -f.d / f.normal.y();
   }
   m.outline = lay.polygon;
-  m.labels = lay.edge_labels;
+  m.labels = edge_labels(lay.edges);
   const size_t n = lay.polygon.size();
   for (const Opening& o : lay.openings) {
     const V2 a = lay.polygon[o.edge], d = (lay.polygon[(o.edge + 1) % n] - a).normalized();
     m.openings.push_back(
-        {o.id, a + o.offset * d, a + (o.offset + o.width) * d, o.width, o.sill, o.head});
+        {o.id, o.kind, a + o.offset * d, a + (o.offset + o.width) * d, o.width, o.sill, o.head});
   }
   for (size_t i = 1; i < lay.rooms.size(); ++i)
     m.other_rooms.push_back({lay.rooms[i].id, lay.rooms[i].polygon, lay.rooms[i].area});

@@ -8,9 +8,10 @@
 #include <vector>
 
 #include "editor/pipeline_worker.h"
-#include "layout/plan_evidence.h"
+#include "layout/layout_result.h"
 #include "layout/plan_snap.h"
 #include "pipeline.h"
+#include "plan_evidence.h"
 #include "segment.h"
 #include "stages/objects_stage.h"
 
@@ -49,9 +50,10 @@ struct PlanModel {
   std::vector<std::string> labels;                        // per edge i -> i+1
   struct Opening {
     std::string id;
+    OpeningKind kind = OpeningKind::kDoor;
     V2 a{0, 0}, b{0, 0};  // its ends on its wall
     double width = 0, sill = 0, head = 0;
-    bool door() const { return id.rfind("door-", 0) == 0; }
+    bool door() const { return kind == OpeningKind::kDoor; }
   };
   std::vector<Opening> openings;
   // The rooms seen through its doors (room-2 ...): drawn, not edited or closed.
@@ -82,7 +84,13 @@ struct PanelModel {
   double total_area = 0, horizontal_area = 0, wall_area = 0, floor_area_seen = 0;
   bool has_shell = false, watertight = false;
   double floor_area = 0, ceiling_height = 0, volume = 0;
-  std::vector<std::pair<std::string, double>> wall_lengths;
+  // Per outline edge: its label, what it stands on and its length.
+  struct WallLength {
+    std::string id;
+    EdgeKind kind = EdgeKind::kWall;
+    double length = 0;
+  };
+  std::vector<WallLength> wall_lengths;
   // Per outline edge: its label, length and middle (half the room's height
   // up, scan frame): where the dimensions overlay writes it.
   struct WallSpan {

@@ -21,8 +21,8 @@
 #include "import/import.h"
 #include "panel_model.h"
 #include "report.h"
-#include "report_helpers.h"
 #include "stages/layout_stage.h"
+#include "stages/scan_frame_json.h"
 #include "stages/shell_stage.h"
 #include "testing/test_support.h"
 

@@ -106,9 +106,9 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
     Pipeline p;
     p.set_scan_path(scan);
     p.run_until(Pipeline::stage_index("layout"));
-    const auto& labels = p.get<LayoutOut>().edge_labels;
-    ASSERT_EQ(std::count_if(labels.begin(), labels.end(),
-                            [](const std::string& l) { return l.rfind("gap-", 0) == 0; }),
+    const auto& edges = p.get<LayoutOut>().edges;
+    ASSERT_EQ(std::count_if(edges.begin(), edges.end(),
+                            [](const OutlineEdge& e) { return e.kind == EdgeKind::kGap; }),
               1)
         << "the cut corner is no longer closed by one gap wall";
   }

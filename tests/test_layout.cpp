@@ -104,7 +104,7 @@ TEST_P(HardRoom, TheShellIsClosedAndTheWallsAreTheRoomsOwn) {
   EXPECT_EQ(matched, truth.size()) << s.score.describe();
   std::string edges;
   for (size_t k = 0; k < n; ++k)
-    edges += " " + lay.edge_labels[k] + " " + std::to_string(lay.edge_length(k));
+    edges += " " + lay.edges[k].label + " " + std::to_string(lay.edge_length(k));
   EXPECT_EQ(n, truth.size()) << "extra edges:" << edges;
 }
 

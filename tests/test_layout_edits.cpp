@@ -9,8 +9,8 @@
 
 #include "error.h"
 #include "layout/layout_edits.h"
-#include "report_helpers.h"
 #include "stages/layout_stage.h"
+#include "stages/scan_frame_json.h"
 #include "stages/shell_stage.h"
 #include "testing/test_support.h"
 
@@ -175,7 +175,9 @@ TEST(LayoutEdits, AWallDrawnAcrossTheRoomCutsItAndTheLargerPartStays) {
   EXPECT_EQ(lay.polygon.size(), 4u);
   EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area * 2 / 3, 0.01 * r.area);
   EXPECT_TRUE(r.p->get<ShellOut>().watertight);
-  EXPECT_EQ(std::count(lay.edge_labels.begin(), lay.edge_labels.end(), "edit-1"), 1);
+  EXPECT_EQ(std::count_if(lay.edges.begin(), lay.edges.end(),
+                          [](const OutlineEdge& e) { return e.label == "edit-1"; }),
+            1);
 }
 
 // A door added, then moved along its wall and widened, then its head lowered.

@@ -133,9 +133,9 @@ TEST(Exclusion, ExcludingAWallClosesTheGapAlongTheFootprint) {
   EXPECT_TRUE(s.watertight) << s.check;
   EXPECT_NEAR(s.floor_area, area, 0.05 * area);  // the footprint stands in for the wall
   bool gap = false;
-  for (const auto& l : s.edge_labels) {
-    EXPECT_NE(l, wall);
-    gap |= l.rfind("gap-", 0) == 0;
+  for (const OutlineEdge& e : s.edges) {
+    EXPECT_NE(e.label, wall);
+    gap |= e.kind == EdgeKind::kGap;
   }
   EXPECT_TRUE(gap);
 }
@@ -198,8 +198,8 @@ TEST(Layout, WithNoDetectedWallTheRoomComesFromTheVerticalSurfaces) {
   EXPECT_NEAR(p.get<ShellOut>().floor_area, r.room.truth.floor_area,
               0.03 * r.room.truth.floor_area);
   for (size_t i = 0; i < lay.polygon.size(); ++i) {
-    EXPECT_EQ(lay.edge_labels[i].rfind("wall-", 0), 0u) << lay.edge_labels[i];
-    EXPECT_GT(lay.edge_seen[i], 0.8);
+    EXPECT_EQ(lay.edges[i].kind, EdgeKind::kWall) << lay.edges[i].label;
+    EXPECT_GT(lay.edges[i].seen, 0.8);
   }
   EXPECT_TRUE(p.get<ShellOut>().watertight);
 }

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "error.h"
-#include "export/floor_plan.h"
+#include "export/pipeline_exports.h"
 #include "render/png_io.h"
 #include "stages/layout_stage.h"
 #include "testing/image_compare.h"
@@ -52,8 +52,8 @@ TEST(PlanExport, TheModelHasTheRoomsWallsAndOpeningsOfTheLayout) {
   for (size_t i = 0; i < lay.polygon.size(); ++i) {
     bool found = false;
     for (const PlanWall& w : plan.rooms[0].walls)
-      found |= w.label == lay.edge_labels[i] && std::abs(w.length - lay.edge_length(i)) < 1e-9;
-    EXPECT_TRUE(found) << lay.edge_labels[i];
+      found |= w.label == lay.edges[i].label && std::abs(w.length - lay.edge_length(i)) < 1e-9;
+    EXPECT_TRUE(found) << lay.edges[i].label;
   }
   ASSERT_EQ(plan.openings.size(), lay.openings.size());
   EXPECT_GE(plan.openings.size(), 1u);

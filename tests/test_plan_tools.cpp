@@ -5,13 +5,16 @@
 
 #include <cmath>
 
-#include "layout/plan_evidence.h"
 #include "layout/plan_snap.h"
+#include "plan_evidence.h"
 #include "stages/layout_stage.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
 namespace {
+
+using panels::make_plan_evidence;
+using panels::PlanEvidence;
 
 // A cell's share of the vertical points, as the sum over a band round a segment.
 size_t vertical_near(const PlanEvidence& ev, const V2& a, const V2& b, double band) {

@@ -8,8 +8,8 @@
 #include <functional>
 
 #include "error.h"
+#include "export/pipeline_exports.h"
 #include "import/import.h"
-#include "stages/final_stage.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -108,7 +108,7 @@ TEST(Robustness, AScanFarFromTheOriginIsRecentredAndExportedBack) {
   const double area_a = a.get<ShellOut>().floor_area, area_b = b.get<ShellOut>().floor_area;
   EXPECT_NEAR(area_b, area_a, 0.01 * area_a);
   // The export carries the scan's own coordinates again.
-  export_final(b, t.path("model.obj"));
+  export_pipeline(b, t.path("model.obj"));
   const Scan back = load_scan(t.path("model.obj"));
   EXPECT_LT((back.offset - far).norm(), 20.0);
 }

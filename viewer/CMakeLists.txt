@@ -53,6 +53,7 @@ set_source_files_properties(app/imgui_backend_opengl3.cpp app/imgui_backend_glfw
 add_library(holorecon_cli STATIC
   cli/program.cpp
   cli/help_text.cpp
+  cli/exit_status.cpp
   cli/run_command.cpp
   cli/synth_command.cpp
 )

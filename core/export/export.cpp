@@ -7,15 +7,22 @@
 
 #include "error.h"
 #include "formats.h"
+#include "ids.h"
 #include "io/atomic_file.h"
 #include "io/ply_writer.h"
 
 namespace holo {
 
 std::string material_of(const std::string& g) {
-  if (g == "floor" || g == "ceiling") return g;
-  if (g.rfind("object", 0) == 0) return "object";
-  return "wall";  // wall-N, gap-N, boundary
+  switch (id_kind(g)) {
+    case IdKind::kFloor:
+    case IdKind::kCeiling:
+      return g;
+    case IdKind::kObject:
+      return "object";
+    default:
+      return "wall";  // wall-N, gap-N, edit-N, door-N, window-N, boundary
+  }
 }
 
 std::array<float, 3> material_colour(const std::string& material) {

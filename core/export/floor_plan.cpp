@@ -4,22 +4,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
-#include <filesystem>
 
 #include "error.h"
 #include "formats.h"
 #include "modules/module_loader.h"
-#include "pipeline.h"
 #include "plan_module.h"
-#include "stages/layout_stage.h"
-#include "stages/shell_stage.h"
 
 namespace holo {
-namespace {
-
-V2 to_plan(const V2& aligned_xz) {
-  return {aligned_xz.x(), -aligned_xz.y()};
-}
 
 std::string plan_date() {
   std::time_t t = std::time(nullptr);
@@ -33,7 +24,7 @@ std::string plan_date() {
 }
 
 PlanRoom plan_room(const std::string& id, const Ring& aligned,
-                   const std::vector<std::string>& labels, const std::vector<double>& seen) {
+                   const std::vector<OutlineEdge>& edges) {
   PlanRoom room;
   room.id = id;
   // Counter-clockwise in plan (x, y): the aligned ring mirrored, and reversed
@@ -49,50 +40,16 @@ PlanRoom plan_room(const std::string& id, const Ring& aligned,
     w.b = room.outline[(i + 1) % n];
     w.length = (w.b - w.a).norm();
     const size_t src = reverse ? (2 * n - 2 - i) % n : i;  // the aligned edge it is
-    if (src < labels.size()) w.label = labels[src];
-    if (src < seen.size()) w.seen = seen[src];
+    if (src < edges.size()) {
+      w.label = edges[src].label;
+      w.kind = edges[src].kind;
+      w.seen = edges[src].seen;
+    }
     room.perimeter += w.length;
     room.walls.push_back(w);
   }
   room.area = signed_area(room.outline);
   return room;
-}
-
-}  // namespace
-
-FloorPlan make_floor_plan(const Pipeline& p) {
-  const LayoutOut* lay = p.find<LayoutOut>();
-  const ShellOut* shell = p.find<ShellOut>();
-  if (!lay || !shell || !p.done("shell"))
-    throw Error(
-        "floor plan: the layout and shell stages have not run (run the pipeline through "
-        "the shell stage)");
-  FloorPlan plan;
-  const std::string& scan = p.inputs().scan_path;
-  plan.title = scan.empty() ? "scan" : std::filesystem::path(scan).filename().string();
-  plan.date = plan_date();
-  plan.ceiling_height = shell->ceiling_y - shell->floor_y;
-  plan.rooms.push_back(plan_room(lay->rooms.empty() ? "room-1" : lay->rooms[0].id, lay->polygon,
-                                 lay->edge_labels, lay->edge_seen));
-  for (size_t r = 1; r < lay->rooms.size(); ++r)
-    plan.rooms.push_back(plan_room(lay->rooms[r].id, lay->rooms[r].polygon, {}, {}));
-  const size_t n = lay->polygon.size();
-  for (const Opening& o : lay->openings) {
-    if (o.edge >= n) continue;
-    const V2 a = lay->polygon[o.edge], b = lay->polygon[(o.edge + 1) % n];
-    const V2 d = (b - a).normalized();
-    PlanOpening po;
-    po.id = o.id;
-    po.wall = o.wall;
-    po.door = o.door();
-    po.a = to_plan(a + o.offset * d);
-    po.b = to_plan(a + (o.offset + o.width) * d);
-    po.width = o.width;
-    po.sill = o.sill;
-    po.head = o.head;
-    plan.openings.push_back(po);
-  }
-  return plan;
 }
 
 namespace {

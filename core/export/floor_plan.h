@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "layout/layout_result.h"
 #include "polygon2d.h"
 
 namespace holo {
 
-class Pipeline;
-
 struct PlanWall {
   V2 a, b;            // plan metres, along the room's outline
   std::string label;  // wall-N, gap-N (no wall seen there), "" for a room without labels
+  EdgeKind kind = EdgeKind::kWall;
   double length = 0;
   double seen = 0;  // share of its length where a wall was seen
 };
@@ -45,10 +45,17 @@ struct FloorPlan {
   std::vector<PlanOpening> openings;
 };
 
-// From a pipeline run through the shell stage; throws holo::Error otherwise.
-// The date is today's (UTC), or SOURCE_DATE_EPOCH's when that is set
+// A room of the plan from an outline in the aligned frame's (x, z), with its
+// edges (none for a room without labels).
+PlanRoom plan_room(const std::string& id, const Ring& aligned,
+                   const std::vector<OutlineEdge>& edges);
+// A point of the aligned floor's (x, z) on the plan.
+inline V2 to_plan(const V2& aligned_xz) {
+  return {aligned_xz.x(), -aligned_xz.y()};
+}
+// Today's date (UTC) as YYYY-MM-DD, or SOURCE_DATE_EPOCH's when that is set
 // (reproducible exports, the tests' goldens).
-FloorPlan make_floor_plan(const Pipeline& p);
+std::string plan_date();
 
 // By the file's extension: .svg, .pdf or .dxf. Written atomically; throws
 // holo::Error naming the file. The writers are a module loaded on first use

@@ -143,7 +143,7 @@ class Painter {
     const Ring grown = offset_ring(r.outline, plan_.wall_thickness);
     const size_t n = r.outline.size();
     for (size_t i = 0; i < n && r.walls.size() == n; ++i) {
-      if (r.walls[i].label.rfind("gap-", 0) != 0) continue;
+      if (r.walls[i].kind != EdgeKind::kGap) continue;
       move(r.outline[i]);
       line(r.outline[(i + 1) % n]);
       line(grown[(i + 1) % n]);

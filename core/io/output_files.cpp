@@ -4,13 +4,12 @@
 
 #include "atomic_file.h"
 #include "error.h"
-#include "export/export.h"
 #include "output_folder.h"
 
 namespace holo {
 
-OutputFiles::OutputFiles(std::string dir, bool intermediates)
-    : dir_(std::move(dir)), intermediates_(intermediates) {
+OutputFiles::OutputFiles(std::string dir, bool intermediates, MeshWriter mesh_writer)
+    : dir_(std::move(dir)), intermediates_(intermediates), mesh_writer_(std::move(mesh_writer)) {
   create_output_folder(dir_);
 }
 
@@ -25,7 +24,7 @@ void OutputFiles::write(const std::string& name, const std::string& bytes) {
 }
 
 void OutputFiles::export_mesh(const std::string& name, const Mesh& mesh) {
-  for (const auto& f : holo::export_mesh(mesh, (std::filesystem::path(dir_) / name).string()))
+  for (const auto& f : mesh_writer_(mesh, (std::filesystem::path(dir_) / name).string()))
     written_.push_back(f);
 }
 

@@ -1,5 +1,7 @@
 // The files a run writes into its output folder: each stage adds its own
-// (StageDef::files); every file is written atomically.
+// (StageDef::files); every file is written atomically. Meshes are written by
+// the writer it is given (the export layer's, export/pipeline_exports.cpp):
+// io sits under the exporters, not over them.
 #pragma once
 
 #include <functional>
@@ -12,11 +14,13 @@ namespace holo {
 
 class OutputFiles {
  public:
+  // Writes a mesh in the format of the path's extension; returns the files written.
+  using MeshWriter = std::function<std::vector<std::string>(const Mesh&, const std::string& path)>;
   // Creates the folder (create_output_folder); throws OutputError naming it when it cannot.
   // `intermediates`: also the stages' big intermediate files (clouds and
   // meshes as large as the scan, `run --outputs all`); else only the model,
   // the report's companions and the small per-stage files.
-  explicit OutputFiles(std::string dir, bool intermediates = true);
+  OutputFiles(std::string dir, bool intermediates, MeshWriter mesh_writer);
   void write(const std::string& name, const std::string& bytes);
   // An intermediate file: its bytes are made (and the file written) only when wanted.
   void intermediate(const std::string& name, const std::function<std::string()>& bytes);
@@ -30,6 +34,7 @@ class OutputFiles {
   std::string dir_;
   std::vector<std::string> written_;
   bool intermediates_ = true;
+  MeshWriter mesh_writer_;
 };
 
 }  // namespace holo

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "ids.h"
+
 namespace holo {
 namespace {
 
@@ -68,8 +70,7 @@ std::string at_text(const char* what, const V2& p) {
 void erase(EditableOutline& o, size_t corner, size_t edge) {
   o.polygon.erase(o.polygon.begin() + long(corner));
   o.corner_seen.erase(o.corner_seen.begin() + long(corner));
-  o.labels.erase(o.labels.begin() + long(edge));
-  o.seen.erase(o.seen.begin() + long(edge));
+  o.edges.erase(o.edges.begin() + long(edge));
 }
 
 // The corner edits: move, insert, delete.
@@ -86,8 +87,7 @@ std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::str
     const V2 p = a + dir * std::clamp((pe.at - a).dot(dir), 0.0, (b - a).norm());
     if ((p - a).norm() < 0.02 || (p - b).norm() < 0.02) return "the new corner is on a corner";
     r.insert(r.begin() + long(i + 1), p);
-    o.labels.insert(o.labels.begin() + long(i + 1), label);
-    o.seen.insert(o.seen.begin() + long(i + 1), o.seen[i]);
+    o.edges.insert(o.edges.begin() + long(i + 1), {label, EdgeKind::kDrawn, o.edges[i].seen});
     o.corner_seen.insert(o.corner_seen.begin() + long(i + 1), false);
     return "";
   }
@@ -100,8 +100,7 @@ std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::str
     return "";
   }
   const size_t before = (i + n - 1) % n;  // the edge into the corner becomes the joined one
-  o.labels[before] = label;
-  o.seen[before] = 0;
+  o.edges[before] = {label, EdgeKind::kDrawn, 0};
   erase(o, i, i);
   return "";
 }
@@ -167,13 +166,12 @@ EditableOutline piece(const EditableOutline& o, const Crossing& from, const Cros
   auto add = [&](const V2& p, size_t edge, bool seen_corner) {
     if (!out.polygon.empty() && (out.polygon.back() - p).norm() < 0.01) {
       // The line crossed at this corner: one point, the later edge out of it.
-      out.labels.back() = o.labels[edge], out.seen.back() = o.seen[edge];
+      out.edges.back() = o.edges[edge];
       out.corner_seen.back() = seen_corner;
       return;
     }
     out.polygon.push_back(p);
-    out.labels.push_back(o.labels[edge]);
-    out.seen.push_back(o.seen[edge]);
+    out.edges.push_back(o.edges[edge]);
     out.corner_seen.push_back(seen_corner);
   };
   add(from.p, from.edge, false);
@@ -185,10 +183,9 @@ EditableOutline piece(const EditableOutline& o, const Crossing& from, const Cros
     out.polygon.push_back(to.p);
     out.corner_seen.push_back(false);
   } else {
-    out.labels.pop_back(), out.seen.pop_back();  // the wall line starts at that corner
+    out.edges.pop_back();  // the wall line starts at that corner
   }
-  out.labels.push_back(label);
-  out.seen.push_back(0);
+  out.edges.push_back({label, EdgeKind::kDrawn, 0});
   return out;
 }
 
@@ -236,7 +233,7 @@ std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
     double offset = 0;
     if (!place_opening(o.polygon, pe.to, e.width, edge, offset))
       return "it does not fit a wall there";
-    *nearest = {nearest->id, pe.to, e.width, e.sill, e.head};
+    *nearest = {nearest->id, nearest->kind, pe.to, e.width, e.sill, e.head};
     return "";
   }
   if (e.op == LayoutEdit::Op::kRemoveOpening) {
@@ -257,30 +254,31 @@ std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
   double offset = 0;
   if (!place_opening(o.polygon, pe.at, e.width, edge, offset)) return at_text("wall it fits", e.at);
   // The first free number of its kind.
-  const std::string kind = e.door ? "door-" : "window-";
-  int k = 1;
-  auto taken = [&](int number) {
+  const OpeningKind kind = e.door ? OpeningKind::kDoor : OpeningKind::kWindow;
+  const IdKind id_kind = e.door ? IdKind::kDoor : IdKind::kWindow;
+  size_t k = 1;
+  auto taken = [&](size_t number) {
     return std::any_of(o.openings.begin(), o.openings.end(),
-                       [&](const auto& op) { return op.id == kind + std::to_string(number); });
+                       [&](const auto& op) { return op.id == make_id(id_kind, number); });
   };
   while (taken(k)) ++k;
-  o.openings.push_back({kind + std::to_string(k), pe.at, e.width, e.sill, e.head});
+  o.openings.push_back({make_id(id_kind, k), kind, pe.at, e.width, e.sill, e.head});
   return "";
 }
 
 // One edit on a copy; "" when done, else why not (the copy is then dropped).
-std::string apply_one(EditableOutline& o, const PlacedEdit& pe, int& next_label) {
+std::string apply_one(EditableOutline& o, const PlacedEdit& pe, size_t& next_label) {
   using Op = LayoutEdit::Op;
   switch (pe.edit.op) {
     case Op::kMoveCorner:
     case Op::kInsertCorner:
     case Op::kDeleteCorner:
-      return corner_edit(o, pe, "edit-" + std::to_string(next_label++));
+      return corner_edit(o, pe, make_id(IdKind::kEdit, next_label++));
     case Op::kMoveWall:
     case Op::kDeleteWall:
       return wall_edit(o, pe);
     case Op::kDrawWall:
-      return draw_wall(o, pe, "edit-" + std::to_string(next_label++));
+      return draw_wall(o, pe, make_id(IdKind::kEdit, next_label++));
     case Op::kAddOpening:
     case Op::kRemoveOpening:
     case Op::kEditOpening:
@@ -304,7 +302,7 @@ bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge,
 
 std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vector<PlacedEdit>& e) {
   std::vector<std::string> out;
-  int next_label = 1;
+  size_t next_label = 1;
   for (const PlacedEdit& pe : e) {
     EditableOutline copy = o;
     std::string why = apply_one(copy, pe, next_label);

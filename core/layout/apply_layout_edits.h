@@ -7,17 +7,18 @@
 #include <vector>
 
 #include "layout_edits.h"
+#include "layout_result.h"
 #include "polygon2d.h"
 
 namespace holo {
 
 struct EditableOutline {
-  Ring polygon;                     // counter-clockwise
-  std::vector<std::string> labels;  // per edge i -> i+1
-  std::vector<double> seen;         // per edge: share seen
-  std::vector<bool> corner_seen;    // per corner: two seen walls meet there
+  Ring polygon;                    // counter-clockwise
+  std::vector<OutlineEdge> edges;  // per edge i -> i+1
+  std::vector<bool> corner_seen;   // per corner: two seen walls meet there
   struct Opening {
     std::string id;
+    OpeningKind kind = OpeningKind::kDoor;
     V2 centre;  // on its wall
     double width = 0, sill = 0, head = 0;
   };

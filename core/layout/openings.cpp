@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-#include "stages/layout_stage.h"
+#include "ids.h"
 
 namespace holo {
 namespace {
@@ -91,7 +91,7 @@ void find_doors(const EdgeFrame& f, const WallGrid& g, const std::vector<WallPoi
             break;
           }
       // The jambs' own cells are half seen: the door spans half a cell into each.
-      out.push_back({"door-", wall, edge, (t - 0.5) * kStep, w + kStep, 0.0, head});
+      out.push_back({"", OpeningKind::kDoor, wall, edge, (t - 0.5) * kStep, w + kStep, 0.0, head});
     }
     t = e;
   }
@@ -124,26 +124,27 @@ void find_windows(const WallGrid& g, size_t edge, const std::string& wall,
     double s, h;
     while (e < g.nt && hole_in(g, e, s, h) && std::abs(s - s0) < 0.1 && std::abs(h - h0) < 0.1) ++e;
     if ((e - t) * kStep >= 0.4)
-      out.push_back({"window-", wall, edge, t * kStep, (e - t) * kStep, s0, h0});
+      out.push_back({"", OpeningKind::kWindow, wall, edge, t * kStep, (e - t) * kStep, s0, h0});
     t = e;
   }
 }
 
 }  // namespace
 
-std::vector<Opening> find_openings(const Ring& polygon, const std::vector<std::string>& labels,
+std::vector<Opening> find_openings(const Ring& polygon, const std::vector<OutlineEdge>& edges,
                                    const std::vector<WallPoint>& pts, double room_height,
                                    double near) {
   std::vector<Opening> out;
   for (size_t i = 0; i < polygon.size(); ++i) {
-    if (labels[i].rfind("gap-", 0) == 0) continue;
+    if (edges[i].kind == EdgeKind::kGap) continue;
     const EdgeFrame f = frame(polygon, i);
     const WallGrid g = grid_of(f, pts, room_height, near);
-    find_doors(f, g, pts, room_height, i, labels[i], out);
-    find_windows(g, i, labels[i], out);
+    find_doors(f, g, pts, room_height, i, edges[i].label, out);
+    find_windows(g, i, edges[i].label, out);
   }
   size_t doors = 0, windows = 0;
-  for (Opening& o : out) o.id += std::to_string(o.door() ? ++doors : ++windows);
+  for (Opening& o : out)
+    o.id = o.door() ? make_id(IdKind::kDoor, ++doors) : make_id(IdKind::kWindow, ++windows);
   return out;
 }
 

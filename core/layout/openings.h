@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "layout_lines.h"
+#include "layout_result.h"
 #include "polygon2d.h"
 
 namespace holo {
 
-struct Opening;
-
-// Edges labelled gap-N are skipped; openings are numbered door-1.., window-1...
-std::vector<Opening> find_openings(const Ring& polygon, const std::vector<std::string>& labels,
+// Edges along which no wall was seen (EdgeKind::kGap) are skipped; openings
+// are numbered door-1.., window-1...
+std::vector<Opening> find_openings(const Ring& polygon, const std::vector<OutlineEdge>& edges,
                                    const std::vector<WallPoint>& pts, double room_height,
                                    double near);
 

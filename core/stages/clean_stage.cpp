@@ -13,6 +13,7 @@
 #include "io/output_files.h"
 #include "io/ply_writer.h"
 #include "stage.h"
+#include "union_find.h"
 #include "voxel_grid.h"
 
 namespace holo {
@@ -60,16 +61,6 @@ Mesh weld(const Mesh& in, float tol, CleanStats& st) {
   }
   return out;
 }
-
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
-};
 
 // Keeps the triangles for which keep[t] is true and drops unused vertices.
 // Sized once up front: at 3 million triangles the growth copies were a third of it.

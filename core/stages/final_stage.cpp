@@ -5,10 +5,6 @@
 #include "align_stage.h"
 #include "decisions.h"
 #include "display.h"
-#include "export/export.h"
-#include "export/floor_plan.h"
-#include "formats.h"
-#include "import_stage.h"
 #include "io/output_files.h"
 #include "mesh/mesh_ops.h"
 #include "meshes_stage.h"
@@ -61,22 +57,6 @@ void show_final(const Pipeline& p, const FinalOut&, Display& d) {
 }
 
 }  // namespace
-
-std::vector<std::string> export_final(const Pipeline& p, const std::string& path) {
-  if (is_plan_file(path)) {
-    write_floor_plan(make_floor_plan(p), path);
-    return {path};
-  }
-  if (!is_model_file(path))
-    throw Error(path + ": unknown export format '." + extension_of(path) + "' (use " +
-                formats_list(false) + " for the model, " + plan_formats_list() +
-                " for the floor plan)");
-  const FinalOut* f = p.find<FinalOut>();
-  if (!f)
-    throw Error(path + ": the final model is not built (run the pipeline to its final stage)");
-  return export_mesh(p.get<AlignOut>().mesh_to_scan(f->model), path,
-                     p.get<ImportOut>().scan().offset);
-}
 
 StageDef final_stage() {
   return Stage<NoOptions, FinalOut>("final", "Final model", no_options(), run_final)

@@ -4,7 +4,6 @@
 
 #include <map>
 #include <string>
-#include <vector>
 
 #include "geometry.h"
 #include "pipeline_inputs.h"
@@ -21,11 +20,5 @@ struct FinalOut {
 };
 
 StageDef final_stage();
-
-// Writes the final model in the scan's frame (.obj, .ply, .stl, .glb), or the
-// room's floor plan (.svg, .pdf, .dxf: the layout and shell stages'), the
-// format by the extension; returns the files written. Throws holo::Error when
-// the stages it needs have not run, or naming the file when it cannot be written.
-std::vector<std::string> export_final(const Pipeline& p, const std::string& path);
 
 }  // namespace holo

@@ -15,7 +15,7 @@
 #include "io/ply_writer.h"
 #include "plane_fit.h"
 #include "plane_ransac.h"
-#include "report_helpers.h"
+#include "scan_frame_json.h"
 #include "stage.h"
 
 namespace holo {

@@ -10,12 +10,14 @@
 #include "colours.h"
 #include "display.h"
 #include "downsample_stage.h"
+#include "enum_names.h"
 #include "floor_stage.h"
+#include "ids.h"
 #include "layout/apply_layout_edits.h"
 #include "layout/openings.h"
 #include "layout/room_cells.h"
 #include "outline_stage.h"
-#include "report_helpers.h"
+#include "scan_frame_json.h"
 #include "stage.h"
 #include "walls_stage.h"
 
@@ -99,19 +101,11 @@ std::vector<LayoutLine> candidate_lines(const std::vector<Segment>& walls, const
   return regularize(std::move(lines), directions, pts, lo);
 }
 
-const char* source_name(LayoutLine::Source s) {
-  switch (s) {
-    case LayoutLine::Source::kWall:
-      return "wall";
-    case LayoutLine::Source::kEvidence:
-      return "vertical surfaces";
-    case LayoutLine::Source::kFootprint:
-      return "footprint";
-    case LayoutLine::Source::kWallEnd:
-      return "wall end";
-  }
-  return "?";
-}
+constexpr EnumName<LayoutLine::Source> kSources[] = {
+    {LayoutLine::Source::kWall, "wall"},
+    {LayoutLine::Source::kEvidence, "vertical surfaces"},
+    {LayoutLine::Source::kFootprint, "footprint"},
+    {LayoutLine::Source::kWallEnd, "wall end"}};
 
 // The room the shell closes: the one the wearer stood in (HoloLens), else the largest.
 size_t primary_room(const CellRooms& cr, bool head_at_origin) {
@@ -130,22 +124,21 @@ void label_edges(const RoomShape& room, const std::vector<LayoutLine>& lines, si
   for (size_t i = 0; i < room.polygon.size(); ++i) {
     const int li = room.line[i];
     const V2 a = room.polygon[i], b = room.polygon[(i + 1) % room.polygon.size()];
-    double seen = 0;
+    OutlineEdge e;
     if (li >= 0) {
       const LayoutLine& l = lines[size_t(li)];
-      seen = l.seen_share(std::min(l.t_of(a), l.t_of(b)), std::max(l.t_of(a), l.t_of(b)));
+      e.seen = l.seen_share(std::min(l.t_of(a), l.t_of(b)), std::max(l.t_of(a), l.t_of(b)));
     }
-    std::string label;
+    e.kind = EdgeKind::kWall;
     if (li >= 0 && !lines[size_t(li)].wall.empty() && !lines[size_t(li)].excluded)
-      label = lines[size_t(li)].wall;
-    else if (li >= 0 && seen >= 0.3 && by_line.count(li))
-      label = by_line[li];
-    else if (li >= 0 && seen >= 0.3)
-      label = by_line[li] = "wall-" + std::to_string(++next_wall);
+      e.label = lines[size_t(li)].wall;
+    else if (li >= 0 && e.seen >= 0.3 && by_line.count(li))
+      e.label = by_line[li];
+    else if (li >= 0 && e.seen >= 0.3)
+      e.label = by_line[li] = make_id(IdKind::kWall, ++next_wall);
     else
-      label = "gap-" + std::to_string(++next_gap);
-    out.edge_labels.push_back(label);
-    out.edge_seen.push_back(seen);
+      e.label = make_id(IdKind::kGap, ++next_gap), e.kind = EdgeKind::kGap;
+    out.edges.push_back(e);
   }
 }
 
@@ -154,7 +147,7 @@ void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, L
   const size_t n = room.polygon.size();
   auto seen_near = [&](size_t edge, const V2& corner, const V2& other) {
     const int li = room.line[edge];
-    if (li < 0 || out.edge_labels[edge].rfind("gap-", 0) == 0) return false;
+    if (li < 0 || out.edges[edge].kind == EdgeKind::kGap) return false;
     const LayoutLine& l = lines[size_t(li)];
     const double tc = l.t_of(corner), to = l.t_of(other);
     const double t1 = tc + std::clamp(to - tc, -0.4, 0.4);
@@ -179,11 +172,11 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
     const Vec3d a = al.to_aligned_frame(Vec3d(xz.x(), y, xz.y()));
     return V2(a.x(), a.z());
   };
-  EditableOutline eo{out.polygon, out.edge_labels, out.edge_seen, out.corner_seen, {}};
+  EditableOutline eo{out.polygon, out.edges, out.corner_seen, {}};
   for (const Opening& op : out.openings) {
     const V2 a = out.polygon[op.edge], b = out.polygon[(op.edge + 1) % out.polygon.size()];
-    eo.openings.push_back(
-        {op.id, a + (b - a).normalized() * (op.offset + op.width / 2), op.width, op.sill, op.head});
+    eo.openings.push_back({op.id, op.kind, a + (b - a).normalized() * (op.offset + op.width / 2),
+                           op.width, op.sill, op.head});
   }
   std::vector<PlacedEdit> placed;
   for (const LayoutEdit& e : ctx.inputs.layout_edits)
@@ -195,8 +188,7 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
                layout_edit_name(ctx.inputs.layout_edits[i].op) +
                ") skipped: " + out.edit_results[i]);
   out.polygon = eo.polygon;
-  out.edge_labels = eo.labels;
-  out.edge_seen = eo.seen;
+  out.edges = eo.edges;
   out.corner_seen = eo.corner_seen;
   out.rooms[0].polygon = eo.polygon;
   out.rooms[0].area = signed_area(eo.polygon);
@@ -209,7 +201,7 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
       continue;
     }
     out.openings.push_back(
-        {op.id, out.edge_labels[edge], edge, offset, op.width, op.sill, op.head});
+        {op.id, op.kind, out.edges[edge].label, edge, offset, op.width, op.sill, op.head});
   }
 }
 
@@ -253,15 +245,15 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   const size_t primary = primary_room(cr, fl.head_at_origin);
   std::swap(cr.rooms[0], cr.rooms[primary]);
   for (size_t i = 0; i < cr.rooms.size(); ++i)
-    out.rooms.push_back({"room-" + std::to_string(i + 1), cr.rooms[i].polygon, cr.rooms[i].area});
+    out.rooms.push_back({make_id(IdKind::kRoom, i + 1), cr.rooms[i].polygon, cr.rooms[i].area});
   const RoomShape& room = cr.rooms[0];
   out.polygon = room.polygon;
   label_edges(room, out.lines, walls.size(), out);
   mark_corners(room, out.lines, out);
-  out.openings = find_openings(out.polygon, out.edge_labels, pts, h.top - h.floor, lo.near);
+  out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near);
   if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx);
   size_t gaps = 0;
-  for (const auto& l : out.edge_labels) gaps += l.rfind("gap-", 0) == 0;
+  for (const OutlineEdge& e : out.edges) gaps += e.kind == EdgeKind::kGap;
   if (gaps) ctx.warn(std::to_string(gaps) + " edge(s) of the outline follow no seen wall (gap-N)");
   if (cr.rooms.size() > 1)
     ctx.warn(std::to_string(cr.rooms.size() - 1) +
@@ -283,9 +275,9 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
   nlohmann::json walls = nlohmann::json::array(), corners = nlohmann::json::array();
   const size_t n = out.polygon.size();
   for (size_t i = 0; i < n; ++i) {
-    walls.push_back({{"label", out.edge_labels[i]},
+    walls.push_back({{"label", out.edges[i].label},
                      {"length_m", out.edge_length(i)},
-                     {"seen_share", out.edge_seen[i]},
+                     {"seen_share", out.edges[i].seen},
                      {"start", at_floor(p, out.polygon[i])},
                      {"end", at_floor(p, out.polygon[(i + 1) % n])}});
     corners.push_back({{"at", at_floor(p, out.polygon[i])},
@@ -313,7 +305,7 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
   nlohmann::json cand = nlohmann::json::array();
   for (const LayoutLine& l : out.lines)
     cand.push_back(
-        {{"source", source_name(l.source)},
+        {{"source", name_in(kSources, l.source)},
          {"wall", l.wall},
          {"through", at_floor(p, l.point)},
          {"angle_deg", std::atan2(l.dir.y(), l.dir.x()) / kDeg},

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "layout/layout_lines.h"
+#include "layout/layout_result.h"
 #include "polygon2d.h"
 
 namespace holo {
@@ -33,30 +34,12 @@ struct LayoutOptions {
   double shadow_depth = 3.0;      // m behind a wall seen from the wearer's side: outside
 };
 
-// A door or window in a wall of the outline.
-struct Opening {
-  std::string id;                // door-N | window-N
-  std::string wall;              // the outline edge's label
-  size_t edge = 0;               // index of the outline edge
-  double offset = 0, width = 0;  // m along the edge from its first corner
-  double sill = 0, head = 0;     // m above the floor
-  bool door() const { return id.rfind("door-", 0) == 0; }
-};
-
-// A room the layout found; the first is the one the shell closes.
-struct LayoutRoom {
-  std::string id;  // room-1, room-2, ...
-  Ring polygon;    // counter-clockwise, aligned (x, z)
-  double area = 0;
-};
-
 struct LayoutOut {
   static constexpr const char* kStage = "layout";
-  Ring polygon;                          // the room's outline, counter-clockwise, aligned (x, z)
-  std::vector<std::string> edge_labels;  // per edge i -> i+1: wall-N, or gap-N where none was seen
-  std::vector<double> edge_seen;         // per edge: share of its length where a wall was seen
-  std::vector<bool> corner_seen;         // per corner i: two seen walls meet there
-  std::vector<LayoutRoom> rooms;         // the room first, then rooms seen through its doors
+  Ring polygon;                    // the room's outline, counter-clockwise, aligned (x, z)
+  std::vector<OutlineEdge> edges;  // per edge i -> i+1: what it stands on
+  std::vector<bool> corner_seen;   // per corner i: two seen walls meet there
+  std::vector<LayoutRoom> rooms;   // the room first, then rooms seen through its doors
   std::vector<Opening> openings;
   // Per layout edit (PipelineInputs::layout_edits), "" when applied, else why it was skipped.
   std::vector<std::string> edit_results;

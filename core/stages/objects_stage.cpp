@@ -18,10 +18,11 @@
 #include "downsample_stage.h"
 #include "enum_names.h"
 #include "final_stage.h"
+#include "ids.h"
 #include "interior_stage.h"
 #include "io/output_files.h"
 #include "io/ply_writer.h"
-#include "report_helpers.h"
+#include "scan_frame_json.h"
 #include "shell_stage.h"
 #include "stage.h"
 
@@ -69,7 +70,7 @@ void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& be
       taken[p.then] = true;
     }
   for (auto& o : objs)
-    if (o.id.empty()) o.id = "object-" + std::to_string(next++);
+    if (o.id.empty()) o.id = make_id(IdKind::kObject, next++);
 }
 
 // Where the objects were: this pipeline's last run, else the hints (a

@@ -19,7 +19,7 @@
 #include "mesh/polyfit_shell.h"
 #include "mesh/room_prism.h"
 #include "patches_stage.h"
-#include "report_helpers.h"
+#include "scan_frame_json.h"
 #include "stage.h"
 #include "walls_stage.h"
 
@@ -56,7 +56,7 @@ void try_polyfit(const PipelineData& in, const ShellOptions& o, bool open_top, S
     const V2 a = lay.polygon[i], b = lay.polygon[(i + 1) % lay.polygon.size()];
     const V2 in2 = V2(-(b - a).y(), (b - a).x()).normalized();  // left of a CCW edge: inside
     Segment w;
-    w.id = lay.edge_labels[i];
+    w.id = lay.edges[i].label;
     w.plane.normal = Vec3d(in2.x(), 0, in2.y());
     w.plane.d = -w.plane.normal.dot(Vec3d(a.x(), 0, a.y()));
     for (uint32_t k = 0; k < down.size(); ++k)
@@ -113,7 +113,7 @@ void measure_cover(const PatchesOut& patches, ShellOut& s) {
       a = s.floor_area;
     } else {
       for (size_t i = 0; i < s.polygon.size(); ++i)
-        if (s.edge_labels[i] == p.id) a += s.edge_length(i) * s.height;
+        if (s.edges[i].label == p.id) a += s.edge_length(i) * s.height;
     }
     s.cover[p.id] = {a, a > 0 ? std::min(1.0, p.area / a) : 0.0};
   }
@@ -147,9 +147,10 @@ void run_shell(const PipelineData& in, const ShellOptions& o, ShellOut& s,
   if (lay.polygon.size() < 3) ctx.fail("the layout has no outline: the room cannot be closed");
   set_heights(in, o, open_top, s, ctx);
   s.polygon = lay.polygon;
-  s.edge_labels = lay.edge_labels;
+  s.edges = lay.edges;
   try {
-    s.mesh = room_prism(s.polygon, s.edge_labels, s.floor_y, s.ceiling_y, prism_openings(lay));
+    s.mesh =
+        room_prism(s.polygon, edge_labels(s.edges), s.floor_y, s.ceiling_y, prism_openings(lay));
   } catch (const Error& e) {
     ctx.fail(e.what());
   }
@@ -158,8 +159,8 @@ void run_shell(const PipelineData& in, const ShellOptions& o, ShellOut& s,
   measure(s, ctx);
   measure_cover(in.get<PatchesOut>(), s);
   for (const Segment& w : in.get<WallsOut>().walls)
-    if (!ex.count(w.id) &&
-        std::find(s.edge_labels.begin(), s.edge_labels.end(), w.id) == s.edge_labels.end())
+    if (!ex.count(w.id) && std::none_of(s.edges.begin(), s.edges.end(),
+                                        [&](const OutlineEdge& e) { return e.label == w.id; }))
       ctx.warn(w.id + " is not part of the room's outline");
 }
 
@@ -176,7 +177,7 @@ void report_shell(const Pipeline& p, const ShellOut& s, nlohmann::json& j) {
   nlohmann::json edges = nlohmann::json::array();
   for (size_t i = 0; i < s.polygon.size(); ++i)
     edges.push_back(
-        {{"label", s.edge_labels[i]},
+        {{"label", s.edges[i].label},
          {"length_m", s.edge_length(i)},
          {"start", vec_json(floor_point_in_scan(p, s.polygon[i]))},
          {"end", vec_json(floor_point_in_scan(p, s.polygon[(i + 1) % s.polygon.size()]))}});

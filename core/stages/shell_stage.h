@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry.h"
+#include "layout/layout_result.h"
 #include "polygon2d.h"
 
 namespace holo {
@@ -31,8 +32,8 @@ struct ShellOut {
   static constexpr const char* kStage = "shell";
   Mesh mesh;     // aligned frame; groups: floor, ceiling, wall ids (gap-N where no wall was seen)
   Ring polygon;  // floor polygon, counter-clockwise in (x, z)
-  std::vector<std::string> edge_labels;  // per polygon edge i -> i+1
-  double floor_y = 0, ceiling_y = 0;     // aligned frame
+  std::vector<OutlineEdge> edges;     // per polygon edge i -> i+1 (the layout's)
+  double floor_y = 0, ceiling_y = 0;  // aligned frame
   double floor_area = 0, height = 0, volume = 0, wall_area = 0;
   bool watertight = false;
   bool ceiling_from_scan_top = false;         // no ceiling plane: closed at the scan's top

@@ -17,13 +17,15 @@
 #include "display.h"
 #include "downsample_stage.h"
 #include "floor_stage.h"
+#include "ids.h"
 #include "io/output_files.h"
 #include "io/ply_writer.h"
 #include "outline_stage.h"
 #include "plane_fit.h"
 #include "polygon2d.h"
-#include "report_helpers.h"
+#include "scan_frame_json.h"
 #include "stage.h"
+#include "union_find.h"
 #include "wall_detection.h"
 
 namespace holo {
@@ -186,19 +188,15 @@ std::vector<Piece> merged_pieces(const PointCloud& down, const InlierSets& sets,
       pieces.push_back(std::move(p));
     }
   candidates = pieces.size();
-  std::vector<size_t> group(pieces.size());
-  std::iota(group.begin(), group.end(), 0);
-  std::function<size_t(size_t)> root = [&](size_t i) {
-    return group[i] == i ? i : group[i] = root(group[i]);
-  };
+  UnionFind group(pieces.size());
   const double cos_merge = std::cos(o.merge_angle * kDeg);
-  for (size_t i = 0; i < pieces.size(); ++i)
-    for (size_t j = i + 1; j < pieces.size(); ++j)
+  for (uint32_t i = 0; i < pieces.size(); ++i)
+    for (uint32_t j = i + 1; j < pieces.size(); ++j)
       if (coplanar(down, pieces[i], pieces[j], cos_merge, o.merge_distance, o.merge_gap))
-        group[root(i)] = root(j);
-  std::map<size_t, Piece> merged;
-  for (size_t i = 0; i < pieces.size(); ++i) {
-    Piece& m = merged[root(i)];
+        group.unite(i, j);
+  std::map<uint32_t, Piece> merged;
+  for (uint32_t i = 0; i < pieces.size(); ++i) {
+    Piece& m = merged[group.find(i)];
     m.inliers.insert(m.inliers.end(), pieces[i].inliers.begin(), pieces[i].inliers.end());
   }
   std::vector<Piece> out;
@@ -341,7 +339,7 @@ void run_walls(const PipelineData& in, const WallsOptions& o, WallsOut& out,
   std::sort(walls.begin(), walls.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [az, s] : walls) {
-    s.id = "wall-" + std::to_string(out.walls.size() + 1);
+    s.id = make_id(IdKind::kWall, out.walls.size() + 1);
     out.walls.push_back(std::move(s));
   }
   if (out.walls.empty()) ctx.warn("no walls found");

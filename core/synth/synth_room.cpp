@@ -12,6 +12,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "ids.h"
 #include "polygon2d.h"
 
 namespace holo {
@@ -676,7 +677,7 @@ double truth_walls(const Layout& L, const HeadPose& hp, GroundTruth& gt) {
     if (!inside_polygon(fp, (a + b) / 2 + n2 * 0.01)) n2 = -n2;
     const Vec3d n(n2.x(), 0, n2.y());
     GtWall w;
-    w.id = "wall-" + std::to_string(e + 1);
+    w.id = make_id(IdKind::kWall, e + 1);
     w.plane = to_scan(n, -n.dot(Vec3d(a.x(), 0, a.y())), hp.R, hp.head);
     w.a = hp.R * (Vec3d(a.x(), 0, a.y()) - hp.head);
     w.b = hp.R * (Vec3d(b.x(), 0, b.y()) - hp.head);
@@ -693,7 +694,7 @@ double truth_objects(const Layout& L, const HeadPose& hp, GroundTruth& gt) {
   int obj = 0;
   for (const auto& it : L.items) {
     GtObject o;
-    o.id = "object-" + std::to_string(++obj);
+    o.id = make_id(IdKind::kObject, ++obj);
     o.what = it.what;
     o.kind = it.what == "pillar" ? "pillar" : "furniture";
     o.decision = o.kind == "pillar" ? "keep" : "discard";

@@ -10,7 +10,7 @@
 
 #include "error.h"
 #include "id_check.h"
-#include "stages/final_stage.h"
+#include "export/pipeline_exports.h"
 
 namespace holo::panels {
 namespace {
@@ -75,7 +75,7 @@ double number(const std::string& w) {
 
 void export_model(Editor& e, const Words& w, const ScriptHost&) {
   e.worker().wait_idle();
-  e.worker().with([&](const Pipeline& p) { export_final(p, w[1]); });
+  e.worker().with([&](const Pipeline& p) { export_pipeline(p, w[1]); });
 }
 
 void screenshot(Editor& e, const Words& w, const ScriptHost& host) {

@@ -13,7 +13,7 @@
 #include "import/import.h"
 #include "io/json_file.h"
 #include "params_json.h"
-#include "report_helpers.h"
+#include "stages/scan_frame_json.h"
 
 namespace holo::panels {
 

@@ -15,12 +15,13 @@
 
 #include "editor/state_dir.h"
 #include "error.h"
+#include "export/pipeline_exports.h"
+#include "ids.h"
 #include "io/atomic_file.h"
 #include "render/gl_api.h"
 #include "render/png_io.h"
 #include "render/snapshot.h"
 #include "scene/scene_builder.h"
-#include "stages/final_stage.h"
 
 namespace holo::view {
 
@@ -516,7 +517,7 @@ void EditorApp::apply(const panels::UiRequests& r) {
 
 void EditorApp::export_model(const std::string& path) {
   // Only when the pipeline is not mid-stage: the UI never waits for it.
-  const bool idle = editor_.worker().try_with([&](const Pipeline& p) { export_final(p, path); });
+  const bool idle = editor_.worker().try_with([&](const Pipeline& p) { export_pipeline(p, path); });
   flags_.message = idle ? "exported " + path : "export: the pipeline is still running";
 }
 
@@ -565,11 +566,11 @@ std::string at_text(const Vec3& p) {
 void EditorApp::click(int x, int y, bool shift) {
   if (shift) return measure(x, y);
   const std::string id = renderer_->pick(x, y);
-  if (id.rfind("object-", 0) != 0) {
+  if (id_kind(id) != IdKind::kObject) {
     const auto p = renderer_->pick_point(x, y);
     std::string what = id.empty() ? "scan" : id;
     // A wall of the shell says its length (the layout's edge).
-    for (const auto& [wall, len] : model_.wall_lengths)
+    for (const auto& [wall, kind, len] : model_.wall_lengths)
       if (wall == id) {
         char buf[64];
         std::snprintf(buf, sizeof buf, " (%.2f m long, %.2f m high)", len, model_.ceiling_height);

@@ -28,7 +28,7 @@ std::string at_text(const V2& q) {
 
 // The floor is sampled about as finely as the cells: a cell between seen
 // ones was seen too (no speckle of empty cells across a seen floor).
-bool seen_floor_near(const PlanEvidence& ev, int i, int j) {
+bool seen_floor_near(const panels::PlanEvidence& ev, int i, int j) {
   int n = 0;
   for (int dj = -1; dj <= 1; ++dj)
     for (int di = -1; di <= 1; ++di) {
@@ -40,7 +40,7 @@ bool seen_floor_near(const PlanEvidence& ev, int i, int j) {
 
 }  // namespace
 
-Image evidence_image(const PlanEvidence& ev) {
+Image evidence_image(const panels::PlanEvidence& ev) {
   Image img{ev.width, ev.height, std::vector<uint8_t>(size_t(ev.width) * ev.height * 4, 0)};
   for (int j = 0; j < ev.height; ++j)
     for (int i = 0; i < ev.width; ++i) {

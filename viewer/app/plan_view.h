@@ -24,7 +24,7 @@ namespace holo::view {
 
 // The evidence as an RGBA image, row j = cell row j (least z first): seen
 // floor light blue, vertical surfaces dark by how many points the cell holds.
-Image evidence_image(const PlanEvidence& ev);
+Image evidence_image(const panels::PlanEvidence& ev);
 
 class PlanView {
  public:

@@ -23,7 +23,7 @@ ImVec2 im(const std::array<float, 2>& p) {
 
 void PlanView::draw(ImDrawList* dl, void* underlay) const {
   if (!plan_->valid) return;
-  const PlanEvidence& ev = plan_->evidence;
+  const panels::PlanEvidence& ev = plan_->evidence;
   if (underlay && !ev.empty()) {
     const V2 o = ev.origin, x(ev.width * ev.cell, 0), z(0, ev.height * ev.cell);
     dl->AddImageQuad(underlay, im(on_screen(o)), im(on_screen(o + x)), im(on_screen(o + x + z)),

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ enum Exit : int {
   kCannotWrite = 5,  // an output folder or file could not be written
   kInternal = 6,     // out of memory or a bug: the message says which
 };
+
+// The one mapping from a reported error to the exit status: runs `body`
+// (which returns the status), and a holo::Error it throws is printed
+// ("holorecon: [context: ]message") and becomes the status: OutputError
+// kCannotWrite, InputError kBadInput, any other `other`.
+int exit_on_error(Exit other, const std::function<int()>& body, const std::string& context = "");
 
 // What run and snapshot share: params file, decisions file, --set, --exclude.
 struct Settings {

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "decisions.h"
 #include "error.h"
+#include "export/pipeline_exports.h"
 #include "formats.h"
 #include "id_check.h"
 #include "io/atomic_file.h"
@@ -14,7 +15,7 @@
 #include "layout/layout_edits.h"
 #include "pipeline.h"
 #include "report.h"
-#include "stages/final_stage.h"
+#include "stages/import_stage.h"
 #include "stages/stage.h"
 
 namespace holo::cli {
@@ -44,7 +45,7 @@ void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std
 
 // Every output: the stages' files, snapshots, report.json, the export.
 int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
-  try {
+  return exit_on_error(kBadInput, [&] {
     auto files = write_stage_outputs(p, o.out, o.outputs == "all");
     if (o.snapshots) {
       try {
@@ -58,42 +59,39 @@ int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
     write_file_atomic(report, report_json(p));
     files.push_back(report);
     if (!o.export_file.empty())
-      for (const auto& f : export_final(p, o.export_file)) files.push_back(f);
+      for (const auto& f : export_pipeline(p, o.export_file)) files.push_back(f);
     if (!o.quiet) print_summary(p, o, files, report);
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kCannotWrite;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kBadInput;
-  }
-  return status;
+    return status;
+  });
 }
 
 int run(const RunOptions& o) {
   Pipeline p;
   int last = Pipeline::stage_count() - 1;
-  try {
-    if (!o.until.empty()) last = Pipeline::stage_index(o.until);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kUsage;
-  }
+  if (const int rc = exit_on_error(kUsage,
+                                   [&] {
+                                     if (!o.until.empty()) last = Pipeline::stage_index(o.until);
+                                     return kOk;
+                                   });
+      rc != kOk)
+    return rc;
   if (const int rc =
           configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude, o.layout_file});
       rc != kOk)
     return rc;
   // The folder is made and locked before the work, so that a bad --out fails at once.
   std::unique_ptr<OutputFolder> folder;
-  try {
-    folder = std::make_unique<OutputFolder>(o.out);
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kCannotWrite;
-  }
+  if (const int rc = exit_on_error(kCannotWrite,
+                                   [&] {
+                                     folder = std::make_unique<OutputFolder>(o.out);
+                                     return kOk;
+                                   });
+      rc != kOk)
+    return rc;
   p.set_scan_path(o.scan);
   const int status = run_stages(p, last, o.quiet);
-  if (status == kBadInput && !p.done(0)) return status;
+  // A scan that could not be read leaves nothing to write.
+  if (status == kBadInput && !p.done(ImportOut::kStage)) return status;
   if (const int rc = check_ids(p); rc != kOk) return rc;
   return write_outputs(p, o, status);
 }
@@ -101,21 +99,15 @@ int run(const RunOptions& o) {
 }  // namespace
 
 int run_stages(Pipeline& p, int last, bool quiet) {
-  try {
+  return exit_on_error(kStageFailed, [&] {
     int shown = -1;
     p.run_until(last, [&](int stage, double) {
       if (quiet || stage == shown) return;
       shown = stage;
       std::fprintf(stderr, "  %-11s ...\n", Pipeline::stage_id(stage).c_str());
     });
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kBadInput;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kStageFailed;
-  }
-  return kOk;
+    return kOk;
+  });
 }
 
 int check_ids(const Pipeline& p) {
@@ -125,7 +117,7 @@ int check_ids(const Pipeline& p) {
 }
 
 int configure(Pipeline& p, const Settings& s) {
-  try {
+  return exit_on_error(kUsage, [&] {
     if (!s.params_file.empty()) load_params_file(s.params_file, p);
     if (!s.decisions_file.empty()) load_decisions_file(s.decisions_file, p);
     if (!s.layout_file.empty()) p.set_layout_edits(load_layout_edits_file(s.layout_file));
@@ -139,14 +131,8 @@ int configure(Pipeline& p, const Settings& s) {
       ex.insert(s.exclude.begin(), s.exclude.end());
       p.set_excluded(ex);
     }
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kBadInput;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kUsage;
-  }
-  return kOk;
+    return kOk;
+  });
 }
 
 void add_run_command(CLI::App& app) {

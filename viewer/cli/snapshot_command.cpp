@@ -28,19 +28,21 @@ int snapshot(const SnapshotCli& o) {
   Pipeline p;
   view::SnapshotOptions so;
   int last = 0;
-  try {
-    last = Pipeline::stage_index(o.stage);
-    so.view = parse_view(o.view);
-    int w = 0, h = 0;
-    char x = 0;
-    std::istringstream in(o.size);
-    if (!(in >> w >> x >> h) || x != 'x') throw Error("--size expects WxH, got '" + o.size + "'");
-    so.width = w;
-    so.height = h;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: %s\n", e.what());
-    return kUsage;
-  }
+  if (const int rc = exit_on_error(kUsage,
+                                   [&] {
+                                     last = Pipeline::stage_index(o.stage);
+                                     so.view = parse_view(o.view);
+                                     int w = 0, h = 0;
+                                     char x = 0;
+                                     std::istringstream in(o.size);
+                                     if (!(in >> w >> x >> h) || x != 'x')
+                                       throw Error("--size expects WxH, got '" + o.size + "'");
+                                     so.width = w;
+                                     so.height = h;
+                                     return kOk;
+                                   });
+      rc != kOk)
+    return rc;
   so.scene.stage = o.stage;
   so.scene.flat = o.shading != "smooth";
   so.scene.wireframe = o.wireframe;
@@ -53,19 +55,16 @@ int snapshot(const SnapshotCli& o) {
   p.set_scan_path(o.scan);
   if (const int rc = run_stages(p, last, true); rc != kOk) return rc;
   if (const int rc = check_ids(p); rc != kOk) return rc;
-  try {
-    view::Snapshotter shot(so.width, so.height);
-    view::write_png(o.out, shot.render(p, so));
-    std::printf("holorecon: %s stage '%s', %s view, %dx%d -> %s\n", o.scan.c_str(), o.stage.c_str(),
-                o.view.c_str(), so.width, so.height, o.out.c_str());
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "holorecon: snapshot: %s\n", e.what());
-    return kCannotWrite;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "holorecon: snapshot: %s\n", e.what());
-    return kStageFailed;
-  }
-  return kOk;
+  return exit_on_error(
+      kStageFailed,
+      [&] {
+        view::Snapshotter shot(so.width, so.height);
+        view::write_png(o.out, shot.render(p, so));
+        std::printf("holorecon: %s stage '%s', %s view, %dx%d -> %s\n", o.scan.c_str(),
+                    o.stage.c_str(), o.view.c_str(), so.width, so.height, o.out.c_str());
+        return kOk;
+      },
+      "snapshot");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "error.h"
 #include "gl_api.h"
+#include "ids.h"
 #include "shader_sources.h"
 
 namespace holo::view {
@@ -347,7 +348,7 @@ std::string Renderer::pick(int x, int y) {
     return id == 0 || id > scene_.ids.size() ? "" : scene_.ids[id - 1];
   };
   const std::string hit = id_at(x, y);
-  if (hit.rfind("object-", 0) == 0) return hit;
+  if (id_kind(hit) == IdKind::kObject) return hit;
   std::string best;
   int best_d2 = kReach * kReach + 1;
   for (int dy = -kReach; dy <= kReach; ++dy)
@@ -355,7 +356,7 @@ std::string Renderer::pick(int x, int y) {
       const int d2 = dx * dx + dy * dy;
       if (d2 >= best_d2) continue;
       const std::string near = id_at(x + dx, y + dy);
-      if (near.rfind("object-", 0) == 0) best = near, best_d2 = d2;
+      if (id_kind(near) == IdKind::kObject) best = near, best_d2 = d2;
     }
   return best.empty() ? hit : best;
 }

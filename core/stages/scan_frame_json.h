@@ -1,4 +1,5 @@
-// Pieces of report.json that several stages write the same way.
+// Points and segments back in the scan frame, as report.json holds them:
+// the pieces several stages write the same way.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -8,7 +8,7 @@
 #include "stages/floor_stage.h"
 #include "stages/layout_stage.h"
 
-namespace holo {
+namespace holo::panels {
 
 bool PlanEvidence::cell_of(const V2& p, int& i, int& j) const {
   i = int(std::floor((p.x() - origin.x()) / cell));
@@ -58,4 +58,4 @@ PlanEvidence make_plan_evidence(const Pipeline& p, double cell) {
   return ev;
 }
 
-}  // namespace holo
+}  // namespace holo::panels

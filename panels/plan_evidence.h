@@ -10,8 +10,10 @@
 #include "polygon2d.h"
 
 namespace holo {
-
 class Pipeline;
+}
+
+namespace holo::panels {
 
 struct PlanEvidence {
   V2 origin{0, 0};            // the corner of cell (0, 0): least x, least z (aligned frame)
@@ -31,4 +33,4 @@ struct PlanEvidence {
 // stage's points; empty before the layout stage has run.
 PlanEvidence make_plan_evidence(const Pipeline& p, double cell = 0.05);
 
-}  // namespace holo
+}  // namespace holo::panels

@@ -1,8 +1,8 @@
-#include "report_helpers.h"
+#include "scan_frame_json.h"
 
+#include "align_stage.h"
+#include "floor_stage.h"
 #include "pipeline.h"
-#include "stages/align_stage.h"
-#include "stages/floor_stage.h"
 
 namespace holo {
 
