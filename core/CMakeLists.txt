@@ -16,6 +16,7 @@ add_library(holorecon_readers STATIC
   import/pcd_reader.cpp
   import/lzf.cpp
   io/json_file.cpp
+  io/read_file.cpp
   pipeline_inputs.cpp
   decisions_json.cpp
   layout/layout_edits_json.cpp

@@ -83,3 +83,6 @@ add_subdirectory(bench)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME FunctionLength
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-function-length.py 60)
+
+# Includes point one way, down the layers (scripts/check-layers.py, DEVELOPERS.md).
+add_test(NAME Layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layers.py)

@@ -19,6 +19,7 @@
 #include "editor/session.h"
 #include "error.h"
 #include "import/import.h"
+#include "io/read_file.h"
 #include "panel_model.h"
 #include "report.h"
 #include "stages/layout_stage.h"

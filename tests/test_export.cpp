@@ -12,6 +12,7 @@
 #include "error.h"
 #include "export/export.h"
 #include "import/import.h"
+#include "io/read_file.h"
 #include "mesh/mesh_check.h"
 #include "testing/test_support.h"
 

@@ -10,6 +10,7 @@
 
 #include "decisions.h"
 #include "import/import.h"
+#include "io/read_file.h"
 #include "render/png_io.h"
 #include "report.h"
 #include "testing/image_compare.h"

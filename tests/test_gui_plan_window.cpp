@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "io/read_file.h"
 #include "pipeline.h"
 #include "stages/layout_stage.h"
 #include "synth/synth_room.h"

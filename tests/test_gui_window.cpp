@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "import/import.h"
+#include "io/read_file.h"
 #include "pipeline.h"
 #include "render/png_io.h"
 #include "stages/objects_stage.h"

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
+#include "io/read_file.h"
 #include "layout/layout_edits.h"
 #include "stages/layout_stage.h"
 #include "stages/scan_frame_json.h"

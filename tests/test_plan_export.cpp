@@ -12,6 +12,7 @@
 
 #include "error.h"
 #include "export/pipeline_exports.h"
+#include "io/read_file.h"
 #include "render/png_io.h"
 #include "stages/layout_stage.h"
 #include "testing/image_compare.h"

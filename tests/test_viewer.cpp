@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camera.h"
+#include "io/read_file.h"
 #include "param_panel.h"
 #include "pipeline.h"
 #include "testing/panel_layout.h"

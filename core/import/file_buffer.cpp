@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "import.h"
+#include "io/read_file.h"
 
 namespace holo {
 namespace {

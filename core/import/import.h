@@ -55,7 +55,4 @@ Mesh parse_room(std::string_view bytes, const std::string& path, Vec3d* offset =
 Scan parse_ply(std::string_view bytes, const std::string& path);
 Scan parse_pcd(std::string_view bytes, const std::string& path);
 
-// Reads a whole file into memory; throws InputError if it cannot.
-std::string read_file_bytes(const std::string& path);
-
 }  // namespace holo

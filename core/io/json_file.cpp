@@ -1,7 +1,7 @@
 #include "json_file.h"
 
 #include "error.h"
-#include "import/import.h"
+#include "io/read_file.h"
 
 namespace holo {
 

@@ -12,6 +12,7 @@
 #include "error.h"
 #include "import/import.h"
 #include "io/json_file.h"
+#include "io/read_file.h"
 #include "params_json.h"
 #include "stages/scan_frame_json.h"
 

@@ -8,6 +8,7 @@
 
 #include "import/import.h"
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 #include "synth/synth_room.h"
 
 namespace holo::bench {

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <random>
 
+#include "io/read_file.h"
+
 namespace holo::testing {
 
 // Xvfb runs with -noreset: by default it resets when its last client leaves

@@ -18,6 +18,7 @@
 #include "import/import.h"
 #include "input_queue.h"
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 #include "render/gl_api.h"
 #include "render/offscreen_context.h"
 #include "render/png_io.h"

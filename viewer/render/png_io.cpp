@@ -4,8 +4,8 @@
 #include <stb_image_write.h>
 
 #include "error.h"
-#include "import/import.h"
 #include "io/atomic_file.h"
+#include "io/read_file.h"
 
 namespace holo::view {
 
