@@ -45,6 +45,8 @@ add_library(holorecon_core STATIC
   io/output_files.cpp
   io/output_folder.cpp
   synth/synth_room.cpp
+  synth/synth_layout.cpp
+  synth/synth_surfaces.cpp
   synth/synth_io.cpp
   polygon2d.cpp
   mesh/triangulate.cpp

@@ -6,6 +6,17 @@ add_library(holorecon_panels STATIC
   panel_model.cpp
   plan_evidence.cpp
   editor_panels.cpp
+  panel_docking.cpp
+  panel_widgets.cpp
+  pipeline_window.cpp
+  params_window.cpp
+  segments_window.cpp
+  objects_window.cpp
+  stats_window.cpp
+  legend_window.cpp
+  open_window.cpp
+  help_window.cpp
+  shortcuts.cpp
   session_dialogs.cpp
   editor/pipeline_worker.cpp
   editor/editor.cpp

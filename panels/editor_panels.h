@@ -50,7 +50,4 @@ struct PanelState {
 UiRequests draw_editor_panels(const EditorState& s, const PanelModel& m, PanelState& state,
                               int width, int height, bool can_undo, bool can_redo);
 
-// The keyboard shortcuts, as the help panel lists them.
-const std::vector<std::pair<std::string, std::string>>& shortcuts();
-
 }  // namespace holo::panels

@@ -38,6 +38,10 @@ add_library(holorecon_editor STATIC
   app/imgui_backend_opengl3.cpp
   app/imgui_backend_glfw.cpp
   app/editor_app.cpp
+  app/editor_keys.cpp
+  app/app_files.cpp
+  app/scene_sync.cpp
+  app/view_tools.cpp
   app/gui.cpp
   app/input_queue.cpp
   app/plan_view.cpp

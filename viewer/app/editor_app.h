@@ -10,18 +10,28 @@
 #include <optional>
 #include <string>
 
+#include "app_files.h"
 #include "camera.h"
 #include "editor/editor.h"
 #include "editor_panels.h"
-#include "keys.h"
 #include "plan_view.h"
 #include "render/renderer.h"
 #include "render/texture.h"
+#include "scene_sync.h"
+#include "shortcuts.h"
+#include "view_tools.h"
 
 struct ImGuiContext;
 
 namespace holo::view {
 
+using panels::Key;
+using panels::KeyPress;
+
+// The frame loop over its parts: the files (AppFiles), the picture following
+// the pipeline (SceneSync), the view's tools (ViewTools), the plan view
+// (PlanView), the camera and the panels; keys through the one table
+// (shortcuts.h).
 class EditorApp {
  public:
   // Needs a current GL context with the functions loaded.
@@ -32,13 +42,13 @@ class EditorApp {
   // Opens a scan (offering back a crashed session's autosave) or, for a
   // *.holorecon.json, a session. Throws holo::Error; a failed open is not
   // added to Recent.
-  void open(const std::string& path);
+  void open(const std::string& path) { files_.open(path); }
   // "holorecon - NAME" and a '*' while there are unsaved edits.
-  std::string title() const;
+  std::string title() const { return files_.title(); }
   // Quits now, or asks first when there are unsaved edits (quit_requested then follows).
-  void request_quit();
+  void request_quit() { files_.request_quit(); }
   // Opens now, or asks first when there are unsaved edits.
-  void request_open(const std::string& path);
+  void request_open(const std::string& path) { files_.request_open(path); }
   void resize(int width, int height);
   int width() const { return width_; }
   int height() const { return height_; }
@@ -57,7 +67,7 @@ class EditorApp {
   // The picture lags the pipeline or the state: a stage finished (or an edit
   // came) since the scene was last built, e.g. while the worker held the
   // pipeline. The window host keeps drawing until it is not.
-  bool stale() const;
+  bool stale() { return sync_.stale(editor_); }
   // The whole window (viewport and panels) as it was last drawn.
   Image read_window();
   // Copies the last frame to the bound (default) framebuffer of the window.
@@ -88,11 +98,11 @@ class EditorApp {
   // Picks: an object flips keep / discard; anything else says what and where
   // it is. With Shift, measures: two points give their distance.
   void click(int x, int y, bool shift = false);
-  const std::vector<Vec3>& measured() const { return measure_; }
+  const std::vector<Vec3>& measured() const { return tools_.measured(); }
   // The segment or object the mouse points at in the view ("" for none).
   const std::string& pointed() const { return flags_.pointed; }
   void key(const KeyPress& k);
-  bool quit_requested() const { return quit_; }
+  bool quit_requested() const { return files_.quit_requested(); }
   std::string message() const { return flags_.message; }
   void set_message(const std::string& m) { flags_.message = m; }
   double longest_frame_ms() const { return longest_frame_ms_; }
@@ -100,32 +110,20 @@ class EditorApp {
  private:
   void apply(const panels::UiRequests& r);
   void rebuild_scene();
-  void show_scene(Scene scene);  // the rest of rebuild_scene, without the pipeline
-  bool keep_picture(int can_show, int selected);
-  void ensure_target();
-  void export_model(const std::string& path);
-  void save_session();
-  void answer_dialogs(const panels::UiRequests& r);
-  void remember_recent(const std::string& path);
-  void sync_session_field();
-  std::string field_scan_, field_session_;  // what the Save field was set from
-  std::string logged_message_;              // the status line last written to stderr
-  uint64_t logged_run_ = 0;                 // the worker's last run written to stderr
-  void log_news();
-  void point_at_view();
-  void draw_dimensions(const ViewState& v) const;
+  void show_scene(Scene scene);
+  void opened();  // a new file: its picture and tools start afresh
+  void run_command(const panels::KeyCommand& c);
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
   void set_camera_preset();
-  bool plan_key(const KeyPress& k);
-  bool plan_ = false;
-  ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
-  PlanView plan_view_;
-  Texture underlay_;  // the plan's evidence image
-  bool underlay_stale_ = true;
-  float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
-  void note_import(const std::vector<panels::StageStatus>& stages);
   void screenshot(const std::string& path);
+  ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
+
   panels::Editor editor_;
+  panels::PanelModel model_;
+  panels::PanelState flags_;
+  AppFiles files_{editor_, flags_, [this] { opened(); }};
+  SceneSync sync_;
+  ViewTools tools_{editor_, flags_};
   std::unique_ptr<Renderer> renderer_;
   ImGuiContext* imgui_ = nullptr;
   Camera camera_;
@@ -133,22 +131,13 @@ class EditorApp {
   ViewPreset last_view_ = ViewPreset::kIso;
   int width_, height_;
   std::unique_ptr<RenderTarget> target_;
-  uint64_t seen_generation_ = ~0ull;
-  panels::EditorState seen_state_;
-  bool scene_ready_ = false;
-  // The stage the picture shows (-1: none), and since when it has been kept
-  // while the worker reruns the stages up to it.
-  int shown_stage_ = -1;
-  std::string recent_candidate_;  // opened, not yet known to import
-  std::vector<Vec3> measure_;     // the measuring points (scan frame), 0-2
-  void measure(int x, int y);
-  void add_measure_overlay(Scene& scene) const;
-  std::optional<std::chrono::steady_clock::time_point> kept_since_;
-  // Since when the view has had nothing of the scan while its run goes on.
-  std::optional<std::chrono::steady_clock::time_point> empty_since_;
-  panels::PanelModel model_;
-  panels::PanelState flags_;
-  bool quit_ = false;
+  bool plan_ = false;
+  PlanView plan_view_;
+  Texture underlay_;  // the plan's evidence image
+  bool underlay_stale_ = true;
+  std::string logged_message_;  // the status line last written to stderr
+  uint64_t logged_run_ = 0;     // the worker's last run written to stderr
+  void log_news();
   double longest_frame_ms_ = 0;
 };
 

@@ -273,38 +273,40 @@ void PlanView::cancel() {
   wall_from_.reset();
 }
 
-std::optional<LayoutEdit> PlanView::key(Key k, bool shift, bool& used) {
+std::optional<LayoutEdit> PlanView::command(panels::Command c, bool& used) {
+  using C = panels::Command;
   using Op = LayoutEdit::Op;
   used = true;
   const V2 q = under(mouse_[0], mouse_[1]);
   const Hit h = hit(mouse_[0], mouse_[1]);
   const bool on_edge = h.kind == Hit::Kind::kEdge;
   const std::string label = on_edge ? plan_->labels[size_t(h.index)] : "";
-  switch (k) {
-    case Key::kW:
+  switch (c) {
+    case C::kDrawWall:
       cancel();
       drawing_ = true;
       message_ = "draw a wall: click its two ends (Esc: cancel)";
       return std::nullopt;
-    case Key::kEscape:
+    case C::kStopDrawing:
       used = drawing_;
       if (drawing_) cancel(), message_ = "no wall drawn";
       return std::nullopt;
-    case Key::kI:
-    case Key::kInsert:
+    case C::kInsertCorner:
       if (!on_edge) break;
       message_ = "inserted a corner on " + label + " at " + at_text(plan_->edit_point(q));
       return edit(Op::kInsertCorner, q);
-    case Key::kO:
+    case C::kAddDoor:
+    case C::kAddWindow:
       if (!on_edge) break;
       {
+        const bool window = c == C::kAddWindow;
         LayoutEdit e = edit(Op::kAddOpening, q);
-        e.door = !shift;
-        if (shift) e.width = 1.2, e.sill = 0.9, e.head = 2.1;
-        message_ = std::string("added a ") + (shift ? "window" : "door") + " on " + label;
+        e.door = !window;
+        if (window) e.width = 1.2, e.sill = 0.9, e.head = 2.1;
+        message_ = std::string("added a ") + (window ? "window" : "door") + " on " + label;
         return e;
       }
-    case Key::kDelete:
+    case C::kDelete:
       if (h.kind == Hit::Kind::kCorner) {
         message_ =
             "deleted the corner at " + at_text(plan_->edit_point(plan_->outline[size_t(h.index)]));

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "keys.h"
 #include "layout/layout_edits.h"
 #include "panel_model.h"
 #include "render/renderer.h"
+#include "shortcuts.h"
 
 struct ImDrawList;
 
@@ -45,10 +45,11 @@ class PlanView {
   // `free`: no snapping (Alt held).
   void move_to(float x, float y, bool free);
   std::optional<LayoutEdit> release(float x, float y, bool free);
-  // Delete / I / O (Shift+O: a window) / W over what the mouse is on; Escape
-  // ends drawing a wall. Returns the edit, if the key made one; `used` says
-  // whether the key was the plan view's.
-  std::optional<LayoutEdit> key(Key k, bool shift, bool& used);
+  // A plan command (shortcuts.h: delete, insert a corner, add a door or a
+  // window, draw a wall, stop drawing) over what the mouse is on. Returns the
+  // edit, if it made one; `used` is false when it was not the plan view's to
+  // take (Esc while no wall is drawn).
+  std::optional<LayoutEdit> command(panels::Command c, bool& used);
   void open_menu(float x, float y);  // a right click: what can be done there
   bool drawing_wall() const { return drawing_; }
   void cancel();

@@ -2,7 +2,7 @@
 // translates its codes; scripts and tests name them directly).
 #pragma once
 
-namespace holo::view {
+namespace holo::panels {
 
 enum class Key {
   kOther,
@@ -34,4 +34,4 @@ struct KeyPress {
   bool ctrl = false, shift = false;
 };
 
-}  // namespace holo::view
+}  // namespace holo::panels

@@ -1,0 +1,150 @@
+#include "app_files.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "editor/state_dir.h"
+#include "export/pipeline_exports.h"
+#include "io/atomic_file.h"
+
+namespace holo::view {
+namespace {
+std::filesystem::path recent_file() {
+  return panels::state_dir() / "recent.txt";
+}
+}  // namespace
+
+AppFiles::AppFiles(panels::Editor& e, panels::PanelState& flags, std::function<void()> opened)
+    : editor_(e), flags_(flags), opened_(std::move(opened)) {
+  std::ifstream in(recent_file());
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) flags_.recent.push_back(line);
+}
+
+void AppFiles::open(const std::string& path) {
+  if (path.ends_with(".holorecon.json")) {
+    const auto warnings = editor_.open_session(path);
+    flags_.message = warnings.empty() ? "opened " + editor_.session_path() : warnings[0];
+  } else {
+    editor_.open_scan(path);
+    flags_.message.clear();  // an earlier file's news is not this one's
+    flags_.recovery = editor_.recovery_path();
+  }
+  sync_session_field();
+  flags_.pending.clear();
+  // Into Recent once the scan has been read (a file that fails to import
+  // stays out: see note_import).
+  recent_candidate_ = path;
+  opened_();
+}
+
+std::string AppFiles::title() const {
+  const std::string& session = editor_.session_path();
+  const std::string& scan = editor_.state().scan_path;
+  std::string name = !session.empty() ? std::filesystem::path(session).filename().string()
+                     : !scan.empty()
+                         ? std::filesystem::path(scan).filename().string() + " (unsaved session)"
+                         : "";
+  std::string t = "holorecon";
+  if (!name.empty()) t += " - " + name;
+  if (editor_.unsaved()) t += " *";
+  return t;
+}
+
+void AppFiles::request_quit() {
+  if (editor_.unsaved())
+    flags_.pending = "quit";
+  else
+    quit_ = true;
+}
+
+void AppFiles::request_open(const std::string& path) {
+  if (editor_.unsaved())
+    flags_.pending = path;
+  else
+    open(path);
+}
+
+// What the session dialogs answered.
+void AppFiles::answer_dialogs(const panels::UiRequests& r) {
+  if (r.recover == panels::UiRequests::kYes) {
+    const auto warnings = editor_.recover();
+    flags_.message = warnings.empty() ? "recovered the unsaved edits" : warnings[0];
+  } else if (r.recover == panels::UiRequests::kNo) {
+    editor_.discard_recovery();
+  }
+  if (r.unsaved == panels::UiRequests::kNone) return;
+  const std::string next = flags_.pending;
+  flags_.pending.clear();
+  if (r.unsaved == panels::UiRequests::kCancel) return;
+  if (r.unsaved == panels::UiRequests::kYes) save_session();
+  if (r.unsaved == panels::UiRequests::kNo) editor_.discard_recovery();
+  if (next == "quit")
+    quit_ = true;
+  else
+    open(next);
+}
+
+// The Save field follows the open session, or names one beside a scan opened
+// without: whichever way it was opened (panels, keys, scripts), Save never
+// writes into another scan's session. A name typed there (Save As) stays
+// until another file is opened.
+void AppFiles::sync_session_field() {
+  const std::string& scan = editor_.state().scan_path;
+  const std::string& session = editor_.session_path();
+  if (scan == field_scan_ && session == field_session_) return;
+  field_scan_ = scan;
+  field_session_ = session;
+  if (!session.empty()) {
+    flags_.session_path = session;
+  } else if (!scan.empty()) {
+    const std::filesystem::path p(scan);
+    flags_.session_path = (p.parent_path() / p.stem()).string() + ".holorecon.json";
+  }
+}
+
+void AppFiles::remember_recent(const std::string& path) {
+  // Recent files: newest first, eight at most, kept between sessions.
+  const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
+  flags_.recent.erase(std::remove(flags_.recent.begin(), flags_.recent.end(), abs),
+                      flags_.recent.end());
+  flags_.recent.insert(flags_.recent.begin(), abs);
+  if (flags_.recent.size() > 8) flags_.recent.resize(8);
+  try {
+    std::string text;
+    for (const auto& r : flags_.recent) text += r + "\n";
+    std::filesystem::create_directories(recent_file().parent_path());
+    write_file_atomic(recent_file().string(), text);
+  } catch (const std::exception&) {
+    // Not being able to remember recent files must not stop opening one.
+  }
+}
+
+// The open scan's import, once it ended: a good one goes into Recent.
+void AppFiles::note_import(const std::vector<panels::StageStatus>& stages) {
+  if (recent_candidate_.empty() || stages.empty()) return;
+  if (stages[0].state == panels::StageStatus::State::kDone) {
+    remember_recent(recent_candidate_);
+    recent_candidate_.clear();
+  } else if (stages[0].state == panels::StageStatus::State::kFailed) {
+    // The view is empty (rebuild_scene); the status line says why.
+    flags_.message = "could not open " + editor_.state().scan_path + ": " + stages[0].message;
+    recent_candidate_.clear();
+  }
+}
+
+void AppFiles::export_model(const std::string& path) {
+  // Only when the pipeline is not mid-stage: the UI never waits for it.
+  const bool idle = editor_.worker().try_with([&](const Pipeline& p) { export_pipeline(p, path); });
+  flags_.message = idle ? "exported " + path : "export: the pipeline is still running";
+}
+
+// Where the Save field says: the open session's file, or the one beside the scan.
+void AppFiles::save_session() {
+  editor_.save_session(flags_.session_path);
+  flags_.session_path = editor_.session_path();
+  flags_.message = "saved " + editor_.session_path();
+}
+
+}  // namespace holo::view

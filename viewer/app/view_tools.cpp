@@ -1,0 +1,167 @@
+#include "view_tools.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "ids.h"
+#include "plan_view.h"
+
+namespace holo::view {
+namespace {
+// Where a point of the scene (scan frame) is drawn, in pixels from the top left.
+std::optional<ImVec2> on_screen(const ViewState& v, const Vec3d& p) {
+  const auto px = to_pixels(v, p);
+  if (!px) return std::nullopt;
+  return ImVec2(float(px->x()), float(px->y()));
+}
+}  // namespace
+
+namespace {
+std::string at_text(const Vec3& p) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f) m", double(p.x()), double(p.y()),
+                double(p.z()));
+  return buf;
+}
+}  // namespace
+
+// The dimensions overlay: each wall's label and length where the wall's
+// middle is on screen, and the room's figures at the top of the view; drawn
+// under the panels (ImGui's background list), in the window's screenshots.
+void ViewTools::draw_dimensions(const ViewState& v, const panels::PanelModel& m) const {
+  if (!m.has_shell) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  auto label = [&](const std::string& text, float x, float y) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 p0(x - size.x / 2 - 4, y - size.y / 2 - 2),
+        p1(x + size.x / 2 + 4, y + size.y / 2 + 2);
+    dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 225), 3);
+    dl->AddRect(p0, p1, IM_COL32(70, 70, 70, 255), 3);
+    dl->AddText(ImVec2(p0.x + 4, p0.y + 2), IM_COL32(20, 20, 20, 255), text.c_str());
+  };
+  char buf[160];
+  for (const auto& w : m.wall_spans) {
+    const auto at = on_screen(v, w.middle);
+    if (!at || at->x < 0 || at->y < 0 || at->x > float(v.width) || at->y > float(v.height))
+      continue;
+    const float x = at->x, y = at->y;
+    std::snprintf(buf, sizeof buf, "%s %.2f m", w.id.c_str(), w.length);
+    label(buf, x, y);
+  }
+  std::snprintf(buf, sizeof buf,
+                "floor %.2f m2   perimeter %.2f m   ceiling %.2f m   volume %.1f m3", m.floor_area,
+                m.perimeter, m.ceiling_height, m.volume);
+  label(buf, float(v.width) / 2, 22);
+}
+
+// The segment or object under the mouse in the view (not over a panel, no
+// button held): highlighted there, and its row in the lists. Picked again
+// when the mouse moves (the pick draws a few pixels only).
+void ViewTools::point_at_view(Renderer& r, const panels::PanelModel& m, int width, int height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 mouse = io.MousePos;
+  const bool over_view = !io.WantCaptureMouse && !io.MouseDown[0] && !io.MouseDown[1] &&
+                         mouse.x >= 0 && mouse.y >= 0 && mouse.x < float(width) &&
+                         mouse.y < float(height);
+  std::string id;
+  if (over_view) {
+    if (mouse.x == pointed_from_[0] && mouse.y == pointed_from_[1]) return;
+    id = r.pick(int(mouse.x), int(mouse.y));
+    pointed_from_[0] = mouse.x;
+    pointed_from_[1] = mouse.y;
+  } else {
+    pointed_from_[0] = pointed_from_[1] = -1;
+  }
+  const bool has_row =
+      std::any_of(m.segments.begin(), m.segments.end(),
+                  [&](const auto& r) { return r.id == id; }) ||
+      std::any_of(m.objects.begin(), m.objects.end(), [&](const auto& r) { return r.id == id; });
+  if (!has_row) id.clear();  // the scan itself, or nothing
+  if (id == flags_.pointed) return;
+  flags_.pointed = id;
+  flags_.scroll_to_pointed = !id.empty();
+  if (flags_.hovered.empty()) r.set_highlight(id);
+}
+
+bool ViewTools::click(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y,
+                      bool shift) {
+  if (shift) return measure(r, m, plan, x, y);
+  const std::string id = r.pick(x, y);
+  if (id_kind(id) != IdKind::kObject) {
+    const auto p = r.pick_point(x, y);
+    std::string what = id.empty() ? "scan" : id;
+    // A wall of the shell says its length (the layout's edge).
+    for (const auto& [wall, kind, len] : m.wall_lengths)
+      if (wall == id) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (%.2f m long, %.2f m high)", len, m.ceiling_height);
+        what += buf;
+      }
+    if (!id.empty() || p) flags_.message = what + (p ? " at " + at_text(*p) : "");
+    return false;
+  }
+  Decision current = Decision::kDiscard;
+  for (const auto& o : m.objects)
+    if (o.id == id) current = o.decision;
+  const Decision next = current == Decision::kKeep ? Decision::kDiscard : Decision::kKeep;
+  editor_.apply(panels::action::SetDecision{id, next});
+  flags_.message = id + ": " + decision_name(next);
+  return false;
+}
+
+// Shift+click: a first point, then a second one and their distance, split
+// into its part along the floor's normal (vertical) and across it.
+bool ViewTools::measure(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x,
+                        int y) {
+  // In the plan view, on the floor: a plan's distances are across the room.
+  const auto p =
+      plan && m.plan.valid
+          ? std::optional<Vec3>(m.plan.scan(plan->under(float(x), float(y))).cast<float>())
+          : r.pick_point(x, y);
+  if (!p) {
+    flags_.message = "measure: nothing drawn there";
+    return false;
+  }
+  if (measure_.size() == 2) measure_.clear();
+  measure_.push_back(*p);
+  if (measure_.size() == 1) {
+    flags_.message = "measure from " + at_text(*p) + ": Shift+click the second point";
+    return true;  // the overlay changes
+  }
+  const Vec3 d = measure_[1] - measure_[0];
+  const Scene& sc = r.scene();
+  const Vec3 up = sc.has_floor ? Vec3(sc.floor.normal.cast<float>()) : Vec3::UnitY();
+  const float v = std::abs(d.dot(up)), h = std::sqrt(std::max(d.squaredNorm() - v * v, 0.0f));
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "distance %.3f m (across %.3f m, vertical %.3f m)",
+                double(d.norm()), double(h), double(v));
+  flags_.message = buf;
+  return true;
+}
+
+// The measuring points and the line between them, over the scene (not framed).
+void ViewTools::add_measure_overlay(Scene& scene) const {
+  if (measure_.empty()) return;
+  DrawItem it;
+  it.kind = DrawItem::Kind::kLines;
+  it.key = "measure";
+  const float r = 0.05f;
+  auto seg = [&](const Vec3& a, const Vec3& b) {
+    it.indices.push_back(uint32_t(it.positions.size()));
+    it.positions.push_back(a);
+    it.indices.push_back(uint32_t(it.positions.size()));
+    it.positions.push_back(b);
+    it.colors.insert(it.colors.end(), 2, Rgba{220, 30, 30, 255});
+  };
+  for (const Vec3& p : measure_)
+    for (int k = 0; k < 3; ++k) seg(p - r * Vec3::Unit(k), p + r * Vec3::Unit(k));
+  if (measure_.size() == 2) seg(measure_[0], measure_[1]);
+  stamp(it);
+  scene.items.push_back(std::move(it));
+}
+
+}  // namespace holo::view

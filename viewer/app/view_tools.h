@@ -1,0 +1,45 @@
+// The 3D view's tools: pointing (what the mouse is over, highlighted with its
+// list row), picking (a click flips an object or says what is there),
+// measuring (Shift+click two points) and the dimensions overlay. Edits go
+// through the action layer; the status line says what happened.
+#pragma once
+
+#include <vector>
+
+#include "editor/editor.h"
+#include "editor_panels.h"
+#include "render/renderer.h"
+
+namespace holo::view {
+
+class PlanView;
+
+class ViewTools {
+ public:
+  ViewTools(panels::Editor& e, panels::PanelState& flags) : editor_(e), flags_(flags) {}
+
+  // The segment or object under the mouse (not over a panel, no button
+  // held), from ImGui's mouse: marked in the view and in its list.
+  void point_at_view(Renderer& r, const panels::PanelModel& m, int width, int height);
+  // An object flips keep / discard; anything else says what and where it is.
+  // With Shift, measures: on the floor in the plan view (`plan`, null in 3D).
+  // Returns true when the measuring overlay changed.
+  bool click(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y,
+             bool shift);
+  const std::vector<Vec3>& measured() const { return measure_; }
+  void clear() { measure_.clear(); }
+  // The measuring points and the line between them, over the scene (not framed).
+  void add_measure_overlay(Scene& scene) const;
+  // Each wall's label and length where the wall's middle is on screen, and
+  // the room's figures at the top of the view (ImGui's background list).
+  void draw_dimensions(const ViewState& v, const panels::PanelModel& m) const;
+
+ private:
+  bool measure(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y);
+  panels::Editor& editor_;
+  panels::PanelState& flags_;
+  std::vector<Vec3> measure_;         // the measuring points (scan frame), 0-2
+  float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
+};
+
+}  // namespace holo::view
