@@ -198,6 +198,42 @@ TEST(Pipeline, SegmentIdsAreStableAcrossIdenticalRuns) {
   EXPECT_EQ(ids(a), ids(b));
 }
 
+// CGAL's Efficient RANSAC draws from a per-thread generator seeded from the
+// clock unless the stage seeds it: two runs in one thread (the second one
+// drawing on where the first left off) must find the same walls, point for
+// point, and their reports must agree.
+TEST(Pipeline, CgalWallsAreTheSameRunAfterRun) {
+  auto walls = [](const Pipeline& p) {
+    std::vector<std::string> out;
+    for (const auto& w : p.get<WallsOut>().walls) {
+      std::vector<uint32_t> in = w.inliers;
+      std::sort(in.begin(), in.end());
+      size_t h = in.size();
+      for (uint32_t k : in) h = h * 1000003u + k;
+      out.push_back(w.id + ":" + std::to_string(in.size()) + ":" + std::to_string(h));
+    }
+    return out;
+  };
+  std::vector<std::string> first;
+  std::string first_report;
+  for (int run = 0; run < 3; ++run) {
+    Pipeline p;
+    p.set_scan(synthetic_scan(4, "l-shape"));
+    p.set_param("walls.method", "cgal");
+    p.run_until(Pipeline::stage_index("layout"));
+    ASSERT_FALSE(p.get<WallsOut>().walls.empty());
+    nlohmann::json j = nlohmann::json::parse(report_json(p));
+    j.erase("timings_ms");
+    if (run == 0) {
+      first = walls(p);
+      first_report = j.dump();
+      continue;
+    }
+    EXPECT_EQ(walls(p), first) << "run " << run;
+    EXPECT_EQ(j.dump(), first_report) << "run " << run;
+  }
+}
+
 TEST(Pipeline, ExcludedSegmentsAreMarked) {
   Pipeline p;
   p.set_scan(synthetic_scan());

@@ -21,6 +21,7 @@ struct WallDetectionParams {
   size_t min_points;
   double cluster_epsilon;  // CGAL: connectivity of a shape's points
   double probability;      // CGAL: chance of missing the largest shape
+  uint32_t seed;           // CGAL: where its random draws start
 };
 
 using InlierSets = std::vector<std::vector<uint32_t>>;

@@ -1,6 +1,7 @@
 // CGAL's Efficient RANSAC (Schnabel et al. 2007): all planes at once from
 // points with normals. Kept in its own translation unit: its headers are heavy.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Random.h>
 #include <CGAL/Shape_detection/Efficient_RANSAC.h>
 #include <CGAL/property_map.h>
 
@@ -38,6 +39,9 @@ InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t
     pts.emplace_back(Kernel::Point_3(q.x(), q.y(), q.z()), Kernel::Vector_3(n.x(), n.y(), n.z()),
                      i);
   }
+  // Efficient RANSAC draws from CGAL's default generator (per thread, seeded
+  // from the clock): seeded here, the same scan gives the same walls.
+  CGAL::get_default_random() = CGAL::Random(p.seed);
   EfficientRansac ransac;
   ransac.set_input(pts);
   ransac.add_shape_factory<CgalPlane>();

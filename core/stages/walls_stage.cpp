@@ -171,7 +171,8 @@ InlierSets detect(const PointCloud& down, const std::vector<uint32_t>& cand, con
       o.max_planes,
       size_t(cgal ? o.cgal_min_points : o.min_points),
       o.cgal_cluster,
-      o.cgal_probability};
+      o.cgal_probability,
+      uint32_t(o.cgal_seed)};
   // The detection is most of the stage: its progress is the stage's up to 0.7.
   const DetectionStep step = [&ctx](double f) { ctx.step(0.7 * std::clamp(f, 0.0, 1.0)); };
   return cgal ? detect_walls_cgal(down, cand, wp, step) : detect_walls_pcl(down, cand, wp, step);
@@ -422,6 +423,9 @@ const OptionTable<WallsOptions>& walls_options() {
                     "points of one shape must connect within this (cgal)"),
           opt::integer(&O::cgal_min_points, "cgal_min_points", "CGAL min points", 10, 100000,
                        "smallest shape Efficient RANSAC reports (cgal)"),
+          opt::integer(&O::cgal_seed, "cgal_seed", "CGAL seed", 0, 1000000,
+                       "Efficient RANSAC's random draws start from this: the same seed, the "
+                       "same walls (cgal)"),
           opt::real(&O::piece_gap, "piece_gap", "Piece gap", "m", 0.05, 3,
                     "inliers farther apart than this along a plane are separate pieces"),
           opt::real(&O::merge_angle, "merge_angle", "Merge angle", "deg", 0.5, 30,

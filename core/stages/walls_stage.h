@@ -23,6 +23,7 @@ struct WallsOptions {
   double cgal_normal_angle = 15;  // deg
   double cgal_cluster = 0.12;     // m
   int cgal_min_points = 150;
+  int cgal_seed = 1;                          // Efficient RANSAC's random draws start from this
   double piece_gap = 0.3;                     // m: farther apart along a plane = separate pieces
   double merge_angle = 5;                     // deg
   double merge_distance = 0.08;               // m
