@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "decisions.h"
@@ -16,6 +17,7 @@
 #include "testing/image_compare.h"
 #include "testing/test_support.h"
 #include "testing/window_driver.h"
+#include "union_find.h"
 
 namespace holo::testing {
 namespace {
@@ -23,10 +25,25 @@ namespace {
 struct ScriptRun {
   TempDir tmp;
   std::string scan, script;
+  SynthOptions options;
 };
 
+// The bounding boxes of a mesh's connected parts (faces sharing vertices).
+std::vector<Box3> part_boxes(const Mesh& m) {
+  UnionFind parts(m.vertices.size());
+  for (const Tri& t : m.triangles) parts.unite(t[0], t[1]), parts.unite(t[1], t[2]);
+  std::map<uint32_t, Box3> boxes;
+  for (const Tri& t : m.triangles) boxes[parts.find(t[0])].extend(m.vertices[t[0]]);
+  for (uint32_t v = 0; v < m.vertices.size(); ++v)
+    if (const auto it = boxes.find(parts.find(v)); it != boxes.end())
+      it->second.extend(m.vertices[v]);
+  std::vector<Box3> out;
+  for (const auto& [root, box] : boxes) out.push_back(box);
+  return out;
+}
+
 void write_script(ScriptRun& r) {
-  SynthOptions o;
+  SynthOptions& o = r.options;
   o.layout = "pillars";
   o.seed = 1;
   r.scan = r.tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
@@ -89,14 +106,25 @@ void check_outputs(const ScriptRun& r, const std::string& label) {
   std::map<std::string, std::string> dec;
   for (const auto& o : j["objects"]) dec[o["id"]] = o["decision"];
   EXPECT_EQ(dec["object-2"], "keep") << label;
-  // The exported model: the shell plus object-2's mesh.
+  // The exported model: the shell (one closed part round the room) plus one
+  // object's mesh, lying in one of the generator's objects; no other object.
   const Scan model = load_scan(d + "room.obj.export.ply");
-  Pipeline p;
-  load_params_file(d + "room.holorecon.json", p);
-  load_decisions_file(d + "room.holorecon.json", p);
-  p.set_scan_path(r.scan);
-  p.run_all();
-  EXPECT_EQ(model.mesh.triangle_count(), p.get<FinalOut>().model.triangle_count()) << label;
+  const std::vector<Box3> parts = part_boxes(model.mesh);
+  ASSERT_EQ(parts.size(), 2u) << label << ": the shell and object-2, nothing else";
+  const bool first = parts[0].size().norm() > parts[1].size().norm();
+  const Box3 shell = first ? parts[0] : parts[1], object = first ? parts[1] : parts[0];
+  const GroundTruth gt = synth_room(r.options).truth;
+  Box3 room;  // the true footprint's extent on the floor (scan frame)
+  for (const Vec3d& q : gt.footprint_in_scan()) room.extend(q.cast<float>());
+  for (int k : {0, 2}) {  // across the floor (up is y, give or take the scan's tilt)
+    EXPECT_NEAR(shell.min[k], room.min[k], 0.25) << label << " axis " << k;
+    EXPECT_NEAR(shell.max[k], room.max[k], 0.25) << label << " axis " << k;
+  }
+  bool in_object = false;
+  for (const GtObject& g : gt.objects)
+    in_object |= (object.min.cast<double>().array() > g.bbox_min.array() - 0.1).all() &&
+                 (object.max.cast<double>().array() < g.bbox_max.array() + 0.1).all();
+  EXPECT_TRUE(in_object) << label << ": the kept object's mesh lies in no true object";
   // The screenshots: not blank, panels present, the hidden wall gone.
   const view::Image walls = view::read_png(d + "walls.png");
   const view::Image hidden = view::read_png(d + "walls-hidden.png");
@@ -179,14 +207,20 @@ TEST(Gui, EveryKeyReachesATextFieldAndAHeldKeyRepeats) {
   const std::string driver = r.tmp.write(
       "drive.sh",
       "set -u\n"
-      "\"$1\" \"$2\" --size 1280x800 & app=$!\n"
-      // The title names the scan from the first frame on: the panels are there.
-      "xdotool search --sync --name 'room.obj' >/dev/null\n"
-      "sleep 2\n"
-      "xdotool mousemove 1010 582 click 1; sleep 0.3; xdotool key ctrl+a\n"
-      // 10 X to rub out, then 40 letters of which a held BackSpace takes some
-      // (X's key repeat: after 0.66 s, 25 a second).
-      "xdotool type --delay 3 '" +
+      "\"$1\" \"$2\" --size 1280x800 2> " +
+          d +
+          "editor.log & app=$!\n"
+          // The title names the scan from the first frame on: the panels are
+          // there; the log says when the opening run is through (the Save
+          // field then names the session it will keep).
+          "xdotool search --sync --name 'room.obj' >/dev/null\n"
+          "for i in $(seq 1200); do grep -q 'holorecon: ran' " +
+          d +
+          "editor.log && break; sleep 0.05; done\n"
+          "xdotool mousemove 1010 582 click 1; sleep 0.3; xdotool key ctrl+a\n"
+          // 10 X to rub out, then 40 letters of which a held BackSpace takes some
+          // (X's key repeat: after 0.66 s, 25 a second).
+          "xdotool type --delay 3 '" +
           typed +
           "aaXXXXXXXXXX'\n"
           "xdotool key --delay 3 --repeat 10 BackSpace\n"

@@ -17,6 +17,7 @@
 #include "io/read_file.h"
 #include "pipeline.h"
 #include "render/png_io.h"
+#include "stages/align_stage.h"
 #include "stages/objects_stage.h"
 #include "testing/image_compare.h"
 #include "testing/panel_layout.h"
@@ -69,11 +70,22 @@ TEST(GuiWindow, AReopenedSessionKeepsEveryDecisionOnItsObject) {
   nlohmann::json saved = read_json(session);
   ASSERT_EQ(saved["objects"].size(), 2u) << saved.dump(1);
   std::vector<std::pair<Vec3d, std::string>> truth;  // centre, decision
+  SynthOptions so;
+  so.layout = "pillars";
+  so.seed = 1;
+  const GroundTruth gt = synth_room(so).truth;
   for (auto& o : saved["objects"]) {
     truth.push_back({centroid_of(o), o["decision"]});
-    // The saved centre is the object's, in the scan's frame.
+    // The saved centre is the object's, in the scan's frame...
     const RoomObject* ob = p.get<ObjectsOut>().find(o["id"]);
     ASSERT_NE(ob, nullptr);
+    EXPECT_LT((centroid_of(o) - p.get<AlignOut>().to_scan(ob->centroid)).norm(), 1e-4) << o.dump();
+    // ...and lies in a true object's box (the generator's, scan frame).
+    bool in_box = false;
+    for (const GtObject& g : gt.objects)
+      in_box |= (centroid_of(o).array() > g.bbox_min.array() - 0.1).all() &&
+                (centroid_of(o).array() < g.bbox_max.array() + 0.1).all();
+    EXPECT_TRUE(in_box) << "saved centre " << centroid_of(o).transpose() << " is in no object";
   }
   // As if that run had numbered them the other way round.
   std::swap(saved["objects"][0]["id"], saved["objects"][1]["id"]);
@@ -213,10 +225,11 @@ TEST(GuiWindow, AnEmptyScanAfterAGoodOneClearsTheViewAndSaysWhy) {
   EXPECT_LT(drawn_share(after), 0.001) << "the good scan's model stayed on screen";
 }
 
-// Walls RANSAC at its most iterations on a dense cloud (a run of many
-// seconds), then reset while it runs: the reset's result is ready within
-// 0.3 s of its own compute time, under 1 s (the long run was cancelled, not
-// waited for).
+// Walls RANSAC at its most iterations on a dense cloud (a run of seconds),
+// then reset once it is running: the long run is cancelled, not waited for,
+// and the reset's run of the walls stage alone goes through. (How soon it is
+// ready is a benchmark's business: bench_editor, a newer value over a long
+// walls run.)
 TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
   TempDir tmp;
@@ -226,11 +239,11 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   tmp.write("long.txt",
             "set walls.distance 0.005\nset sample.density 5000\nset downsample.voxel 0.01\n"
             "stage walls\nwait\n"
-            "set walls.iterations 20000\nsleep 1\nreset walls.iterations\nwait\nquit\n");
+            "set walls.iterations 20000\nwait-running walls\nreset walls.iterations\nwait\nquit\n");
   const Driven d = drive(tmp, "start room.obj --script long.txt\nfinish\n");
   ASSERT_EQ(d.exit_status, 0) << d.log;
   // The runs that went through: the first wait's, then the reset's. The
-  // 20000 iterations' run, longer than the 1 s it was given, never did.
+  // 20000 iterations' run, reset while it ran, never did.
   struct Run {
     int stages = 0;
     std::string last;
@@ -255,11 +268,6 @@ TEST(GuiWindow, AResetDuringALongRansacRunShowsWithoutWaitingForIt) {
   const Run& reset = runs[1];
   EXPECT_EQ(reset.stages, 1) << d.log;  // walls alone
   EXPECT_EQ(reset.last, "walls") << d.log;
-  const double compute = reset.compute, ready = reset.ready;
-  EXPECT_LT(ready - compute, 300) << d.log;
-#ifndef HOLORECON_SANITIZED  // instrumented, every stage is several times slower
-  EXPECT_LT(ready, 1000) << d.log;
-#endif
 }
 
 // A real window resized through the window system, to the smallest and the

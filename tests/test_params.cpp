@@ -56,11 +56,15 @@ TEST(Params, RangesChoicesAndIntegersAreEnforced) {
   ps.reset("walls.distance");
   EXPECT_DOUBLE_EQ(ps.get("walls.distance"), 0.03);
   EXPECT_EQ(ps.changed().size(), 1u);  // walls.method
+  // An out-of-range value is refused with a message that names the parameter.
+  std::string message;
   try {
     ps.set("floor.distance", 9);
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("floor.distance"), std::string::npos);
+    message = e.what();
   }
+  EXPECT_NE(message.find("floor.distance"), std::string::npos)
+      << "not refused: '" << message << "'";
 }
 
 TEST(ParamsFile, LoadsParamsAndExclusionsAndRoundTrips) {

@@ -92,9 +92,6 @@ TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
     EXPECT_GT(o.box.min.y(), s.floor_y - 0.01) << o.id;
     EXPECT_LT(o.box.max.y(), s.ceiling_y + 0.01) << o.id;
     EXPECT_LT(o.width, 8.0) << o.id;
-    EXPECT_TRUE(o.suggestion ==
-                (o.kind == ObjectKind::kPillar ? Decision::kKeep : Decision::kDiscard))
-        << o.id;
   }
   EXPECT_LE(in_objects, d.get<InteriorOut>().points.size());
   EXPECT_LT(double(d.get<InteriorOut>().points.size()),

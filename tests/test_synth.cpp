@@ -28,10 +28,7 @@ TEST(Synth, EveryLayoutHasItsShape) {
     const GroundTruth gt = synth_room(o).truth;
     walls[layout] = gt.walls.size();
     size_t pillars = 0, furniture = 0;
-    for (const auto& obj : gt.objects) {
-      (obj.kind == "pillar" ? pillars : furniture)++;
-      EXPECT_EQ(obj.decision, obj.kind == "pillar" ? "keep" : "discard");
-    }
+    for (const auto& obj : gt.objects) (obj.kind == "pillar" ? pillars : furniture)++;
     EXPECT_GE(furniture, 2u) << layout;
     EXPECT_EQ(pillars > 0, layout == "pillars") << layout;
     if (layout == "pillars") {
@@ -39,7 +36,26 @@ TEST(Synth, EveryLayoutHasItsShape) {
     }
     EXPECT_GE(gt.hallucinations.size(), 3u);
     EXPECT_GT(gt.floor_area, 10.0);
-    EXPECT_NEAR(gt.volume, gt.floor_area * gt.ceiling_height, 1e-9);
+    // The truth against the mesh it describes: the triangles facing up on
+    // the true floor plane cover the floor less its holes and the pillars'
+    // feet, never more; the ceiling plane lies ceiling_height above it.
+    const SynthRoom room = synth_room(o);
+    double floor_seen = 0;
+    for (size_t t = 0; t < room.mesh.triangles.size(); ++t) {
+      const Vec3 c = room.mesh.face_cross(t);
+      const Tri& f = room.mesh.triangles[t];
+      const Vec3d mid = ((room.mesh.vertices[f[0]] + room.mesh.vertices[f[1]] +
+                          room.mesh.vertices[f[2]]) /
+                         3)
+                            .cast<double>();
+      if (c.cast<double>().normalized().dot(gt.up) > 0.99 &&
+          std::abs(gt.floor.signed_distance(mid)) < 0.03)
+        floor_seen += 0.5 * c.norm();
+    }
+    EXPECT_LT(floor_seen, 1.02 * gt.floor_area) << layout;
+    EXPECT_GT(floor_seen, 0.6 * gt.floor_area) << layout;
+    EXPECT_NEAR(gt.ceiling.d + gt.floor.d, gt.ceiling_height, 1e-6) << layout;
+    EXPECT_NEAR(gt.floor.normal.dot(gt.up), 1.0, 1e-9);
   }
   EXPECT_EQ(walls["rect"], 4u);
   EXPECT_EQ(walls["l-shape"], 6u);

@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "error.h"
-#include "id_check.h"
 #include "export/pipeline_exports.h"
+#include "id_check.h"
 
 namespace holo::panels {
 namespace {
@@ -121,6 +121,22 @@ void add_window(std::map<std::string, Command>& c) {
       if (h.pump) h.pump();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+  });
+  // Waits, drawing frames, until the stage is running and has reported
+  // progress from inside its work: an edit after it lands mid-run, however
+  // fast the machine (a sleep would guess how long the run takes).
+  c["wait-running"] = act([](Editor& e, const Words& w, const ScriptHost& h) {
+    const int stage = Pipeline::stage_index(w[1]);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < end) {
+      const std::vector<StageStatus> st = e.worker().status();
+      if (size_t(stage) < st.size() && st[size_t(stage)].state == StageStatus::State::kRunning &&
+          st[size_t(stage)].progress > 0)
+        return;
+      if (h.pump) h.pump();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    throw Error("wait-running: " + w[1] + " did not start running within 120 s");
   });
   c["plan"] = act([](Editor&, const Words& w, const ScriptHost& h) {
     const bool on = on_off(w[1]);

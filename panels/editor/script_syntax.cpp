@@ -19,7 +19,7 @@ const std::map<std::string, size_t>& script_commands() {
       {"insert-corner", 2}, {"delete-corner", 2}, {"move-wall", 3},      {"delete-wall", 2},
       {"add-door", 3},      {"add-window", 5},    {"remove-opening", 1}, {"clear-layout-edits", 0},
       {"dimensions", 1},    {"plan", 1},          {"draw-wall", 4},      {"edit-opening", 7},
-      {"plan-geometry", 1},
+      {"plan-geometry", 1}, {"wait-running", 1},
   };
   return c;
 }
