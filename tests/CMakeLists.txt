@@ -6,9 +6,10 @@ include(GoogleTest)
 get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
 add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp
-            testing/outline_metrics.cpp testing/panel_layout.cpp testing/window_driver.cpp)
+            testing/outline_metrics.cpp testing/panel_layout.cpp testing/window_driver.cpp
+            testing/item_goldens.cpp)
 target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest)
+target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(holorecon_testing PUBLIC
   HOLORECON_SHARED_DIR="${HOLORECON_SHARED_DIR}"
   HOLORECON_BINARY="$<TARGET_FILE:holorecon>"

@@ -11,6 +11,7 @@
 #include "stages/floor_stage.h"
 #include "stages/stage.h"
 #include "testing/image_compare.h"
+#include "testing/item_goldens.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -53,6 +54,13 @@ size_t count_id(const std::vector<uint32_t>& ids, const view::Renderer& r, const
   return size_t(std::count(ids.begin(), ids.end(), uint32_t(k + 1)));
 }
 
+// Each drawn item (a wall, an object, the outline...) where the golden has it.
+std::string items_match(const Pipeline& p, const view::SnapshotOptions& o,
+                        const std::string& name) {
+  const std::vector<uint32_t> ids = shot().render_item_ids(p, o);
+  return check_golden_items(ids, o.width, o.height, shot().renderer().scene(), name);
+}
+
 class StageSnapshot : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StageSnapshot, MatchesItsGolden) {
@@ -61,6 +69,7 @@ TEST_P(StageSnapshot, MatchesItsGolden) {
   EXPECT_GT(non_background_share(img), 0.05) << GetParam() << ": the image is blank";
   const std::string problem = check_golden(img, "synthetic-" + GetParam());
   EXPECT_TRUE(problem.empty()) << problem;
+  EXPECT_EQ(items_match(room(), options(GetParam()), "synthetic-" + GetParam()), "");
 }
 
 std::vector<std::string> stage_ids() {
@@ -81,6 +90,7 @@ TEST(Snapshot, RealScanMatchesItsGolden) {
     const view::Image img = shot().render(p, options(stage));
     const std::string problem = check_golden(img, std::string("real-collabxr-") + stage);
     EXPECT_TRUE(problem.empty()) << problem;
+    EXPECT_EQ(items_match(p, options(stage), std::string("real-collabxr-") + stage), "");
   }
 }
 
@@ -97,6 +107,9 @@ TEST(Snapshot, AHardRealRoomBeforeAndAfterTheLayoutMatchesItsGoldens) {
     const view::Image img = shot().render(p, options(stage, view::Camera::Preset::kTop));
     const std::string problem = check_golden(img, std::string("real-indelens-") + stage);
     EXPECT_TRUE(problem.empty()) << problem;
+    EXPECT_EQ(items_match(p, options(stage, view::Camera::Preset::kTop),
+                          std::string("real-indelens-") + stage),
+              "");
   }
 }
 

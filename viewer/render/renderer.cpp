@@ -185,7 +185,9 @@ void Renderer::draw_item(const DrawItem& it, bool ids, bool surfaces) {
   if (found == gpu_.end() || found->second->count == 0) return;
   // Grid, axes and outlines are not pickable; the scan and unlabelled points
   // only give depth (id 0) when asked for.
-  if (ids && it.segment.empty() && (!surfaces || it.kind == DrawItem::Kind::kLines)) return;
+  if (ids && !item_ids_ && it.segment.empty() &&
+      (!surfaces || it.kind == DrawItem::Kind::kLines))
+    return;
   const Gpu& g = *found->second;
   const GLenum mode = it.kind == DrawItem::Kind::kTriangles ? GL_TRIANGLES
                       : it.kind == DrawItem::Kind::kLines   ? GL_LINES
@@ -197,7 +199,8 @@ void Renderer::draw_item(const DrawItem& it, bool ids, bool surfaces) {
   set_common(prog, view_, scene_);
   glUniform1f(glGetUniformLocation(prog, "u_point_size"), it.point_size);
   if (ids) {
-    const uint32_t id = uint32_t(scene_.pick_index(it.segment) + 1);
+    const uint32_t id = item_ids_ ? uint32_t(&it - scene_.items.data() + 1)
+                                  : uint32_t(scene_.pick_index(it.segment) + 1);
     glUniform4f(glGetUniformLocation(prog, "u_id_color"), float(id & 255) / 255.0f,
                 float((id >> 8) & 255) / 255.0f, float((id >> 16) & 255) / 255.0f, 1.0f);
   } else {
@@ -321,6 +324,15 @@ void Renderer::draw_id_pass(bool surfaces) {
 
 std::vector<uint32_t> Renderer::render_ids(bool surfaces) {
   draw_id_pass(surfaces);
+  const std::vector<uint8_t> px = target_->read_rgba();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return ids_of(px);
+}
+
+std::vector<uint32_t> Renderer::render_item_ids() {
+  item_ids_ = true;
+  draw_id_pass(true);
+  item_ids_ = false;
   const std::vector<uint8_t> px = target_->read_rgba();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return ids_of(px);

@@ -68,6 +68,11 @@ class Renderer {
   // With `surfaces`, items of no segment (the scan mesh, unlabelled points)
   // are drawn too, as background ids: for depth, where a point is measured.
   std::vector<uint32_t> render_ids(bool surfaces = false);
+  // Every draw item by its own number (its index in scene().items + 1, 0 for
+  // the background), grid, outlines and the scan included: which item each
+  // pixel shows, for the goldens' per-item comparison (one missing wall,
+  // object or outline edge is seen however small a share of the picture).
+  std::vector<uint32_t> render_item_ids();
   // The id under a pixel (x, y from the top left), "" for none; an object a
   // few pixels away wins over the wall behind it. Cheap enough for every
   // mouse move: only the pixels around it are drawn and read.
@@ -86,6 +91,7 @@ class Renderer {
   void draw_item(const DrawItem& it, bool ids, bool surfaces = false);
   void bind_target();
   void draw_id_pass(bool surfaces);  // into the target, bound after
+  bool item_ids_ = false;            // the id pass numbers items, not segments
   // The id pass drawn only within r pixels of (x, y), top row first, as render_ids.
   std::vector<uint32_t> render_ids_near(
       int x, int y, int r,

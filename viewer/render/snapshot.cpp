@@ -24,6 +24,11 @@ Image Snapshotter::render(const Pipeline& p, const SnapshotOptions& o) {
   return renderer_->render_image();
 }
 
+std::vector<uint32_t> Snapshotter::render_item_ids(const Pipeline& p, const SnapshotOptions& o) {
+  prepare(p, o);
+  return renderer_->render_item_ids();
+}
+
 std::vector<uint32_t> Snapshotter::render_ids(const Pipeline& p, const SnapshotOptions& o) {
   prepare(p, o);
   return renderer_->render_ids();

@@ -26,6 +26,8 @@ class Snapshotter {
   Snapshotter(int max_width = 1920, int max_height = 1080);
   Image render(const Pipeline& p, const SnapshotOptions& o);
   std::vector<uint32_t> render_ids(const Pipeline& p, const SnapshotOptions& o);
+  // Renderer::render_item_ids of the snapshot's scene (after render: the same framing).
+  std::vector<uint32_t> render_item_ids(const Pipeline& p, const SnapshotOptions& o);
   Renderer& renderer() { return *renderer_; }
   std::string describe() const { return context_->describe(); }
 
