@@ -148,9 +148,10 @@ TEST(Gui, OffscreenScriptMatchesGoldens) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   check_outputs(r, "offscreen");
   for (const char* shot : {"walls", "final", "final-1024x700", "plan"}) {
-    const std::string problem = check_golden(view::read_png(r.tmp.path(std::string(shot) + ".png")),
-                                             std::string("editor-") + shot, 40, 0.03);
+    const view::Image img = view::read_png(r.tmp.path(std::string(shot) + ".png"));
+    const std::string problem = check_golden(img, std::string("editor-") + shot, 40, 0.03);
     EXPECT_TRUE(problem.empty()) << problem;
+    EXPECT_EQ(check_golden_ink(img, std::string("editor-") + shot), "");
   }
 }
 
@@ -166,9 +167,10 @@ TEST(Gui, ARealScanInThePlanViewMatchesItsGolden) {
   const std::string cmd = state_env(r) + HOLORECON_BINARY + " " + scan +
                           " --offscreen --size 1280x800 --script " + r.script;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const std::string problem =
-      check_golden(view::read_png(r.tmp.path("plan.png")), "editor-plan-real-indelens", 40, 0.03);
+  const view::Image img = view::read_png(r.tmp.path("plan.png"));
+  const std::string problem = check_golden(img, "editor-plan-real-indelens", 40, 0.03);
   EXPECT_TRUE(problem.empty()) << problem;
+  EXPECT_EQ(check_golden_ink(img, "editor-plan-real-indelens"), "");
 }
 
 TEST(Gui, WindowUnderXvfb) {

@@ -82,6 +82,7 @@ TEST(PlanExport, SvgAndPdfLookLikeTheirGoldens) {
     EXPECT_EQ(img.width, 1123);
     const std::string problem = check_golden(img, std::string("plan-corridor-") + kind, 40, 0.01);
     EXPECT_TRUE(problem.empty()) << problem;
+    EXPECT_EQ(check_golden_ink(img, std::string("plan-corridor-") + kind), "");
   }
 }
 

@@ -44,10 +44,9 @@ TEST(Synth, EveryLayoutHasItsShape) {
     for (size_t t = 0; t < room.mesh.triangles.size(); ++t) {
       const Vec3 c = room.mesh.face_cross(t);
       const Tri& f = room.mesh.triangles[t];
-      const Vec3d mid = ((room.mesh.vertices[f[0]] + room.mesh.vertices[f[1]] +
-                          room.mesh.vertices[f[2]]) /
-                         3)
-                            .cast<double>();
+      const Vec3d mid =
+          ((room.mesh.vertices[f[0]] + room.mesh.vertices[f[1]] + room.mesh.vertices[f[2]]) / 3)
+              .cast<double>();
       if (c.cast<double>().normalized().dot(gt.up) > 0.99 &&
           std::abs(gt.floor.signed_distance(mid)) < 0.03)
         floor_seen += 0.5 * c.norm();

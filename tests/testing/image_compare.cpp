@@ -67,6 +67,86 @@ std::string check_golden(const view::Image& actual, const std::string& name, int
          ", golden " + golden.string();
 }
 
+namespace {
+
+constexpr int kInkCell = 4;
+
+constexpr int kInkClasses = 7;  // dark strokes, and six hues of saturated ones
+
+// The ink class of a pixel: 0 dark and grey (text, walls, hatching), 1-6 a
+// saturated colour by its hue (the plan view's blue outline over the dark
+// evidence of seen walls, green doors, a wall's colour), -1 none.
+int ink_class(const uint8_t* px) {
+  const int r = px[0], g = px[1], b = px[2];
+  const int hi = std::max({r, g, b}), lo = std::min({r, g, b});
+  if (hi - lo >= 100) {
+    double h = hi == r   ? double(g - b) / (hi - lo)
+               : hi == g ? 2.0 + double(b - r) / (hi - lo)
+                         : 4.0 + double(r - g) / (hi - lo);
+    if (h < 0) h += 6;
+    return 1 + std::min(5, int(h));
+  }
+  return (299 * r + 587 * g + 114 * b) / 1000 < 110 ? 0 : -1;
+}
+
+// Per ink class, the cells (row * columns + column) holding its pixels.
+std::vector<std::vector<char>> ink_cells(const view::Image& img, int& columns, int& rows) {
+  columns = (img.width + kInkCell - 1) / kInkCell;
+  rows = (img.height + kInkCell - 1) / kInkCell;
+  std::vector<std::vector<char>> cells(kInkClasses,
+                                       std::vector<char>(size_t(columns) * size_t(rows), 0));
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const int k = ink_class(&img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4]);
+      if (k >= 0)
+        cells[size_t(k)][size_t(y / kInkCell) * size_t(columns) + size_t(x / kInkCell)] = 1;
+    }
+  return cells;
+}
+
+// Of a's inked cells, the share with no ink in b within one cell.
+double ink_lost(const std::vector<char>& a, const std::vector<char>& b, int columns, int rows) {
+  size_t inked = 0, lost = 0;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      if (!a[size_t(r) * size_t(columns) + size_t(c)]) continue;
+      ++inked;
+      bool near = false;
+      for (int dr = -1; dr <= 1 && !near; ++dr)
+        for (int dc = -1; dc <= 1 && !near; ++dc)
+          near = r + dr >= 0 && r + dr < rows && c + dc >= 0 && c + dc < columns &&
+                 b[size_t(r + dr) * size_t(columns) + size_t(c + dc)];
+      lost += !near;
+    }
+  return inked ? double(lost) / double(inked) : 0.0;
+}
+
+}  // namespace
+
+std::string check_golden_ink(const view::Image& actual, const std::string& name, double max_lost) {
+  namespace fs = std::filesystem;
+  const fs::path golden = fs::path(HOLORECON_SOURCE_DIR) / "screenshots" / (name + ".png");
+  if (const char* u = std::getenv("HOLORECON_UPDATE_GOLDENS"); u && std::string(u) == "1")
+    return "";  // check_golden writes the picture
+  if (!fs::exists(golden)) return "no golden " + golden.string();
+  const view::Image g = view::read_png(golden.string());
+  if (g.width != actual.width || g.height != actual.height) return name + ": size differs";
+  int columns = 0, rows = 0;
+  const auto want = ink_cells(g, columns, rows), got = ink_cells(actual, columns, rows);
+  std::string problems;
+  for (int k = 0; k < kInkClasses; ++k) {
+    const double lost = ink_lost(want[size_t(k)], got[size_t(k)], columns, rows),
+                 extra = ink_lost(got[size_t(k)], want[size_t(k)], columns, rows);
+    if (lost <= max_lost && extra <= max_lost) continue;
+    problems += std::string(" ") + (k == 0 ? "dark" : "hue " + std::to_string(k)) + ": " +
+                std::to_string(100 * lost) + "% of the golden's strokes gone, " +
+                std::to_string(100 * extra) + "% of those drawn new;";
+  }
+  if (problems.empty()) return "";
+  return name + ": strokes differ (at most " + std::to_string(100 * max_lost) +
+         "% a class):" + problems + " golden " + golden.string();
+}
+
 double non_background_share(const view::Image& img) {
   size_t n = 0;
   for (size_t i = 0; i < img.rgba.size(); i += 4)

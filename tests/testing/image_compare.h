@@ -23,6 +23,15 @@ ImageDiff compare_images(const view::Image& a, const view::Image& b, int toleran
 std::string check_golden(const view::Image& actual, const std::string& name, int tolerance = 40,
                          double max_share = 0.02);
 
+// The dark strokes of a drawing (a floor plan, the plan view, the panels'
+// text) against the golden's, per 4 x 4 pixel cell: every inked cell of the
+// golden must have ink within one cell in the actual, and the other way
+// round, for all but `max_lost` of them. One missing wall, opening or outline
+// edge fails however small its share of the picture; a shift of a pixel or
+// a stage time's other digits do not. "" when they match.
+std::string check_golden_ink(const view::Image& actual, const std::string& name,
+                             double max_lost = 0.01);
+
 // Share of pixels that differ from the top-left (background) pixel.
 double non_background_share(const view::Image& img);
 
