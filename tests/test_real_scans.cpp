@@ -2,6 +2,8 @@
 // loads and gives a floor, a ceiling where the scan saw one, and walls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -18,90 +20,20 @@ constexpr double kBarIou = 0.95, kBarF1 = 0.9;
 
 struct RealCase {
   std::string file;
-  bool has_ceiling;
-  size_t min_walls;
-  double min_floor_area;                                       // m2 seen
-  std::vector<std::pair<std::string, std::string>> sets = {};  // what a technician would tune
-  double floor_y = 0;  // expected floor height (scan frame) where SOURCE.md states one, or 0
   // The outline against tests/data/annotations/<folder>/<file>.json, drawn
   // from the scan alone: area IoU and matched-corner F1 (15 cm). The bar a
   // technician needs is kBarIou / kBarF1; where the layout does not reach it
   // yet, these are floors it must not fall below (measured 2026-12-20 less
   // 0.02), not goals: the note and the README's table say how far each is.
-  double min_iou = 0.95;
-  double min_corner_f1 = 0.9;
+  double min_iou = kBarIou;
+  double min_corner_f1 = kBarF1;
   size_t rooms = 1;  // rooms the layout parts the scan into (0: not asserted)
+  // Drawn sides, seen, along which the walls stage finds no wall today
+  // (2026-12-20). Listed so the rest are held; a listed side found fails
+  // too, so the list can only shrink.
+  std::vector<size_t> sides_missed = {};
+  std::vector<std::pair<std::string, std::string>> sets = {};  // what a technician would tune
 };
-
-class RealScan : public ::testing::TestWithParam<RealCase> {
- protected:
-  // One run per scan, shared by the checks that run in the same process.
-  static const Pipeline& run(const RealCase& c) {
-    static std::map<std::string, std::unique_ptr<Pipeline>> done;
-    auto& p = done[c.file];
-    if (!p) {
-      p = std::make_unique<Pipeline>();
-      for (const auto& [id, v] : c.sets) p->set_param(id, v);
-      p->set_scan_path(shared_data(c.file));
-      p->run_all();
-    }
-    return *p;
-  }
-};
-
-TEST_P(RealScan, FindsFloorCeilingAndWalls) {
-  const RealCase& c = GetParam();
-  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
-  const Pipeline& p = run(c);
-  const Pipeline& d = p;
-  ASSERT_TRUE(d.get<FloorOut>().floor.has_value()) << c.file;
-  EXPECT_GT(d.get<FloorOut>().floor->area, c.min_floor_area);
-  if (c.floor_y != 0) {
-    EXPECT_NEAR(d.get<AlignOut>().to_scan(d.get<FloorOut>().floor->plane).d, -c.floor_y, 0.1);
-  }
-  // Gravity: the scans are Y up within a few degrees.
-  EXPECT_LT(angle_deg(d.get<AlignOut>().up, Vec3d::UnitY()), 3.0);
-  EXPECT_GT(d.get<FloorOut>().floor->plane.normal.y(), 0.99);
-  if (c.has_ceiling) {
-    ASSERT_TRUE(d.get<FloorOut>().ceiling.has_value()) << c.file;
-    const double h =
-        -d.get<FloorOut>().ceiling->plane.d / d.get<FloorOut>().ceiling->plane.normal.y() +
-        d.get<FloorOut>().floor->plane.d / d.get<FloorOut>().floor->plane.normal.y();
-    EXPECT_GT(h, 2.2);
-    EXPECT_LT(h, 3.5);
-  }
-  EXPECT_GE(d.get<WallsOut>().walls.size(), c.min_walls);
-  for (const auto& w : d.get<WallsOut>().walls) {
-    EXPECT_LT(std::abs(w.plane.normal.y()), 1e-6);  // vertical in the aligned frame
-    EXPECT_GT(w.length, 0.5);
-  }
-}
-
-TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
-  const RealCase& c = GetParam();
-  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
-  const Pipeline& p = run(c);
-  const Pipeline& d = p;
-  const ShellOut& s = d.get<ShellOut>();
-  EXPECT_TRUE(s.watertight) << s.check;
-  EXPECT_EQ(s.ceiling_from_scan_top, !c.has_ceiling);
-  // The shell's floor covers most of the footprint the scan covers (it may
-  // reach past it between walls seen facing each other: OutlineMatchesTheAnnotation).
-  EXPECT_GT(s.floor_area, 0.6 * d.get<OutlineOut>().footprint_area);
-  EXPECT_GT(s.height, 2.0);
-  EXPECT_LT(s.height, 3.5);
-  // Objects lie inside the room and none is the room itself.
-  size_t in_objects = 0;
-  for (const auto& o : d.get<ObjectsOut>().objects) {
-    in_objects += o.points.size();
-    EXPECT_GT(o.box.min.y(), s.floor_y - 0.01) << o.id;
-    EXPECT_LT(o.box.max.y(), s.ceiling_y + 0.01) << o.id;
-    EXPECT_LT(o.width, 8.0) << o.id;
-  }
-  EXPECT_LE(in_objects, d.get<InteriorOut>().points.size());
-  EXPECT_LT(double(d.get<InteriorOut>().points.size()),
-            0.6 * double(d.get<DownsampleOut>().cloud.size()));
-}
 
 // tests/data/annotations/<folder>/<scan file's stem>.json: the outline a
 // person drew from the scan alone (README.md there).
@@ -123,6 +55,104 @@ Ring annotated_outline(const nlohmann::json& doc, const Pipeline& p) {
     r.emplace_back(a.x(), a.z());
   }
   return r;
+}
+
+class RealScan : public ::testing::TestWithParam<RealCase> {
+ protected:
+  // One run per scan, shared by the checks that run in the same process.
+  static const Pipeline& run(const RealCase& c) {
+    static std::map<std::string, std::unique_ptr<Pipeline>> done;
+    auto& p = done[c.file];
+    if (!p) {
+      p = std::make_unique<Pipeline>();
+      for (const auto& [id, v] : c.sets) p->set_param(id, v);
+      p->set_scan_path(shared_data(c.file));
+      p->run_all();
+    }
+    return *p;
+  }
+};
+
+// A horizontal plane's height in the scan frame at the origin.
+double level_in_scan(const Pipeline& p, const Plane& aligned) {
+  const Plane s = p.get<AlignOut>().to_scan(aligned);
+  return -s.d / s.normal.y();
+}
+
+// The floor and the ceiling at the heights the annotation measured on the
+// scan (the levels with the most up- and down-facing area), within 5 cm;
+// every side the drawing found seen (refitted to over 0.3 m2 of wall) has a
+// detected wall along it (within 10 cm and 5 deg).
+TEST_P(RealScan, FindsFloorCeilingAndWalls) {
+  const RealCase& c = GetParam();
+  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  const Pipeline& p = run(c);
+  const nlohmann::json doc = annotation(c.file);
+  ASSERT_FALSE(doc.is_null()) << "no annotation for " << c.file;
+  const FloorOut& fl = p.get<FloorOut>();
+  ASSERT_TRUE(fl.floor.has_value()) << c.file;
+  EXPECT_NEAR(level_in_scan(p, fl.floor->plane), doc["floor_y"].get<double>(), 0.05);
+  // Gravity: the scans are Y up within a few degrees.
+  EXPECT_LT(angle_deg(p.get<AlignOut>().up, Vec3d::UnitY()), 3.0);
+  EXPECT_GT(fl.floor->plane.normal.y(), 0.99);
+  if (!doc["ceiling_y"].is_null()) {
+    ASSERT_TRUE(fl.ceiling.has_value()) << c.file;
+    EXPECT_NEAR(level_in_scan(p, fl.ceiling->plane), doc["ceiling_y"].get<double>(), 0.05);
+  }
+  for (const auto& w : p.get<WallsOut>().walls) {
+    EXPECT_LT(std::abs(w.plane.normal.y()), 1e-6);  // vertical in the aligned frame
+    EXPECT_GT(w.length, 0.5);
+  }
+  const Ring drawn = annotated_outline(doc, p);
+  const auto& support = doc["side_support_m2"];
+  const auto& kept = doc["kept_as_drawn"];
+  for (size_t i = 0; i < drawn.size(); ++i) {
+    if (support[i].get<double>() < 0.3 || std::find(kept.begin(), kept.end(), i) != kept.end())
+      continue;
+    const V2 a = drawn[i], b = drawn[(i + 1) % drawn.size()], mid = (a + b) / 2;
+    const V2 dir = (b - a).normalized();
+    bool found = false;
+    for (const Segment& w : p.get<WallsOut>().walls) {
+      const V2 n(w.plane.normal.x(), w.plane.normal.z());
+      const double off = std::abs(n.dot(mid) + w.plane.d) / n.norm();
+      found |= off < 0.10 && std::abs(n.normalized().dot(dir)) < std::sin(5 * M_PI / 180);
+    }
+    const bool missed = std::count(c.sides_missed.begin(), c.sides_missed.end(), i) > 0;
+    if (missed && !found) std::cout << "    side " << i << ": still no wall found along it\n";
+    EXPECT_EQ(found, !missed) << c.file << ": drawn side " << i << " (" << support[i].get<double>()
+                              << " m2 of wall seen there): "
+                              << (found ? "found now: take it off sides_missed"
+                                        : "no wall found along it");
+  }
+}
+
+TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
+  const RealCase& c = GetParam();
+  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  const Pipeline& p = run(c);
+  const Pipeline& d = p;
+  const ShellOut& s = d.get<ShellOut>();
+  EXPECT_TRUE(s.watertight) << s.check;
+  EXPECT_EQ(s.ceiling_from_scan_top, annotation(c.file)["ceiling_y"].is_null());
+  // The shell's floor covers most of the footprint the scan covers (it may
+  // reach past it between walls seen facing each other: OutlineMatchesTheAnnotation).
+  EXPECT_GT(s.floor_area, 0.6 * d.get<OutlineOut>().footprint_area);
+  // Closed at the drawn ceiling, or at the top of the scan where it saw none.
+  if (const auto& ceiling = annotation(c.file)["ceiling_y"]; !ceiling.is_null()) {
+    EXPECT_NEAR(s.height, ceiling.get<double>() - annotation(c.file)["floor_y"].get<double>(),
+                0.08);
+  }
+  // Objects lie inside the room and none is the room itself.
+  size_t in_objects = 0;
+  for (const auto& o : d.get<ObjectsOut>().objects) {
+    in_objects += o.points.size();
+    EXPECT_GT(o.box.min.y(), s.floor_y - 0.01) << o.id;
+    EXPECT_LT(o.box.max.y(), s.ceiling_y + 0.01) << o.id;
+    EXPECT_LT(o.width, 8.0) << o.id;
+  }
+  EXPECT_LE(in_objects, d.get<InteriorOut>().points.size());
+  EXPECT_LT(double(d.get<InteriorOut>().points.size()),
+            0.6 * double(d.get<DownsampleOut>().cloud.size()));
 }
 
 TEST_P(RealScan, OutlineMatchesTheAnnotation) {
@@ -159,50 +189,18 @@ std::string name(const ::testing::TestParamInfo<RealCase>& i) {
 INSTANTIATE_TEST_SUITE_P(
     Shared, RealScan,
     ::testing::Values(
-        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room",
-                 true,
-                 3,
-                 20,
-                 {},
-                 -1.0,
-                 0.91,
-                 0.65,
-                 2},
-        RealCase{"hololens_obj_collabxr/SRMesh.obj", true, 2, 2, {}, -0.8},
-        RealCase{"hololens_obj_indelens/SRMesh.obj", false, 1, 3, {}, -1.2, 0.94, 0.58},
-        RealCase{"hololens_obj_labelplace/SpatialMapping.obj", false, 1, 5, {}, -1.1, 0.84, 0.23},
-        RealCase{"hololens_obj_reality/SpatialMapping.obj", false, 0, 0.5, {}, -1.1, 0.84, 0.38},
-        RealCase{"hololens_obj_holosoma/room.obj", true, 1, 2, {}, -0.75, 0.82, 0.23, 0},
-        RealCase{"hololens2_uwp_thesisroom/1500Original.obj", true, 2, 5, {}, -1.5, 0.80, 0.34, 0},
-        RealCase{"hololens2_uwp_thesisroom/2500Original.obj", true, 2, 5, {}, -1.5, 0.78, 0.48, 0},
-        RealCase{"hololens2_uwp_thesisroom/4500Original.obj", true, 2, 5, {}, -1.5, 0.84, 0.48, 0},
-        RealCase{"hololens_room_murmurg_booth/ArtFair_SpatialMappingMesh.room",
-                 false,
-                 2,
-                 5,
-                 {},
-                 -1.53,
-                 0.14,
-                 0.48,
-                 0},
-        RealCase{"hololens_room_murmurg_booth/0803_SpatialMappingMesh.room",
-                 false,
-                 2,
-                 5,
-                 {},
-                 -1.59,
-                 0.26,
-                 0.27,
-                 0},
-        RealCase{"hololens_room_murmurg_booth/0803_SpatialUnderstandingMesh.room",
-                 false,
-                 2,
-                 5,
-                 {},
-                 -1.52,
-                 0.38,
-                 0.48,
-                 0}),
+        RealCase{"hololens_mrtk_example_room/ExampleSpatialMesh.room", 0.91, 0.65, 2, {3}},
+        RealCase{"hololens_obj_collabxr/SRMesh.obj"},
+        RealCase{"hololens_obj_indelens/SRMesh.obj", 0.94, 0.58},
+        RealCase{"hololens_obj_labelplace/SpatialMapping.obj", 0.84, 0.23},
+        RealCase{"hololens_obj_reality/SpatialMapping.obj", 0.84, 0.38},
+        RealCase{"hololens_obj_holosoma/room.obj", 0.82, 0.23, 0, {2}},
+        RealCase{"hololens2_uwp_thesisroom/1500Original.obj", 0.80, 0.34, 0, {3}},
+        RealCase{"hololens2_uwp_thesisroom/2500Original.obj", 0.78, 0.48, 0, {3}},
+        RealCase{"hololens2_uwp_thesisroom/4500Original.obj", 0.84, 0.48, 0, {3}},
+        RealCase{"hololens_room_murmurg_booth/ArtFair_SpatialMappingMesh.room", 0.14, 0.48, 0},
+        RealCase{"hololens_room_murmurg_booth/0803_SpatialMappingMesh.room", 0.26, 0.27, 0},
+        RealCase{"hololens_room_murmurg_booth/0803_SpatialUnderstandingMesh.room", 0.38, 0.48, 0}),
     name);
 
 // A scan that saw one corner of a room and a far wall is annotated as not
