@@ -141,5 +141,38 @@ TEST(HardRoomDoors, TheCorridorStaysOutAndTheDoorIsFound) {
   }
 }
 
+// A window whose wall was seen round it (beside, under and over it) is found
+// with its width, sill and head, and the shell has a window face; rooms with
+// round unseen patches in their walls and no window get none. (Today 7 of the
+// 20 alcoves' windows at seeds 1-20 are found; the others stand over
+// furniture or between unseen patches: see the note of 2026-12-20.)
+TEST(HardRoomWindows, AWindowSeenRoundIsFoundAndNoneIsInvented) {
+  for (uint32_t seed : {3u, 4u, 5u, 8u, 9u}) {
+    const Scored& s = scored({"alcove", seed});
+    const Pipeline& p = *s.run.pipeline;
+    const GtOpening& truth = s.run.room.truth.openings.at(0);
+    ASSERT_EQ(truth.kind, "window");
+    std::vector<Opening> windows;
+    for (const Opening& o : p.get<LayoutOut>().openings)
+      if (!o.door()) windows.push_back(o);
+    ASSERT_EQ(windows.size(), 1u) << "seed " << seed;
+    EXPECT_NEAR(windows[0].width, truth.width, 0.15) << "seed " << seed;
+    EXPECT_NEAR(windows[0].sill, truth.sill, 0.1) << "seed " << seed;
+    EXPECT_NEAR(windows[0].head, truth.head, 0.1) << "seed " << seed;
+    const auto& groups = p.get<ShellOut>().mesh.group_names;
+    EXPECT_NE(std::find(groups.begin(), groups.end(), windows[0].id), groups.end())
+        << "the shell has no " << windows[0].id << " face";
+  }
+  for (const char* layout : {"rect", "l-shape", "pillars", "office", "corridor"})
+    for (uint32_t seed : {1u, 2u, 3u, 4u}) {
+      SynthOptions o;
+      o.layout = layout;
+      o.seed = seed;
+      const RunResult r = run_synthetic(o);
+      for (const Opening& op : r.pipeline->get<LayoutOut>().openings)
+        EXPECT_TRUE(op.door()) << layout << " seed " << seed << ": " << op.id << " invented";
+    }
+}
+
 }  // namespace
 }  // namespace holo::testing

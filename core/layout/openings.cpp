@@ -97,34 +97,99 @@ void find_doors(const EdgeFrame& f, const WallGrid& g, const std::vector<WallPoi
   }
 }
 
-// The empty run in column t between the lowest and highest seen cells above
-// 0.3 m, as (sill, head) heights; false when there is none.
+// The longest run of unseen cells in column t with seen wall below it (above
+// 0.3 m) and above it, as (sill, head) heights; false when none is 0.4 m
+// tall. The longest, not the first: a sparse scan leaves single unseen cells
+// in the wall below a window, which the first run would take for the hole.
 bool hole_in(const WallGrid& g, int t, double& sill, double& head) {
   int h = int(0.3 / kStep);
   while (h < g.nh && !g.at(t, h)) ++h;  // the wall below the hole
-  while (h < g.nh && g.at(t, h)) ++h;
-  const int s = h;
-  while (h < g.nh && !g.at(t, h)) ++h;
-  if (h >= g.nh || h - s < int(0.4 / kStep)) return false;
-  sill = s * kStep;
-  head = h * kStep;
+  int best = 0, best_start = 0;
+  while (h < g.nh) {
+    while (h < g.nh && g.at(t, h)) ++h;
+    const int s = h;
+    while (h < g.nh && !g.at(t, h)) ++h;
+    if (h < g.nh && h - s > best) best = h - s, best_start = s;  // seen above it too
+  }
+  if (best < int(0.4 / kStep)) return false;
+  sill = best_start * kStep;
+  head = (best_start + best) * kStep;
   return true;
 }
 
-// Windows: columns whose holes share sill and head (within 10 cm), 0.4 m wide at least.
+// What makes a run of holes a window, not an unseen patch (HoloLens leaves
+// round unseen patches in walls, up to 0.8 m across).
+constexpr double kMinWindow = 0.3;     // m wide at least
+constexpr double kWindowEmpty = 0.95;  // of its rectangle unseen: the glass
+constexpr double kFrameSeen = 0.6;     // of the wall beside, under and over it seen
+constexpr double kCornerSeen = 0.3;    // of its corners seen, at most (a patch's box: more)
+
+// The share of cells [t0, t1) x [k0, k1) seen (the ranges clipped to the grid).
+double seen_share(const WallGrid& g, int t0, int t1, int k0, int k1) {
+  int cells = 0, seen = 0;
+  for (int t = std::max(0, t0); t < std::min(g.nt, t1); ++t)
+    for (int k = std::max(0, k0); k < std::min(g.nh, k1); ++k) ++cells, seen += g.at(t, k);
+  return cells ? double(seen) / cells : 0.0;
+}
+
+int cell_of(double height) {
+  return int(std::lround(height / kStep));
+}
+
+// A window is a rectangle: nearly all of it unseen, its corners too (about
+// pi / 4 of a round patch's box is unseen, its corners seen), and the wall
+// seen in the columns beside it and the rows under its sill and over its head
+// (round a patch's middle the patch goes on, narrower).
+bool window_shaped(const WallGrid& g, int t0, int t1, double sill, double head) {
+  const int k0 = cell_of(sill), k1 = cell_of(head);
+  if (1 - seen_share(g, t0, t1, k0, k1) < kWindowEmpty) return false;
+  const bool frame = seen_share(g, t0 - 2, t0, k0 + 2, k1 - 2) >= kFrameSeen &&
+                     seen_share(g, t1, t1 + 2, k0 + 2, k1 - 2) >= kFrameSeen &&
+                     seen_share(g, t0 + 1, t1 - 1, k0 - 2, k0) >= kFrameSeen &&
+                     seen_share(g, t0 + 1, t1 - 1, k1, k1 + 2) >= kFrameSeen;
+  const double corners =
+      (seen_share(g, t0, t0 + 2, k0, k0 + 2) + seen_share(g, t1 - 2, t1, k0, k0 + 2) +
+       seen_share(g, t0, t0 + 2, k1 - 2, k1) + seen_share(g, t1 - 2, t1, k1 - 2, k1)) /
+      4;
+  return frame && corners <= kCornerSeen;
+}
+
+struct Hole {
+  bool any = false;
+  double sill = 0, head = 0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Windows: from each column with a hole (its sill above 0.3 m), the run
+// grows while the next column is empty over the first one's hole (less a cell
+// at each end: a hole's ends are ragged on a sparse scan); sill and head are
+// the medians of the run's holes; kept when the run is window-shaped.
 void find_windows(const WallGrid& g, size_t edge, const std::string& wall,
                   std::vector<Opening>& out) {
+  std::vector<Hole> holes(size_t(g.nt));
+  for (int t = 0; t < g.nt; ++t) {
+    Hole& c = holes[size_t(t)];
+    c.any = hole_in(g, t, c.sill, c.head) && c.sill >= 0.3;
+  }
   for (int t = 0; t < g.nt;) {
-    double s0, h0;
-    if (!hole_in(g, t, s0, h0) || s0 < 0.3) {
+    if (!holes[size_t(t)].any) {
       ++t;
       continue;
     }
+    const int k0 = cell_of(holes[size_t(t)].sill) + 1, k1 = cell_of(holes[size_t(t)].head) - 1;
     int e = t + 1;
-    double s, h;
-    while (e < g.nt && hole_in(g, e, s, h) && std::abs(s - s0) < 0.1 && std::abs(h - h0) < 0.1) ++e;
-    if ((e - t) * kStep >= 0.4)
-      out.push_back({"", OpeningKind::kWindow, wall, edge, t * kStep, (e - t) * kStep, s0, h0});
+    while (e < g.nt && seen_share(g, e, e + 1, k0, k1) <= 0.2) ++e;
+    std::vector<double> sills, heads;
+    for (int k = t; k < e; ++k)
+      if (holes[size_t(k)].any)
+        sills.push_back(holes[size_t(k)].sill), heads.push_back(holes[size_t(k)].head);
+    const double sill = median(sills), head = median(heads);
+    if ((e - t) * kStep >= kMinWindow && window_shaped(g, t, e, sill, head))
+      out.push_back({"", OpeningKind::kWindow, wall, edge, t * kStep, (e - t) * kStep, sill, head});
     t = e;
   }
 }
