@@ -76,9 +76,16 @@ std::string check_golden_items(const std::vector<uint32_t>& ids, int width, int 
   const auto actual = item_cells(ids, width, height, scene, columns);
   const fs::path golden = fs::path(HOLORECON_SOURCE_DIR) / "screenshots" / (name + ".items.json");
   if (const char* u = std::getenv("HOLORECON_UPDATE_GOLDENS"); u && std::string(u) == "1") {
-    nlohmann::json j = {{"cell", kCell}, {"width", width}, {"height", height}};
-    for (const auto& [key, cells] : actual) j["items"][key] = runs_of(cells);
-    write_file_atomic(golden.string(), j.dump(1) + "\n");
+    // One item a line: a diff of the golden shows which items moved.
+    std::string text = "{\"cell\": " + std::to_string(kCell) +
+                       ", \"width\": " + std::to_string(width) +
+                       ", \"height\": " + std::to_string(height) + ", \"items\": {";
+    const char* sep = "\n";
+    for (const auto& [key, cells] : actual) {
+      text += sep + nlohmann::json(key).dump() + ": " + runs_of(cells).dump();
+      sep = ",\n";
+    }
+    write_file_atomic(golden.string(), text + "\n}}\n");
     return "";
   }
   if (!fs::exists(golden))
