@@ -133,15 +133,15 @@ TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {
   const Pipeline& d = p;
   const ShellOut& s = d.get<ShellOut>();
   EXPECT_TRUE(s.watertight) << s.check;
-  EXPECT_EQ(s.ceiling_from_scan_top, annotation(c.file)["ceiling_y"].is_null());
   // The shell's floor covers most of the footprint the scan covers (it may
   // reach past it between walls seen facing each other: OutlineMatchesTheAnnotation).
   EXPECT_GT(s.floor_area, 0.6 * d.get<OutlineOut>().footprint_area);
   // Closed at the drawn ceiling, or at the top of the scan where it saw none.
-  if (const auto& ceiling = annotation(c.file)["ceiling_y"]; !ceiling.is_null()) {
-    EXPECT_NEAR(s.height, ceiling.get<double>() - annotation(c.file)["floor_y"].get<double>(),
-                0.08);
+  const nlohmann::json doc = annotation(c.file);
+  if (!doc["ceiling_y"].is_null()) {
+    EXPECT_NEAR(s.height, doc["ceiling_y"].get<double>() - doc["floor_y"].get<double>(), 0.08);
   }
+  EXPECT_EQ(s.ceiling_from_scan_top, doc["ceiling_y"].is_null());
   // Objects lie inside the room and none is the room itself.
   size_t in_objects = 0;
   for (const auto& o : d.get<ObjectsOut>().objects) {
