@@ -185,8 +185,7 @@ void Renderer::draw_item(const DrawItem& it, bool ids, bool surfaces) {
   if (found == gpu_.end() || found->second->count == 0) return;
   // Grid, axes and outlines are not pickable; the scan and unlabelled points
   // only give depth (id 0) when asked for.
-  if (ids && !item_ids_ && it.segment.empty() &&
-      (!surfaces || it.kind == DrawItem::Kind::kLines))
+  if (ids && !item_ids_ && it.segment.empty() && (!surfaces || it.kind == DrawItem::Kind::kLines))
     return;
   const Gpu& g = *found->second;
   const GLenum mode = it.kind == DrawItem::Kind::kTriangles ? GL_TRIANGLES
