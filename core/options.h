@@ -56,6 +56,16 @@ OptionField<T> real(double T::*field, std::string name, std::string label, std::
           [field](T& o, double v) { o.*field = v; }};
 }
 
+// A real in a group of the options (o.group.field): a small algorithm's own
+// options struct, kept whole in the stage's.
+template <class T, class G>
+OptionField<T> real(G T::*group, double G::*field, std::string name, std::string label,
+                    std::string unit, double min, double max, std::string help) {
+  return {real_param(std::move(name), std::move(label), std::move(unit), min, max,
+                     T{}.*group.*field, std::move(help)),
+          [group, field](T& o, double v) { o.*group.*field = v; }};
+}
+
 template <class T, class I>
 requires std::is_integral_v<I> OptionField<T> integer(I T::*field, std::string name,
                                                       std::string label, double min, double max,

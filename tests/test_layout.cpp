@@ -141,6 +141,19 @@ TEST(HardRoomDoors, TheCorridorStaysOutAndTheDoorIsFound) {
   }
 }
 
+// What a door is comes from the layout stage's parameters: a corridor's
+// door (0.8-1.0 m wide) is no door when doors may be at most 0.5 m wide.
+TEST(HardRoomDoors, TheDoorWidthIsAParameter) {
+  SynthOptions o;
+  o.layout = "corridor";
+  o.seed = 11;
+  const RunResult narrow = run_synthetic(o, {{"layout.door_max_width", "0.5"}});
+  for (const Opening& op : narrow.pipeline->get<LayoutOut>().openings)
+    EXPECT_FALSE(op.door()) << op.id << " " << op.width << " m wide";
+  const Scored& usual = scored({"corridor", 11u});
+  EXPECT_FALSE(usual.run.pipeline->get<LayoutOut>().openings.empty());
+}
+
 // A window whose wall was seen round it (beside, under and over it) is found
 // with its width, sill and head, and the shell has a window face; rooms with
 // round unseen patches in their walls and no window get none. (Today 7 of the

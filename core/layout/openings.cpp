@@ -11,10 +11,9 @@
 namespace holo {
 namespace {
 
-constexpr double kStep = 0.05;
-
-// Where one wall was seen: cells of 5 x 5 cm along it and up it.
+// Where one wall was seen: cells of OpeningOptions::cell along it and up it.
 struct WallGrid {
+  double step = 0.05;  // m
   int nt = 0, nh = 0;
   std::vector<uint8_t> seen;
   bool at(int t, int h) const {
@@ -22,7 +21,7 @@ struct WallGrid {
   }
   // Any seen cell in column t between heights h0 and h1 (m).
   bool any(int t, double h0, double h1) const {
-    for (int h = int(h0 / kStep); h < int(h1 / kStep); ++h)
+    for (int h = int(h0 / step); h < int(h1 / step); ++h)
       if (at(t, h)) return true;
     return false;
   }
@@ -39,15 +38,16 @@ EdgeFrame frame(const Ring& poly, size_t i) {
   return {a, dir, V2(-dir.y(), dir.x()), (b - a).norm()};  // counter-clockwise: left is in
 }
 
-WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double height,
-                 double near) {
+WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double height, double near,
+                 double step) {
   WallGrid g;
-  g.nt = int(std::ceil(f.length / kStep));
-  g.nh = int(std::ceil(height / kStep));
+  g.step = step;
+  g.nt = int(std::ceil(f.length / step));
+  g.nh = int(std::ceil(height / step));
   g.seen.assign(size_t(g.nt) * size_t(g.nh), 0);
   for (const WallPoint& w : pts) {
     if (std::abs((w.p - f.a).dot(f.inward)) > near || std::abs(w.n.dot(f.inward)) < 0.85) continue;
-    const int t = int(std::floor((w.p - f.a).dot(f.dir) / kStep)), h = int(std::floor(w.h / kStep));
+    const int t = int(std::floor((w.p - f.a).dot(f.dir) / step)), h = int(std::floor(w.h / step));
     if (t >= 0 && h >= 0 && t < g.nt && h < g.nh) g.seen[size_t(h * g.nt + t)] = 1;
   }
   return g;
@@ -67,42 +67,46 @@ bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, 
   return heights.size() >= 10;
 }
 
-// Doors: runs of columns empty from the floor to 1.8 m, 0.6-1.5 m wide, with
-// the wall seen beside them.
+// Doors: runs of columns empty from the floor to the clear height, between
+// the door widths, with the wall seen beside them.
 void find_doors(const EdgeFrame& f, const WallGrid& g, const std::vector<WallPoint>& pts,
-                double height, size_t edge, const std::string& wall, std::vector<Opening>& out) {
+                double height, const OpeningOptions& o, size_t edge, const std::string& wall,
+                std::vector<Opening>& out) {
+  const double clear = o.door_clear_height, step = g.step;
   for (int t = 0; t < g.nt;) {
-    if (g.any(t, 0.1, 1.8)) {
+    if (g.any(t, 0.1, clear)) {
       ++t;
       continue;
     }
     int e = t;
-    while (e < g.nt && !g.any(e, 0.1, 1.8)) ++e;
-    const double w = (e - t) * kStep;
+    while (e < g.nt && !g.any(e, 0.1, clear)) ++e;
+    const double w = (e - t) * step;
     const bool jambs =
-        g.any(std::max(0, t - 3), 0.1, 1.8) && g.any(std::min(g.nt - 1, e + 2), 0.1, 1.8);
-    if (w >= 0.6 && w <= 1.5 && jambs && !occluded(f, pts, t * kStep, e * kStep)) {
+        g.any(std::max(0, t - 3), 0.1, clear) && g.any(std::min(g.nt - 1, e + 2), 0.1, clear);
+    if (w >= o.door_min_width && w <= o.door_max_width && jambs &&
+        !occluded(f, pts, t * step, e * step)) {
       // The head: the lowest wall seen above the gap (the lintel), else the ceiling.
       double head = height;
       for (int c = t; c < e; ++c)
-        for (int h = int(1.8 / kStep); h < g.nh; ++h)
+        for (int h = int(clear / step); h < g.nh; ++h)
           if (g.at(c, h)) {
-            head = std::min(head, h * kStep);
+            head = std::min(head, h * step);
             break;
           }
       // The jambs' own cells are half seen: the door spans half a cell into each.
-      out.push_back({"", OpeningKind::kDoor, wall, edge, (t - 0.5) * kStep, w + kStep, 0.0, head});
+      out.push_back({"", OpeningKind::kDoor, wall, edge, (t - 0.5) * step, w + step, 0.0, head});
     }
     t = e;
   }
 }
 
 // The longest run of unseen cells in column t with seen wall below it (above
-// 0.3 m) and above it, as (sill, head) heights; false when none is 0.4 m
-// tall. The longest, not the first: a sparse scan leaves single unseen cells
-// in the wall below a window, which the first run would take for the hole.
-bool hole_in(const WallGrid& g, int t, double& sill, double& head) {
-  int h = int(0.3 / kStep);
+// the lowest sill) and above it, as (sill, head) heights; false when none is
+// as tall as a window. The longest, not the first: a sparse scan leaves
+// single unseen cells in the wall below a window, which the first run would
+// take for the hole.
+bool hole_in(const WallGrid& g, const OpeningOptions& o, int t, double& sill, double& head) {
+  int h = int(o.window_min_sill / g.step);
   while (h < g.nh && !g.at(t, h)) ++h;  // the wall below the hole
   int best = 0, best_start = 0;
   while (h < g.nh) {
@@ -111,18 +115,11 @@ bool hole_in(const WallGrid& g, int t, double& sill, double& head) {
     while (h < g.nh && !g.at(t, h)) ++h;
     if (h < g.nh && h - s > best) best = h - s, best_start = s;  // seen above it too
   }
-  if (best < int(0.4 / kStep)) return false;
-  sill = best_start * kStep;
-  head = (best_start + best) * kStep;
+  if (best < int(o.window_min_height / g.step)) return false;
+  sill = best_start * g.step;
+  head = (best_start + best) * g.step;
   return true;
 }
-
-// What makes a run of holes a window, not an unseen patch (HoloLens leaves
-// round unseen patches in walls, up to 0.8 m across).
-constexpr double kMinWindow = 0.3;     // m wide at least
-constexpr double kWindowEmpty = 0.95;  // of its rectangle unseen: the glass
-constexpr double kFrameSeen = 0.6;     // of the wall beside, under and over it seen
-constexpr double kCornerSeen = 0.3;    // of its corners seen, at most (a patch's box: more)
 
 // The share of cells [t0, t1) x [k0, k1) seen (the ranges clipped to the grid).
 double seen_share(const WallGrid& g, int t0, int t1, int k0, int k1) {
@@ -132,26 +129,29 @@ double seen_share(const WallGrid& g, int t0, int t1, int k0, int k1) {
   return cells ? double(seen) / cells : 0.0;
 }
 
-int cell_of(double height) {
-  return int(std::lround(height / kStep));
+int cell_of(const WallGrid& g, double height) {
+  return int(std::lround(height / g.step));
 }
 
 // A window is a rectangle: nearly all of it unseen, its corners too (about
 // pi / 4 of a round patch's box is unseen, its corners seen), and the wall
 // seen in the columns beside it and the rows under its sill and over its head
-// (round a patch's middle the patch goes on, narrower).
-bool window_shaped(const WallGrid& g, int t0, int t1, double sill, double head) {
-  const int k0 = cell_of(sill), k1 = cell_of(head);
-  if (1 - seen_share(g, t0, t1, k0, k1) < kWindowEmpty) return false;
-  const bool frame = seen_share(g, t0 - 2, t0, k0 + 2, k1 - 2) >= kFrameSeen &&
-                     seen_share(g, t1, t1 + 2, k0 + 2, k1 - 2) >= kFrameSeen &&
-                     seen_share(g, t0 + 1, t1 - 1, k0 - 2, k0) >= kFrameSeen &&
-                     seen_share(g, t0 + 1, t1 - 1, k1, k1 + 2) >= kFrameSeen;
+// (round a patch's middle the patch goes on, narrower). HoloLens leaves round
+// unseen patches in walls, up to 0.8 m across: these tell them apart.
+bool window_shaped(const WallGrid& g, const OpeningOptions& o, int t0, int t1, double sill,
+                   double head) {
+  const int k0 = cell_of(g, sill), k1 = cell_of(g, head);
+  if (1 - seen_share(g, t0, t1, k0, k1) < o.window_glass) return false;
+  const double seen = o.window_frame;
+  const bool frame = seen_share(g, t0 - 2, t0, k0 + 2, k1 - 2) >= seen &&
+                     seen_share(g, t1, t1 + 2, k0 + 2, k1 - 2) >= seen &&
+                     seen_share(g, t0 + 1, t1 - 1, k0 - 2, k0) >= seen &&
+                     seen_share(g, t0 + 1, t1 - 1, k1, k1 + 2) >= seen;
   const double corners =
       (seen_share(g, t0, t0 + 2, k0, k0 + 2) + seen_share(g, t1 - 2, t1, k0, k0 + 2) +
        seen_share(g, t0, t0 + 2, k1 - 2, k1) + seen_share(g, t1 - 2, t1, k1 - 2, k1)) /
       4;
-  return frame && corners <= kCornerSeen;
+  return frame && corners <= o.window_corners;
 }
 
 struct Hole {
@@ -164,23 +164,24 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Windows: from each column with a hole (its sill above 0.3 m), the run
+// Windows: from each column with a hole (its sill above the lowest), the run
 // grows while the next column is empty over the first one's hole (less a cell
 // at each end: a hole's ends are ragged on a sparse scan); sill and head are
 // the medians of the run's holes; kept when the run is window-shaped.
-void find_windows(const WallGrid& g, size_t edge, const std::string& wall,
+void find_windows(const WallGrid& g, const OpeningOptions& o, size_t edge, const std::string& wall,
                   std::vector<Opening>& out) {
   std::vector<Hole> holes(size_t(g.nt));
   for (int t = 0; t < g.nt; ++t) {
     Hole& c = holes[size_t(t)];
-    c.any = hole_in(g, t, c.sill, c.head) && c.sill >= 0.3;
+    c.any = hole_in(g, o, t, c.sill, c.head) && c.sill >= o.window_min_sill;
   }
   for (int t = 0; t < g.nt;) {
     if (!holes[size_t(t)].any) {
       ++t;
       continue;
     }
-    const int k0 = cell_of(holes[size_t(t)].sill) + 1, k1 = cell_of(holes[size_t(t)].head) - 1;
+    const int k0 = cell_of(g, holes[size_t(t)].sill) + 1,
+              k1 = cell_of(g, holes[size_t(t)].head) - 1;
     int e = t + 1;
     while (e < g.nt && seen_share(g, e, e + 1, k0, k1) <= 0.2) ++e;
     std::vector<double> sills, heads;
@@ -188,8 +189,9 @@ void find_windows(const WallGrid& g, size_t edge, const std::string& wall,
       if (holes[size_t(k)].any)
         sills.push_back(holes[size_t(k)].sill), heads.push_back(holes[size_t(k)].head);
     const double sill = median(sills), head = median(heads);
-    if ((e - t) * kStep >= kMinWindow && window_shaped(g, t, e, sill, head))
-      out.push_back({"", OpeningKind::kWindow, wall, edge, t * kStep, (e - t) * kStep, sill, head});
+    if ((e - t) * g.step >= o.window_min_width && window_shaped(g, o, t, e, sill, head))
+      out.push_back(
+          {"", OpeningKind::kWindow, wall, edge, t * g.step, (e - t) * g.step, sill, head});
     t = e;
   }
 }
@@ -198,14 +200,14 @@ void find_windows(const WallGrid& g, size_t edge, const std::string& wall,
 
 std::vector<Opening> find_openings(const Ring& polygon, const std::vector<OutlineEdge>& edges,
                                    const std::vector<WallPoint>& pts, double room_height,
-                                   double near) {
+                                   double near, const OpeningOptions& o) {
   std::vector<Opening> out;
   for (size_t i = 0; i < polygon.size(); ++i) {
     if (edges[i].kind == EdgeKind::kGap) continue;
     const EdgeFrame f = frame(polygon, i);
-    const WallGrid g = grid_of(f, pts, room_height, near);
-    find_doors(f, g, pts, room_height, i, edges[i].label, out);
-    find_windows(g, i, edges[i].label, out);
+    const WallGrid g = grid_of(f, pts, room_height, near, o.cell);
+    find_doors(f, g, pts, room_height, o, i, edges[i].label, out);
+    find_windows(g, o, i, edges[i].label, out);
   }
   size_t doors = 0, windows = 0;
   for (Opening& o : out)

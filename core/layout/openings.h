@@ -13,10 +13,24 @@
 
 namespace holo {
 
+// What a door and a window are (the layout stage's parameters layout.door_*,
+// layout.window_*, layout.opening_cell).
+struct OpeningOptions {
+  double cell = 0.05;                                 // m: the wall grid's cells
+  double door_min_width = 0.6, door_max_width = 1.5;  // m
+  double door_clear_height = 1.8;                     // m: empty from the floor to this
+  double window_min_width = 0.3;                      // m
+  double window_min_sill = 0.3;                       // m above the floor
+  double window_min_height = 0.4;                     // m, sill to head
+  double window_glass = 0.95;                         // share of its rectangle unseen, at least
+  double window_frame = 0.6;    // share of the wall seen beside, under and over it, at least
+  double window_corners = 0.3;  // share of its corners seen, at most
+};
+
 // Edges along which no wall was seen (EdgeKind::kGap) are skipped; openings
 // are numbered door-1.., window-1...
 std::vector<Opening> find_openings(const Ring& polygon, const std::vector<OutlineEdge>& edges,
                                    const std::vector<WallPoint>& pts, double room_height,
-                                   double near);
+                                   double near, const OpeningOptions& o = {});
 
 }  // namespace holo

@@ -250,7 +250,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   out.polygon = room.polygon;
   label_edges(room, out.lines, walls.size(), out);
   mark_corners(room, out.lines, out);
-  out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near);
+  out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near, o.openings);
   if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx);
   size_t gaps = 0;
   for (const OutlineEdge& e : out.edges) gaps += e.kind == EdgeKind::kGap;
@@ -419,6 +419,32 @@ const OptionTable<LayoutOptions>& layout_options() {
                     "it, unless another seen wall facing it stands between (0: off)"),
           opt::real(&O::min_room_area, "min_room_area", "Min room area", "m2", 0.1, 100,
                     "smaller inside regions are not rooms"),
+          opt::real(&O::openings, &OpeningOptions::cell, "opening_cell", "Opening grid", "m", 0.02,
+                    0.2,
+                    "cells of the grid of each wall on which doors and windows are looked for"),
+          opt::real(&O::openings, &OpeningOptions::door_min_width, "door_min_width",
+                    "Door min width", "m", 0.3, 2, "a narrower gap in a wall is not a door"),
+          opt::real(&O::openings, &OpeningOptions::door_max_width, "door_max_width",
+                    "Door max width", "m", 0.5, 4, "a wider gap in a wall is not a door"),
+          opt::real(&O::openings, &OpeningOptions::door_clear_height, "door_clear_height",
+                    "Door clear height", "m", 1.2, 2.5,
+                    "a door's gap is empty from the floor to at least this"),
+          opt::real(&O::openings, &OpeningOptions::window_min_width, "window_min_width",
+                    "Window min width", "m", 0.1, 3, "a narrower hole is not a window"),
+          opt::real(&O::openings, &OpeningOptions::window_min_sill, "window_min_sill",
+                    "Window min sill", "m", 0, 2,
+                    "a window's sill is at least this above the floor"),
+          opt::real(&O::openings, &OpeningOptions::window_min_height, "window_min_height",
+                    "Window min height", "m", 0.1, 2.5, "a window is at least this tall"),
+          opt::real(&O::openings, &OpeningOptions::window_glass, "window_glass", "Window glass", "",
+                    0.5, 1, "share of a window's rectangle the scan did not see, at least"),
+          opt::real(&O::openings, &OpeningOptions::window_frame, "window_frame", "Window frame", "",
+                    0, 1,
+                    "share of the wall beside, under and over a window the scan saw, at least"),
+          opt::real(&O::openings, &OpeningOptions::window_corners, "window_corners",
+                    "Window corners", "", 0, 1,
+                    "share of a window's corners the scan saw, at most (a round unseen patch's "
+                    "box has its corners seen)"),
       });
   return t;
 }

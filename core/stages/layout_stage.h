@@ -11,6 +11,7 @@
 
 #include "layout/layout_lines.h"
 #include "layout/layout_result.h"
+#include "layout/openings.h"
 #include "polygon2d.h"
 
 namespace holo {
@@ -32,6 +33,7 @@ struct LayoutOptions {
   double corner_cost = 0.5;       // m2 per corner of the outline
   double min_room_area = 1.0;     // m2
   double shadow_depth = 3.0;      // m behind a wall seen from the wearer's side: outside
+  OpeningOptions openings;        // what a door and a window are (layout.door_*, window_*)
 };
 
 struct LayoutOut {
