@@ -2,6 +2,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 #include "colours.h"
 #include "panel_docking.h"
@@ -9,6 +11,25 @@
 #include "panel_windows.h"
 
 namespace holo::panels {
+namespace {
+
+// The plan view's evidence colours.
+void evidence_legend(const PanelModel& m) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "wall seen above %.1f m", m.plan.evidence.eye_height);
+  const std::string high = buf;
+  for (const auto& [c, what] :
+       {std::pair{kPlanSeenHigh, high.c_str()}, std::pair{kPlanSeenLow, "seen lower only"},
+        std::pair{kPlanFloor, "floor seen"}}) {
+    ImGui::ColorButton(what, rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(what);
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+}
+
+}  // namespace
 
 // What the viewport's colours mean, at the bottom of the viewport between the
 // two columns: the height scale, the normal axes, the walls no scan saw.
@@ -52,17 +73,7 @@ void legend_window(const EditorState& s, const PanelModel& m, bool plan, int wid
   if (normals) {
     ImGui::TextWrapped("normal: red = x, green = y (up), blue = z, each -1 dark to +1 bright");
   }
-  if (evidence) {
-    for (const auto& [c, what] :
-         {std::pair{kPlanSeenHigh, "wall seen above 1.8 m"},
-          std::pair{kPlanSeenLow, "seen lower only"}, std::pair{kPlanFloor, "floor seen"}}) {
-      ImGui::ColorButton(what, rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
-      ImGui::SameLine();
-      ImGui::TextUnformatted(what);
-      ImGui::SameLine();
-    }
-    ImGui::NewLine();
-  }
+  if (evidence) evidence_legend(m);
   if (gaps) {
     const Rgb c = kGapColour;
     ImGui::ColorButton("##gap", rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));

@@ -35,6 +35,7 @@ PlanEvidence make_plan_evidence(const Pipeline& p, double cell) {
   lo = (lo - margin).cwiseMax(centre - half);
   hi = (hi + margin).cwiseMin(centre + half);
   ev.cell = cell;
+  ev.eye_height = p.params().get("layout.eye_height");
   ev.origin = lo;
   ev.width = std::max(1, int(std::ceil((hi.x() - lo.x()) / cell)));
   ev.height = std::max(1, int(std::ceil((hi.y() - lo.y()) / cell)));
@@ -51,7 +52,8 @@ PlanEvidence make_plan_evidence(const Pipeline& p, double cell) {
   const double floor_level = fl && fl->floor ? fl->floor->level() : -1e9;
   for (uint32_t k : lay->wall_points) {
     count(ev.vertical, k);
-    if (k < cloud.size() && cloud.positions[k].y() - floor_level >= 1.8) count(ev.high, k);
+    if (k < cloud.size() && cloud.positions[k].y() - floor_level >= ev.eye_height)
+      count(ev.high, k);
   }
   if (fl && fl->floor)
     for (uint32_t k : fl->floor->inliers) count(ev.floor, k);

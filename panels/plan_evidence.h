@@ -20,9 +20,11 @@ struct PlanEvidence {
   double cell = 0.05;         // m
   int width = 0, height = 0;  // cells along x and along z
   std::vector<uint16_t> vertical, floor;  // points per cell, row by row along z
-  // Of the vertical points, those above a standing wearer's eyes (1.8 m over
-  // the floor): no furniture front reaches there, a wall does.
+  // Of the vertical points, those above a standing wearer's eyes (the
+  // layout's layout.eye_height over the floor): no furniture front reaches
+  // there, a wall does.
   std::vector<uint16_t> high;
+  double eye_height = 1.8;  // m
   bool empty() const { return width == 0 || height == 0; }
   size_t index(int i, int j) const { return size_t(j) * size_t(width) + size_t(i); }
   // The cell a point falls in, false when outside.

@@ -422,7 +422,7 @@ TEST(LayoutLines, TheRoomsExtentIgnoresStraySurfacesAndReachesItsWalls) {
   w.support = 3.6;
   std::vector<LayoutLine> lines = {w};
   const V2 vp(1, 1);
-  extend_to_walls(e, dirs, lines, vp);
+  extend_to_walls(e, dirs, lines, vp, 1.8);
   EXPECT_NEAR(e[0].hi, 3.6, 0.06);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_NEAR(lines[1].point.y(), 3.6, 0.06);
@@ -431,7 +431,7 @@ TEST(LayoutLines, TheRoomsExtentIgnoresStraySurfacesAndReachesItsWalls) {
   std::vector<ExtentBand> e2 = room_extent(low, dirs);
   lines = {w};
   lines[0].front = V2(1, 0);
-  extend_to_walls(e2, dirs, lines, vp);
+  extend_to_walls(e2, dirs, lines, vp, 1.8);
   EXPECT_NEAR(e2[0].hi, 3.0, 0.05);
   EXPECT_EQ(lines.size(), 1u);
 }

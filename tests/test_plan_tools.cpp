@@ -87,6 +87,23 @@ TEST(PlanEvidence, WhatWasSeenAboveTheEyesIsWalls) {
   EXPECT_LT(double(high_off) / double(high), 0.25);
 }
 
+// "Above the eyes" is the layout's one eye height (layout.eye_height): set
+// higher, fewer points count as seen above it, and the evidence says so.
+TEST(PlanEvidence, TheEyeHeightIsTheLayoutsParameter) {
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 2;
+  auto high_points = [&](double eye) {
+    const auto run = run_synthetic(o, {{"layout.eye_height", std::to_string(eye)}});
+    const PlanEvidence ev = make_plan_evidence(*run.pipeline);
+    EXPECT_DOUBLE_EQ(ev.eye_height, eye);
+    size_t n = 0;
+    for (uint16_t h : ev.high) n += h;
+    return n;
+  };
+  EXPECT_GT(high_points(1.8), high_points(2.3) + 100);
+}
+
 TEST(PlanEvidence, EmptyBeforeTheLayoutHasRun) {
   Pipeline p;
   EXPECT_TRUE(make_plan_evidence(p).empty());

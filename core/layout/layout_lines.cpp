@@ -319,12 +319,13 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
 }
 
 void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
-                     std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint) {
+                     std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint,
+                     double eye_height) {
   const std::vector<ExtentBand> before = extent;
   for (const LayoutLine& l : lines) {
     double ta = 0, tb = 0;
     if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
-        l.excluded || !l.seen_from_one_side() || l.top < kEyeHeight || l.support < 1.0 ||
+        l.excluded || !l.seen_from_one_side() || l.top < eye_height || l.support < 1.0 ||
         (viewpoint && l.front.dot(*viewpoint - l.point) <= 0) || !l.seen_ends(ta, tb))
       continue;
     for (const double t : {ta, tb}) {

@@ -57,10 +57,6 @@ struct LayoutLine {
   bool seen_ends(double& ta, double& tb) const;
 };
 
-// Above a standing wearer's eyes: a wall seen this high could not be looked
-// over, and is no furniture.
-constexpr double kEyeHeight = 1.8;  // m above the floor
-
 // Fills the runs of zeros up to max_gap samples long between two ones (a
 // door's gap in a wall seen on both sides of it).
 void fill_gaps(std::vector<uint8_t>& seen, size_t max_gap);
@@ -107,8 +103,11 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
 // seen from one side, from the wearer's when there is a viewpoint, higher
 // than the eyes, over a metre): a wall seen past the surfaces near the floor
 // is still the room's. A band's end that moves gets a line of its own.
+// `eye_height` (layout.eye_height): above a standing wearer's eyes a wall
+// could not be looked over, and is no furniture.
 void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
-                     std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint);
+                     std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint,
+                     double eye_height);
 
 // The footprint's edges longer than 0.5 m, snapped to a dominant direction
 // when close; and a side at each end of each extent band (where a side never

@@ -358,7 +358,7 @@ bool Cells::in_sight(const V2& p) const {
   if (!viewpoint_) return false;
   const V2 v = *viewpoint_;
   for (const LayoutLine& l : lines_) {
-    if (l.source != LayoutLine::Source::kWall || l.excluded || l.top < kEyeHeight) continue;
+    if (l.source != LayoutLine::Source::kWall || l.excluded || l.top < o_.eye_height) continue;
     const double a = l.offset_of(v), b = l.offset_of(p);
     if ((a > 0) == (b > 0) || a == b) continue;
     if (l.seen_at(v + (p - v) * (a / (a - b)))) return false;
@@ -424,7 +424,7 @@ void Cells::mark_shadows(Raster& ras) const {
   for (size_t w = 0; w < lines_.size(); ++w) {
     const LayoutLine& l = lines_[w];
     if (l.source != LayoutLine::Source::kWall || l.excluded || !l.seen_from_one_side() ||
-        l.top < kEyeHeight || l.front.dot(*viewpoint_ - l.point) <= 0)
+        l.top < o_.eye_height || l.front.dot(*viewpoint_ - l.point) <= 0)
       continue;
     for (int j = 0; j < ras.ny; ++j)
       for (int i = 0; i < ras.nx; ++i) {
@@ -436,14 +436,7 @@ void Cells::mark_shadows(Raster& ras) const {
   }
 }
 
-// The widest door a wearer walks through (a double door, or a door whose
-// open leaf hides part of the wall beside it).
-constexpr double kWidestDoor = 1.6;  // m
 constexpr double kTwiceApart = 0.2;  // m: two parallel lines this close may be one wall
-// How far behind such a wall the scan must start for the wearer to have gone
-// past it: closer, the head may be over furniture whose front it is (the
-// wearer leant over a counter), and which side it was seen from says nothing.
-constexpr double kWellPast = 1.0;  // m
 
 // A wall seen only from the side away from where the scan started, higher
 // than the wearer's eyes: the wearer walked past it, through a door in it,
@@ -456,8 +449,8 @@ void Cells::mark_parting() {
   for (size_t i = 0; i < lines_.size(); ++i) {
     const LayoutLine& l = lines_[i];
     if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
-        l.excluded || !l.seen_from_one_side() || l.top < kEyeHeight ||
-        l.front.dot(*viewpoint_ - l.point) > -kWellPast)
+        l.excluded || !l.seen_from_one_side() || l.top < o_.eye_height ||
+        l.front.dot(*viewpoint_ - l.point) > -o_.well_past)
       continue;
     parting_[i] = l.seen;
   }
@@ -479,7 +472,7 @@ void Cells::mark_parting() {
       }
     }
   for (size_t i = 0; i < lines_.size(); ++i)
-    fill_gaps(parting_[i], size_t(std::round(kWidestDoor / lines_[i].step)));
+    fill_gaps(parting_[i], size_t(std::round(o_.widest_door / lines_[i].step)));
 }
 
 void Cells::measure_edges() {

@@ -32,6 +32,17 @@ struct CellOptions {
   // next room): it counts as uncovered up to this far behind the wall, unless
   // another seen wall facing it stands between. 0: off.
   double shadow_depth = 3.0;  // m
+  // Above a standing wearer's eyes a wall could not be looked over, and is no
+  // furniture (layout.eye_height).
+  double eye_height = 1.8;  // m above the floor
+  // The widest door a wearer walks through (a double door, or a door whose
+  // open leaf hides part of the wall beside it): a wall the wearer walked past
+  // parts the rooms across gaps this wide (layout.widest_door).
+  double widest_door = 1.6;  // m
+  // How far behind such a wall the scan must start for the wearer to have
+  // gone past it: closer, the head may be over furniture whose front it is
+  // (layout.well_past).
+  double well_past = 1.0;  // m
 };
 
 struct RoomShape {

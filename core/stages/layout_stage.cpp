@@ -227,12 +227,15 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   // Where the wearer stood: a HoloLens scan's origin.
   const std::optional<V2> viewpoint =
       fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt;
-  extend_to_walls(extent, out.directions, out.lines, viewpoint);
+  extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height);
   ctx.step(0.3);
   CellRooms cr;
   try {
     CellOptions co{o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area};
     co.shadow_depth = o.shadow_depth;
+    co.eye_height = o.eye_height;
+    co.widest_door = o.widest_door;
+    co.well_past = o.well_past;
     cr = choose_rooms(out.lines, footprint, co, viewpoint, extent);
   } catch (const StageError&) {
     throw;
@@ -388,64 +391,79 @@ void show_layout(const Pipeline& p, const LayoutOut& out, Display& d) {
   }
 }
 
+// What a door and a window are (openings.h).
+std::vector<OptionField<LayoutOptions>> opening_fields() {
+  using O = LayoutOptions;
+  return {
+      opt::real(&O::openings, &OpeningOptions::cell, "opening_cell", "Opening grid", "m", 0.02, 0.2,
+                "cells of the grid of each wall on which doors and windows are looked for"),
+      opt::real(&O::openings, &OpeningOptions::door_min_width, "door_min_width", "Door min width",
+                "m", 0.3, 2, "a narrower gap in a wall is not a door"),
+      opt::real(&O::openings, &OpeningOptions::door_max_width, "door_max_width", "Door max width",
+                "m", 0.5, 4, "a wider gap in a wall is not a door"),
+      opt::real(&O::openings, &OpeningOptions::door_clear_height, "door_clear_height",
+                "Door clear height", "m", 1.2, 2.5,
+                "a door's gap is empty from the floor to at least this"),
+      opt::real(&O::openings, &OpeningOptions::window_min_width, "window_min_width",
+                "Window min width", "m", 0.1, 3, "a narrower hole is not a window"),
+      opt::real(&O::openings, &OpeningOptions::window_min_sill, "window_min_sill",
+                "Window min sill", "m", 0, 2, "a window's sill is at least this above the floor"),
+      opt::real(&O::openings, &OpeningOptions::window_min_height, "window_min_height",
+                "Window min height", "m", 0.1, 2.5, "a window is at least this tall"),
+      opt::real(&O::openings, &OpeningOptions::window_glass, "window_glass", "Window glass", "",
+                0.5, 1, "share of a window's rectangle the scan did not see, at least"),
+      opt::real(&O::openings, &OpeningOptions::window_frame, "window_frame", "Window frame", "", 0,
+                1, "share of the wall beside, under and over a window the scan saw, at least"),
+      opt::real(&O::openings, &OpeningOptions::window_corners, "window_corners", "Window corners",
+                "", 0, 1,
+                "share of a window's corners the scan saw, at most (a round unseen patch's "
+                "box has its corners seen)"),
+  };
+}
+
 const OptionTable<LayoutOptions>& layout_options() {
   using O = LayoutOptions;
-  static const OptionTable<O> t(
-      "layout",
-      {
-          opt::real(&O::snap_angle, "snap_angle", "Snap angle", "deg", 0, 10,
-                    "detected walls this close to a dominant direction are turned onto it"),
-          opt::real(&O::merge_distance, "merge_distance", "Merge distance", "m", 0.01, 0.5,
-                    "parallel candidate lines closer than this are one"),
-          opt::real(&O::near, "near", "On-line distance", "m", 0.01, 0.3,
-                    "vertical points this close to a line count as seeing it"),
-          opt::real(&O::max_gap, "max_gap", "Door width", "m", 0, 3,
-                    "a gap in a wall up to this wide continues the wall: what is beyond stays out"),
-          opt::integer(&O::evidence_points, "evidence_points", "Evidence points", 2, 10000,
-                       "a wall seen only from above needs this many vertical points..."),
-          opt::real(&O::evidence_support, "evidence_support", "Evidence length", "m", 0.1, 10,
-                    "...along at least this length"),
-          opt::real(&O::cell, "cell", "Cover raster", "m", 0.01, 0.5,
-                    "raster measuring how much of a cell the footprint covers"),
-          opt::real(&O::margin, "margin", "Footprint margin", "m", 0, 1,
-                    "the footprint is grown by this much: walls a little outside it count"),
-          opt::real(&O::boundary_cost, "boundary_cost", "Unseen boundary cost", "m2/m", 0, 5,
-                    "energy per metre of outline along which no wall was seen"),
-          opt::real(&O::corner_cost, "corner_cost", "Corner cost", "m2", 0, 10,
-                    "energy per corner: higher gives straighter outlines"),
-          opt::real(&O::shadow_depth, "shadow_depth", "Shadow depth", "m", 0, 10,
-                    "what the scan saw behind a detected wall (on the side away from the wearer, "
-                    "through a door or over the wall) is outside the room up to this far behind "
-                    "it, unless another seen wall facing it stands between (0: off)"),
-          opt::real(&O::min_room_area, "min_room_area", "Min room area", "m2", 0.1, 100,
-                    "smaller inside regions are not rooms"),
-          opt::real(&O::openings, &OpeningOptions::cell, "opening_cell", "Opening grid", "m", 0.02,
-                    0.2,
-                    "cells of the grid of each wall on which doors and windows are looked for"),
-          opt::real(&O::openings, &OpeningOptions::door_min_width, "door_min_width",
-                    "Door min width", "m", 0.3, 2, "a narrower gap in a wall is not a door"),
-          opt::real(&O::openings, &OpeningOptions::door_max_width, "door_max_width",
-                    "Door max width", "m", 0.5, 4, "a wider gap in a wall is not a door"),
-          opt::real(&O::openings, &OpeningOptions::door_clear_height, "door_clear_height",
-                    "Door clear height", "m", 1.2, 2.5,
-                    "a door's gap is empty from the floor to at least this"),
-          opt::real(&O::openings, &OpeningOptions::window_min_width, "window_min_width",
-                    "Window min width", "m", 0.1, 3, "a narrower hole is not a window"),
-          opt::real(&O::openings, &OpeningOptions::window_min_sill, "window_min_sill",
-                    "Window min sill", "m", 0, 2,
-                    "a window's sill is at least this above the floor"),
-          opt::real(&O::openings, &OpeningOptions::window_min_height, "window_min_height",
-                    "Window min height", "m", 0.1, 2.5, "a window is at least this tall"),
-          opt::real(&O::openings, &OpeningOptions::window_glass, "window_glass", "Window glass", "",
-                    0.5, 1, "share of a window's rectangle the scan did not see, at least"),
-          opt::real(&O::openings, &OpeningOptions::window_frame, "window_frame", "Window frame", "",
-                    0, 1,
-                    "share of the wall beside, under and over a window the scan saw, at least"),
-          opt::real(&O::openings, &OpeningOptions::window_corners, "window_corners",
-                    "Window corners", "", 0, 1,
-                    "share of a window's corners the scan saw, at most (a round unseen patch's "
-                    "box has its corners seen)"),
-      });
+  static const OptionTable<O> t("layout", [] {
+    std::vector<OptionField<O>> fields = {
+        opt::real(&O::snap_angle, "snap_angle", "Snap angle", "deg", 0, 10,
+                  "detected walls this close to a dominant direction are turned onto it"),
+        opt::real(&O::merge_distance, "merge_distance", "Merge distance", "m", 0.01, 0.5,
+                  "parallel candidate lines closer than this are one"),
+        opt::real(&O::near, "near", "On-line distance", "m", 0.01, 0.3,
+                  "vertical points this close to a line count as seeing it"),
+        opt::real(&O::max_gap, "max_gap", "Door width", "m", 0, 3,
+                  "a gap in a wall up to this wide continues the wall: what is beyond stays out"),
+        opt::integer(&O::evidence_points, "evidence_points", "Evidence points", 2, 10000,
+                     "a wall seen only from above needs this many vertical points..."),
+        opt::real(&O::evidence_support, "evidence_support", "Evidence length", "m", 0.1, 10,
+                  "...along at least this length"),
+        opt::real(&O::cell, "cell", "Cover raster", "m", 0.01, 0.5,
+                  "raster measuring how much of a cell the footprint covers"),
+        opt::real(&O::margin, "margin", "Footprint margin", "m", 0, 1,
+                  "the footprint is grown by this much: walls a little outside it count"),
+        opt::real(&O::boundary_cost, "boundary_cost", "Unseen boundary cost", "m2/m", 0, 5,
+                  "energy per metre of outline along which no wall was seen"),
+        opt::real(&O::corner_cost, "corner_cost", "Corner cost", "m2", 0, 10,
+                  "energy per corner: higher gives straighter outlines"),
+        opt::real(&O::shadow_depth, "shadow_depth", "Shadow depth", "m", 0, 10,
+                  "what the scan saw behind a detected wall (on the side away from the wearer, "
+                  "through a door or over the wall) is outside the room up to this far behind "
+                  "it, unless another seen wall facing it stands between (0: off)"),
+        opt::real(&O::min_room_area, "min_room_area", "Min room area", "m2", 0.1, 100,
+                  "smaller inside regions are not rooms"),
+        opt::real(&O::eye_height, "eye_height", "Eye height", "m", 1.2, 2.5,
+                  "a wall seen higher than a standing wearer's eyes cannot be looked over and "
+                  "is no furniture"),
+        opt::real(&O::widest_door, "widest_door", "Widest door", "m", 0.5, 4,
+                  "a wall the wearer walked past (seen only from beyond it, above the eyes) "
+                  "parts the rooms across gaps this wide: the door gone through"),
+        opt::real(&O::well_past, "well_past", "Walked past by", "m", 0, 5,
+                  "how far behind such a wall the scan must start for the wearer to have gone "
+                  "past it (closer, the head may be over furniture)"),
+    };
+    for (auto& f : opening_fields()) fields.push_back(std::move(f));
+    return fields;
+  }());
   return t;
 }
 

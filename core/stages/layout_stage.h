@@ -33,6 +33,9 @@ struct LayoutOptions {
   double corner_cost = 0.5;       // m2 per corner of the outline
   double min_room_area = 1.0;     // m2
   double shadow_depth = 3.0;      // m behind a wall seen from the wearer's side: outside
+  double eye_height = 1.8;        // m: a wall seen higher is no furniture, cannot be looked over
+  double widest_door = 1.6;       // m: a wall the wearer walked past parts rooms across this
+  double well_past = 1.0;         // m behind that wall the scan must start
   OpeningOptions openings;        // what a door and a window are (layout.door_*, window_*)
 };
 
