@@ -14,7 +14,6 @@
 #include "io/atomic_file.h"
 #include "render/gl_api.h"
 #include "render/png_io.h"
-#include "render/snapshot.h"
 
 namespace holo::view {
 
