@@ -35,7 +35,7 @@ PlanEvidence make_plan_evidence(const Pipeline& p, double cell) {
   lo = (lo - margin).cwiseMax(centre - half);
   hi = (hi + margin).cwiseMin(centre + half);
   ev.cell = cell;
-  ev.eye_height = p.params().get("layout.eye_height");
+  ev.eye_height = lay->eye_height;
   ev.origin = lo;
   ev.width = std::max(1, int(std::ceil((hi.x() - lo.x()) / cell)));
   ev.height = std::max(1, int(std::ceil((hi.y() - lo.y()) / cell)));

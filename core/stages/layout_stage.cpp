@@ -227,6 +227,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   // Where the wearer stood: a HoloLens scan's origin.
   const std::optional<V2> viewpoint =
       fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt;
+  out.eye_height = o.eye_height;
   extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height);
   ctx.step(0.3);
   CellRooms cr;

@@ -52,6 +52,7 @@ struct LayoutOut {
   std::vector<uint32_t> wall_points;  // the vertical surfaces' points (into DownsampleOut)
   std::vector<V2> directions;         // the dominant directions
   size_t cells = 0, flips = 0;        // arrangement cells; cells the corner penalty turned
+  double eye_height = 1.8;            // m: what "seen above the eyes" meant (layout.eye_height)
   double edge_length(size_t i) const {
     return (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
   }

@@ -104,23 +104,6 @@ std::vector<std::vector<char>> ink_cells(const view::Image& img, int& columns, i
   return cells;
 }
 
-// Of a's inked cells, the share with no ink in b within one cell.
-double ink_lost(const std::vector<char>& a, const std::vector<char>& b, int columns, int rows) {
-  size_t inked = 0, lost = 0;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < columns; ++c) {
-      if (!a[size_t(r) * size_t(columns) + size_t(c)]) continue;
-      ++inked;
-      bool near = false;
-      for (int dr = -1; dr <= 1 && !near; ++dr)
-        for (int dc = -1; dc <= 1 && !near; ++dc)
-          near = r + dr >= 0 && r + dr < rows && c + dc >= 0 && c + dc < columns &&
-                 b[size_t(r + dr) * size_t(columns) + size_t(c + dc)];
-      lost += !near;
-    }
-  return inked ? double(lost) / double(inked) : 0.0;
-}
-
 }  // namespace
 
 std::string check_golden_ink(const view::Image& actual, const std::string& name, double max_lost) {
@@ -135,8 +118,8 @@ std::string check_golden_ink(const view::Image& actual, const std::string& name,
   const auto want = ink_cells(g, columns, rows), got = ink_cells(actual, columns, rows);
   std::string problems;
   for (int k = 0; k < kInkClasses; ++k) {
-    const double lost = ink_lost(want[size_t(k)], got[size_t(k)], columns, rows),
-                 extra = ink_lost(got[size_t(k)], want[size_t(k)], columns, rows);
+    const double lost = lost_cells(want[size_t(k)], got[size_t(k)], columns, rows),
+                 extra = lost_cells(got[size_t(k)], want[size_t(k)], columns, rows);
     if (lost <= max_lost && extra <= max_lost) continue;
     problems += std::string(" ") + (k == 0 ? "dark" : "hue " + std::to_string(k)) + ": " +
                 std::to_string(100 * lost) + "% of the golden's strokes gone, " +
@@ -145,6 +128,22 @@ std::string check_golden_ink(const view::Image& actual, const std::string& name,
   if (problems.empty()) return "";
   return name + ": strokes differ (at most " + std::to_string(100 * max_lost) +
          "% a class):" + problems + " golden " + golden.string();
+}
+
+double lost_cells(const std::vector<char>& a, const std::vector<char>& b, int columns, int rows) {
+  size_t marked = 0, lost = 0;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      if (!a[size_t(r) * size_t(columns) + size_t(c)]) continue;
+      ++marked;
+      bool near = false;
+      for (int dr = -1; dr <= 1 && !near; ++dr)
+        for (int dc = -1; dc <= 1 && !near; ++dc)
+          near = r + dr >= 0 && r + dr < rows && c + dc >= 0 && c + dc < columns &&
+                 b[size_t(r + dr) * size_t(columns) + size_t(c + dc)];
+      lost += !near;
+    }
+  return marked ? double(lost) / double(marked) : 0.0;
 }
 
 double non_background_share(const view::Image& img) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "render/renderer.h"
 
@@ -31,6 +32,10 @@ std::string check_golden(const view::Image& actual, const std::string& name, int
 // a stage time's other digits do not. "" when they match.
 std::string check_golden_ink(const view::Image& actual, const std::string& name,
                              double max_lost = 0.01);
+
+// Two grids of cells (row * columns + column, 1 marked): of a's marked
+// cells, the share with no marked cell of b within one cell.
+double lost_cells(const std::vector<char>& a, const std::vector<char>& b, int columns, int rows);
 
 // Share of pixels that differ from the top-left (background) pixel.
 double non_background_share(const view::Image& img);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "image_compare.h"
 #include "io/atomic_file.h"
 #include "io/read_file.h"
 
@@ -34,19 +35,11 @@ std::map<std::string, Cells> item_cells(const std::vector<uint32_t>& ids, int w,
   return out;
 }
 
-// Share of a's cells with one of b's within one cell.
-double covered(const Cells& a, const Cells& b, int columns) {
-  if (a.empty()) return 1;
-  size_t n = 0;
-  for (int c : a) {
-    const int row = c / columns, col = c % columns;
-    bool near = false;
-    for (int dy = -1; dy <= 1 && !near; ++dy)
-      for (int dx = -1; dx <= 1 && !near; ++dx)
-        near = col + dx >= 0 && col + dx < columns && b.count((row + dy) * columns + col + dx);
-    n += near;
-  }
-  return double(n) / double(a.size());
+std::vector<char> grid_of(const Cells& c, int columns, int rows) {
+  std::vector<char> g(size_t(columns) * size_t(rows), 0);
+  for (int k : c)
+    if (k >= 0 && size_t(k) < g.size()) g[size_t(k)] = 1;
+  return g;
 }
 
 nlohmann::json runs_of(const Cells& c) {
@@ -101,10 +94,13 @@ std::string check_golden_items(const std::vector<uint32_t>& ids, int width, int 
     const auto it = actual.find(key);
     const Cells none;
     const Cells& got = it == actual.end() ? none : it->second;
-    const double lost = covered(want, got, columns), extra = covered(got, want, columns);
-    if (lost < kCover || extra < kCover)
-      problems += " " + key + " (" + std::to_string(int(100 * lost)) + "% of it where it was, " +
-                  std::to_string(int(100 * extra)) + "% of what is drawn where it was);";
+    const int rows = (height + kCell - 1) / kCell;
+    const std::vector<char> a = grid_of(want, columns, rows), b = grid_of(got, columns, rows);
+    const double kept = 1 - lost_cells(a, b, columns, rows),
+                 placed = 1 - lost_cells(b, a, columns, rows);
+    if (kept < kCover || placed < kCover)
+      problems += " " + key + " (" + std::to_string(int(100 * kept)) + "% of it where it was, " +
+                  std::to_string(int(100 * placed)) + "% of what is drawn where it was);";
   }
   for (const auto& [key, cells] : actual)
     if (!seen.count(key))
