@@ -52,6 +52,7 @@ add_library(holorecon_core STATIC
   mesh/triangulate.cpp
   mesh/concave_outline.cpp
   mesh/room_prism.cpp
+  mesh/room_frame.cpp
   layout/layout_lines.cpp
   layout/min_cut.cpp
   layout/room_cells.cpp

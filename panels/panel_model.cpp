@@ -35,8 +35,8 @@ void surface_areas(const Pipeline& p, PanelModel& m) {
     if (std::abs(ny) < 0.3f) m.wall_area += a;
     if (ny > 0.9f && fl && fl->floor) {
       const Tri& f = mesh.triangles[t];
-      const Vec3 mid =
-          rot * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3);
+      const Vec3 mid = align->to_aligned_frame(
+          Vec3((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3));
       if (std::abs(fl->floor->plane.signed_distance(mid.cast<double>())) < 0.1)
         m.floor_area_seen += a;
     }
@@ -80,6 +80,7 @@ void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
   m.valid = true;
   const AlignOut& al = p.get<AlignOut>();
   m.to_scan = al.to_aligned.transpose();
+  m.scan_anchor = al.anchor;
   const FloorOut* fl = p.find<FloorOut>();
   m.floor_y = fl && fl->floor ? fl->floor->level() : 0.0;
   if (fl && fl->floor) {  // as the layout stage reads an edit's point (apply_edits)
@@ -107,7 +108,7 @@ void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
 }  // namespace
 
 V2 PlanModel::plan_of(const Eigen::Vector2d& xz) const {
-  const Vec3d a = to_scan.transpose() * Vec3d(xz.x(), scan_floor_y, xz.y());
+  const Vec3d a = to_scan.transpose() * (Vec3d(xz.x(), scan_floor_y, xz.y()) - scan_anchor);
   return {a.x(), a.z()};
 }
 
@@ -116,7 +117,8 @@ Eigen::Vector2d PlanModel::edit_point(const V2& q) const {
   const Eigen::Matrix3d r = to_scan.transpose();
   Eigen::Matrix2d m;
   m << r(0, 0), r(0, 2), r(2, 0), r(2, 2);
-  const Eigen::Vector2d rhs(q.x() - r(0, 1) * scan_floor_y, q.y() - r(2, 1) * scan_floor_y);
+  const Vec3d off = r * Vec3d(0, scan_floor_y, 0) - r * scan_anchor;
+  const Eigen::Vector2d rhs(q.x() - off.x(), q.y() - off.z());
   return m.inverse() * rhs;
 }
 

@@ -44,10 +44,12 @@ struct HorizontalRow {
 // aligned floor plane's (x, z), where its edits are computed and snapped.
 struct PlanModel {
   bool valid = false;
-  Eigen::Matrix3d to_scan = Eigen::Matrix3d::Identity();  // aligned frame -> scan frame
-  double floor_y = 0;                                     // the floor's height, aligned frame
-  Ring outline;                                           // counter-clockwise
-  std::vector<std::string> labels;                        // per edge i -> i+1
+  // aligned frame -> scan frame: to_scan * aligned + scan_anchor (AlignOut)
+  Eigen::Matrix3d to_scan = Eigen::Matrix3d::Identity();
+  Vec3d scan_anchor = Vec3d::Zero();
+  double floor_y = 0;               // the floor's height, aligned frame
+  Ring outline;                     // counter-clockwise
+  std::vector<std::string> labels;  // per edge i -> i+1
   struct Opening {
     std::string id;
     OpeningKind kind = OpeningKind::kDoor;
@@ -68,7 +70,7 @@ struct PlanModel {
   PlanEvidence evidence;
   double scan_floor_y = 0;  // the floor's height at the scan's origin, scan frame
   // A point of the plan on the floor, in the scan frame (where it is drawn).
-  Vec3d scan(const V2& q) const { return to_scan * Vec3d(q.x(), floor_y, q.y()); }
+  Vec3d scan(const V2& q) const { return to_scan * Vec3d(q.x(), floor_y, q.y()) + scan_anchor; }
   // Edits name points by the scan frame's (x, z), which the layout stage
   // takes at the floor's height at the origin: the two ways between them.
   V2 plan_of(const Eigen::Vector2d& xz) const;

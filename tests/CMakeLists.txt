@@ -7,7 +7,7 @@ get_filename_component(HOLORECON_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSO
 
 add_library(holorecon_testing STATIC testing/test_support.cpp testing/image_compare.cpp
             testing/outline_metrics.cpp testing/panel_layout.cpp testing/window_driver.cpp
-            testing/item_goldens.cpp)
+            testing/item_goldens.cpp testing/real_scans.cpp)
 target_include_directories(holorecon_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(holorecon_testing PUBLIC holorecon_core holorecon_viewer GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(holorecon_testing PUBLIC
@@ -41,6 +41,7 @@ holorecon_test(test_pipeline)
 holorecon_test(test_synth)
 holorecon_suite(test_stages)
 holorecon_test(test_real_scans)
+holorecon_test(test_invariance)
 holorecon_test(test_io)
 holorecon_test(test_viewer)
 target_link_libraries(test_viewer PRIVATE holorecon_viewer holorecon_panels holorecon_editor)
@@ -86,3 +87,9 @@ add_test(NAME FunctionLength
 
 # Includes point one way, down the layers (scripts/check-layers.py, DEVELOPERS.md).
 add_test(NAME Layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layers.py)
+
+# Not a test: the layout's score on every annotated real scan, and the
+# leave-one-out table (tests/tools/layout_score.cpp says how to run it).
+add_executable(layout_score tools/layout_score.cpp)
+target_link_libraries(layout_score PRIVATE holorecon_testing nlohmann_json::nlohmann_json)
+target_compile_options(layout_score PRIVATE ${HOLORECON_WARNINGS})

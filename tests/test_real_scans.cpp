@@ -11,6 +11,7 @@
 
 #include "error.h"
 #include "testing/outline_metrics.h"
+#include "testing/real_scans.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -34,28 +35,6 @@ struct RealCase {
   std::vector<size_t> sides_missed = {};
   std::vector<std::pair<std::string, std::string>> sets = {};  // what a technician would tune
 };
-
-// tests/data/annotations/<folder>/<scan file's stem>.json: the outline a
-// person drew from the scan alone (README.md there).
-nlohmann::json annotation(const std::string& file) {
-  const std::string stem = file.substr(0, file.rfind('.'));
-  std::ifstream in(std::string(HOLORECON_SOURCE_DIR) + "/tests/data/annotations/" + stem + ".json");
-  if (!in) return nullptr;
-  return nlohmann::json::parse(in);
-}
-
-// The hand-drawn outline (scan frame x, z) in the pipeline's aligned frame.
-Ring annotated_outline(const nlohmann::json& doc, const Pipeline& p) {
-  const Plane floor = p.get<AlignOut>().to_scan(p.get<FloorOut>().floor->plane);
-  const double y = -floor.d / floor.normal.y();
-  Ring r;
-  for (const auto& c : doc.at("outline")) {
-    const Vec3d a =
-        p.get<AlignOut>().to_aligned_frame(Vec3d(c[0].get<double>(), y, c[1].get<double>()));
-    r.emplace_back(a.x(), a.z());
-  }
-  return r;
-}
 
 class RealScan : public ::testing::TestWithParam<RealCase> {
  protected:
@@ -162,9 +141,8 @@ TEST_P(RealScan, OutlineMatchesTheAnnotation) {
   const nlohmann::json doc = annotation(c.file);
   ASSERT_FALSE(doc.is_null()) << "no annotation for " << c.file;
   ASSERT_FALSE(doc["outline"].is_null()) << c.file << " is annotated as not closable";
-  const Ring truth = annotated_outline(doc, p);
-  ASSERT_GE(truth.size(), 3u) << c.file;
-  const OutlineScore sc = score_outline(p.get<LayoutOut>().polygon, truth);
+  ASSERT_GE(doc["outline"].size(), 3u) << c.file;
+  const OutlineScore sc = score_against_annotation(p, doc);
   std::cout << "  " << c.file << ": " << sc.describe() << ", area "
             << signed_area(p.get<LayoutOut>().polygon) << " m2 (drawn "
             << doc["area_m2"].get<double>() << ")\n";

@@ -1,6 +1,8 @@
 // PCL's SACSegmentation with an axis and an angle tolerance finds the planes.
 #include "floor_stage.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -13,8 +15,10 @@
 #include "import_stage.h"
 #include "io/output_files.h"
 #include "io/ply_writer.h"
+#include "outline_stage.h"
 #include "plane_fit.h"
 #include "plane_ransac.h"
+#include "polygon2d.h"
 #include "scan_frame_json.h"
 #include "stage.h"
 
@@ -112,7 +116,7 @@ std::optional<size_t> at_height(const std::vector<HorizontalCandidate>& c, doubl
 // The floor: the largest candidate with (almost) nothing below it; below the
 // head when the scan started there.
 std::optional<size_t> choose_floor(std::vector<HorizontalCandidate>& c, const FloorOptions& o,
-                                   bool head, const StageContext& ctx) {
+                                   std::optional<double> head, const StageContext& ctx) {
   if (o.floor_at) {
     if (auto i = at_height(c, *o.floor_at)) {
       c[*i].why = "the user's choice (floor.floor_at)";
@@ -123,7 +127,7 @@ std::optional<size_t> choose_floor(std::vector<HorizontalCandidate>& c, const Fl
   }
   std::optional<size_t> best;
   for (size_t i = 0; i < c.size(); ++i) {
-    if (head && c[i].level > -0.3) {
+    if (head && c[i].level > *head - 0.3) {
       c[i].why = "not below the wearer's head: not the floor";
     } else if (c[i].below > o.max_outside) {
       c[i].why = fmt(100 * c[i].below) + " % of the scan lies below it: not the floor";
@@ -133,7 +137,7 @@ std::optional<size_t> choose_floor(std::vector<HorizontalCandidate>& c, const Fl
   }
   if (!best) {  // nothing has the room above it: the one with the least below it, if below the head
     for (size_t i = 0; i < c.size(); ++i)
-      if ((!head || c[i].level <= -0.3) && (!best || c[i].below < c[*best].below)) best = i;
+      if ((!head || c[i].level <= *head - 0.3) && (!best || c[i].below < c[*best].below)) best = i;
     if (best)
       ctx.warn("no plane has at most floor.max_outside of the scan below it: took the one at " +
                fmt(c[*best].level) + " m (" + fmt(100 * c[*best].below) + " % below)");
@@ -148,7 +152,8 @@ std::optional<size_t> choose_floor(std::vector<HorizontalCandidate>& c, const Fl
 // The ceiling: the largest candidate with (almost) nothing above it, far
 // enough above the floor; above the head when the scan started there.
 std::optional<size_t> choose_ceiling(std::vector<HorizontalCandidate>& c, size_t fi,
-                                     const FloorOptions& o, bool head, const StageContext& ctx) {
+                                     const FloorOptions& o, std::optional<double> head,
+                                     const StageContext& ctx) {
   if (o.ceiling_at) {
     if (auto i = at_height(c, *o.ceiling_at); i && *i != fi) {
       c[*i].why = "the user's choice (floor.ceiling_at)";
@@ -163,7 +168,7 @@ std::optional<size_t> choose_ceiling(std::vector<HorizontalCandidate>& c, size_t
     c[i].why.clear();
     if (c[i].level - c[fi].level < o.min_height) {
       c[i].why = "less than floor.min_height above the floor: furniture or clutter";
-    } else if (head && c[i].level < 0) {
+    } else if (head && c[i].level < *head) {
       c[i].why = "below the wearer's head: not the ceiling";
     } else if (c[i].above > o.max_outside) {
       c[i].why = fmt(100 * c[i].above) + " % of the scan lies above it: not the ceiling";
@@ -208,12 +213,34 @@ Facing measure_facing(const DownsampleOut& down, const Segment& floor,
   return f;
 }
 
-bool head_prior(const PipelineData& in, const FloorOptions& o) {
-  if (o.origin != FloorOptions::Origin::kAuto) return o.origin == FloorOptions::Origin::kHead;
+// How far the file's origin lies outside the scanned space: the convex hull
+// of the footprint (the floor under a standing wearer is often never meshed,
+// so the footprint itself can be a ring around the start). 0: inside.
+double origin_outside(const PipelineData& in) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const Vec3d h = in.get<AlignOut>().scan_origin();
+  const auto& fp = in.get<OutlineOut>().footprint;
+  if (fp.empty()) return 0;
+  std::vector<K::Point_2> pts, hull;
+  for (const auto& q : fp[0]) pts.emplace_back(q.x(), q.y());
+  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+  Ring ring;
+  for (const auto& q : hull) ring.emplace_back(q.x(), q.y());
+  const V2 o(h.x(), h.z());
+  return ring.size() < 3 || point_in_ring(ring, o) ? 0 : distance_to_ring(ring, o);
+}
+
+HeadPrior head_prior(const PipelineData& in, const FloorOptions& o) {
+  if (o.origin != FloorOptions::Origin::kAuto)
+    return o.origin == FloorOptions::Origin::kHead ? HeadPrior::kHead : HeadPrior::kNotAsked;
   const Scan& s = in.get<ImportOut>().scan();
   // A recentred scan's origin is not where the wearer's head was.
-  if (!s.offset.isZero()) return false;
-  return s.format == "obj" || s.format == "room";  // HoloLens exports; PLY and PCD from anywhere
+  if (!s.offset.isZero()) return HeadPrior::kRecentred;
+  // HoloLens exports; PLY and PCD from anywhere.
+  if (s.format != "obj" && s.format != "room") return HeadPrior::kNotAsked;
+  // A scan moved away from its start: the room comes from the evidence alone.
+  if (origin_outside(in) > o.origin_reach) return HeadPrior::kOutside;
+  return HeadPrior::kHead;
 }
 
 void run_floor(const PipelineData& in, const FloorOptions& o, FloorOut& out,
@@ -228,15 +255,23 @@ void run_floor(const PipelineData& in, const FloorOptions& o, FloorOut& out,
   std::sort(found.begin(), found.end(),
             [](const Segment& a, const Segment& b) { return a.level() < b.level(); });
   measure_sides(down.cloud, found, out.candidates);
-  out.head_at_origin = head_prior(in, o);
-  const auto fi = choose_floor(out.candidates, o, out.head_at_origin, ctx);
+  out.prior = head_prior(in, o);
+  out.head_at_origin = out.prior == HeadPrior::kHead;
+  out.head = in.get<AlignOut>().scan_origin();
+  std::optional<double> head_y;
+  if (out.head_at_origin) head_y = out.head.y();
+  if (out.prior == HeadPrior::kOutside)
+    ctx.warn("the scan's origin lies " + fmt(origin_outside(in)) +
+             " m outside what it saw (beyond floor.origin_reach): not taken as where the wearer "
+             "stood; the room comes from the scan alone");
+  const auto fi = choose_floor(out.candidates, o, head_y, ctx);
   if (!fi) {
     ctx.warn("no floor found: no horizontal plane has the scan above it (floor.max_outside)");
     return;
   }
   out.candidates[*fi].role = "floor";
   out.floor = named(found[*fi], "floor", SegmentKind::kFloor, true);
-  const auto ci = choose_ceiling(out.candidates, *fi, o, out.head_at_origin, ctx);
+  const auto ci = choose_ceiling(out.candidates, *fi, o, head_y, ctx);
   if (ci) {
     out.candidates[*ci].role = "ceiling";
     out.ceiling = named(found[*ci], "ceiling", SegmentKind::kCeiling, false);
@@ -266,7 +301,11 @@ void report_floor(const Pipeline& p, const FloorOut& out, nlohmann::json& j) {
                                       {"above_share", h.above},
                                       {"role", h.role},
                                       {"why", h.why}});
-  j["floor_prior"] = out.head_at_origin ? "head at the origin (HoloLens)" : "none";
+  j["floor_prior"] = out.prior == HeadPrior::kHead ? "head at the origin (HoloLens)"
+                     : out.prior == HeadPrior::kOutside
+                         ? "none: the origin lies outside the scanned space (floor.origin_reach)"
+                     : out.prior == HeadPrior::kRecentred ? "none: the scan was recentred"
+                                                          : "none";
   if (out.facing.known)
     j["facing"] = {{"floor_down_share", out.facing.floor_down},
                    {"ceiling_up_share", out.facing.ceiling_up},
@@ -327,6 +366,9 @@ const OptionTable<FloorOptions>& floor_options() {
           opt::choice(&O::origin, "origin", "Scan origin", {"auto", "head", "unknown"},
                       "head: the scan starts at the wearer's head (floor below, ceiling above); "
                       "auto: head for .obj and .room (HoloLens), unknown otherwise"),
+          opt::real(&O::origin_reach, "origin_reach", "Origin reach", "m", 0, 100,
+                    "auto: the origin is the wearer's head only within this of the scan's "
+                    "footprint; farther, the scan was moved and the room comes from it alone"),
           opt::choice(&O::orientation, "orientation", "Orientation check", {"check", "ignore"},
                       "check: stop when the floor and furniture tops face down (a scan with Y "
                       "down); ignore: go on"),

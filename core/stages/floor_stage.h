@@ -26,6 +26,9 @@ struct FloorOptions {
   double min_height = 1.8;          // m: the ceiling at least this above the floor
   // Where the scan started: the wearer's head (HoloLens: .obj and .room), or unknown.
   enum class Origin { kAuto, kHead, kUnknown } origin = Origin::kAuto;
+  // auto: the origin counts as the wearer's head only within this of the
+  // scan's footprint; farther, the scan was moved (floor.origin_reach).
+  double origin_reach = 1.0;                   // m
   std::optional<double> floor_at, ceiling_at;  // the user's choice: the candidate at this height
   // check: a scan whose floor and furniture tops face down (Y down) stops with an error.
   enum class Orientation { kCheck, kIgnore } orientation = Orientation::kCheck;
@@ -62,11 +65,21 @@ struct HorizontalCandidate {
   std::string why;              // why it was chosen, or not
 };
 
+// Whether the scan's origin is where the wearer's head was.
+enum class HeadPrior {
+  kHead,       // yes: a HoloLens scan, its origin inside what it saw
+  kNotAsked,   // not a HoloLens format, or floor.origin said unknown
+  kRecentred,  // read far from zero and recentred: its origin is no one's head
+  kOutside,    // the origin lies outside the scanned space: the scan was moved
+};
+
 struct FloorOut {
   static constexpr const char* kStage = "floor";
   std::optional<Segment> floor, ceiling;
   std::vector<HorizontalCandidate> candidates;  // every horizontal plane found, lowest first
   bool head_at_origin = false;                  // the HoloLens prior was used
+  HeadPrior prior = HeadPrior::kNotAsked;
+  Vec3d head = Vec3d::Zero();  // the scan's origin in the aligned frame (the head when used)
   Facing facing;
   // The floor and ceiling as segment labels of the downsampled cloud.
   SegmentLabels labels(size_t points) const;

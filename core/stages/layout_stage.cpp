@@ -108,10 +108,10 @@ constexpr EnumName<LayoutLine::Source> kSources[] = {
     {LayoutLine::Source::kWallEnd, "wall end"}};
 
 // The room the shell closes: the one the wearer stood in (HoloLens), else the largest.
-size_t primary_room(const CellRooms& cr, bool head_at_origin) {
-  if (head_at_origin)
+size_t primary_room(const CellRooms& cr, const std::optional<V2>& head) {
+  if (head)
     for (size_t i = 0; i < cr.rooms.size(); ++i)
-      if (point_in_ring(cr.rooms[i].polygon, V2(0, 0))) return i;
+      if (point_in_ring(cr.rooms[i].polygon, *head)) return i;
   return 0;
 }
 
@@ -224,9 +224,9 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
     if (q.y() > h.floor - 0.1 && q.y() < h.floor + 2.0) low.emplace_back(q.x(), q.z());
   std::vector<ExtentBand> extent;
   out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions, low, extent);
-  // Where the wearer stood: a HoloLens scan's origin.
+  // Where the wearer stood: a HoloLens scan's origin (floor stage).
   const std::optional<V2> viewpoint =
-      fl.head_at_origin ? std::optional<V2>(V2(0, 0)) : std::nullopt;
+      fl.head_at_origin ? std::optional<V2>(V2(fl.head.x(), fl.head.z())) : std::nullopt;
   out.eye_height = o.eye_height;
   extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height);
   ctx.step(0.3);
@@ -246,7 +246,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   ctx.step(0.8);
   out.cells = cr.cells;
   out.flips = cr.flips;
-  const size_t primary = primary_room(cr, fl.head_at_origin);
+  const size_t primary = primary_room(cr, viewpoint);
   std::swap(cr.rooms[0], cr.rooms[primary]);
   for (size_t i = 0; i < cr.rooms.size(); ++i)
     out.rooms.push_back({make_id(IdKind::kRoom, i + 1), cr.rooms[i].polygon, cr.rooms[i].area});

@@ -32,11 +32,12 @@ void scan_triangles(const PipelineData& in, MeshesOut& out) {
   std::unordered_map<uint64_t, uint32_t> owner;
   for (uint32_t k = 0; k < objects.size(); ++k)
     for (uint32_t i : objects[k].points) owner.emplace(voxel_key(ds.cloud.positions[i], inv), k);
-  const Eigen::Matrix3f rot = in.get<AlignOut>().to_aligned.cast<float>();
+  const AlignOut& al = in.get<AlignOut>();
   std::vector<std::unordered_map<uint32_t, uint32_t>> remap(objects.size());
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Tri& f = mesh.triangles[t];
-    const Vec3 c = rot * ((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3);
+    const Vec3 c = al.to_aligned_frame(
+        Vec3((mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3));
     const auto it = owner.find(voxel_key(c, inv));
     if (it == owner.end()) continue;
     Mesh& m = out.meshes[it->second];
@@ -44,7 +45,7 @@ void scan_triangles(const PipelineData& in, MeshesOut& out) {
     Tri tri;
     for (int k = 0; k < 3; ++k) {
       auto [pos, fresh] = rm.emplace(f[size_t(k)], uint32_t(m.vertices.size()));
-      if (fresh) m.vertices.push_back(rot * mesh.vertices[f[size_t(k)]]);
+      if (fresh) m.vertices.push_back(al.to_aligned_frame(mesh.vertices[f[size_t(k)]]));
       tri[size_t(k)] = pos->second;
     }
     m.triangles.push_back(tri);

@@ -31,7 +31,10 @@ Rgba rgba(const Rgb& c, uint8_t a = 255) {
 class Builder : public Display {
  public:
   Builder(const Pipeline& p, const SceneOptions& o) : p_(p), o_(o) {
-    if (const AlignOut* a = p.find<AlignOut>()) back_ = a->to_aligned.transpose().cast<float>();
+    if (const AlignOut* a = p.find<AlignOut>()) {
+      back_ = a->to_aligned.transpose().cast<float>();
+      anchor_ = a->anchor.cast<float>();
+    }
   }
 
   Scene build() {
@@ -63,7 +66,7 @@ class Builder : public Display {
         it.segment = seg;
         it.point_size = o_.point_size;
       }
-      const Vec3 nrm = pc.has_normals() ? to_scan(pc.normals[i], l.frame) : Vec3::UnitY();
+      const Vec3 nrm = pc.has_normals() ? turn_to_scan(pc.normals[i], l.frame) : Vec3::UnitY();
       it.positions.push_back(to_scan(pc.positions[i], l.frame));
       it.colors.push_back(point_colour(pc.positions[i], nrm, seg, l, b.min.y(), b.max.y()));
     };
@@ -92,7 +95,7 @@ class Builder : public Display {
         if (rm[v] < 0) {
           rm[v] = int64_t(it.positions.size());
           it.positions.push_back(to_scan(m.vertices[v], l.frame));
-          it.normals.push_back(to_scan(vn[v], l.frame));
+          it.normals.push_back(turn_to_scan(vn[v], l.frame));
           it.colors.push_back(
               rgba(l.colour ? *l.colour : id_colour(it.segment), l.ghost ? 70 : 255));
         }
@@ -119,7 +122,13 @@ class Builder : public Display {
   }
 
  private:
-  Vec3 to_scan(const Vec3& v, Frame f) const { return f == Frame::kAligned ? Vec3(back_ * v) : v; }
+  // Positions of the aligned frame turn back and move by the anchor; normals only turn.
+  Vec3 to_scan(const Vec3& v, Frame f) const {
+    return f == Frame::kAligned ? Vec3(back_ * v + anchor_) : v;
+  }
+  Vec3 turn_to_scan(const Vec3& v, Frame f) const {
+    return f == Frame::kAligned ? Vec3(back_ * v) : v;
+  }
   bool hidden(const std::string& id) const { return !id.empty() && o_.hidden.count(id); }
 
   void add(DrawItem it) {
@@ -211,15 +220,15 @@ class Builder : public Display {
     const Eigen::Matrix3f to_aligned = back_.transpose();
     for (const Vec3& c : {b.min, b.max, Vec3(b.min.x(), b.min.y(), b.max.z()),
                           Vec3(b.max.x(), b.min.y(), b.min.z())})
-      ab.extend(to_aligned * c);
+      ab.extend(to_aligned * (c - anchor_));
     const float y = floor_y_ - 0.03f;
     const int x0 = int(std::floor(ab.min.x())) - 1, x1 = int(std::ceil(ab.max.x())) + 1;
     const int z0 = int(std::floor(ab.min.z())) - 1, z1 = int(std::ceil(ab.max.z())) + 1;
     auto line = [&](Vec3 a, Vec3 c) {
       it.indices.push_back(uint32_t(it.positions.size()));
-      it.positions.push_back(back_ * a);
+      it.positions.push_back(back_ * a + anchor_);
       it.indices.push_back(uint32_t(it.positions.size()));
-      it.positions.push_back(back_ * c);
+      it.positions.push_back(back_ * c + anchor_);
       it.colors.insert(it.colors.end(), 2, grey(200));
     };
     for (int x = x0; x <= x1; ++x) line(Vec3(float(x), y, float(z0)), Vec3(float(x), y, float(z1)));
@@ -246,6 +255,7 @@ class Builder : public Display {
   const Pipeline& p_;
   SceneOptions o_;
   Eigen::Matrix3f back_ = Eigen::Matrix3f::Identity();
+  Vec3 anchor_ = Vec3::Zero();
   float floor_y_ = 0;
   Scene scene_;
 };

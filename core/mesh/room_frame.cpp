@@ -1,0 +1,90 @@
+#include "room_frame.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace holo {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+// A surface is vertical when its normal is within this of horizontal (as sin).
+constexpr double kVerticalSin = 0.3;
+
+// The circular mean of 4 phi over the vertical normals within `window` of
+// `around` (modulo 90 deg), weighted by their horizontal length: radians.
+double quarter_mean(const PointCloud& pc, double around, double window) {
+  double s = 0, c = 0;
+  for (const Vec3& n : pc.normals) {
+    const double h = std::hypot(double(n.x()), double(n.z()));
+    if (std::abs(n.y()) > kVerticalSin || h <= 0) continue;
+    const double phi = std::atan2(double(n.z()), double(n.x()));
+    const double off = std::remainder(4 * (phi - around), 2 * M_PI) / 4;
+    if (std::abs(off) > window) continue;
+    s += h * std::sin(4 * phi), c += h * std::cos(4 * phi);
+  }
+  return s == 0 && c == 0 ? around : std::atan2(s, c) / 4;
+}
+
+}  // namespace
+
+Vec3d mean_position(const PointCloud& pc) {
+  Vec3d sum = Vec3d::Zero();
+  for (const Vec3& p : pc.positions) sum += p.cast<double>();
+  return pc.positions.empty() ? sum : Vec3d(sum / double(pc.positions.size()));
+}
+
+double wall_yaw_deg(const PointCloud& levelled) {
+  // The whole circle first (a window of 45 deg takes every normal), then
+  // narrowing so furniture at other angles stops pulling.
+  double theta = 0;
+  for (const double window_deg : {45.0, 20.0, 10.0, 5.0})
+    theta = quarter_mean(levelled, theta, window_deg * kDeg);
+  const Vec3d c = mean_position(levelled);
+  std::array<double, 4> m3{};
+  for (int k = 0; k < 4; ++k) {
+    const double a = theta + k * M_PI / 2, ca = std::cos(a), sa = std::sin(a);
+    for (const Vec3& p : levelled.positions) {
+      const double x = (p.x() - c.x()) * ca + (p.z() - c.z()) * sa;
+      m3[size_t(k)] += x * x * x;
+    }
+  }
+  int best = 0;
+  for (int k = 1; k < 4; ++k)
+    if (m3[size_t(k)] > m3[size_t(best)]) best = k;
+  return std::remainder(theta + best * M_PI / 2, 2 * M_PI) / kDeg;
+}
+
+std::vector<Vec3> PlanFrame::apply(const std::vector<Vec3>& points) const {
+  const double a = yaw_deg * kDeg;
+  const float c = float(std::cos(a)), s = float(std::sin(a));
+  std::vector<Vec3> out(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3 p = (points[i].cast<double>() - anchor).cast<float>();
+    out[i] = Vec3(p.x() * c + p.z() * s, p.y(), p.z() * c - p.x() * s);
+  }
+  return out;
+}
+
+PlanFrame mesh_plan_frame(const Mesh& m) {
+  PlanFrame f;
+  Vec3d sum = Vec3d::Zero();
+  for (const Vec3& v : m.vertices) sum += v.cast<double>();
+  if (!m.vertices.empty()) f.anchor = sum / double(m.vertices.size());
+  f.anchor.y() = 0;
+  // Faces as oriented points; at most ~200 thousand of them, every k-th (the
+  // same ones whichever way the scan is turned).
+  const size_t step = std::max<size_t>(1, m.triangles.size() / 200000);
+  PointCloud faces;
+  for (size_t t = 0; t < m.triangles.size(); t += step) {
+    const Vec3 c = m.face_cross(t);
+    if (c.squaredNorm() <= 0) continue;
+    const Tri& tr = m.triangles[t];
+    const Vec3 mid = (m.vertices[tr[0]] + m.vertices[tr[1]] + m.vertices[tr[2]]) / 3;
+    faces.push_back((mid.cast<double>() - f.anchor).cast<float>(), c.normalized());
+  }
+  f.yaw_deg = wall_yaw_deg(faces);
+  return f;
+}
+
+}  // namespace holo

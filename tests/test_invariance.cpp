@@ -1,0 +1,154 @@
+// Nothing about a room depends on where its coordinates start or which way
+// they point: a scan moved sideways or turned about the vertical through its
+// origin, written to a file and read back, gives the same outline (moved
+// back), the same walls and the same rooms. A move that takes the origin out
+// of the scanned space also takes away the wearer's start (floor.origin_reach):
+// that room is the one the scan gives from its evidence alone
+// (floor.origin=unknown), which is not yet always the one the start gives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "stages/scan_frame_json.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// A move of the whole scan: turned by yaw_deg about +Y (x' = x cos + z sin,
+// z' = z cos - x sin), then shifted by (dx, 0, dz).
+struct Move {
+  double dx = 0, dz = 0, yaw_deg = 0;
+  Vec3d apply(const Vec3d& p) const {
+    const double c = std::cos(yaw_deg * kDeg), s = std::sin(yaw_deg * kDeg);
+    return {p.x() * c + p.z() * s + dx, p.y(), p.z() * c - p.x() * s + dz};
+  }
+  Vec3d undo(const Vec3d& q) const {
+    const double c = std::cos(yaw_deg * kDeg), s = std::sin(yaw_deg * kDeg);
+    const double x = q.x() - dx, z = q.z() - dz;
+    return {x * c - z * s, q.y(), z * c + x * s};
+  }
+};
+
+// The OBJ text with every vertex moved, in double, as a file would have it.
+std::string moved_obj(const std::string& obj, const Move& m) {
+  std::istringstream in(obj);
+  std::string out, line;
+  char buf[128];
+  while (std::getline(in, line)) {
+    double x, y, z;
+    if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str() + 2, "%lf %lf %lf", &x, &y, &z) == 3) {
+      const Vec3d q = m.apply({x, y, z});
+      std::snprintf(buf, sizeof buf, "v %.9f %.9f %.9f", q.x(), q.y(), q.z());
+      out += buf;
+    } else {
+      out += line;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+struct Result {
+  std::vector<Vec3d> corners;  // scan frame, on the floor
+  size_t walls = 0, rooms = 0;
+  bool head = false;  // the origin taken as where the wearer stood
+};
+
+Result run(const std::string& path, bool evidence_alone = false) {
+  Pipeline p;
+  p.set_param("align.frame", "room");
+  if (evidence_alone) p.set_param("floor.origin", "unknown");
+  p.set_scan_path(path);
+  p.run_until(Pipeline::stage_index("layout"));
+  Result r;
+  // A scan read far from zero is recentred (Scan::offset): its report is
+  // relative to the offset, the file's frame is not.
+  const Vec3d offset = p.get<ImportOut>().scan().offset;
+  for (const V2& q : p.get<LayoutOut>().polygon)
+    r.corners.push_back(floor_point_in_scan(p, q) + offset);
+  r.walls = p.get<WallsOut>().walls.size();
+  r.rooms = p.get<LayoutOut>().rooms.size();
+  r.head = p.get<FloorOut>().head_at_origin;
+  return r;
+}
+
+// The farthest any corner of `a` lies from the nearest of `b` (and back).
+double corner_gap(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b) {
+  double worst = 0;
+  for (const auto* from : {&a, &b}) {
+    const auto& to = from == &a ? b : a;
+    for (const Vec3d& p : *from) {
+      double best = 1e9;
+      for (const Vec3d& q : to)
+        best = std::min(best, Eigen::Vector2d(p.x() - q.x(), p.z() - q.z()).norm());
+      worst = std::max(worst, best);
+    }
+  }
+  return worst;
+}
+
+void expect_same_room(const std::string& obj_text, const std::vector<Move>& moves) {
+  TempDir dir;
+  const std::string base_path = dir.write("base.obj", obj_text);
+  const Result with_head = run(base_path), alone = run(base_path, true);
+  ASSERT_TRUE(with_head.head);
+  for (const Move& m : moves) {
+    SCOPED_TRACE("moved (" + std::to_string(m.dx) + ", " + std::to_string(m.dz) + ") m, turned " +
+                 std::to_string(m.yaw_deg) + " deg");
+    Result r = run(dir.write("moved.obj", moved_obj(obj_text, m)));
+    for (Vec3d& c : r.corners) c = m.undo(c);
+    // Turned about its origin, the scan keeps its start; moved out of it, not.
+    EXPECT_EQ(r.head, m.dx == 0 && m.dz == 0);
+    const Result& base = r.head ? with_head : alone;
+    ASSERT_EQ(r.corners.size(), base.corners.size());
+    EXPECT_LT(corner_gap(r.corners, base.corners), 0.02);
+    EXPECT_EQ(r.walls, base.walls);
+    EXPECT_EQ(r.rooms, base.rooms);
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Each move takes the origin out of the room, or turns the room about it.
+const std::vector<Move> kMoves = {{30, 0, 0}, {0, 30, 0}, {0, 0, 37}, {20, 10, 37}, {1e6, 0, 0}};
+
+TEST(Invariance, ASyntheticOfficeMovedOrTurnedIsTheSameRoom) {
+  SynthOptions o;
+  o.layout = "office";
+  o.seed = 3;
+  expect_same_room(mesh_to_obj(synth_room(o).mesh), kMoves);
+}
+
+TEST(Invariance, ASyntheticLShapedRoomMovedOrTurnedIsTheSameRoom) {
+  SynthOptions o;
+  o.layout = "l-shape";
+  o.seed = 3;
+  expect_same_room(mesh_to_obj(synth_room(o).mesh), kMoves);
+}
+
+// A real scan moved 5 m. Not yet farther, nor turned: the clean stage's
+// outlier voxels sit on the file's axes and the samples are drawn in one
+// stream, so a sliver more or less removed redraws every sample after it, and
+// the walls stage's RANSAC turns that into other walls (measured 2026-12-20:
+// 30 m or 37 deg, corners 21 cm apart). Drawing each triangle's samples from
+// its own index and the outlier voxels in the mesh's frame fixes it (branch
+// wip/room-frame), at the price of results that change as another seed does.
+TEST(Invariance, ARealScanMovedIsTheSameRoom) {
+  const std::string path = shared_data("hololens_obj_collabxr/SRMesh.obj");
+  if (path.empty()) GTEST_SKIP() << "../shared/data absent";
+  expect_same_room(read_text(path), {{5, 0, 0}});
+}
+
+}  // namespace
+}  // namespace holo::testing
