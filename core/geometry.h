@@ -22,6 +22,10 @@ struct Mesh {
   std::vector<Vec3> vertices;
   std::vector<Tri> triangles;
   std::vector<uint32_t> triangle_group;  // one per triangle, index into group_names
+  // Empty, or one per triangle: its index in the mesh as read (kept through
+  // cleaning, so what is drawn for a triangle does not hang on which others
+  // were removed).
+  std::vector<uint32_t> triangle_source;
   std::vector<std::string> group_names;
 
   size_t vertex_count() const { return vertices.size(); }

@@ -105,6 +105,7 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
   // wall whose neighbours meet when it goes.
   {
     Pipeline p;
+    p.set_param("align.frame", "scan");
     p.set_scan_path(scan);
     p.run_until(Pipeline::stage_index("layout"));
     const auto& edges = p.get<LayoutOut>().edges;
@@ -131,7 +132,10 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
   target("DOOR", x1 / 2, 0);  // a door in the long wall
   tmp.write("targets.json", targets.dump());
   tmp.write("targets.py", kTargetsPy);
-  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+  // In the file's own frame: in the room's (the default), this cut room's
+  // sides are drawn on through the hidden corner, with no gap wall to delete
+  // (the gestures are about editing, not about that choice).
+  tmp.write("plan.txt", "set align.frame scan\nwait\nplan on\nplan-geometry g.json\n");
   const Driven d = drive(tmp, kGestures);
   ASSERT_EQ(d.exit_status, 0) << d.log;
   for (const char* said : {"deleted gap-1", "inserted a corner on", "moved the corner at",
@@ -154,8 +158,8 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
                              "start cut.holorecon.json --script again.txt\nfinish\n");
   ASSERT_EQ(again.exit_status, 0) << again.log;
   const std::string headless = "cd '" + tmp.path("") + "' && SOURCE_DATE_EPOCH=0 '" +
-                               HOLORECON_BINARY + "' run cut.obj --layout " + session +
-                               " --out out --export headless.dxf >run.log 2>&1";
+                               HOLORECON_BINARY + "' run cut.obj --set align.frame=scan --layout " +
+                               session + " --out out --export headless.dxf >run.log 2>&1";
   ASSERT_EQ(std::system(headless.c_str()), 0) << read_file_bytes(tmp.path("run.log"));
   EXPECT_EQ(read_file_bytes(tmp.path("plan.dxf")), read_file_bytes(tmp.path("headless.dxf")))
       << "the editor's floor plan differs from the headless run's";

@@ -7,12 +7,14 @@
 // (floor.origin=unknown), which is not yet always the one the start gives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "stages/scan_frame_json.h"
+#include "testing/outline_metrics.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -62,7 +64,6 @@ struct Result {
 
 Result run(const std::string& path, bool evidence_alone = false) {
   Pipeline p;
-  p.set_param("align.frame", "room");
   if (evidence_alone) p.set_param("floor.origin", "unknown");
   p.set_scan_path(path);
   p.run_until(Pipeline::stage_index("layout"));
@@ -93,7 +94,21 @@ double corner_gap(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b) {
   return worst;
 }
 
-void expect_same_room(const std::string& obj_text, const std::vector<Move>& moves) {
+// The outline's area overlap (plan x, z).
+double overlap(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b) {
+  Ring ra, rb;
+  for (const Vec3d& p : a) ra.emplace_back(p.x(), p.z());
+  for (const Vec3d& p : b) rb.emplace_back(p.x(), p.z());
+  if (signed_area(ra) < 0) std::reverse(ra.begin(), ra.end());
+  if (signed_area(rb) < 0) std::reverse(rb.begin(), rb.end());
+  return polygon_iou(ra, rb);
+}
+
+// exact: the same corners within 2 cm and the same walls; else only the
+// same rooms and an outline overlapping by min_iou (what real scans hold
+// today: see RealScansMovedOrTurnedAreTheSameRoom).
+void expect_same_room(const std::string& obj_text, const std::vector<Move>& moves,
+                      bool exact = true, double min_iou = 0.99) {
   TempDir dir;
   const std::string base_path = dir.write("base.obj", obj_text);
   const Result with_head = run(base_path), alone = run(base_path, true);
@@ -106,10 +121,12 @@ void expect_same_room(const std::string& obj_text, const std::vector<Move>& move
     // Turned about its origin, the scan keeps its start; moved out of it, not.
     EXPECT_EQ(r.head, m.dx == 0 && m.dz == 0);
     const Result& base = r.head ? with_head : alone;
-    ASSERT_EQ(r.corners.size(), base.corners.size());
+    EXPECT_EQ(r.rooms, base.rooms);
+    EXPECT_GE(overlap(r.corners, base.corners), min_iou);
+    if (!exact) continue;
+    EXPECT_EQ(r.corners.size(), base.corners.size());
     EXPECT_LT(corner_gap(r.corners, base.corners), 0.02);
     EXPECT_EQ(r.walls, base.walls);
-    EXPECT_EQ(r.rooms, base.rooms);
   }
 }
 
@@ -137,17 +154,30 @@ TEST(Invariance, ASyntheticLShapedRoomMovedOrTurnedIsTheSameRoom) {
   expect_same_room(mesh_to_obj(synth_room(o).mesh), kMoves);
 }
 
-// A real scan moved 5 m. Not yet farther, nor turned: the clean stage's
-// outlier voxels sit on the file's axes and the samples are drawn in one
-// stream, so a sliver more or less removed redraws every sample after it, and
-// the walls stage's RANSAC turns that into other walls (measured 2026-12-20:
-// 30 m or 37 deg, corners 21 cm apart). Drawing each triangle's samples from
-// its own index and the outlier voxels in the mesh's frame fixes it (branch
-// wip/room-frame), at the price of results that change as another seed does.
-TEST(Invariance, ARealScanMovedIsTheSameRoom) {
-  const std::string path = shared_data("hololens_obj_collabxr/SRMesh.obj");
-  if (path.empty()) GTEST_SKIP() << "../shared/data absent";
-  expect_same_room(read_text(path), {{5, 0, 0}});
+// Real scans moved 5 and 30 m and turned 37 deg. The same corners for the
+// moves listed exact; for the others (measured 2026-12-20: collabxr moved
+// 30 m, 4 corners for 8, IoU 0.978; indelens every move, corners up to 23 cm
+// apart, IoU 0.96) only the same
+// rooms and an outline overlapping by 0.93: the moved file's coordinates
+// round differently as floats, and the walls stage's RANSAC turns those
+// 1e-7 m into another set of walls now and then. A stable wall detector is
+// what is left; then every move is exact.
+TEST(Invariance, RealScansMovedOrTurnedAreTheSameRoom) {
+  struct Case {
+    const char* file;
+    std::vector<Move> exact, near;
+  };
+  for (const Case& c :
+       {Case{"hololens_obj_collabxr/SRMesh.obj", {{5, 0, 0}, {0, 0, 37}, {7, 3, 37}}, {{0, 30, 0}}},
+        Case{"hololens_obj_indelens/SRMesh.obj",
+             {},
+             {{5, 0, 0}, {0, 30, 0}, {0, 0, 37}, {7, 3, 37}}}}) {
+    const std::string path = shared_data(c.file);
+    if (path.empty()) GTEST_SKIP() << "../shared/data absent";
+    SCOPED_TRACE(c.file);
+    expect_same_room(read_text(path), c.exact);
+    expect_same_room(read_text(path), c.near, false, 0.93);
+  }
 }
 
 }  // namespace

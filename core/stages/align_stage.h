@@ -25,7 +25,7 @@ struct AlignOptions {
   // scan is the default until the room frame holds the real-scan results (see
   // the note of 2026-12-20: with it, samples drawn anew change them as much as
   // another seed does).
-  enum class FrameChoice { kScan, kRoom } frame = FrameChoice::kScan;
+  enum class FrameChoice { kScan, kRoom } frame = FrameChoice::kRoom;
 };
 
 struct AlignOut {

@@ -12,6 +12,7 @@
 #include "import_stage.h"
 #include "io/output_files.h"
 #include "io/ply_writer.h"
+#include "mesh/room_frame.h"
 #include "stage.h"
 #include "union_find.h"
 #include "voxel_grid.h"
@@ -58,6 +59,7 @@ Mesh weld(const Mesh& in, float tol, CleanStats& st) {
     }
     out.triangles.push_back(f);
     out.triangle_group.push_back(in.triangle_group[t]);
+    out.triangle_source.push_back(in.triangle_source.empty() ? uint32_t(t) : in.triangle_source[t]);
   }
   return out;
 }
@@ -85,6 +87,7 @@ Mesh filter_triangles(const Mesh& in, const std::vector<char>& keep) {
     }
     out.triangles.push_back(f);
     out.triangle_group.push_back(in.triangle_group[t]);
+    out.triangle_source.push_back(in.triangle_source.empty() ? uint32_t(t) : in.triangle_source[t]);
   }
   return out;
 }
@@ -211,7 +214,10 @@ void remove_pieces(Mesh& m, const CleanOptions& o, CleanStats& st) {
 // triangle goes when all three of its vertices lie in outlier voxels.
 void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st) {
   size_t nvox = 0;
-  const std::vector<uint32_t> vox = voxel_assignment(m.vertices, voxel, &nvox);
+  // Voxels of the mesh's own frame, not the file's axes: turned or moved, a
+  // scan loses the same outliers.
+  const std::vector<uint32_t> vox =
+      voxel_assignment(mesh_plan_frame(m).apply(m.vertices), voxel, &nvox);
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->resize(nvox);
   std::vector<uint32_t> n(nvox, 0);

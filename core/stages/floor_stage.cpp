@@ -70,8 +70,9 @@ std::vector<Segment> horizontal_planes(const DownsampleOut& down, const FloorOpt
     if (c.inliers.size() < 3) continue;
     c.plane = oriented(fit_plane(pc.positions, c.inliers), Vec3d::UnitY());
     c.area = double(c.inliers.size()) * down.voxel_area();
-    // RANSAC returns the largest plane first: once one is too small, the rest are too.
-    if (c.area < o.min_area) break;
+    // RANSAC finds the largest plane first only as a rule: a small one drawn
+    // first (a desk seen at a lucky angle) does not end the search.
+    if (c.area < o.min_area) continue;
     found.push_back(std::move(c));
   }
   return found;

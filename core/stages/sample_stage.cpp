@@ -5,7 +5,6 @@
 #include <pcl/point_types.h>
 
 #include <cstdio>
-#include <random>
 
 #include <nlohmann/json.hpp>
 
@@ -20,23 +19,42 @@
 namespace holo {
 namespace {
 
+// The draws of one triangle: splitmix64 (Steele et al. 2014) seeded by the
+// seed and the triangle's index in the file, so a triangle's samples do not
+// depend on which triangles before it cleaning removed (a scan moved or turned
+// loses a different sliver or two, and keeps its samples everywhere else).
+// Written by hand: <random>'s engines cost a 2.5 kB state per triangle.
+class TriangleDraws {
+ public:
+  TriangleDraws(uint32_t seed, uint32_t triangle)
+      : s_((uint64_t(seed) << 32 | triangle) * 0x9E3779B97F4A7C15ull) {}
+  float next() {  // uniform in [0, 1)
+    uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return float((z ^ (z >> 31)) >> 40) * 0x1.0p-24f;
+  }
+
+ private:
+  uint64_t s_;
+};
+
 void sample_area(const Mesh& m, double density, uint32_t seed, PointCloud& out) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> U(0.0f, 1.0f);
   out.reserve(size_t(m.area() * density * 1.05) + 16);  // within the budget: see run_sample
   for (size_t t = 0; t < m.triangles.size(); ++t) {
     const Vec3 c = m.face_cross(t);
     const float len = c.norm();
     if (len <= 0) continue;
+    TriangleDraws rng(seed, m.triangle_source.empty() ? uint32_t(t) : m.triangle_source[t]);
     const double expected = 0.5 * len * density;
     size_t n = size_t(expected);
-    if (U(rng) < expected - double(n)) ++n;
+    if (rng.next() < expected - double(n)) ++n;
     const Vec3 normal = c / len;
     const Tri& f = m.triangles[t];
     const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &cc = m.vertices[f[2]];
     for (size_t k = 0; k < n; ++k) {
       // Uniform point in a triangle (Osada et al. 2002).
-      const float r1 = std::sqrt(U(rng)), r2 = U(rng);
+      const float r1 = std::sqrt(rng.next()), r2 = rng.next();
       out.push_back((1 - r1) * a + r1 * (1 - r2) * b + r1 * r2 * cc, normal);
     }
   }
