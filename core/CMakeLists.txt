@@ -59,6 +59,7 @@ add_library(holorecon_core STATIC
   layout/openings.cpp
   layout/apply_layout_edits.cpp
   layout/plan_snap.cpp
+  registration/scan_alignment.cpp
   mesh/mesh_ops.cpp
   mesh/poisson_module.cpp
   mesh/mesh_check.cpp
@@ -87,6 +88,10 @@ endif()
 # The same false positive in Boost Graph's edge iterators (Boykov-Kolmogorov, min_cut.cpp).
 set_property(SOURCE stages/plane_ransac.cpp layout/min_cut.cpp APPEND PROPERTY COMPILE_OPTIONS
              -Wno-maybe-uninitialized)
+# GCC's -Warray-bounds fires inside PCL's TransformationEstimation2D (an Eigen
+# packet load of a 3-vector in its centroid code): not our code.
+set_property(SOURCE registration/scan_alignment.cpp APPEND PROPERTY COMPILE_OPTIONS
+             -Wno-array-bounds)
 # NormalEstimationOMP is the one OpenMP loop; the flag stays off the rest.
 find_package(OpenMP REQUIRED)
 set_property(SOURCE stages/sample_stage.cpp APPEND PROPERTY COMPILE_OPTIONS ${OpenMP_CXX_FLAGS})

@@ -8,7 +8,8 @@ The layers, lowest first (DEVELOPERS.md draws them):
   algorithms  core/mesh, core/layout, core/synth
   pipeline    core/stages and the pipeline around them (pipeline*, report*,
               decisions*, id_check*)
-  exporters   core/export: what a pipeline run hands over
+  exporters   core/export, core/registration: what works on finished runs
+              (exports; two runs brought into one frame)
   panels      panels/ (the action layer and the ImGui panels; no GL)
   viewer      viewer/ (window, renderer, camera, programs)
 Besides, io never includes import (io sits under every reader and writer).
@@ -45,7 +46,7 @@ def layer_of(path):
         return "algorithms"
     if sub == "stages":
         return "pipeline"
-    if sub == "export":
+    if sub in ("export", "registration"):
         return "exporters"
     return None
 

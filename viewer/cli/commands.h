@@ -55,6 +55,7 @@ extern const char* const kSnapshotSummary;
 void add_run_command(CLI::App& app);
 void add_snapshot_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
+void add_align_command(CLI::App& app);
 void add_params_command(CLI::App& app);
 
 // Text listing every stage and its parameters, for --help.
