@@ -17,25 +17,6 @@
 namespace holo::testing {
 namespace {
 
-// The OBJ text with every vertex moved by m, as a file would have it.
-std::string moved_obj(const std::string& obj, const PlanMove& m) {
-  std::istringstream in(obj);
-  std::string out, line;
-  char buf[128];
-  while (std::getline(in, line)) {
-    double x, y, z;
-    if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str() + 2, "%lf %lf %lf", &x, &y, &z) == 3) {
-      const Vec3d q = m.apply({x, y, z});
-      std::snprintf(buf, sizeof buf, "v %.9f %.9f %.9f", q.x(), q.y(), q.z());
-      out += buf;
-    } else {
-      out += line;
-    }
-    out += '\n';
-  }
-  return out;
-}
-
 std::unique_ptr<Pipeline> run_to_floor(const std::string& path) {
   auto p = std::make_unique<Pipeline>();
   p->set_scan_path(path);
@@ -51,7 +32,8 @@ TEST(Alignment, AMovedCopyGivesTheMoveBack) {
   const std::string obj = mesh_to_obj(synth_room(o).mesh);
   const PlanMove truth{37, Vec3d(2, 0.25, -1)};
   const auto a = run_to_floor(dir.write("a.obj", obj));
-  const auto b = run_to_floor(dir.write("b.obj", moved_obj(obj, truth)));
+  const auto b = run_to_floor(
+      dir.write("b.obj", moved_obj(obj, [&truth](const Vec3d& q) { return truth.apply(q); })));
   const ScanAlignment s = align_scans(*a, *b);
   EXPECT_NEAR(s.move.yaw_deg, truth.yaw_deg, 0.05);
   EXPECT_LT((s.move.translation - truth.translation).norm(), 0.01);
@@ -85,7 +67,9 @@ TEST(Alignment, TheCommandWritesTheMove) {
   o.seed = 2;
   const std::string obj = mesh_to_obj(synth_room(o).mesh);
   dir.write("a.obj", obj);
-  dir.write("b.obj", moved_obj(obj, {-20, Vec3d(0.5, 0, 1.5)}));
+  dir.write("b.obj", moved_obj(obj, [](const Vec3d& q) {
+              return PlanMove{-20, Vec3d(0.5, 0, 1.5)}.apply(q);
+            }));
   const std::string cmd = std::string("'") + HOLORECON_BINARY + "' align '" + dir.path("a.obj") +
                           "' '" + dir.path("b.obj") + "' --out '" + dir.path("T.json") +
                           "' -q > /dev/null 2>&1";

@@ -37,25 +37,6 @@ struct Move {
   }
 };
 
-// The OBJ text with every vertex moved, in double, as a file would have it.
-std::string moved_obj(const std::string& obj, const Move& m) {
-  std::istringstream in(obj);
-  std::string out, line;
-  char buf[128];
-  while (std::getline(in, line)) {
-    double x, y, z;
-    if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str() + 2, "%lf %lf %lf", &x, &y, &z) == 3) {
-      const Vec3d q = m.apply({x, y, z});
-      std::snprintf(buf, sizeof buf, "v %.9f %.9f %.9f", q.x(), q.y(), q.z());
-      out += buf;
-    } else {
-      out += line;
-    }
-    out += '\n';
-  }
-  return out;
-}
-
 struct Result {
   std::vector<Vec3d> corners;  // scan frame, on the floor
   size_t walls = 0, rooms = 0;
@@ -116,7 +97,8 @@ void expect_same_room(const std::string& obj_text, const std::vector<Move>& move
   for (const Move& m : moves) {
     SCOPED_TRACE("moved (" + std::to_string(m.dx) + ", " + std::to_string(m.dz) + ") m, turned " +
                  std::to_string(m.yaw_deg) + " deg");
-    Result r = run(dir.write("moved.obj", moved_obj(obj_text, m)));
+    Result r = run(
+        dir.write("moved.obj", moved_obj(obj_text, [&m](const Vec3d& q) { return m.apply(q); })));
     for (Vec3d& c : r.corners) c = m.undo(c);
     // Turned about its origin, the scan keeps its start; moved out of it, not.
     EXPECT_EQ(r.head, m.dx == 0 && m.dz == 0);

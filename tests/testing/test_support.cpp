@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "stages/stage.h"
 
@@ -31,6 +32,24 @@ std::string TempDir::write(const std::string& name, const std::string& bytes) co
   const std::string p = path(name);
   std::ofstream(p, std::ios::binary) << bytes;
   return p;
+}
+
+std::string moved_obj(const std::string& obj, const std::function<Vec3d(const Vec3d&)>& move) {
+  std::istringstream in(obj);
+  std::string out, line;
+  char buf[128];
+  while (std::getline(in, line)) {
+    double x, y, z;
+    if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str() + 2, "%lf %lf %lf", &x, &y, &z) == 3) {
+      const Vec3d q = move({x, y, z});
+      std::snprintf(buf, sizeof buf, "v %.9f %.9f %.9f", q.x(), q.y(), q.z());
+      out += buf;
+    } else {
+      out += line;
+    }
+    out += '\n';
+  }
+  return out;
 }
 
 std::string shared_data(const std::string& rel) {

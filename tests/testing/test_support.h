@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "geometry.h"
@@ -27,6 +28,10 @@
 #include "synth/synth_room.h"
 
 namespace holo::testing {
+
+// The OBJ text with every vertex ("v x y z") moved by `move`, in double and
+// written with 9 decimals, as a file from elsewhere would have it.
+std::string moved_obj(const std::string& obj, const std::function<Vec3d(const Vec3d&)>& move);
 
 // A fresh folder under the system temp dir, removed when the object dies.
 class TempDir {
