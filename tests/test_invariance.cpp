@@ -43,8 +43,11 @@ struct Result {
   bool head = false;  // the origin taken as where the wearer stood
 };
 
-Result run(const std::string& path, bool evidence_alone = false) {
+using Sets = std::vector<std::pair<std::string, std::string>>;
+
+Result run(const std::string& path, bool evidence_alone, const Sets& sets) {
   Pipeline p;
+  for (const auto& [id, v] : sets) p.set_param(id, v);
   if (evidence_alone) p.set_param("floor.origin", "unknown");
   p.set_scan_path(path);
   p.run_until(Pipeline::stage_index("layout"));
@@ -89,16 +92,17 @@ double overlap(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b) {
 // same rooms and an outline overlapping by min_iou (what real scans hold
 // today: see RealScansMovedOrTurnedAreTheSameRoom).
 void expect_same_room(const std::string& obj_text, const std::vector<Move>& moves,
-                      bool exact = true, double min_iou = 0.99) {
+                      bool exact = true, double min_iou = 0.99, const Sets& sets = {}) {
   TempDir dir;
   const std::string base_path = dir.write("base.obj", obj_text);
-  const Result with_head = run(base_path), alone = run(base_path, true);
+  const Result with_head = run(base_path, false, sets), alone = run(base_path, true, sets);
   ASSERT_TRUE(with_head.head);
   for (const Move& m : moves) {
     SCOPED_TRACE("moved (" + std::to_string(m.dx) + ", " + std::to_string(m.dz) + ") m, turned " +
                  std::to_string(m.yaw_deg) + " deg");
     Result r = run(
-        dir.write("moved.obj", moved_obj(obj_text, [&m](const Vec3d& q) { return m.apply(q); })));
+        dir.write("moved.obj", moved_obj(obj_text, [&m](const Vec3d& q) { return m.apply(q); })),
+        false, sets);
     for (Vec3d& c : r.corners) c = m.undo(c);
     // Turned about its origin, the scan keeps its start; moved out of it, not.
     EXPECT_EQ(r.head, m.dx == 0 && m.dz == 0);
@@ -159,6 +163,22 @@ TEST(Invariance, RealScansMovedOrTurnedAreTheSameRoom) {
     SCOPED_TRACE(c.file);
     expect_same_room(read_text(path), c.exact);
     expect_same_room(read_text(path), c.near, false, 0.93);
+  }
+}
+
+// With the walls found without random draws (walls.method=histogram), the
+// same real scans moved 5 and 30 m and turned are exactly the same room: the
+// RANSAC loop was what turned float rounding into other walls. (Not yet the
+// default: on the twelve annotated scans its mean IoU is 0.678 against 0.700,
+// seeds 1-3 0.672-0.680 against 0.690-0.723; see the note of 2026-12-20.)
+TEST(Invariance, RealScansWithHistogramWallsMovedOrTurnedAreExactlyTheSameRoom) {
+  for (const char* file :
+       {"hololens_obj_collabxr/SRMesh.obj", "hololens_obj_indelens/SRMesh.obj"}) {
+    const std::string path = shared_data(file);
+    if (path.empty()) GTEST_SKIP() << "../shared/data absent";
+    SCOPED_TRACE(file);
+    expect_same_room(read_text(path), {{5, 0, 0}, {0, 30, 0}, {0, 0, 37}, {7, 3, 37}}, true, 0.99,
+                     {{"walls.method", "histogram"}});
   }
 }
 

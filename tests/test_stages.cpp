@@ -158,6 +158,7 @@ std::vector<Case> all_cases() {
   for (const auto& l : synth_layouts())
     for (uint32_t seed : {1u, 2u, 3u}) cs.push_back({l, seed, "pcl"});
   for (const auto& l : synth_layouts()) cs.push_back({l, 4u, "cgal"});
+  for (const auto& l : synth_layouts()) cs.push_back({l, 5u, "histogram"});
   return cs;
 }
 

@@ -33,6 +33,11 @@ using DetectionStep = std::function<void(double)>;
 InlierSets detect_walls_pcl(const PointCloud& cloud, std::vector<uint32_t> candidates,
                             const WallDetectionParams& p, const DetectionStep& step);
 
+// Deterministic: peaks of the normals' angle histogram, then of the offsets
+// along each direction (wall_detection_histogram.cpp).
+InlierSets detect_walls_histogram(const PointCloud& cloud, const std::vector<uint32_t>& candidates,
+                                  const WallDetectionParams& p, const DetectionStep& step);
+
 // CGAL's Efficient RANSAC (Shape_detection), planes only, kept when vertical.
 InlierSets detect_walls_cgal(const PointCloud& cloud, const std::vector<uint32_t>& candidates,
                              const WallDetectionParams& p, const DetectionStep& step);

@@ -175,6 +175,8 @@ InlierSets detect(const PointCloud& down, const std::vector<uint32_t>& cand, con
       uint32_t(o.cgal_seed)};
   // The detection is most of the stage: its progress is the stage's up to 0.7.
   const DetectionStep step = [&ctx](double f) { ctx.step(0.7 * std::clamp(f, 0.0, 1.0)); };
+  if (o.method == WallsOptions::Method::kHistogram)
+    return detect_walls_histogram(down, cand, wp, step);
   return cgal ? detect_walls_cgal(down, cand, wp, step) : detect_walls_pcl(down, cand, wp, step);
 }
 
@@ -399,8 +401,10 @@ const OptionTable<WallsOptions>& walls_options() {
   static const OptionTable<O> t(
       "walls",
       {
-          opt::choice(&O::method, "method", "Algorithm", {"pcl", "cgal"},
-                      "pcl: repeated SACSegmentation; cgal: Efficient RANSAC"),
+          opt::choice(&O::method, "method", "Algorithm", {"pcl", "cgal", "histogram"},
+                      "pcl: repeated SACSegmentation; cgal: Efficient RANSAC; histogram: peaks "
+                      "of the normals' directions and of the offsets along each (no random "
+                      "draws: a moved or resampled scan keeps its walls)"),
           opt::real(&O::normal_angle, "normal_angle", "Normal band", "deg", 5, 60,
                     "points whose normal is within this of horizontal are candidates"),
           opt::real(&O::inlier_normal_angle, "inlier_normal_angle", "Inlier normal cone", "deg", 5,

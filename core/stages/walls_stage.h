@@ -11,7 +11,7 @@ namespace holo {
 struct StageDef;
 
 struct WallsOptions {
-  enum class Method { kPcl, kCgal } method = Method::kPcl;
+  enum class Method { kPcl, kCgal, kHistogram } method = Method::kPcl;
   double normal_angle = 30;         // deg: candidates' normals within this of horizontal
   double inlier_normal_angle = 35;  // deg
   double distance = 0.03;           // m: inlier distance
