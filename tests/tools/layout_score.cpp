@@ -2,6 +2,8 @@
 // leave-one-out table the layout issue asks for.
 //
 //   layout_score [--set id=value]...            one row per scan: IoU, corner F1, area
+//   --seeds 1,2,3: every score the mean over these sample.seed draws (the
+//       layout changes with the draw as much as with most parameters)
 //   layout_score --grid id=v1,v2,... [--grid ...] [--set ...]
 //       every combination of the grid's values on every scan; then, for each
 //       scan, the combination that scores best on the *other* scans (mean of
@@ -122,6 +124,7 @@ int main(int argc, char** argv) {
   Sets base;
   std::vector<Axis> axes;
   std::string only;
+  std::vector<std::string> seeds = {""};  // "": the default seed
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], arg = argv[i + 1];
     if (flag == "--set") {
@@ -131,8 +134,12 @@ int main(int argc, char** argv) {
       axes.push_back(parse_axis(arg));
     } else if (flag == "--only") {
       only = arg;
+    } else if (flag == "--seeds") {
+      seeds = parse_axis("sample.seed=" + arg).values;
     } else {
-      std::fprintf(stderr, "usage: layout_score [--set id=v]... [--grid id=v1,v2]... [--only s]\n");
+      std::fprintf(
+          stderr,
+          "usage: layout_score [--set id=v]... [--grid id=v1,v2]... [--seeds 1,2,3] [--only s]\n");
       return 2;
     }
   }
@@ -149,7 +156,18 @@ int main(int argc, char** argv) {
   for (size_t f = 0; f < files.size(); ++f) {
     auto p = std::make_unique<Pipeline>();
     p->set_scan_path(shared_data(files[f]));
-    for (const Sets& c : combos) table[f].push_back(score(*p, files[f], base, c));
+    table[f].assign(combos.size(), Score{});
+    for (const std::string& seed : seeds) {
+      Sets with_seed = base;
+      if (!seed.empty()) with_seed.emplace_back("sample.seed", seed);
+      for (size_t c = 0; c < combos.size(); ++c) {
+        const Score s = score(*p, files[f], with_seed, combos[c]);
+        Score& t = table[f][c];
+        const double w = 1.0 / double(seeds.size());
+        t.iou += w * s.iou, t.f1 += w * s.f1, t.area += w * s.area;
+        t.failed = t.failed || s.failed;
+      }
+    }
     if (combos.size() == 1) print_row(files[f], table[f][0]);
     iou += table[f][0].iou / double(files.size()), f1 += table[f][0].f1 / double(files.size());
   }
