@@ -5,8 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -78,6 +81,27 @@ TEST(Alignment, TheCommandWritesTheMove) {
   EXPECT_NEAR(j["yaw_deg"].get<double>(), -20, 0.05);
   EXPECT_NEAR(j["translation"][0].get<double>(), 0.5, 0.01);
   EXPECT_NEAR(j["translation"][2].get<double>(), 1.5, 0.01);
+}
+
+// A scan that cannot be read, or one with no walls, is an error naming it,
+// with its exit status, and no T.json.
+TEST(Alignment, BadInputIsAnErrorAndWritesNothing) {
+  TempDir dir;
+  SynthOptions o;
+  dir.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n");
+  auto align = [&](const std::string& a) {
+    const std::string cmd = std::string("'") + HOLORECON_BINARY + "' align '" + dir.path(a) +
+                            "' '" + dir.path("room.obj") + "' --out '" + dir.path("T.json") +
+                            "' > '" + dir.path("err.txt") + "' 2>&1";
+    const int st = std::system(cmd.c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  EXPECT_EQ(align("missing.obj"), 2);
+  EXPECT_NE(read_file_bytes(dir.path("err.txt")).find("missing.obj"), std::string::npos);
+  EXPECT_EQ(align("flat.obj"), 3);
+  EXPECT_NE(read_file_bytes(dir.path("err.txt")).find("too few walls"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("T.json")));
 }
 
 }  // namespace
