@@ -117,7 +117,7 @@ Eigen::Vector2d PlanModel::edit_point(const V2& q) const {
   const Eigen::Matrix3d r = to_scan.transpose();
   Eigen::Matrix2d m;
   m << r(0, 0), r(0, 2), r(2, 0), r(2, 2);
-  const Vec3d off = r * Vec3d(0, scan_floor_y, 0) - r * scan_anchor;
+  const Vec3d off = r * (Vec3d(0, scan_floor_y, 0) - scan_anchor);
   const Eigen::Vector2d rhs(q.x() - off.x(), q.y() - off.z());
   return m.inverse() * rhs;
 }

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "registration/scan_alignment.h"
 #include "stages/scan_frame_json.h"
 #include "testing/outline_metrics.h"
 #include "testing/test_support.h"
@@ -22,14 +23,11 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// A move of the whole scan: turned by yaw_deg about +Y (x' = x cos + z sin,
-// z' = z cos - x sin), then shifted by (dx, 0, dz).
+// A move of the whole scan: turned by yaw_deg about +Y, then shifted by
+// (dx, 0, dz) (PlanMove, as holorecon align writes it), and back.
 struct Move {
   double dx = 0, dz = 0, yaw_deg = 0;
-  Vec3d apply(const Vec3d& p) const {
-    const double c = std::cos(yaw_deg * kDeg), s = std::sin(yaw_deg * kDeg);
-    return {p.x() * c + p.z() * s + dx, p.y(), p.z() * c - p.x() * s + dz};
-  }
+  Vec3d apply(const Vec3d& p) const { return PlanMove{yaw_deg, Vec3d(dx, 0, dz)}.apply(p); }
   Vec3d undo(const Vec3d& q) const {
     const double c = std::cos(yaw_deg * kDeg), s = std::sin(yaw_deg * kDeg);
     const double x = q.x() - dx, z = q.z() - dz;
@@ -59,7 +57,7 @@ Result run(const std::string& path, bool evidence_alone, const Sets& sets) {
     r.corners.push_back(floor_point_in_scan(p, q) + offset);
   r.walls = p.get<WallsOut>().walls.size();
   r.rooms = p.get<LayoutOut>().rooms.size();
-  r.head = p.get<FloorOut>().head_at_origin;
+  r.head = p.get<FloorOut>().head_at_origin();
   return r;
 }
 

@@ -41,10 +41,10 @@ double quarter_mean(const std::vector<Heading>& hs, double around, double window
 
 }  // namespace
 
-Vec3d mean_position(const PointCloud& pc) {
+Vec3d mean_position(const std::vector<Vec3>& points) {
   Vec3d sum = Vec3d::Zero();
-  for (const Vec3& p : pc.positions) sum += p.cast<double>();
-  return pc.positions.empty() ? sum : Vec3d(sum / double(pc.positions.size()));
+  for (const Vec3& p : points) sum += p.cast<double>();
+  return points.empty() ? sum : Vec3d(sum / double(points.size()));
 }
 
 double wall_yaw_deg(const PointCloud& levelled) {
@@ -54,7 +54,7 @@ double wall_yaw_deg(const PointCloud& levelled) {
   double theta = 0;
   for (const double window_deg : {45.0, 20.0, 10.0, 5.0})
     theta = quarter_mean(hs, theta, window_deg * kDeg);
-  const Vec3d c = mean_position(levelled);
+  const Vec3d c = mean_position(levelled.positions);
   // Along the quarter turns k = 0..3 the coordinate is x0, z0, -x0, -z0.
   const double ca = std::cos(theta), sa = std::sin(theta);
   double mx = 0, mz = 0;
@@ -83,9 +83,7 @@ std::vector<Vec3> PlanFrame::apply(const std::vector<Vec3>& points) const {
 
 PlanFrame mesh_plan_frame(const Mesh& m) {
   PlanFrame f;
-  Vec3d sum = Vec3d::Zero();
-  for (const Vec3& v : m.vertices) sum += v.cast<double>();
-  if (!m.vertices.empty()) f.anchor = sum / double(m.vertices.size());
+  f.anchor = mean_position(m.vertices);
   f.anchor.y() = 0;
   // Faces as oriented points; at most ~200 thousand of them, every k-th (the
   // same ones whichever way the scan is turned).

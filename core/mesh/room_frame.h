@@ -32,6 +32,6 @@ PlanFrame mesh_plan_frame(const Mesh& m);
 
 // The mean of the points, in double (a shift-covariant anchor: it moves with
 // the scan, where the first vertex would move with one stray point).
-Vec3d mean_position(const PointCloud& pc);
+Vec3d mean_position(const std::vector<Vec3>& points);
 
 }  // namespace holo

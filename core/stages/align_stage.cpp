@@ -100,7 +100,7 @@ void run_align(const PipelineData& in, const AlignOptions& o, AlignOut& out,
   if (o.frame == AlignOptions::FrameChoice::kRoom) {
     // Across only: heights stay the file's (floor.floor_at, the reported
     // levels), which a sideways move or a turn does not change.
-    out.anchor = mean_position(samples);
+    out.anchor = mean_position(samples.positions);
     out.anchor.y() = 0;
     transform(samples, out);
     out.yaw_deg = wall_yaw_deg(out.cloud);

@@ -22,9 +22,6 @@ struct AlignOptions {
   double max_tilt = 10;      // deg: a larger estimate is distrusted
   // room: walls along the axes, the samples' mean at the origin; scan: only
   // the tilt rotated out (the file's own zero and heading).
-  // scan is the default until the room frame holds the real-scan results (see
-  // the note of 2026-12-20: with it, samples drawn anew change them as much as
-  // another seed does).
   enum class FrameChoice { kScan, kRoom } frame = FrameChoice::kRoom;
 };
 
@@ -44,8 +41,6 @@ struct AlignOut {
   Vec3 to_scan(const Vec3& aligned) const;
   Vec3d to_aligned_frame(const Vec3d& scan) const { return to_aligned * (scan - anchor); }
   Vec3 to_aligned_frame(const Vec3& scan) const;
-  // Directions (normals) turn but do not move.
-  Vec3d direction_to_scan(const Vec3d& aligned) const { return to_aligned.transpose() * aligned; }
   // The scan file's origin (a HoloLens scan's start: the wearer's head).
   Vec3d scan_origin() const { return to_aligned_frame(Vec3d(Vec3d::Zero())); }
   Mesh mesh_to_scan(const Mesh& aligned) const;

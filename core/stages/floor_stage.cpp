@@ -231,7 +231,8 @@ double origin_outside(const PipelineData& in) {
   return ring.size() < 3 || point_in_ring(ring, o) ? 0 : distance_to_ring(ring, o);
 }
 
-HeadPrior head_prior(const PipelineData& in, const FloorOptions& o) {
+// `outside`: origin_outside, where it was measured.
+HeadPrior head_prior(const PipelineData& in, const FloorOptions& o, double& outside) {
   if (o.origin != FloorOptions::Origin::kAuto)
     return o.origin == FloorOptions::Origin::kHead ? HeadPrior::kHead : HeadPrior::kNotAsked;
   const Scan& s = in.get<ImportOut>().scan();
@@ -240,7 +241,8 @@ HeadPrior head_prior(const PipelineData& in, const FloorOptions& o) {
   // HoloLens exports; PLY and PCD from anywhere.
   if (s.format != "obj" && s.format != "room") return HeadPrior::kNotAsked;
   // A scan moved away from its start: the room comes from the evidence alone.
-  if (origin_outside(in) > o.origin_reach) return HeadPrior::kOutside;
+  outside = origin_outside(in);
+  if (outside > o.origin_reach) return HeadPrior::kOutside;
   return HeadPrior::kHead;
 }
 
@@ -256,13 +258,12 @@ void run_floor(const PipelineData& in, const FloorOptions& o, FloorOut& out,
   std::sort(found.begin(), found.end(),
             [](const Segment& a, const Segment& b) { return a.level() < b.level(); });
   measure_sides(down.cloud, found, out.candidates);
-  out.prior = head_prior(in, o);
-  out.head_at_origin = out.prior == HeadPrior::kHead;
+  out.prior = head_prior(in, o, out.origin_outside);
   out.head = in.get<AlignOut>().scan_origin();
   std::optional<double> head_y;
-  if (out.head_at_origin) head_y = out.head.y();
+  if (out.head_at_origin()) head_y = out.head.y();
   if (out.prior == HeadPrior::kOutside)
-    ctx.warn("the scan's origin lies " + fmt(origin_outside(in)) +
+    ctx.warn("the scan's origin lies " + fmt(out.origin_outside) +
              " m outside what it saw (beyond floor.origin_reach): not taken as where the wearer "
              "stood; the room comes from the scan alone");
   const auto fi = choose_floor(out.candidates, o, head_y, ctx);

@@ -77,8 +77,9 @@ struct FloorOut {
   static constexpr const char* kStage = "floor";
   std::optional<Segment> floor, ceiling;
   std::vector<HorizontalCandidate> candidates;  // every horizontal plane found, lowest first
-  bool head_at_origin = false;                  // the HoloLens prior was used
   HeadPrior prior = HeadPrior::kNotAsked;
+  double origin_outside = 0;  // m the origin lies outside the footprint's hull (when measured)
+  bool head_at_origin() const { return prior == HeadPrior::kHead; }  // the HoloLens prior used
   Vec3d head = Vec3d::Zero();  // the scan's origin in the aligned frame (the head when used)
   Facing facing;
   // The floor and ceiling as segment labels of the downsampled cloud.

@@ -226,7 +226,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions, low, extent);
   // Where the wearer stood: a HoloLens scan's origin (floor stage).
   const std::optional<V2> viewpoint =
-      fl.head_at_origin ? std::optional<V2>(V2(fl.head.x(), fl.head.z())) : std::nullopt;
+      fl.head_at_origin() ? std::optional<V2>(V2(fl.head.x(), fl.head.z())) : std::nullopt;
   out.eye_height = o.eye_height;
   extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height);
   ctx.step(0.3);

@@ -226,9 +226,9 @@ class Builder : public Display {
     const int z0 = int(std::floor(ab.min.z())) - 1, z1 = int(std::ceil(ab.max.z())) + 1;
     auto line = [&](Vec3 a, Vec3 c) {
       it.indices.push_back(uint32_t(it.positions.size()));
-      it.positions.push_back(back_ * a + anchor_);
+      it.positions.push_back(to_scan(a, Frame::kAligned));
       it.indices.push_back(uint32_t(it.positions.size()));
-      it.positions.push_back(back_ * c + anchor_);
+      it.positions.push_back(to_scan(c, Frame::kAligned));
       it.colors.insert(it.colors.end(), 2, grey(200));
     };
     for (int x = x0; x <= x1; ++x) line(Vec3(float(x), y, float(z0)), Vec3(float(x), y, float(z1)));
