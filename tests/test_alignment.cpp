@@ -104,5 +104,21 @@ TEST(Alignment, BadInputIsAnErrorAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.path("T.json")));
 }
 
+// --out naming one of the scans is refused before anything runs; the scan stays.
+TEST(Alignment, ItNeverWritesOverAScan) {
+  TempDir dir;
+  SynthOptions o;
+  const std::string obj = mesh_to_obj(synth_room(o).mesh);
+  dir.write("a.obj", obj);
+  dir.write("b.obj", obj);
+  const std::string cmd = std::string("'") + HOLORECON_BINARY + "' align '" + dir.path("a.obj") +
+                          "' '" + dir.path("b.obj") + "' --out '" + dir.path("b.obj") + "' > '" +
+                          dir.path("err.txt") + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 1);
+  EXPECT_NE(read_file_bytes(dir.path("err.txt")).find("would be overwritten"), std::string::npos);
+  EXPECT_EQ(read_file_bytes(dir.path("b.obj")), obj);
+}
+
 }  // namespace
 }  // namespace holo::testing

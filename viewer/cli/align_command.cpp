@@ -1,6 +1,7 @@
 // holorecon align A B --out T.json: the move that takes scan A's coordinates
 // to scan B's (two sessions of one room), as {"yaw_deg", "translation"}.
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -17,7 +18,20 @@ struct AlignArgs {
   bool quiet = false;
 };
 
+// Whether `out` is the same file as one of the scans (writing it would destroy that scan).
+bool is_a_scan(const AlignArgs& args) {
+  std::error_code ec;
+  for (const std::string& scan : {args.a, args.b})
+    if (std::filesystem::equivalent(args.out, scan, ec)) return true;
+  return false;
+}
+
 int run_align(const AlignArgs& args) {
+  if (is_a_scan(args)) {
+    std::fprintf(stderr, "holorecon: --out %s is one of the scans: it would be overwritten\n",
+                 args.out.c_str());
+    return kUsage;
+  }
   Pipeline pa, pb;
   for (Pipeline* p : {&pa, &pb})
     if (const int st = configure(*p, args.settings); st != kOk) return st;
