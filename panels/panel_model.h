@@ -79,6 +79,7 @@ struct PlanModel {
 
 struct PanelModel {
   std::vector<StageStatus> stages;
+  std::string stages_scan;  // the scan `stages` are of (an open's first frames show the last one's)
   std::vector<SegmentRow> segments;
   std::vector<ObjectRow> objects;
   std::vector<HorizontalRow> horizontal;

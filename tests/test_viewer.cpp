@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <imgui.h>
+#include "app/app_files.h"
 #include "app/editor_app.h"
 #include "app/input_queue.h"
 #include "render/offscreen_context.h"
@@ -177,6 +178,36 @@ struct EditorOnRoom {
   std::unique_ptr<view::OffscreenContext> ctx;
   view::EditorApp app;
 };
+
+// The first frames after an open still see the last scan's stages (the
+// worker has not yet taken the new one): they neither put the new scan into
+// Recent nor keep its failed import from being said.
+TEST(EditorFiles, AnOpensImportIsJudgedOnItsOwnStagesNotTheLastScans) {
+  TempDir tmp;
+  ASSERT_EQ(setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1), 0);
+  panels::Editor editor;
+  panels::PanelState flags;
+  view::AppFiles files(editor, flags, [] {});
+  const std::string room = tmp.write("room.obj", mesh_to_obj(synth_room({}).mesh));
+  const std::string empty = tmp.write("empty.obj", "");
+  files.open(room);
+  editor.worker().wait_idle();
+  std::string scan;
+  const std::vector<panels::StageStatus> room_stages = editor.worker().status(scan);
+  ASSERT_EQ(scan, room);
+  files.note_import(room_stages, scan);
+  ASSERT_EQ(flags.recent.size(), 1u);
+
+  files.open(empty);
+  files.note_import(room_stages, room);  // a frame before the worker took it
+  EXPECT_EQ(flags.recent.size(), 1u) << "the empty scan went into Recent";
+  editor.worker().wait_idle();
+  const std::vector<panels::StageStatus> stages = editor.worker().status(scan);
+  ASSERT_EQ(scan, empty);
+  files.note_import(stages, scan);
+  EXPECT_EQ(flags.message, "could not open " + empty + ": " + empty + ": empty file");
+  EXPECT_EQ(flags.recent.size(), 1u);
+}
 
 // The panels fit the window from 1024x700 to 2560x1440: none overlaps another
 // or leaves the window, with a real scan's worth of rows (walls, objects,

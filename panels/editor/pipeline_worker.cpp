@@ -64,6 +64,12 @@ std::vector<StageStatus> PipelineWorker::status() const {
   return status_;
 }
 
+std::vector<StageStatus> PipelineWorker::status(std::string& scan) const {
+  std::lock_guard<std::mutex> l(m_);
+  scan = status_scan_;
+  return status_;
+}
+
 bool PipelineWorker::try_with(const std::function<void(const Pipeline&)>& fn) {
   std::unique_lock<std::mutex> l(pipeline_mutex_, std::try_to_lock);
   if (!l.owns_lock()) return false;
@@ -109,6 +115,7 @@ void PipelineWorker::apply(const EditorState& s) {
 void PipelineWorker::refresh_status() {
   std::lock_guard<std::mutex> l(m_);
   std::lock_guard<std::mutex> pl(pipeline_mutex_);
+  status_scan_ = scan_applied_;
   for (int i = 0; i < Pipeline::stage_count(); ++i) {
     if (pipeline_.done(i)) {
       status_[size_t(i)].state = StageStatus::State::kDone;

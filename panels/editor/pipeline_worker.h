@@ -53,6 +53,9 @@ class PipelineWorker {
   void set_notify(std::function<void()> fn);
 
   std::vector<StageStatus> status() const;
+  // The same, with the scan they are of (read together: just after an open
+  // they are still the previous scan's).
+  std::vector<StageStatus> status(std::string& scan) const;
   RunSummary last_run() const;
   // Calls fn with the pipeline if it is not being run right now; false if busy.
   bool try_with(const std::function<void(const Pipeline&)>& fn);
@@ -88,6 +91,7 @@ class PipelineWorker {
   std::atomic<uint64_t> generation_{0};
   std::vector<StageStatus> status_;
   std::string scan_applied_;
+  std::string status_scan_;  // the scan status_ is of (under m_)
   std::atomic<double> longest_ms_{0};
   // want_turn's handshake: its own mutex, as try_with holds the pipeline's
   // (refresh_status takes m_ then the pipeline's: m_ here could deadlock).

@@ -122,8 +122,9 @@ void AppFiles::remember_recent(const std::string& path) {
 }
 
 // The open scan's import, once it ended: a good one goes into Recent.
-void AppFiles::note_import(const std::vector<panels::StageStatus>& stages) {
-  if (recent_candidate_.empty() || stages.empty()) return;
+void AppFiles::note_import(const std::vector<panels::StageStatus>& stages,
+                           const std::string& scan) {
+  if (recent_candidate_.empty() || stages.empty() || scan != editor_.state().scan_path) return;
   if (stages[0].state == panels::StageStatus::State::kDone) {
     remember_recent(recent_candidate_);
     recent_candidate_.clear();

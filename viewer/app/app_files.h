@@ -35,7 +35,9 @@ class AppFiles {
   // Keeps the Save field on the open session (each frame).
   void sync_session_field();
   // The open scan's import, once it ended: a good one goes into Recent.
-  void note_import(const std::vector<panels::StageStatus>& stages);
+  // `scan`: the scan the statuses are of; another's (the last scan's, in the
+  // first frames after an open) say nothing about this one.
+  void note_import(const std::vector<panels::StageStatus>& stages, const std::string& scan);
   // "holorecon - NAME" and a '*' while there are unsaved edits.
   std::string title() const;
 

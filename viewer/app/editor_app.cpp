@@ -104,8 +104,8 @@ bool EditorApp::frame(double dt) {
   }
   files_.sync_session_field();
   if (stale()) rebuild_scene();
-  if (editor_.worker().busy()) model_.stages = editor_.worker().status();
-  files_.note_import(model_.stages);
+  if (editor_.worker().busy()) model_.stages = editor_.worker().status(model_.stages_scan);
+  files_.note_import(model_.stages, model_.stages_scan);
   ViewState v;
   v.view = camera_.view();
   v.projection = camera_.projection(float(width_) / float(height_));

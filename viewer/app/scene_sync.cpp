@@ -42,7 +42,9 @@ SceneSync::Update SceneSync::rebuild(panels::Editor& e, bool plan, panels::Panel
     // What this picture shows (taken first: a stage ending now is news for the next frame).
     seen_generation_ = e.worker().generation();
     seen_state_ = s;
-    model = panels::build_panel_model(p, e.worker().status());
+    std::string status_scan;
+    model = panels::build_panel_model(p, e.worker().status(status_scan));
+    model.stages_scan = status_scan;
     model.unmatched = panels::unmatched_decisions(p, s.decisions);
     if (p.valid_count() == 0) {
       // Nothing run yet, or the import failed: no model of an earlier scan
@@ -66,7 +68,7 @@ SceneSync::Update SceneSync::rebuild(panels::Editor& e, bool plan, panels::Panel
   else if (!empty_since_)
     empty_since_ = now;
   if (!got && empty_since_ && now - *empty_since_ > kTurnAfter) e.worker().want_turn();
-  if (!e.worker().busy()) model.stages = e.worker().status();
+  if (!e.worker().busy()) model.stages = e.worker().status(model.stages_scan);
   return u;
 }
 
