@@ -5,10 +5,11 @@
 //   --seeds 1,2,3: every score the mean over these sample.seed draws (the
 //       layout changes with the draw as much as with most parameters)
 //   layout_score --grid id=v1,v2,... [--grid ...] [--set ...]
-//       every combination of the grid's values on every scan; then, for each
-//       scan, the combination that scores best on the *other* scans (mean of
-//       IoU and F1), and that scan's score with it: the score a scan nobody
-//       tuned for would get.
+//       every combination of the grid's values on every scan (each one's
+//       mean); then, for each scan, the combination that scores best on the
+//       scans of the *other* spaces (folders: one room's sessions are held out
+//       together; merit: IoU + F1), and that scan's score with it: the score
+//       a scan of a room nobody tuned for would get.
 //
 // A tool, not a test: it reads ../shared/data (absent: it says so and exits 0)
 // and takes minutes with a grid. One Pipeline per scan, so the stages before
@@ -97,10 +98,25 @@ void print_row(const std::string& file, const Score& s, const std::string& extra
               annotation(file)["area_m2"].get<double>(), extra.c_str());
 }
 
-// For each scan, the combination best on the others, and its score there.
+// The folder a scan lies in: one space (the thesis room's three sessions,
+// the booth's three files) is held out whole, or its other files would vote
+// for what suits it.
+std::string space_of(const std::string& file) {
+  return file.substr(0, file.find('/'));
+}
+
+// Each combination's mean over every scan; then, for each scan, the
+// combination best on the scans of other spaces, and its score there.
 void leave_one_out(const std::vector<std::string>& files, const std::vector<Sets>& combos,
                    const std::vector<std::vector<Score>>& table) {
-  std::printf("\nleave-one-out (%zu combinations):\n", combos.size());
+  std::printf("\nper combination, mean over all %zu scans:\n", files.size());
+  for (size_t c = 0; c < combos.size(); ++c) {
+    double iou = 0, f1 = 0;
+    for (size_t f = 0; f < files.size(); ++f)
+      iou += table[f][c].iou / double(files.size()), f1 += table[f][c].f1 / double(files.size());
+    std::printf("  IoU %.3f  F1 %.2f  %s\n", iou, f1, describe(combos[c]).c_str());
+  }
+  std::printf("\nleave-one-space-out (%zu combinations):\n", combos.size());
   double iou = 0, f1 = 0;
   for (size_t held = 0; held < files.size(); ++held) {
     size_t best = 0;
@@ -108,7 +124,7 @@ void leave_one_out(const std::vector<std::string>& files, const std::vector<Sets
     for (size_t c = 0; c < combos.size(); ++c) {
       double m = 0;
       for (size_t f = 0; f < files.size(); ++f)
-        if (f != held) m += table[f][c].merit();
+        if (space_of(files[f]) != space_of(files[held])) m += table[f][c].merit();
       if (m > best_merit + 1e-12) best_merit = m, best = c;
     }
     const Score& s = table[held][best];
