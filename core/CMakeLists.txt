@@ -44,6 +44,7 @@ add_library(holorecon_core STATIC
   io/ply_writer.cpp
   io/output_files.cpp
   io/output_folder.cpp
+  io/output_guard.cpp
   synth/synth_room.cpp
   synth/synth_layout.cpp
   synth/synth_surfaces.cpp

@@ -35,6 +35,13 @@ class StageError : public Error {
   std::string stage_;
 };
 
+// A stage ran out of memory or hit a bug (not the scan's fault): exit status
+// 6, not a stage's failure on its input.
+class InternalStageError : public StageError {
+ public:
+  using StageError::StageError;
+};
+
 // An output file or folder could not be written (no space, read-only, a file
 // where a folder should be...). The message starts with the path.
 class OutputError : public Error {

@@ -41,7 +41,9 @@ void read_params_json(const json& params, const std::string& path, ParamSet& ps)
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {
-      throw InputError(path, "", e.what());
+      // A value out of range or an unknown id: a bad parameter value (exit
+      // status 1, as on the command line), not an unreadable file.
+      throw Error(path + ": " + e.what());
     }
   }
 }

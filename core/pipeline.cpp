@@ -149,10 +149,10 @@ void Pipeline::run_until(int last, const Progress& progress, const std::atomic<b
     } catch (const std::bad_alloc&) {
       // Every boundary (CLI, editor worker) reports Errors; nothing else escapes a stage.
       keep_warnings();
-      throw StageError(s.id, "out of memory (the scan is too large for this machine)");
+      throw InternalStageError(s.id, "out of memory (the scan is too large for this machine)");
     } catch (const std::exception& e) {
       keep_warnings();
-      throw StageError(s.id, std::string("internal error: ") + e.what());
+      throw InternalStageError(s.id, std::string("internal error: ") + e.what());
     }
     keep_warnings();
     times_ms_[size_t(i)] =

@@ -78,6 +78,8 @@ target_link_libraries(test_readers PRIVATE ${PCL_LIBRARIES})
 target_include_directories(test_readers SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 holorecon_test(test_cli)
 add_dependencies(test_cli holorecon)
+holorecon_test(test_output_safety)
+add_dependencies(test_output_safety holorecon)
 
 add_subdirectory(bench)
 

@@ -16,22 +16,9 @@
 namespace holo::testing {
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-// `env` goes before the command: "NAME=value ".
+using Result = CommandResult;
 Result holorecon(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + std::string(HOLORECON_BINARY) + " " + args + " 2>&1";
-  FILE* f = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, f)) > 0) r.output.append(buf, n);
-  const int st = pclose(f);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return run_holorecon(args, env);
 }
 
 nlohmann::json read_json(const std::string& path) {
@@ -153,14 +140,14 @@ TEST(Cli, BadInputClassesGetTheirStatusAndMessage) {
          "object decision 'object-99' names nothing");
 }
 
-// A run killed mid-write leaves `.NAME.tmp-PID`; the next run into the folder
+// A run killed mid-write leaves `.NAME.holorecon-tmp-PID-RANDOM`; the next run into the folder
 // removes it. Two runs cannot write into one folder at once.
 TEST(Cli, OutputFolderIsLockedAndCleaned) {
   TempDir t;
   const std::string scan = t.path("room.obj");
   ASSERT_EQ(holorecon("synth --seed 2 --out " + scan).status, 0);
   std::filesystem::create_directories(t.path("o"));
-  const std::string stale = t.write("o/.report.json.tmp-999999999", "half");
+  const std::string stale = t.write("o/.report.json.holorecon-tmp-999999999-ab12", "half");
   const Result r = holorecon("run " + scan + " --out " + t.path("o") + " --until floor -q");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(std::filesystem::exists(stale));

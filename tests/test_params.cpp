@@ -84,26 +84,33 @@ TEST(ParamsFile, LoadsParamsAndExclusionsAndRoundTrips) {
   EXPECT_EQ(q.excluded(), p.excluded());
 }
 
+// A file that cannot be read as params is bad input (exit status 2); a value
+// out of range or an unknown id in a good file is a bad parameter value
+// (exit status 1, as with --set).
 TEST(ParamsFile, BadFilesNameTheFileAndEntry) {
   TempDir t;
   Pipeline p;
-  auto expect = [&](const std::string& name, const std::string& text, const std::string& part) {
+  auto expect = [&](const std::string& name, const std::string& text, const std::string& part,
+                    bool unreadable) {
     const std::string path = t.write(name, text);
     try {
       load_params_file(path, p);
       FAIL() << name;
-    } catch (const InputError& e) {
+    } catch (const Error& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find(path), std::string::npos) << m;
       EXPECT_NE(m.find(part), std::string::npos) << m;
+      EXPECT_EQ(dynamic_cast<const InputError*>(&e) != nullptr, unreadable) << m;
     }
   };
-  expect("broken.json", "{\"params\": {", "not valid JSON");
-  expect("range.json", R"({"params": {"walls.distance": 99}})", "walls.distance");
-  expect("unknown.json", R"({"params": {"walls.bogus": 1}})", "walls.bogus");
-  expect("type.json", R"({"params": {"walls.distance": [1]}})", "expected a number");
-  expect("exclude.json", R"({"exclude": "wall-1"})", "exclude");
-  expect("array.json", "[1, 2]", "JSON object");
+  expect("broken.json", "{\"params\": {", "not valid JSON", true);
+  expect("range.json", R"({"params": {"walls.distance": 99}})", "walls.distance", false);
+  expect("unknown.json", R"({"params": {"walls.bogus": 1}})", "walls.bogus", false);
+  expect("type.json", R"({"params": {"walls.distance": [1]}})", "expected a number", false);
+  expect("exclude.json", R"({"exclude": "wall-1"})", "exclude", true);
+  expect("array.json", "[1, 2]", "JSON object", true);
+  expect("deep.json", "{\"params\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
+         "nested deeper than", true);
   EXPECT_THROW(load_params_file(t.path("missing.json"), p), InputError);
 }
 

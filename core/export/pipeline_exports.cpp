@@ -52,15 +52,19 @@ FloorPlan make_floor_plan(const Pipeline& p) {
   return plan;
 }
 
+void check_export_format(const std::string& path) {
+  if (!is_plan_file(path) && !is_model_file(path))
+    throw Error(path + ": unknown export format '." + extension_of(path) + "' (use " +
+                formats_list(false) + " for the model, " + plan_formats_list() +
+                " for the floor plan)");
+}
+
 std::vector<std::string> export_pipeline(const Pipeline& p, const std::string& path) {
+  check_export_format(path);
   if (is_plan_file(path)) {
     write_floor_plan(make_floor_plan(p), path);
     return {path};
   }
-  if (!is_model_file(path))
-    throw Error(path + ": unknown export format '." + extension_of(path) + "' (use " +
-                formats_list(false) + " for the model, " + plan_formats_list() +
-                " for the floor plan)");
   const FinalOut* f = p.find<FinalOut>();
   if (!f)
     throw Error(path + ": the final model is not built (run the pipeline to its final stage)");

@@ -18,6 +18,8 @@ class Pipeline;
 // format by the extension; returns the files written. Throws holo::Error when
 // the stages it needs have not run, or naming the file when it cannot be written.
 std::vector<std::string> export_pipeline(const Pipeline& p, const std::string& path);
+// Throws holo::Error for a path whose extension is no export format (before a run).
+void check_export_format(const std::string& path);
 
 // The floor plan of a pipeline run through the shell stage; throws
 // holo::Error otherwise. Dated today (plan_date).

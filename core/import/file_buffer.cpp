@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <sys/mman.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,15 +19,15 @@ constexpr size_t kLarge = size_t(4) << 20;  // below this, a plain read is as fa
 }  // namespace
 
 FileBuffer::FileBuffer(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  struct stat st {};
-  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || size_t(st.st_size) < kLarge) {
-    if (fd >= 0) ::close(fd);
-    small_ = read_file_bytes(path);  // with its checks and messages (a directory, no such file)
+  size_t file_size = 0;
+  const int fd = open_regular_file(path, file_size);  // refuses a FIFO without waiting on it
+  if (file_size < kLarge) {
+    ::close(fd);
+    small_ = read_file_bytes(path);
     data_ = small_.data(), size_ = small_.size();
     return;
   }
-  capacity_ = size_t(st.st_size);
+  capacity_ = file_size;
   void* p = ::mmap(nullptr, capacity_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (p == MAP_FAILED) {
     ::close(fd);

@@ -3,29 +3,100 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <signal.h>
+
+#include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 #include "error.h"
 
 namespace holo {
+namespace {
+
+constexpr std::string_view kMarker = ".holorecon-tmp-";
+
+std::string random_hex() {
+  static thread_local std::mt19937_64 gen{std::random_device{}()};
+  char buf[17];
+  const auto r = std::to_chars(buf, buf + 16, gen() & 0xffffffffffffull, 16);
+  return std::string(buf, r.ptr);
+}
+
+// Creates a temporary file beside `target` that no one else has: O_EXCL
+// fails on anything already there (a link planted under the name included:
+// O_CREAT | O_EXCL never follows one), and another name is tried.
+int create_temporary(const std::filesystem::path& target, std::string& tmp) {
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    tmp = (target.parent_path() / temporary_name(target.filename().string(), ::getpid())).string() +
+          random_hex();
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  errno = EEXIST;
+  return -1;
+}
+
+bool process_alive(long pid) {
+  return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
+}
+
+}  // namespace
+
+void remove_stale_temporaries(const std::string& dir, const std::string& of) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string prefix = of.empty() ? "" : "." + of + std::string(kMarker);
+  for (const auto& e : fs::directory_iterator(dir.empty() ? "." : dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!prefix.empty() && name.rfind(prefix, 0) != 0) continue;
+    const long pid = temporary_owner(name);
+    // Plain files only: nothing of ours is a link or a folder.
+    if (pid > 0 && pid != ::getpid() && !process_alive(pid) &&
+        e.symlink_status(ec).type() == fs::file_type::regular)
+      fs::remove(e.path(), ec);
+  }
+}
+
+std::string temporary_name(const std::string& file, long pid) {
+  return "." + file + std::string(kMarker) + std::to_string(pid) + "-";
+}
+
+long temporary_owner(const std::string& name) {
+  const size_t at = name.rfind(kMarker);
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at < 2) return 0;
+  const char* first = name.data() + at + kMarker.size();
+  const char* last = name.data() + name.size();
+  long pid = 0;
+  const auto r = std::from_chars(first, last, pid);
+  if (r.ec != std::errc() || pid <= 0 || r.ptr == last || *r.ptr != '-') return 0;
+  const char* hex = r.ptr + 1;
+  if (hex == last) return 0;
+  for (const char* c = hex; c != last; ++c)
+    if (!std::isxdigit(static_cast<unsigned char>(*c))) return 0;
+  return pid;
+}
 
 void write_file_atomic(const std::string& path, std::string_view contents) {
   const std::filesystem::path target(path);
-  std::string name = ".";
-  name += target.filename().string();
-  name += ".tmp-";
-  name += std::to_string(::getpid());
-  const std::string tmp = (target.parent_path() / name).string();
+  std::string tmp;
   auto fail = [&](const std::string& what) {
     const std::string msg = what + ": " + std::strerror(errno);
-    std::remove(tmp.c_str());
+    if (!tmp.empty()) ::unlink(tmp.c_str());
     throw OutputError(path, msg);
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot create temporary file");
+  // What a run killed while writing this very file left (an export outside
+  // any output folder is swept nowhere else).
+  remove_stale_temporaries(target.parent_path().string(), target.filename().string());
+  const int fd = create_temporary(target, tmp);
+  if (fd < 0) {
+    tmp.clear();  // nothing of ours to remove
+    fail("cannot create temporary file");
+  }
   size_t done = 0;
   while (done < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
@@ -41,6 +112,7 @@ void write_file_atomic(const std::string& path, std::string_view contents) {
     fail("fsync failed");
   }
   if (::close(fd) != 0) fail("close failed");
+  // rename replaces a link at `path` itself, never the file it points to.
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename failed");
 }
 

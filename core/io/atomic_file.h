@@ -8,7 +8,19 @@
 
 namespace holo {
 
-// Throws holo::Error naming the file on failure.
+// Throws holo::Error naming the file on failure. The temporary file is made
+// new (O_EXCL: a file or link planted under its name is never written
+// through) and named `.NAME.holorecon-tmp-PID-RANDOM`.
 void write_file_atomic(const std::string& path, std::string_view contents);
+
+// The start of a temporary file's name for `file` written by process `pid`.
+std::string temporary_name(const std::string& file, long pid);
+// The process that made a temporary file of that name, or 0 when the name is
+// not one of ours (a user's `.draft.tmp-999999` is not).
+long temporary_owner(const std::string& name);
+// Removes the temporary files in `dir` that holorecon processes no longer
+// running left (of the file `of` only, when given): plain files with our
+// names, nothing else.
+void remove_stale_temporaries(const std::string& dir, const std::string& of = "");
 
 }  // namespace holo

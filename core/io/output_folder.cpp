@@ -6,31 +6,13 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <filesystem>
 
 #include "error.h"
+#include "io/atomic_file.h"
 
 namespace holo {
-namespace {
-
-// `.NAME.tmp-PID` as write_file_atomic names its temporaries; the PID, or 0.
-long temporary_owner(const std::string& name) {
-  const size_t at = name.rfind(".tmp-");
-  if (name.empty() || name[0] != '.' || at == std::string::npos) return 0;
-  long pid = 0;
-  const char* first = name.data() + at + 5;
-  const char* last = name.data() + name.size();
-  const auto r = std::from_chars(first, last, pid);
-  return r.ec == std::errc() && r.ptr == last ? pid : 0;
-}
-
-bool process_alive(long pid) {
-  return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
-}
-
-}  // namespace
 
 void create_output_folder(const std::string& dir) {
   std::error_code ec;
@@ -46,7 +28,12 @@ OutputFolder::OutputFolder(const std::string& dir) {
   create_output_folder(dir);
   std::error_code ec;
   const std::string lock = (fs::path(dir) / ".holorecon.lock").string();
-  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  // O_NOFOLLOW: a link planted as the lock (dangling or not) is refused, not
+  // followed to create or open a file elsewhere.
+  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0 && errno == ELOOP)
+    throw OutputError(dir,
+                      ".holorecon.lock there is a link, not holorecon's lock: not following it");
   if (lock_fd_ < 0)
     throw OutputError(dir, std::string("cannot write into the folder: ") + std::strerror(errno));
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -54,10 +41,7 @@ OutputFolder::OutputFolder(const std::string& dir) {
     lock_fd_ = -1;
     throw OutputError(dir, "another holorecon run is writing into this folder");
   }
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const long pid = temporary_owner(e.path().filename().string());
-    if (pid > 0 && pid != ::getpid() && !process_alive(pid)) fs::remove(e.path(), ec);
-  }
+  remove_stale_temporaries(dir);
 }
 
 OutputFolder::~OutputFolder() {

@@ -11,9 +11,9 @@ void create_output_folder(const std::string& dir);
 
 // Creates the folder, takes an exclusive lock on it (DIR/.holorecon.lock) so
 // two runs cannot mix their files in it, and removes temporary files that
-// runs killed mid-write left behind (`.NAME.tmp-PID` of a PID no longer
-// running). The lock is released when the object goes (or the process dies).
-// Throws OutputError naming the folder when any of this fails.
+// runs killed mid-write left behind (`.NAME.holorecon-tmp-PID-RANDOM` of a
+// PID no longer running; nothing else). The lock is released when the object goes (or the process
+// dies). Throws OutputError naming the folder when any of this fails.
 class OutputFolder {
  public:
   explicit OutputFolder(const std::string& dir);

@@ -3,6 +3,7 @@
 
 #include "error.h"
 #include "io/json_file.h"
+#include "io/read_file.h"
 #include "layout_edits.h"
 
 namespace holo {
@@ -95,14 +96,7 @@ const char* layout_edit_name(LayoutEdit::Op op) {
 }
 
 std::vector<LayoutEdit> parse_layout_edits(const std::string& text, const std::string& path) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not JSON");
-  } catch (const json::exception& e) {  // a number too large for a double, say
-    throw InputError(path, "", std::string("not JSON: ") + e.what());
-  }
+  json j = parse_json(text, path);
   if (!j.is_object()) throw InputError(path, "top level", "expected a JSON object");
   std::vector<LayoutEdit> out;
   if (!j.contains("layout_edits")) return out;
@@ -120,7 +114,7 @@ std::vector<LayoutEdit> parse_layout_edits(const std::string& text, const std::s
 }
 
 std::vector<LayoutEdit> load_layout_edits_file(const std::string& path) {
-  return parse_layout_edits(read_json_object(path).dump(), path);
+  return parse_layout_edits(read_file_bytes(path), path);
 }
 
 std::string layout_edits_json(const std::vector<LayoutEdit>& edits) {

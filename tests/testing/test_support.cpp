@@ -1,4 +1,7 @@
 #include "test_support.h"
+
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -10,6 +13,19 @@
 #include "stages/stage.h"
 
 namespace holo::testing {
+
+CommandResult run_holorecon(const std::string& args, const std::string& env) {
+  const std::string cmd = env + std::string(HOLORECON_BINARY) + " " + args + " 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  CommandResult r{-1, ""};
+  if (!f) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, f)) > 0) r.output.append(buf, n);
+  const int st = pclose(f);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
 
 TempDir::TempDir() {
   std::random_device rd;

@@ -29,6 +29,15 @@
 
 namespace holo::testing {
 
+// The holorecon program run with `args` (stdout and stderr together); `env`
+// goes before the command: "NAME=value ". status: the exit status, -1 when
+// killed by a signal.
+struct CommandResult {
+  int status;
+  std::string output;
+};
+CommandResult run_holorecon(const std::string& args, const std::string& env = "");
+
 // The OBJ text with every vertex ("v x y z") moved by `move`, in double and
 // written with 9 decimals, as a file from elsewhere would have it.
 std::string moved_obj(const std::string& obj, const std::function<Vec3d(const Vec3d&)>& move);

@@ -12,6 +12,9 @@ int exit_on_error(Exit other, const std::function<int()>& body, const std::strin
   } catch (const OutputError& e) {
     std::fprintf(stderr, "%s%s\n", lead.c_str(), e.what());
     return kCannotWrite;
+  } catch (const InternalStageError& e) {
+    std::fprintf(stderr, "%s%s\n", lead.c_str(), e.what());
+    return kInternal;
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s%s\n", lead.c_str(), e.what());
     return kBadInput;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 
 #include "commands.h"
 #include "decisions.h"
@@ -12,6 +13,7 @@
 #include "id_check.h"
 #include "io/atomic_file.h"
 #include "io/output_folder.h"
+#include "io/output_guard.h"
 #include "layout/layout_edits.h"
 #include "pipeline.h"
 #include "report.h"
@@ -25,11 +27,43 @@ struct RunOptions {
   std::string scan, out, params_file, until, decisions_file, export_file, outputs = "model";
   std::string layout_file;
   std::vector<std::string> sets, exclude;
-  bool quiet = false, snapshots = false;
+  bool quiet = false, snapshots = false, force = false;
+  std::vector<std::string> inputs() const {
+    return {scan, params_file, decisions_file, layout_file};
+  }
 };
 
+// Before any work: the export's format, and what the outputs may replace.
+int check_outputs(const RunOptions& o) {
+  if (const int rc = exit_on_error(kUsage,
+                                   [&] {
+                                     if (!o.export_file.empty()) check_export_format(o.export_file);
+                                     return kOk;
+                                   });
+      rc != kOk)
+    return rc;
+  return exit_on_error(kCannotWrite, [&] {
+    check_output_folder(o.out, o.inputs(), o.force);
+    if (!o.export_file.empty()) check_export_path(o.export_file, o.inputs());
+    return kOk;
+  });
+}
+
+// The files there before the run (the folder's, as the run names them, and
+// the export): those written again were replaced.
+std::set<std::string> files_before(const RunOptions& o) {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(o.out, ec))
+    if (e.is_regular_file(ec))
+      out.insert((std::filesystem::path(o.out) / e.path().filename()).string());
+  if (!o.export_file.empty() && std::filesystem::exists(o.export_file, ec))
+    out.insert(o.export_file);
+  return out;
+}
+
 void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std::string>& files,
-                   const std::string& report) {
+                   const std::string& report, const std::set<std::string>& before) {
   std::printf("holorecon: %s\n", o.scan.c_str());
   for (const SummaryLine& l : summary_lines(p))
     std::printf("  %-10s %s\n", l.label.c_str(), l.text.c_str());
@@ -41,10 +75,18 @@ void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std
     if (f != report) names += ", " + std::filesystem::path(f).filename().string();
   std::printf("  time       %.0f ms\n  wrote      %s/ (%zu files: report.json%s)\n", total,
               o.out.c_str(), files.size(), names.c_str());
+  std::string replaced;
+  for (const auto& f : files)
+    if (before.count(f))
+      replaced += (replaced.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
+  if (!replaced.empty())
+    std::printf("  replaced   %s (an earlier run's)\n", replaced.c_str());
 }
 
 // Every output: the stages' files, snapshots, report.json, the export.
-int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
+// `before`: the files (paths as written) that existed before the run.
+int write_outputs(const Pipeline& p, const RunOptions& o, int status,
+                  const std::set<std::string>& before) {
   return exit_on_error(kBadInput, [&] {
     auto files = write_stage_outputs(p, o.out, o.outputs == "all");
     if (o.snapshots) {
@@ -60,7 +102,7 @@ int write_outputs(const Pipeline& p, const RunOptions& o, int status) {
     files.push_back(report);
     if (!o.export_file.empty())
       for (const auto& f : export_pipeline(p, o.export_file)) files.push_back(f);
-    if (!o.quiet) print_summary(p, o, files, report);
+    if (!o.quiet) print_summary(p, o, files, report, before);
     return status;
   });
 }
@@ -79,6 +121,7 @@ int run(const RunOptions& o) {
           configure(p, {o.params_file, o.decisions_file, o.sets, o.exclude, o.layout_file});
       rc != kOk)
     return rc;
+  if (const int rc = check_outputs(o); rc != kOk) return rc;
   // The folder is made and locked before the work, so that a bad --out fails at once.
   std::unique_ptr<OutputFolder> folder;
   if (const int rc = exit_on_error(kCannotWrite,
@@ -88,12 +131,13 @@ int run(const RunOptions& o) {
                                    });
       rc != kOk)
     return rc;
+  const std::set<std::string> before = files_before(o);
   p.set_scan_path(o.scan);
   const int status = run_stages(p, last, o.quiet);
   // A scan that could not be read leaves nothing to write.
   if (status == kBadInput && !p.done(ImportOut::kStage)) return status;
   if (const int rc = check_ids(p); rc != kOk) return rc;
-  return write_outputs(p, o, status);
+  return write_outputs(p, o, status, before);
 }
 
 }  // namespace
@@ -168,6 +212,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--snapshots", o->snapshots,
                 "also render every finished stage offscreen to DIR/snapshots/NN-stage.png");
   cmd->add_flag("--quiet,-q", o->quiet, "print only errors");
+  cmd->add_flag("--force", o->force,
+                "write into an output folder that holds other files (never into /, the home "
+                "folder or a folder holding an input)");
   cmd->footer(stages_help() +
               "\nExit status: 0 done, 1 bad command line, 2 unreadable input, 3 a stage failed "
               "(partial outputs written).\n");

@@ -1,0 +1,221 @@
+// What holorecon writes can hurt no one: outputs stay in the output folder or
+// at the export path named, never through a planted link, never over an
+// input or a user's file; what a file from elsewhere gives cannot crash or
+// hang it. Each test plants the danger and checks the victim is untouched.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/output_guard.h"
+#include "io/read_file.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Room {
+  TempDir t;
+  std::string scan = t.path("room.obj");
+  Room() { EXPECT_EQ(run_holorecon("synth --seed 2 --out " + scan).status, 0); }
+};
+
+// A link planted as the folder's lock (dangling: it would create its
+// target) is refused, and nothing is made where it points.
+TEST(OutputSafety, APlantedLockLinkIsNotFollowed) {
+  Room r;
+  fs::create_directories(r.t.path("o"));
+  const std::string victim = r.t.path("victim.txt");
+  fs::create_symlink(victim, r.t.path("o/.holorecon.lock"));
+  const CommandResult c = run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " -q");
+  EXPECT_EQ(c.status, 5) << c.output;
+  EXPECT_NE(c.output.find("is a link"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(victim));
+}
+
+// Temporary files are made new: a file or link already under the name a
+// write would use is never written through (the run's names carry a random
+// part, so a planted name is tried and passed over).
+TEST(OutputSafety, WritesNeverGoThroughALinkUnderATemporaryName) {
+  TempDir t;
+  const std::string victim = t.write("victim.txt", "mine");
+  // Every name the next write could pick cannot be planted; the old,
+  // predictable name can, and is no longer used.
+  fs::create_symlink(victim, t.path(".report.json.tmp-" + std::to_string(::getpid())));
+  write_file_atomic(t.path("report.json"), "{}");
+  EXPECT_EQ(read_file_bytes(victim), "mine");
+  EXPECT_EQ(read_file_bytes(t.path("report.json")), "{}");
+  // A link standing at the target itself is replaced, not written through.
+  fs::create_symlink(victim, t.path("final.obj"));
+  write_file_atomic(t.path("final.obj"), "o");
+  EXPECT_EQ(read_file_bytes(victim), "mine");
+  EXPECT_FALSE(fs::is_symlink(t.path("final.obj")));
+}
+
+// The start-up sweep removes only what holorecon left: its own temporaries
+// of dead processes; a user's look-alike and links under our names stay.
+TEST(OutputSafety, TheSweepRemovesOnlyHoloreconsOwnLeftovers) {
+  Room r;
+  fs::create_directories(r.t.path("o"));
+  const CommandResult first =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --until floor -q");
+  ASSERT_EQ(first.status, 0) << first.output;
+  const std::string ours = r.t.write("o/.report.json.holorecon-tmp-999999999-1f2e", "half");
+  const std::string users = r.t.write("o/.draft.tmp-999999", "a user's draft");
+  const std::string victim = r.t.write("victim.txt", "mine");
+  const std::string link = r.t.path("o/.x.holorecon-tmp-999999998-ab");
+  fs::create_symlink(victim, link);
+  const CommandResult c =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --until floor -q");
+  ASSERT_EQ(c.status, 0) << c.output;
+  EXPECT_FALSE(fs::exists(ours));
+  EXPECT_EQ(read_file_bytes(users), "a user's draft");
+  EXPECT_EQ(read_file_bytes(victim), "mine");
+  EXPECT_TRUE(fs::is_symlink(link));
+}
+
+// A temporary an export killed mid-write left beside its target (outside any
+// output folder) is removed by the next write of that file.
+TEST(OutputSafety, AnExportsLeftoverTemporaryGoesWithTheNextExport) {
+  TempDir t;
+  const std::string stale = t.write(".plan.svg.holorecon-tmp-999999999-77", "half");
+  write_file_atomic(t.path("plan.svg"), "<svg/>");
+  EXPECT_FALSE(fs::exists(stale));
+}
+
+TEST(OutputSafety, AnExportOntoAnInputIsRefusedAndTheInputKept) {
+  Room r;
+  const std::string before = read_file_bytes(r.scan);
+  const CommandResult c =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --export " + r.scan + " -q");
+  EXPECT_EQ(c.status, 5) << c.output;
+  EXPECT_NE(c.output.find("is an input of this run"), std::string::npos) << c.output;
+  EXPECT_EQ(read_file_bytes(r.scan), before);
+  // The same file by another name.
+  fs::create_symlink(r.scan, r.t.path("alias.obj"));
+  EXPECT_EQ(run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --export " +
+                          r.t.path("alias.obj") + " -q")
+                .status,
+            5);
+  EXPECT_EQ(read_file_bytes(r.scan), before);
+}
+
+// A scan named final.obj in the folder given as --out: its outputs would
+// replace it. Refused before any work, the scan as it was.
+TEST(OutputSafety, AFolderHoldingTheScanIsRefused) {
+  TempDir t;
+  fs::create_directories(t.path("o"));
+  const std::string scan = t.path("o/final.obj");
+  ASSERT_EQ(run_holorecon("synth --seed 2 --out " + scan).status, 0);
+  const std::string before = read_file_bytes(scan);
+  const CommandResult c = run_holorecon("run " + scan + " --out " + t.path("o") + " -q --force");
+  EXPECT_EQ(c.status, 5) << c.output;
+  EXPECT_NE(c.output.find("holds the input"), std::string::npos) << c.output;
+  EXPECT_EQ(read_file_bytes(scan), before);
+}
+
+TEST(OutputSafety, TheRootAndHomeFoldersAreRefused) {
+  Room r;
+  const CommandResult root = run_holorecon("run " + r.scan + " --out / -q --force");
+  EXPECT_EQ(root.status, 5) << root.output;
+  EXPECT_NE(root.output.find("root folder"), std::string::npos) << root.output;
+  fs::create_directories(r.t.path("home"));
+  const CommandResult home =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("home") + " -q --force",
+                    "HOME=" + r.t.path("home") + " ");
+  EXPECT_EQ(home.status, 5) << home.output;
+  EXPECT_NE(home.output.find("home folder"), std::string::npos) << home.output;
+}
+
+// A folder with a user's files is refused, naming them, and left as it was;
+// --force writes among them; an earlier run's folder is written again and
+// the run says what it replaced.
+TEST(OutputSafety, AFolderOfSomeoneElsesFilesIsRefusedUnlessForced) {
+  Room r;
+  fs::create_directories(r.t.path("o"));
+  const std::string mine = r.t.write("o/notes.txt", "mine");
+  const CommandResult c = run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " -q");
+  EXPECT_EQ(c.status, 5) << c.output;
+  EXPECT_NE(c.output.find("notes.txt"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("--force"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(r.t.path("o/report.json")));
+  const CommandResult forced =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --until floor -q --force");
+  EXPECT_EQ(forced.status, 0) << forced.output;
+  EXPECT_EQ(read_file_bytes(mine), "mine");
+  const CommandResult again =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --until floor");
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("replaced   "), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("report.json"), std::string::npos) << again.output;
+}
+
+// An export path with an unknown extension is a bad command line, found
+// before the run (no folder made, no work done).
+TEST(OutputSafety, ABadExportExtensionIsRefusedBeforeTheRun) {
+  Room r;
+  const CommandResult c = run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --export " +
+                                        r.t.path("m.foo") + " -q");
+  EXPECT_EQ(c.status, 1) << c.output;
+  EXPECT_NE(c.output.find("unknown export format"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(r.t.path("o")));
+}
+
+// A FIFO as the scan (or as a file a session names) would block the open
+// forever: refused at once.
+TEST(OutputSafety, AFifoGivenAsTheScanIsRefusedAtOnce) {
+  TempDir t;
+  const std::string fifo = t.path("scan.obj");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const CommandResult c = run_holorecon("run " + fifo + " --out " + t.path("o") + " -q");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(c.status, 2) << c.output;
+  EXPECT_NE(c.output.find("not a regular file"), std::string::npos) << c.output;
+  EXPECT_LT(s, 1.0);
+}
+
+// Nesting 100 000 deep in each JSON file a run reads: a clear error (exit
+// status 2), not a stack overflow.
+TEST(OutputSafety, DeeplyNestedJsonIsRefusedInEveryReader) {
+  Room r;
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string deep_objects = [] {
+    std::string s;
+    for (int i = 0; i < 100000; ++i) s += "{\"a\":";
+    s += "1";
+    return s + std::string(100000, '}');
+  }();
+  for (const char* flag : {"--params", "--decisions", "--layout"})
+    for (const std::string& body : {deep, deep_objects}) {
+      const std::string f = r.t.write("deep.json", "{\"layout_edits\": " + body + "}");
+      const CommandResult c =
+          run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " " + flag + " " + f + " -q");
+      EXPECT_EQ(c.status, 2) << flag << ": " << c.output;
+      EXPECT_NE(c.output.find("nested deeper than"), std::string::npos) << flag << c.output;
+    }
+}
+
+// A parameter value out of range in a params file is a bad parameter value
+// (exit status 1), as with --set; a file that is not JSON is bad input (2).
+TEST(OutputSafety, ExitStatusesOfParamsFilesAsDocumented) {
+  Room r;
+  const std::string range = r.t.write("range.json", R"({"params": {"walls.distance": 99}})");
+  EXPECT_EQ(
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --params " + range + " -q")
+          .status,
+      1);
+  const std::string broken = r.t.write("broken.json", "{\"params\": {");
+  EXPECT_EQ(
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --params " + broken + " -q")
+          .status,
+      2);
+}
+
+}  // namespace
+}  // namespace holo::testing
