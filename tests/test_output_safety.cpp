@@ -217,5 +217,47 @@ TEST(OutputSafety, ExitStatusesOfParamsFilesAsDocumented) {
       2);
 }
 
+// Layout edits from a file of elsewhere whose points or lengths lie far
+// beyond the scan (1e239 crashed the DXF export; 1e308 gave an infinite room
+// and NaN in every model): a clear error naming the edit, exit status 2.
+TEST(OutputSafety, EditsFarBeyondTheScanAreRefused) {
+  Room r;
+  for (const char* v : {"1e239", "1e308", "1e30"}) {
+    const std::string f = r.t.write(
+        "e.json", std::string(R"({"layout_edits": [{"op": "move_corner", "at": [0, 0], "to": [)") +
+                      v + ", 0]}]}");
+    const CommandResult c =
+        run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --layout " + f +
+                      " --export " + r.t.path("p.dxf") + " -q");
+    EXPECT_EQ(c.status, 2) << v << ": " << c.output;
+    EXPECT_NE(c.output.find("layout edit 1 (move_corner): a point lies more than"),
+              std::string::npos)
+        << c.output;
+    EXPECT_FALSE(fs::exists(r.t.path("p.dxf")));
+  }
+  const std::string wall =
+      r.t.write("w.json", R"({"layout_edits": [{"op": "move_wall", "at": [0, 0], "by": 1e300}]})");
+  const CommandResult c =
+      run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --layout " + wall + " -q");
+  EXPECT_EQ(c.status, 2) << c.output;
+  EXPECT_NE(c.output.find("'by' must be within"), std::string::npos) << c.output;
+}
+
+// A link planted where the DXF writer (which opens by name) would put its
+// temporary file is never written through.
+TEST(OutputSafety, TheDxfExportWritesThroughNoPlantedLink) {
+  Room r;
+  const std::string victim = r.t.write("victim.txt", "mine");
+  fs::create_symlink(victim, r.t.path("p.dxf.partial"));
+  const CommandResult c = run_holorecon("run " + r.scan + " --out " + r.t.path("o") + " --export " +
+                                        r.t.path("p.dxf") + " -q");
+  EXPECT_EQ(c.status, 0) << c.output;
+  EXPECT_EQ(read_file_bytes(victim), "mine");
+  EXPECT_GT(fs::file_size(r.t.path("p.dxf")), 1000u);
+  for (const auto& e : fs::directory_iterator(r.t.path("")))
+    EXPECT_EQ(e.path().filename().string().find("holorecon-tmp"), std::string::npos)
+        << e.path() << " left behind";
+}
+
 }  // namespace
 }  // namespace holo::testing

@@ -74,7 +74,28 @@ void write_plan_dxf(const FloorPlan& plan, const std::string& path) {
   write_by_module(plan, path, PlanFormat::kDxf);
 }
 
+namespace {
+
+// A plan's numbers are finite and of a room's size: dxflib formats each into
+// a fixed buffer (1e239 overflowed it), and no format can say inf or NaN.
+void check_plan_numbers(const FloorPlan& plan, const std::string& path) {
+  constexpr double kLargest = 1e7;  // m: no room is larger, wherever its frame starts
+  auto bad = [&](const V2& q) { return !q.allFinite() || q.cwiseAbs().maxCoeff() > kLargest; };
+  for (const PlanRoom& r : plan.rooms) {
+    for (const V2& q : r.outline)
+      if (bad(q))
+        throw Error(path + ": " + r.id + " has a corner beyond 10 000 km or not a number");
+    if (!std::isfinite(r.area)) throw Error(path + ": " + r.id + "'s area is not a number");
+  }
+  for (const PlanOpening& o : plan.openings)
+    if (bad(o.a) || bad(o.b) || !std::isfinite(o.width + o.sill + o.head))
+      throw Error(path + ": " + o.id + " has a size or place that is not a number");
+}
+
+}  // namespace
+
 void write_floor_plan(const FloorPlan& plan, const std::string& path) {
+  check_plan_numbers(plan, path);
   const std::string ext = extension_of(path);
   if (ext == "svg") return write_plan_svg(plan, path);
   if (ext == "pdf") return write_plan_pdf(plan, path);

@@ -6,11 +6,17 @@
 // name, area and ceiling height and a title (TEXT).
 #include <dxflib/dl_dxf.h>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
 #include "error.h"
+#include "io/atomic_file.h"
 #include "plan_module.h"
 
 namespace holo {
@@ -117,13 +123,28 @@ void entities(DL_Dxf& dxf, DL_WriterA& dw, const FloorPlan& plan) {
 }  // namespace
 
 void write_dxf(const FloorPlan& plan, const std::string& path) {
-  // dxflib writes to a file name: a temporary one beside the target, renamed
-  // over it when complete (as write_file_atomic does for the other formats).
-  const std::string tmp = path + ".partial";
+  // dxflib writes to a file name: a temporary one, renamed over the target
+  // when complete (as write_file_atomic does for the other formats). It lies
+  // in a folder of its own that mkdtemp makes new (mode 0700), so no link
+  // planted beside the target can be written through (dxflib's open would
+  // follow one).
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::string dir =
+      (target.parent_path() / temporary_name(target.filename().string(), ::getpid())).string() +
+      "XXXXXX";
+  if (!::mkdtemp(dir.data()))
+    throw Error(path + ": cannot write (no temporary folder beside it: " + std::strerror(errno) +
+                ")");
+  const std::string tmp = dir + "/plan.dxf";
+  std::error_code ec;
   {
     DL_Dxf dxf;
     std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
-    if (!dw) throw Error(path + ": cannot write (" + tmp + " could not be created)");
+    if (!dw) {
+      fs::remove_all(dir, ec);
+      throw Error(path + ": cannot write (" + tmp + " could not be created)");
+    }
     dxf.writeHeader(*dw);
     dw->dxfString(9, "$INSUNITS");
     dw->dxfInt(70, 6);  // metres
@@ -135,12 +156,10 @@ void write_dxf(const FloorPlan& plan, const std::string& path) {
     dw->dxfEOF();
     dw->close();
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(path + ": cannot write (" + ec.message() + ")");
-  }
+  fs::rename(tmp, path, ec);
+  std::error_code ignored;
+  fs::remove_all(dir, ignored);
+  if (ec) throw Error(path + ": cannot write (" + ec.message() + ")");
 }
 
 }  // namespace holo
