@@ -24,6 +24,7 @@ add_library(holorecon_panels STATIC
   editor/state_dir.cpp
   editor/script.cpp
   editor/script_syntax.cpp
+  editor/script_writes.cpp
 )
 target_include_directories(holorecon_panels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_panels PRIVATE ${HOLORECON_WARNINGS})

@@ -20,6 +20,7 @@ struct UiRequests {
   enum Answer { kNone, kYes, kNo, kCancel };
   Answer recover = kNone;  // recover the crashed session's autosave (yes) or discard it
   Answer unsaved = kNone;  // save the unsaved edits first (yes), drop them (no), cancel
+  Answer replace = kNone;  // replace the existing file (yes) or keep it (cancel)
 };
 
 struct PanelState {
@@ -38,6 +39,9 @@ struct PanelState {
   // The session dialogs: an autosave to offer back ("" for none), and what
   // waits on unsaved edits ("" for nothing, "quit", or the file to open).
   std::string recovery, pending;
+  // A write that waits on "replace the existing file?": what it is ("save",
+  // "export" or "screenshot"; "" for none) and the file.
+  std::string replace_what, replace_path;
   float pipeline_bottom = 0;  // where the pipeline panel ended last frame (the column below it)
   std::string hovered;        // the segment or object whose list row the mouse is over
   // The segment or object the mouse points at in the view: its row is

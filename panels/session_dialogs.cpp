@@ -46,11 +46,29 @@ void unsaved_dialog(PanelState& f, UiRequests& r) {
   ImGui::EndPopup();
 }
 
+// Save As, Export or Screenshot onto a file that is there already (and that
+// this editor did not write): replace it only on the button; Escape (or
+// Cancel) keeps it. No key replaces: the answer a key gives loses nothing.
+void replace_dialog(PanelState& f, UiRequests& r) {
+  if (f.replace_what.empty()) return;
+  if (!ImGui::IsPopupOpen("Replace file?")) ImGui::OpenPopup("Replace file?");
+  if (!ImGui::BeginPopupModal("Replace file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("%s is there already.", f.replace_path.c_str());
+  ImGui::TextUnformatted("Replace it? What it holds now is lost.");
+  if (ImGui::Button("Replace")) r.replace = UiRequests::kYes;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel (Esc)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    r.replace = UiRequests::kCancel;
+  if (r.replace != UiRequests::kNone) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 }  // namespace
 
 void session_dialogs(PanelState& f, UiRequests& r) {
   recovery_dialog(f, r);
   unsaved_dialog(f, r);
+  replace_dialog(f, r);
 }
 
 }  // namespace holo::panels

@@ -225,6 +225,35 @@ TEST(GuiWindow, AnEmptyScanAfterAGoodOneClearsTheViewAndSaysWhy) {
   EXPECT_LT(drawn_share(after), 0.001) << "the good scan's model stayed on screen";
 }
 
+// Save As onto a file that is there already asks first, and Escape keeps the
+// file as it was; Export onto the scan itself is refused. As a technician
+// would: the Save field typed into, the buttons clicked (1280x800 layout).
+TEST(GuiWindow, SaveAsOntoAnExistingFileAsksAndEscapeKeepsIt) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  const std::string scan = room(tmp);
+  const std::string notes = tmp.write("notes.json", "{\"mine\": true}\n");
+  const std::string scan_bytes = read_file_bytes(scan);
+  const Driven d = drive(tmp,
+                         "start room.obj\n"
+                         "title 'room\\.obj'\n"
+                         "await 'grep -q \"up to final\" app.log'\n"
+                         "xdotool mousemove 1015 582 click 1; sleep 0.3; xdotool key ctrl+a\n"
+                         "xdotool type --delay 20 \"$D/notes.json\"\n"
+                         "xdotool mousemove 1115 582 click 1; sleep 1\n"
+                         "keys Escape\n"
+                         "await 'grep -q \"kept .*notes.json as it was\" app.log'\n"
+                         "xdotool mousemove 1015 536 click 1; sleep 0.3; xdotool key ctrl+a\n"
+                         "xdotool type --delay 20 \"$D/room.obj\"\n"
+                         "xdotool mousemove 1122 536 click 1\n"
+                         "await 'grep -q \"is an input of this run\" app.log'\n"
+                         "keys Escape\n"
+                         "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  EXPECT_EQ(read_file_bytes(notes), "{\"mine\": true}\n");
+  EXPECT_EQ(read_file_bytes(scan), scan_bytes);
+}
+
 // Walls RANSAC at its most iterations on a dense cloud (a run of seconds),
 // then reset once it is running: the long run is cancelled, not waited for,
 // and the reset's run of the walls stage alone goes through. (How soon it is

@@ -259,5 +259,36 @@ TEST(OutputSafety, TheDxfExportWritesThroughNoPlantedLink) {
         << e.path() << " left behind";
 }
 
+// A script replaces no existing file unless its line ends in --overwrite,
+// and writes nowhere but its own folder and the editor's working folder: a
+// script from someone else cannot turn ~/.bashrc into panel JSON.
+TEST(OutputSafety, ScriptsReplaceNothingUnaskedAndWriteOnlyWhereTheyLie) {
+  Room r;
+  TempDir elsewhere;
+  const std::string bashrc = elsewhere.write(".bashrc", "alias ll='ls -l'\n");
+  const std::string mine = r.t.write("shot.png", "a user's picture");
+  auto script = [&](const std::string& line) {
+    const std::string f = r.t.write("s.txt", "wait\n" + line + "\n");
+    return run_holorecon(r.scan + " --offscreen --size 320x240 --script " + f);
+  };
+  const CommandResult out = script("panel-rects " + bashrc + " --overwrite");
+  EXPECT_NE(out.status, 0) << out.output;
+  EXPECT_NE(out.output.find("a script writes only inside its own folder"), std::string::npos)
+      << out.output;
+  EXPECT_EQ(read_file_bytes(bashrc), "alias ll='ls -l'\n");
+  const CommandResult over = script("screenshot " + mine);
+  EXPECT_NE(over.status, 0) << over.output;
+  EXPECT_NE(over.output.find("exists: end the line with --overwrite"), std::string::npos)
+      << over.output;
+  EXPECT_EQ(read_file_bytes(mine), "a user's picture");
+  const CommandResult asked = script("screenshot " + mine + " --overwrite");
+  EXPECT_EQ(asked.status, 0) << asked.output;
+  EXPECT_NE(read_file_bytes(mine), "a user's picture");
+  // What the script wrote itself it may write again.
+  const CommandResult twice =
+      script("export " + r.t.path("m.glb") + "\nexport " + r.t.path("m.glb"));
+  EXPECT_EQ(twice.status, 0) << twice.output;
+}
+
 }  // namespace
 }  // namespace holo::testing

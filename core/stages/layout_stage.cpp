@@ -165,14 +165,16 @@ void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, L
 // their points from the scan frame to the aligned one, on the floor; the
 // openings kept by where they are and put back on the nearest wall.
 // Every point and length an edit gives within reach of what the scan saw
-// (its footprint's box grown by its diagonal, at least 10 m): an edit from a
+// (its footprint's box grown by ten times its diagonal, at least 100 m:
+// an edit that far off is no slip of the hand; one nearer that fits nothing is
+// skipped, as before): an edit from a
 // file of elsewhere (1e239, 1e308) would otherwise make a room of infinite
 // area and NaN corners that no exporter can write. Throws InputError naming
 // the edit (exit status 2, as for any bad input).
 void check_edit_reach(const std::vector<PlacedEdit>& placed, const Ring& footprint) {
   V2 lo = footprint[0], hi = footprint[0];
   for (const V2& q : footprint) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-  const double reach = std::max(10.0, (hi - lo).norm());
+  const double reach = std::max(100.0, 10 * (hi - lo).norm());
   for (size_t i = 0; i < placed.size(); ++i) {
     const LayoutEdit& e = placed[i].edit;
     const std::string name =

@@ -1,5 +1,7 @@
 #include "script.h"
 
+#include "script_writes.h"
+
 #include <fast_float/fast_float.h>
 
 #include <chrono>
@@ -314,7 +316,11 @@ std::vector<std::string> script_runners() {
 bool run_script_line(Editor& e, const ScriptLine& l, const ScriptHost& host,
                      const std::string& path) {
   try {
-    return commands().at(l.words[0])(e, l.words, host);
+    const bool writes = writes_file(l.words[0]);
+    if (writes) check_script_write(l, path);
+    const bool go_on = commands().at(l.words[0])(e, l.words, host);
+    if (writes) note_script_write(l.words[1]);
+    return go_on;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {

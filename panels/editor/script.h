@@ -12,6 +12,9 @@
 //   remove-opening ID | draw-wall X Z TO_X TO_Z | edit-opening X Z TO_X TO_Z WIDTH SILL HEAD
 //   clear-layout-edits                          (outline edits: scan frame x, z in metres)
 // '#' starts a comment. Commands that read results wait for the pipeline first.
+// A line that writes a file writes it only inside the script's folder or the
+// editor's working folder, and replaces an existing file only when it ends in
+// --overwrite (or this editor wrote it): script_writes.h.
 #pragma once
 
 #include <functional>

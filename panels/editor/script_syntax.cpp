@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "error.h"
+#include "script_writes.h"
 
 namespace holo::panels {
 
@@ -39,7 +40,10 @@ std::vector<ScriptLine> parse_script(const std::string& text, const std::string&
     const auto it = script_commands().find(l.words[0]);
     if (it == script_commands().end())
       throw InputError(path, "line " + std::to_string(n), "unknown command '" + l.words[0] + "'");
-    if (l.words.size() - 1 != it->second)
+    // A line writing a file may end in --overwrite (script_writes.h).
+    const bool overwrite = writes_file(l.words[0]) && l.words.size() == it->second + 2 &&
+                           l.words.back() == "--overwrite";
+    if (l.words.size() - 1 != it->second && !overwrite)
       throw InputError(path, "line " + std::to_string(n),
                        "'" + l.words[0] + "' takes " + std::to_string(it->second) + " argument(s)");
     out.push_back(std::move(l));

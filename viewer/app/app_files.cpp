@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "editor/script_writes.h"
 #include "editor/state_dir.h"
 #include "export/pipeline_exports.h"
 #include "io/atomic_file.h"
+#include "io/output_guard.h"
 
 namespace holo::view {
 namespace {
@@ -139,6 +141,29 @@ void AppFiles::export_model(const std::string& path) {
   // Only when the pipeline is not mid-stage: the UI never waits for it.
   const bool idle = editor_.worker().try_with([&](const Pipeline& p) { export_pipeline(p, path); });
   flags_.message = idle ? "exported " + path : "export: the pipeline is still running";
+}
+
+bool AppFiles::must_ask(const std::string& what, const std::string& path) {
+  std::error_code ec;
+  const bool there =
+      std::filesystem::symlink_status(path, ec).type() != std::filesystem::file_type::not_found;
+  if (there && !ec && !panels::editor_wrote(path) &&
+      !(what == "save" && same_file(path, editor_.session_path()))) {
+    flags_.replace_what = what;
+    flags_.replace_path = path;
+    return true;
+  }
+  panels::note_script_write(path);
+  return false;
+}
+
+void AppFiles::request_save() {
+  if (!must_ask("save", flags_.session_path)) save_session();
+}
+
+void AppFiles::request_export(const std::string& path) {
+  check_export_path(path, {editor_.state().scan_path, editor_.session_path()});
+  if (!must_ask("export", path)) export_model(path);
 }
 
 // Where the Save field says: the open session's file, or the one beside the scan.

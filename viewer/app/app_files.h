@@ -32,6 +32,13 @@ class AppFiles {
   // Where the Save field says: the open session's file, or the one beside the scan.
   void save_session();
   void export_model(const std::string& path);
+  // The same, asking first (PanelState::replace_what) when the file is there
+  // already and is neither the open session nor one this editor wrote; an
+  // export onto the scan or the session is refused.
+  void request_save();
+  void request_export(const std::string& path);
+  // Whether a write to `path` must ask first; else notes that it will be ours.
+  bool must_ask(const std::string& what, const std::string& path);
   // Keeps the Save field on the open session (each frame).
   void sync_session_field();
   // The open scan's import, once it ended: a good one goes into Recent.

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "editor/script_writes.h"
 #include "error.h"
 #include "io/atomic_file.h"
 #include "render/gl_api.h"
@@ -143,7 +144,17 @@ bool EditorApp::frame(double dt) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   longest_frame_ms_ = std::max(longest_frame_ms_, ms);
   log_news();
-  return true;
+  return dialog_needs_frames();
+}
+
+// Which dialogs wait: a change is drawn on the next frames, not at the next
+// input. A popup shows a frame or two after it is opened, more when it was
+// open before (ImGui sizes it hidden first): a few frames more, whatever comes.
+bool EditorApp::dialog_needs_frames() {
+  std::string dialogs = flags_.replace_what + '\n' + flags_.pending + '\n' + flags_.recovery;
+  dialog_frames_ = dialogs != dialogs_shown_ ? 6 : std::max(0, dialog_frames_ - 1);
+  dialogs_shown_ = std::move(dialogs);
+  return dialog_frames_ > 0;
 }
 
 // The status line's news, and each run that went through, go to the
@@ -245,19 +256,37 @@ void EditorApp::apply(const panels::UiRequests& r) {
     if (r.undo) editor_.undo();
     if (r.redo) editor_.redo();
     files_.answer_dialogs(r);
+    answer_replace(r.replace);
     if (!r.open_scan.empty()) request_open(r.open_scan);
     if (!r.save_session.empty()) {
       flags_.session_path = r.save_session;  // Save As
-      files_.save_session();
+      files_.request_save();
     }
     if (!r.open_session.empty()) request_open(r.open_session);
-    if (!r.export_path.empty()) files_.export_model(r.export_path);
-    if (!r.screenshot_path.empty()) screenshot(r.screenshot_path);
+    if (!r.export_path.empty()) files_.request_export(r.export_path);
+    if (!r.screenshot_path.empty() && !files_.must_ask("screenshot", r.screenshot_path))
+      screenshot(r.screenshot_path);
     if (r.toggle_plan) toggle_plan();
     if (r.quit) request_quit();
   } catch (const std::exception& e) {
     flags_.message = e.what();
   }
+}
+
+// The replace dialog's answer: the write it held goes ahead, or the file stays.
+void EditorApp::answer_replace(panels::UiRequests::Answer a) {
+  if (a == panels::UiRequests::kNone) return;
+  const std::string what = flags_.replace_what, path = flags_.replace_path;
+  flags_.replace_what.clear();
+  flags_.replace_path.clear();
+  if (a != panels::UiRequests::kYes) {
+    flags_.message = "kept " + path + " as it was";
+    return;
+  }
+  panels::note_script_write(path);
+  if (what == "save") files_.save_session();
+  if (what == "export") files_.export_model(path);
+  if (what == "screenshot") screenshot(path);
 }
 
 void EditorApp::screenshot(const std::string& path) {

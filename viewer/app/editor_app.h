@@ -54,8 +54,10 @@ class EditorApp {
   int height() const { return height_; }
 
   // One frame: scene rebuilt if the pipeline or the state changed, the viewport
-  // drawn, the panels drawn and their requests applied. Returns true if the
-  // picture changed. Input comes from ImGui's IO (the window host feeds it).
+  // drawn, the panels drawn and their requests applied. Returns true when it
+  // wants more frames now though no input comes: a dialog was just asked
+  // for (an ImGui popup shows a frame or two after it is opened). Input comes
+  // from ImGui's IO (the window host feeds it).
   bool frame(double dt);
   // The panels on screen after the last frame, by title: x, y, width, height
   // in pixels (the layout tests check that none overlaps another or leaves the window).
@@ -116,6 +118,8 @@ class EditorApp {
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
   void set_camera_preset();
   void screenshot(const std::string& path);
+  void answer_replace(panels::UiRequests::Answer a);
+  bool dialog_needs_frames();
   ViewPreset shown_view() const { return plan_ ? ViewPreset::kTop : editor_.state().view; }
 
   panels::Editor editor_;
@@ -139,6 +143,8 @@ class EditorApp {
   uint64_t logged_run_ = 0;     // the worker's last run written to stderr
   void log_news();
   double longest_frame_ms_ = 0;
+  std::string dialogs_shown_;  // the dialogs waiting at the last frame (frame())
+  int dialog_frames_ = 0;      // frames still to draw for a dialog that changed
 };
 
 }  // namespace holo::view

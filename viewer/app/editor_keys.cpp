@@ -37,7 +37,7 @@ void EditorApp::run_command(const panels::KeyCommand& c) {
       editor_.redo();
       return;
     case C::kSave:
-      return files_.save_session();
+      return files_.request_save();
     case C::kOpen:
       flags_.show_open = true;
       flags_.message = "open: type or paste the path of a scan or a session, then Enter";

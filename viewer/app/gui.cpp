@@ -358,7 +358,7 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     app.resize(fw, fh);
     hand_over_keys(win, host);
     ImGui_ImplGlfw_NewFrame();
-    app.frame(1.0 / 60);
+    if (app.frame(1.0 / 60)) host.pending = std::max(host.pending, 3);
     app.present(fw, fh);
     glfwSwapBuffers(win);
   };
@@ -372,7 +372,9 @@ int event_loop(GLFWwindow* win, WindowHost& host, const GuiOptions& o) {
     const bool stale = app.stale();
     // Busy: the progress bars move 20 times a second; a finished stage
     // (the worker's empty event) and input wake the loop at once.
-    if (next < lines.size() || !host.keys.empty())
+    // Frames still owed (input just came, a dialog is opening) are drawn at
+    // once, not a wait's timeout apart.
+    if (next < lines.size() || !host.keys.empty() || host.pending > 0)
       glfwPollEvents();
     else
       glfwWaitEventsTimeout(busy ? 0.05 : stale ? 0.03 : 0.25);
