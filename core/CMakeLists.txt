@@ -15,6 +15,7 @@ add_library(holorecon_readers STATIC
   import/ply_reader.cpp
   import/pcd_reader.cpp
   import/lzf.cpp
+  import/scan_frame_guess.cpp
   io/json_file.cpp
   io/read_file.cpp
   pipeline_inputs.cpp

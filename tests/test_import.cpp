@@ -96,6 +96,19 @@ TEST(ObjImport, BadInputNamesFileAndLine) {
   expect_error(t.write("garbage.obj", garbage), {"line 2", "binary"});
   expect_error(t.path("missing.obj"), {"cannot open"});
   expect_error(t.write("scan.xyz", "1 2 3\n"), {"unknown scan format"});
+  // A bare "f" or "v" (a line cut short) is an error, not skipped.
+  expect_error(t.write("bare_f.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf\n"),
+               {"line 5", "face has 0 vertices"});
+  expect_error(t.write("bare_v.obj", "v 0 0 0\nv\n"), {"line 2", "fewer than 3"});
+  // What the file holds, visibly: no raw control bytes in a message.
+  expect_error(t.write("ctrl.obj", "v 0 0 0\n\x01\x02x\n"), {"line 2"});
+}
+
+// A UTF-8 byte order mark before the first statement (Windows exporters).
+TEST(ObjImport, AByteOrderMarkIsNoStatement) {
+  const Mesh m = parse_obj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "bom.obj");
+  EXPECT_EQ(m.vertices.size(), 3u);
+  EXPECT_EQ(m.triangles.size(), 1u);
 }
 
 std::string room_record(const std::vector<float>& xyz, const std::vector<int32_t>& idx,

@@ -113,10 +113,90 @@ TEST(Robustness, AScanFarFromTheOriginIsRecentredAndExportedBack) {
   EXPECT_LT((back.offset - far).norm(), 20.0);
 }
 
+// The synthetic room's OBJ with every triangle wound the other way.
+std::string reversed_obj(const std::string& obj) {
+  std::string out;
+  size_t pos = 0;
+  while (pos < obj.size()) {
+    size_t end = obj.find('\n', pos);
+    if (end == std::string::npos) end = obj.size();
+    std::string line = obj.substr(pos, end - pos);
+    if (line.rfind("f ", 0) == 0) {
+      unsigned a = 0, b = 0, c = 0;
+      if (std::sscanf(line.c_str(), "f %u %u %u", &a, &b, &c) == 3)
+        line = "f " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(b);
+    }
+    out += line + "\n";
+    pos = end + 1;
+  }
+  return out;
+}
+
+// Right in itself, wrong as holorecon reads it: triangles wound the other
+// way, Z up, millimetres, centimetres. Each is turned right with a warning
+// naming the parameter that keeps the file as it is, and gives the room the
+// file in metres, Y up, wound as HoloLens winds gives (within 1 %).
+TEST(Robustness, WindingAxesAndUnitsOfOtherExportersAreTurnedRight) {
+  TempDir t;
+  const std::string plain = room_obj([](Vec3d p) { return p; });
+  struct Case {
+    std::string name, text, warning;
+  };
+  const std::vector<Case> cases = {
+      {"reversed", reversed_obj(plain), "import.winding=keep"},
+      {"zup", room_obj([](Vec3d p) { return Vec3d(p.x(), -p.z(), p.y()); }), "import.up=y"},
+      {"minus_zup", room_obj([](Vec3d p) { return Vec3d(p.x(), p.z(), -p.y()); }), "import.up=y"},
+      {"mm", room_obj([](Vec3d p) { return Vec3d(1000 * p); }), "millimetres"},
+      {"cm", room_obj([](Vec3d p) { return Vec3d(100 * p); }), "centimetres"},
+  };
+  Pipeline base;
+  base.set_scan_path(t.write("plain.obj", plain));
+  ASSERT_EQ(stage_error(base, "final"), "");
+  EXPECT_FALSE(base.data().warnings.count("import"));
+  const double area = base.get<ShellOut>().floor_area;
+  for (const Case& c : cases) {
+    Pipeline p;
+    p.set_scan_path(t.write(c.name + ".obj", c.text));
+    ASSERT_EQ(stage_error(p, "final"), "") << c.name;
+    EXPECT_TRUE(has_warning(p, "import", c.warning)) << c.name;
+    EXPECT_NEAR(p.get<ShellOut>().floor_area, area, 0.01 * area) << c.name;
+  }
+  // Kept as the file has it when asked: the reversed scan is then upside down.
+  Pipeline keep;
+  keep.set_scan_path(t.path("reversed.obj"));
+  keep.set_param("import.winding", "keep");
+  EXPECT_NE(stage_error(keep, "floor").find("upside down"), std::string::npos);
+}
+
+// The same on a real HoloLens scan (skipped without ../shared/data); and no
+// real scan is turned or scaled as it is.
+TEST(Robustness, RealScansAreReadAsTheyAreAndTheirConvertedCopiesTurnedBack) {
+  const std::string scan = shared_data("hololens_obj_collabxr/SRMesh.obj");
+  if (scan.empty()) GTEST_SKIP() << "../shared/data not present";
+  TempDir t;
+  Pipeline base;
+  base.set_scan_path(scan);
+  ASSERT_EQ(stage_error(base, "shell"), "");
+  EXPECT_FALSE(base.data().warnings.count("import"));
+  const double area = base.get<ShellOut>().floor_area;
+  const Mesh m = base.get<ImportOut>().scan().mesh;
+  Mesh zup = m, rev = m;
+  for (Vec3& v : zup.vertices) v = Vec3(v.x(), -v.z(), v.y());
+  for (Tri& f : rev.triangles) std::swap(f[1], f[2]);
+  for (const auto& [name, mesh] : {std::pair{"zup", zup}, std::pair{"rev", rev}}) {
+    Pipeline p;
+    p.set_scan_path(t.write(std::string(name) + ".obj", mesh_to_obj(mesh)));
+    ASSERT_EQ(stage_error(p, "shell"), "") << name;
+    EXPECT_TRUE(p.data().warnings.count("import")) << name;
+    EXPECT_NEAR(p.get<ShellOut>().floor_area, area, 0.01 * area) << name;
+  }
+}
+
 TEST(Robustness, AKilometreWideScanStaysWithinTheWorkBudget) {
   TempDir t;
   Pipeline p;
   p.set_scan_path(t.write("km.obj", room_obj([](Vec3d p) { return Vec3d(250.0 * p); })));
+  p.set_param("import.scale", "1");  // a hall of 700 m, not a room in centimetres
   p.set_param("sample.max_points", "300000");
   p.set_param("downsample.max_points", "40000");
   ASSERT_EQ(stage_error(p, "downsample"), "");

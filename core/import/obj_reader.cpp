@@ -27,7 +27,8 @@ class ObjParser {
 
   Mesh parse() {
     if (text_.empty()) fail(0, "empty file");
-    size_t pos = 0;
+    // A UTF-8 byte order mark (some Windows exporters write one) is no statement.
+    size_t pos = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
     size_t line_no = 0;
     mesh_.vertices.reserve(text_.size() / 40);
     mesh_.triangles.reserve(text_.size() / 40);
@@ -52,6 +53,21 @@ class ObjParser {
   }
 
   static bool is_space(char c) { return c == ' ' || c == '\t'; }
+  // Bytes a terminal would not show as themselves, as \xNN: a message names
+  // what is in the file, visibly.
+  static std::string printable(std::string_view s) {
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (unsigned char c : s)
+      if (c >= 0x20 && c < 0x7f) {
+        out += char(c);
+      } else {
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+      }
+    return out;
+  }
   static void skip_space(std::string_view& s) {
     size_t i = 0;
     while (i < s.size() && is_space(s[i])) ++i;
@@ -75,10 +91,12 @@ class ObjParser {
   void parse_line(std::string_view line, size_t line_no) {
     skip_space(line);
     if (line.empty() || line[0] == '#') return;
-    if (line[0] == 'v' && line.size() > 1 && is_space(line[1])) {
-      parse_vertex(line.substr(2), line_no);
-    } else if (line[0] == 'f' && line.size() > 1 && is_space(line[1])) {
-      parse_face(line.substr(2), line_no);
+    // A bare "v" or "f" (a truncated line) is an error, not a statement to skip.
+    const bool bare = line.size() == 1 || is_space(line[1]);
+    if (line[0] == 'v' && bare) {
+      parse_vertex(line.substr(1), line_no);
+    } else if (line[0] == 'f' && bare) {
+      parse_face(line.substr(1), line_no);
     } else if ((line[0] == 'o' || line[0] == 'g') && (line.size() == 1 || is_space(line[1]))) {
       std::string_view rest = line.substr(1);
       skip_space(rest);
@@ -88,7 +106,7 @@ class ObjParser {
       // vn, vt, vp, s, usemtl, mtllib, l, p...: valid OBJ we do not need. Vertex
       // normals are recomputed from faces because HoloLens' are unreliable.
       if (!std::isalpha(static_cast<unsigned char>(line[0])))
-        fail(line_no, "unrecognised statement '" + std::string(line.substr(0, 20)) + "'");
+        fail(line_no, "unrecognised statement '" + printable(line.substr(0, 20)) + "'");
     }
   }
 
@@ -100,7 +118,7 @@ class ObjParser {
       auto r = fast_float::from_chars(s.data(), s.data() + s.size(), c);
       if (r.ec != std::errc() || (r.ptr != s.data() + s.size() && !is_space(*r.ptr))) {
         check_text(s, line_no);
-        fail(line_no, "bad vertex coordinate '" + std::string(next_token(s)) + "'");
+        fail(line_no, "bad vertex coordinate '" + printable(next_token(s)) + "'");
       }
       if (!std::isfinite(c)) fail(line_no, "vertex coordinate is NaN or infinite");
       s.remove_prefix(r.ptr - s.data());
@@ -117,7 +135,7 @@ class ObjParser {
     auto r = std::from_chars(num.data(), num.data() + num.size(), v);
     if (r.ec != std::errc() || r.ptr != num.data() + num.size()) {
       check_text(tok, line_no);
-      fail(line_no, "bad face index '" + std::string(tok) + "'");
+      fail(line_no, "bad face index '" + printable(tok) + "'");
     }
     const long long n = static_cast<long long>(mesh_.vertices.size());
     if (v == 0) fail(line_no, "face index 0 (OBJ indices start at 1)");

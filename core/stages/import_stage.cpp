@@ -10,13 +10,34 @@
 namespace holo {
 namespace {
 
-void run_import(const PipelineData&, const NoOptions&, ImportOut& out, const StageContext& ctx) {
+// The file's frame turned right (scan_frame_guess.h): in place for a scan
+// read here, on a copy for one handed over (only when something changes).
+std::shared_ptr<const Scan> fix_frame(Scan&& read, std::shared_ptr<const Scan> given,
+                                      const ImportOptions& o, ImportOut& out,
+                                      const StageContext& ctx) {
+  const FrameGuessOptions fo{o.winding, o.up, o.scale.value_or(0), o.up_ratio, o.up_ratio_alone};
+  std::shared_ptr<const Scan> result;
+  if (given) {
+    Scan probe = *given;
+    out.frame = fix_scan_frame(probe, fo);
+    const bool changed = out.frame.reversed || out.frame.up_axis != "y" || out.frame.scale != 1;
+    result = changed ? std::make_shared<const Scan>(std::move(probe)) : given;
+  } else {
+    out.frame = fix_scan_frame(read, fo);
+    result = std::make_shared<const Scan>(std::move(read));
+  }
+  for (const auto& w : out.frame.warnings) ctx.warn(w);
+  return result;
+}
+
+void run_import(const PipelineData&, const ImportOptions& o, ImportOut& out,
+                const StageContext& ctx) {
   if (ctx.inputs.scan) {
-    out.held = ctx.inputs.scan;
+    out.held = fix_frame(Scan{}, ctx.inputs.scan, o, out, ctx);
     return;
   }
   if (ctx.inputs.scan_path.empty()) ctx.fail("no scan given");
-  out.held = std::make_shared<const Scan>(load_scan(ctx.inputs.scan_path));
+  out.held = fix_frame(load_scan(ctx.inputs.scan_path), nullptr, o, out, ctx);
   if (out.scan().dropped_nonfinite_points > 0)
     ctx.warn(std::to_string(out.scan().dropped_nonfinite_points) +
              " NaN points of an organised cloud were skipped");
@@ -42,6 +63,11 @@ void report_import(const Pipeline&, const ImportOut& out, nlohmann::json& j) {
   j["input"]["groups"] = s.mesh.group_names.size();
   // Every other position in the report is relative to this (zero for HoloLens scans).
   j["input"]["offset"] = {s.offset.x(), s.offset.y(), s.offset.z()};
+  // How the file's frame was read: the axis that is up, the scale to
+  // metres, the winding (every position in the report is after these).
+  j["input"]["up_axis"] = out.frame.up_axis;
+  j["input"]["scale"] = out.frame.scale;
+  j["input"]["winding_reversed"] = out.frame.reversed;
 }
 
 void summarise_import(const Pipeline&, const ImportOut& out, std::vector<SummaryLine>& lines) {
@@ -61,8 +87,32 @@ void show_import(const Pipeline&, const ImportOut& out, Display& d) {
 
 }  // namespace
 
+const OptionTable<ImportOptions>& import_options() {
+  using O = ImportOptions;
+  static const OptionTable<O> t(
+      "import",
+      {
+          opt::choice(&O::winding, "winding", "Winding", {"auto", "keep", "reverse"},
+                      "auto: triangles whose surfaces face away from the space they enclose "
+                      "(wound the other way by some exporters) are turned"),
+          opt::choice(&O::up, "up", "Up axis", {"auto", "y", "z", "-z", "x", "-x"},
+                      "the file's axis that points up (HoloLens: y); auto: y unless another "
+                      "axis's largest flat surface far outweighs y's (import.up_ratio)"),
+          opt::real_or_auto(&O::scale, "scale", "Scale to metres", "", 1e-6, 1e6,
+                            "file units to metres; auto: 1, or 0.01 / 0.001 where the room is "
+                            "100-1000 / over 1000 units tall (centimetres, millimetres)"),
+          opt::real(&O::up_ratio, "up_ratio", "Up axis ratio", "", 1, 10,
+                    "auto up: another axis is up when its largest flat surface is this many "
+                    "times y's and more furniture tops face up along it"),
+          opt::real(&O::up_ratio_alone, "up_ratio_alone", "Up axis ratio alone", "", 1, 100,
+                    "auto up: ...or when its largest flat surface is this many times y's, "
+                    "whatever the tops say"),
+      });
+  return t;
+}
+
 StageDef import_stage() {
-  return Stage<NoOptions, ImportOut>("import", "Import", no_options(), run_import)
+  return Stage<ImportOptions, ImportOut>("import", "Import", import_options(), run_import)
       .about("Reads the scan (OBJ, .room, PLY, PCD): its triangles or points, each chunk a group.")
       .reads(kReadsScan)
       .report(report_import)

@@ -1,0 +1,206 @@
+// Written by hand: a few passes over the triangles (areas, normals, a
+// histogram); no library detects a mesh's winding or axis convention.
+#include "scan_frame_guess.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace holo {
+namespace {
+
+struct Face {
+  Vec3d n, c;  // unit normal, centroid
+  double area;
+};
+
+std::vector<Face> faces_of(const Mesh& m) {
+  std::vector<Face> out;
+  out.reserve(m.triangles.size());
+  for (const Tri& t : m.triangles) {
+    const Vec3d a = m.vertices[t[0]].cast<double>(), b = m.vertices[t[1]].cast<double>(),
+                c = m.vertices[t[2]].cast<double>();
+    const Vec3d x = (b - a).cross(c - a);
+    const double n = x.norm();
+    if (n > 0 && std::isfinite(n)) out.push_back({x / n, (a + b + c) / 3, n / 2});
+  }
+  return out;
+}
+
+// The largest flat surface across axis k: the area of the triangles facing
+// along it (within 18 deg) in the fullest of 200 slices of the scan's extent.
+double largest_flat(const std::vector<Face>& f, int k, double lo, double hi) {
+  constexpr int kSlices = 200;
+  std::vector<double> area(kSlices, 0);
+  const double span = std::max(hi - lo, 1e-9);
+  for (const Face& x : f)
+    if (std::abs(x.n[k]) > 0.95)
+      area[size_t(std::clamp(int((x.c[k] - lo) / span * kSlices), 0, kSlices - 1))] += x.area;
+  double best = 0;
+  for (int i = 0; i + 1 < kSlices; ++i)
+    best = std::max(best, area[size_t(i)] + area[size_t(i + 1)]);
+  return best;
+}
+
+// Surfaces facing along +axis k, less those facing against it, in the band
+// from 15 % to 60 % of the way up its extent: where furniture tops, seats
+// and shelves face up when k is up (HoloLens rarely meshes their undersides).
+// Across a wall's axis, furniture sides face both ways alike.
+// `sign`: up is +k (1) or -k (-1).
+double tops_facing(const std::vector<Face>& f, int k, double lo, double hi, double sign) {
+  const double span = std::max(hi - lo, 1e-9);
+  double net = 0;
+  for (const Face& x : f) {
+    const double t = sign > 0 ? (x.c[k] - lo) / span : (hi - x.c[k]) / span;
+    if (std::abs(x.n[k]) > 0.95 && t > 0.15 && t < 0.6) net += sign * x.n[k] > 0 ? x.area : -x.area;
+  }
+  return net;
+}
+
+// The rotation taking the file's up (axis, sign) to +Y.
+Eigen::Matrix3d to_y_up(FrameGuessOptions::Up up) {
+  using U = FrameGuessOptions::Up;
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  if (up == U::kZ) r << 1, 0, 0, 0, 0, 1, 0, -1, 0;       // (x, y, z) -> (x, z, -y)
+  if (up == U::kMinusZ) r << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // (x, y, z) -> (x, -z, y)
+  if (up == U::kX) r << 0, -1, 0, 1, 0, 0, 0, 0, 1;       // (x, y, z) -> (-y, x, z)
+  if (up == U::kMinusX) r << 0, 1, 0, -1, 0, 0, 0, 0, 1;  // (x, y, z) -> (y, -x, z)
+  return r;
+}
+
+const char* up_name(FrameGuessOptions::Up up) {
+  using U = FrameGuessOptions::Up;
+  return up == U::kZ        ? "z"
+         : up == U::kMinusZ ? "-z"
+         : up == U::kX      ? "x"
+         : up == U::kMinusX ? "-x"
+                            : "y";
+}
+
+// Another axis up, when two things agree: its largest flat surface far
+// outweighs Y's (a floor outweighs a wall), and more of the surfaces a
+// fifth to half way up face up along it than along Y (furniture tops). One
+// alone is not enough: a patchy scan that saw one wall well and little floor
+// has the first, a long room the second. A flat surface that outweighs Y's
+// many times over (`ratio_alone`: a whole floor against a sliver) decides
+// alone: closed boxes and inner walls blur the tops. Its sign: the way those
+// tops face, or the floor's when there are none (the winding already right).
+FrameGuessOptions::Up guess_up(const std::vector<Face>& f, const Vec3d& lo, const Vec3d& hi,
+                               double ratio, double ratio_alone) {
+  using U = FrameGuessOptions::Up;
+  double flat[3];
+  for (int k = 0; k < 3; ++k) flat[k] = largest_flat(f, k, lo[k], hi[k]);
+  // A wall alone (or two) says nothing about which way is up: the file's.
+  if (flat[0] <= 0 || flat[1] <= 0 || flat[2] <= 0) return U::kY;
+  const int k = flat[2] >= flat[0] ? 2 : 0;
+  if (flat[k] < ratio * flat[1]) return U::kY;
+  const double plus = tops_facing(f, k, lo[k], hi[k], 1),
+               minus = tops_facing(f, k, lo[k], hi[k], -1);
+  if (flat[k] < ratio_alone * flat[1] && std::max(plus, minus) < tops_facing(f, 1, lo[1], hi[1], 1))
+    return U::kY;
+  // An empty room has no tops: its floor then says (seen more than a ceiling).
+  double facing = plus - minus;
+  if (facing == 0)
+    for (const Face& x : f)
+      if (std::abs(x.n[k]) > 0.95) facing += x.n[k] > 0 ? x.area : -x.area;
+  const double sign = facing >= 0 ? 1 : -1;
+  if (k == 2) return sign > 0 ? U::kZ : U::kMinusZ;
+  return sign > 0 ? U::kX : U::kMinusX;
+}
+
+// A room's height in the file's units: metres (up to 20), centimetres (100 to
+// 1000: a room of 1 to 10 m) or millimetres (over 1000). Between 20 and 100
+// nothing is sure: left as it is.
+double guess_scale(const std::vector<float>& heights, double& tall) {
+  tall = 0;
+  if (heights.size() < 2) return 1;
+  std::vector<float> h = heights;
+  const size_t a = h.size() / 100, b = h.size() - 1 - h.size() / 100;
+  std::nth_element(h.begin(), h.begin() + long(a), h.end());
+  const double low = h[a];
+  std::nth_element(h.begin(), h.begin() + long(b), h.end());
+  tall = h[b] - low;
+  return tall > 1000 ? 0.001 : tall > 100 ? 0.01 : 1;
+}
+
+void transform_scan(Scan& s, const Eigen::Matrix3d& r, double scale) {
+  const Eigen::Matrix3f rf = (r * scale).cast<float>();
+  for (Vec3& v : s.mesh.vertices) v = rf * v;
+  for (Vec3& v : s.points.positions) v = rf * v;
+  const Eigen::Matrix3f rn = r.cast<float>();
+  for (Vec3& n : s.points.normals) n = rn * n;
+  s.offset = r * s.offset * scale;
+  // Recentred in file units (a room in millimetres is "far" at 1000 mm):
+  // in metres it is near after all, and its origin (the wearer's head) is
+  // where the file put it.
+  if (s.offset.cwiseAbs().maxCoeff() < Recentre::kFar) {
+    const Vec3 back = s.offset.cast<float>();
+    for (Vec3& v : s.mesh.vertices) v += back;
+    for (Vec3& v : s.points.positions) v += back;
+    s.offset.setZero();
+  }
+}
+
+}  // namespace
+
+double inward_share(const Mesh& m) {
+  const std::vector<Face> f = faces_of(m);
+  Vec3d centre = Vec3d::Zero();
+  double total = 0;
+  for (const Face& x : f) centre += x.area * x.c, total += x.area;
+  if (total <= 0) return 0;
+  centre /= total;
+  double in = 0;
+  for (const Face& x : f) {
+    const Vec3d d = centre - x.c;
+    const double len = d.norm();
+    if (len > 0) in += x.area * x.n.dot(d) / len;
+  }
+  return in / total;
+}
+
+FrameGuess fix_scan_frame(Scan& s, const FrameGuessOptions& o) {
+  using O = FrameGuessOptions;
+  FrameGuess g;
+  if (o.winding == O::Winding::kReverse ||
+      (o.winding == O::Winding::kAuto && !s.mesh.empty() && inward_share(s.mesh) < -0.1)) {
+    for (Tri& t : s.mesh.triangles) std::swap(t[1], t[2]);
+    g.reversed = true;
+    if (o.winding == O::Winding::kAuto)
+      g.warnings.push_back(
+          "the scan's surfaces face away from the space they enclose (its triangles are wound "
+          "the other way): turned them (--set import.winding=keep keeps them)");
+  }
+  O::Up up = o.up;
+  if (up == O::Up::kAuto && !s.mesh.empty()) {
+    Vec3d lo = Vec3d::Constant(1e300), hi = Vec3d::Constant(-1e300);
+    for (const Vec3& v : s.mesh.vertices)
+      lo = lo.cwiseMin(v.cast<double>()), hi = hi.cwiseMax(v.cast<double>());
+    up = guess_up(faces_of(s.mesh), lo, hi, o.up_ratio, o.up_ratio_alone);
+    if (up != O::Up::kY)
+      g.warnings.push_back(std::string("the scan looks ") + up_name(up) +
+                           " up (its largest flat surface, the floor, lies across that axis): "
+                           "turned Y up (--set import.up=y keeps it)");
+  }
+  if (up == O::Up::kAuto) up = O::Up::kY;
+  g.up_axis = up_name(up);
+  const Eigen::Matrix3d r = to_y_up(up);
+  std::vector<float> heights;
+  const auto& vs = s.mesh.empty() ? s.points.positions : s.mesh.vertices;
+  heights.reserve(vs.size());
+  for (const Vec3& v : vs) heights.push_back(float(r.row(1).dot(v.cast<double>())));
+  double tall = 0;
+  g.scale = o.scale > 0 ? o.scale : guess_scale(heights, tall);
+  if (o.scale <= 0 && g.scale != 1) {
+    char b[240];
+    std::snprintf(b, sizeof b,
+                  "the scan looks like %s (a room %.0f units tall): scaled by %g to metres "
+                  "(--set import.scale=1 keeps it)",
+                  g.scale == 0.001 ? "millimetres" : "centimetres", tall, g.scale);
+    g.warnings.push_back(b);
+  }
+  if (up != O::Up::kY || g.scale != 1) transform_scan(s, r, g.scale);
+  return g;
+}
+
+}  // namespace holo
