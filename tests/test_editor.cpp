@@ -375,7 +375,7 @@ TEST(Session, LayoutEditsAreUndoableSavedAndAppliedOnReopen) {
   panels::Editor f;
   f.open_session(session);
   ASSERT_EQ(f.state().layout_edits.size(), 1u);
-  EXPECT_NEAR(f.state().layout_edits[0].by, 0.5, 1e-12);
+  EXPECT_NEAR(f.state().layout_edits.to_vector()[0].by, 0.5, 1e-12);
   f.worker().wait_idle();
   f.worker().with(
       [&](const Pipeline& p) { EXPECT_NEAR(p.get<ShellOut>().floor_area, moved, 1e-6); });
@@ -422,6 +422,42 @@ TEST(Script, UnknownIdsAreErrorsNamingTheId) {
   }
   EXPECT_NO_THROW(run("hide wall-1\nexclude wall-2\nkeep object-1\n"));
   EXPECT_TRUE(e.state().hidden.count("wall-1"));
+}
+
+}  // namespace
+}  // namespace holo::testing
+
+namespace holo::testing {
+namespace {
+
+// The undo stack's states share their outline edits: a state copied after
+// each of n edits holds n nodes in all, not n^2 edits; a list of a million
+// edits goes without a recursion per edit.
+TEST(EditList, CopiesShareTheirEditsAndLongListsUnlinkWithoutRecursion) {
+  panels::EditList a;
+  std::vector<panels::EditList> history;
+  for (int i = 0; i < 1000; ++i) {
+    history.push_back(a);
+    LayoutEdit e;
+    e.at = Eigen::Vector2d(i, 0);
+    a.push_back(e);
+  }
+  ASSERT_EQ(a.size(), 1000u);
+  EXPECT_EQ(history[10].size(), 10u);
+  EXPECT_EQ(a.to_vector()[999].at.x(), 999);
+  EXPECT_EQ(history[500].to_vector().back().at.x(), 499);
+  panels::EditList b = a;
+  EXPECT_TRUE(b == a);
+  LayoutEdit other;
+  other.at = Eigen::Vector2d(-1, 0);
+  b.push_back(other);
+  EXPECT_FALSE(b == a);
+  const panels::EditList rebuilt(a.to_vector());  // equal by value, no node shared
+  EXPECT_TRUE(rebuilt == a);
+  panels::EditList big;
+  for (int i = 0; i < 1000000; ++i) big.push_back(other);
+  big = panels::EditList();  // unlinks a million nodes one by one
+  EXPECT_TRUE(big.empty());
 }
 
 }  // namespace

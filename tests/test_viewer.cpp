@@ -482,7 +482,7 @@ TEST(EditorPlan, DraggingACornerMovesItAndTheShellFollows) {
   app.move_to(x0 + dx / 2, y0 + dy / 2);
   app.release(x0 + dx, y0 + dy);
   ASSERT_EQ(app.editor().state().layout_edits.size(), 1u);
-  EXPECT_EQ(app.editor().state().layout_edits[0].op, LayoutEdit::Op::kMoveCorner);
+  EXPECT_EQ(app.editor().state().layout_edits.back().op, LayoutEdit::Op::kMoveCorner);
   settle(app);
   double moved = 0;
   app.editor().worker().with([&](const Pipeline& p) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "display.h"
+#include "edit_list.h"
 #include "params.h"
 #include "pipeline.h"
 
@@ -26,7 +27,7 @@ struct EditorState {
   // the objects stage gives those ids to the objects it finds there now.
   std::vector<ObjectHint> objects;
   // The technician's outline corrections, applied by the layout stage.
-  std::vector<LayoutEdit> layout_edits;
+  EditList layout_edits;
   int stage = Pipeline::stage_count() - 1;  // shown in the viewport; runs up to here
   ViewPreset view = ViewPreset::kIso;
   bool cutaway = true;

@@ -104,7 +104,7 @@ void PipelineWorker::apply(const EditorState& s) {
   pipeline_.set_params(s.params);
   pipeline_.set_excluded(s.excluded);
   pipeline_.set_decisions(s.decisions);
-  pipeline_.set_layout_edits(s.layout_edits);
+  pipeline_.set_layout_edits(s.layout_edits.to_vector());
   if (s.scan_path != scan_applied_) {
     pipeline_.set_scan_path(s.scan_path);
     scan_applied_ = s.scan_path;

@@ -70,7 +70,7 @@ std::string session_json(const EditorState& s, const std::string& scan_hash,
             {"objects", objects},
             {"stage", Pipeline::stage_id(s.stage)}};
   // As a layout file has them: `holorecon run --layout SESSION` applies them too.
-  j["layout_edits"] = json::parse(layout_edits_json(s.layout_edits))["layout_edits"];
+  j["layout_edits"] = json::parse(layout_edits_json(s.layout_edits.to_vector()))["layout_edits"];
   j["camera"] = {
       {"view", view_name(s.view)}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
   j["display"] = {{"flat", s.flat},
