@@ -5,6 +5,8 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "error.h"
@@ -102,6 +104,16 @@ TEST(ObjImport, BadInputNamesFileAndLine) {
   expect_error(t.write("bare_v.obj", "v 0 0 0\nv\n"), {"line 2", "fewer than 3"});
   // What the file holds, visibly: no raw control bytes in a message.
   expect_error(t.write("ctrl.obj", "v 0 0 0\n\x01\x02x\n"), {"line 2"});
+}
+
+// A huge file of zeros named .obj is refused from its first bytes: a sparse
+// gigabyte, never read whole (the refusal names line 1).
+TEST(ObjImport, BinaryDataIsRefusedBeforeTheWholeFileIsRead) {
+  TempDir t;
+  const std::string path = t.path("zeros.obj");
+  { std::ofstream(path) << ""; }
+  std::filesystem::resize_file(path, std::uintmax_t(1) << 30);
+  expect_error(path, {"line 1", "binary data"});
 }
 
 // A UTF-8 byte order mark before the first statement (Windows exporters).
