@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "error.h"
 #include "ids.h"
 
 namespace holo {
@@ -311,6 +312,27 @@ std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vecto
     out.push_back(why);
   }
   return out;
+}
+
+void check_edit_reach(const std::vector<PlacedEdit>& placed, const V2& lo, const V2& hi) {
+  const double reach = std::max(100.0, 10 * (hi - lo).norm());
+  for (size_t i = 0; i < placed.size(); ++i) {
+    const LayoutEdit& e = placed[i].edit;
+    const std::string name =
+        "layout edit " + std::to_string(i + 1) + " (" + layout_edit_name(e.op) + ")";
+    auto far = [&](const V2& q) {
+      const V2 out = (lo - q).cwiseMax(q - hi).cwiseMax(V2(0, 0));
+      return !q.allFinite() || out.norm() > reach;
+    };
+    if (far(placed[i].at) || far(placed[i].to))
+      throw InputError(name, "",
+                       "a point lies more than " + std::to_string(int(reach)) +
+                           " m outside the scan (the scan frame's x, z, metres)");
+    for (const double v : {e.by, e.width, e.sill, e.head})
+      if (!std::isfinite(v) || std::abs(v) > reach)
+        throw InputError(
+            name, "", "a length is beyond " + std::to_string(int(reach)) + " m (the scan's reach)");
+  }
 }
 
 }  // namespace holo

@@ -36,6 +36,14 @@ struct PlacedEdit {
 // skipped. Returns per edit "" when applied, else why not.
 std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vector<PlacedEdit>& e);
 
+// Every point and length the edits give within reach of what the scan saw,
+// whose box (aligned frame) is [lo, hi]: the box grown by ten times its
+// diagonal, at least 100 m. An edit that far off is no slip of the hand (a
+// file of elsewhere: 1e239, 1e308 would make a room of infinite area and NaN
+// corners no exporter can write); one nearer that fits nothing is skipped as
+// before. Throws InputError naming the edit (exit status 2).
+void check_edit_reach(const std::vector<PlacedEdit>& placed, const V2& lo, const V2& hi);
+
 // The edge an opening centred at c lies on (within 0.3 m) and its offset
 // from the edge's first corner; false when none is near or it does not fit.
 bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset);

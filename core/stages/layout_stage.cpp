@@ -164,36 +164,6 @@ void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, L
 // The technician's corrections over the automatic outline (layout_edits.h):
 // their points from the scan frame to the aligned one, on the floor; the
 // openings kept by where they are and put back on the nearest wall.
-// Every point and length an edit gives within reach of what the scan saw
-// (its footprint's box grown by ten times its diagonal, at least 100 m:
-// an edit that far off is no slip of the hand; one nearer that fits nothing is
-// skipped, as before): an edit from a
-// file of elsewhere (1e239, 1e308) would otherwise make a room of infinite
-// area and NaN corners that no exporter can write. Throws InputError naming
-// the edit (exit status 2, as for any bad input).
-void check_edit_reach(const std::vector<PlacedEdit>& placed, const Ring& footprint) {
-  V2 lo = footprint[0], hi = footprint[0];
-  for (const V2& q : footprint) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-  const double reach = std::max(100.0, 10 * (hi - lo).norm());
-  for (size_t i = 0; i < placed.size(); ++i) {
-    const LayoutEdit& e = placed[i].edit;
-    const std::string name =
-        "layout edit " + std::to_string(i + 1) + " (" + layout_edit_name(e.op) + ")";
-    auto far = [&](const V2& q) {
-      const V2 out = (lo - q).cwiseMax(q - hi).cwiseMax(V2(0, 0));
-      return !q.allFinite() || out.norm() > reach;
-    };
-    if (far(placed[i].at) || far(placed[i].to))
-      throw InputError(name, "",
-                       "a point lies more than " + std::to_string(int(reach)) +
-                           " m outside the scan (the scan frame's x, z, metres)");
-    for (const double v : {e.by, e.width, e.sill, e.head})
-      if (!std::isfinite(v) || std::abs(v) > reach)
-        throw InputError(
-            name, "", "a length is beyond " + std::to_string(int(reach)) + " m (the scan's reach)");
-  }
-}
-
 void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx) {
   const AlignOut& al = in.get<AlignOut>();
   const Plane floor = al.to_scan(in.get<FloorOut>().floor->plane);
@@ -211,7 +181,12 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
   std::vector<PlacedEdit> placed;
   for (const LayoutEdit& e : ctx.inputs.layout_edits)
     placed.push_back({e, aligned(e.at), aligned(e.to)});
-  check_edit_reach(placed, to_ring(in.get<OutlineOut>().footprint[0]));
+  {
+    const Ring fp = to_ring(in.get<OutlineOut>().footprint[0]);
+    V2 lo = fp[0], hi = fp[0];
+    for (const V2& q : fp) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    check_edit_reach(placed, lo, hi);
+  }
   out.edit_results = apply_layout_edits(eo, placed);
   for (size_t i = 0; i < out.edit_results.size(); ++i)
     if (!out.edit_results[i].empty())

@@ -3,7 +3,6 @@
 #include <sstream>
 
 #include "error.h"
-#include "script_writes.h"
 
 namespace holo::panels {
 
@@ -23,6 +22,11 @@ const std::map<std::string, size_t>& script_commands() {
       {"plan-geometry", 1}, {"wait-running", 1},
   };
   return c;
+}
+
+bool writes_file(const std::string& command) {
+  return command == "save-session" || command == "export" || command == "screenshot" ||
+         command == "panel-rects" || command == "plan-geometry";
 }
 
 std::vector<ScriptLine> parse_script(const std::string& text, const std::string& path) {

@@ -17,6 +17,11 @@ struct ScriptLine {
 // Every command and the number of words after it.
 const std::map<std::string, size_t>& script_commands();
 
+// The commands that write a file (save-session, export, screenshot,
+// panel-rects, plan-geometry): their line may end in --overwrite
+// (script_writes.h says what they may write).
+bool writes_file(const std::string& command);
+
 // Throws InputError naming the file and line for an unknown command or a wrong word count.
 std::vector<ScriptLine> parse_script(const std::string& text, const std::string& path);
 

@@ -35,11 +35,6 @@ std::set<fs::path>& written() {
 
 }  // namespace
 
-bool writes_file(const std::string& command) {
-  return command == "save-session" || command == "export" || command == "screenshot" ||
-         command == "panel-rects" || command == "plan-geometry";
-}
-
 void check_script_write(const ScriptLine& l, const std::string& script_path) {
   const fs::path target = resolved(l.words[1]);
   const fs::path here = resolved(fs::current_path());

@@ -10,9 +10,6 @@
 
 namespace holo::panels {
 
-// save-session, export, screenshot, panel-rects, plan-geometry.
-bool writes_file(const std::string& command);
-
 // Throws Error saying why when the line may not write its file (words[1]).
 void check_script_write(const ScriptLine& l, const std::string& script_path);
 // Remembers a file this editor wrote (it may write it again), and asks.
