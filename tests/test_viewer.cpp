@@ -209,6 +209,37 @@ TEST(EditorFiles, AnOpensImportIsJudgedOnItsOwnStagesNotTheLastScans) {
   EXPECT_EQ(flags.recent.size(), 1u);
 }
 
+// A scan opened (from Recent, Open or the command line) whose session lies
+// beside it opens as that session, its edits there: Ctrl+S then saves them
+// again instead of replacing them with a blank session. A session of
+// another scan under that name is not taken.
+TEST(EditorFiles, AScanWithASessionBesideItOpensAsThatSession) {
+  TempDir tmp;
+  ASSERT_EQ(setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1), 0);
+  const std::string room = tmp.write("room.obj", mesh_to_obj(synth_room({}).mesh));
+  {
+    panels::Editor e;
+    e.open_scan(room);
+    e.apply(panels::action::SetParam{"walls.distance", 0.042});
+    e.save_session(tmp.path("room.holorecon.json"));
+  }
+  panels::Editor editor;
+  panels::PanelState flags;
+  view::AppFiles files(editor, flags, [] {});
+  files.open(room);
+  EXPECT_EQ(editor.session_path(), tmp.path("room.holorecon.json"));
+  EXPECT_DOUBLE_EQ(editor.state().params.get("walls.distance"), 0.042);
+  EXPECT_NE(flags.message.find("opened the session saved beside the scan"), std::string::npos)
+      << flags.message;
+  // Another scan's session under this one's name stays closed.
+  const std::string other = tmp.write("other.obj", read_file_bytes(room) + "# other\n");
+  std::filesystem::copy_file(tmp.path("room.holorecon.json"), tmp.path("other.holorecon.json"));
+  files.open(other);
+  EXPECT_EQ(editor.session_path(), "");
+  EXPECT_EQ(editor.state().scan_path, other);
+  editor.worker().wait_idle();
+}
+
 // The panels fit the window from 1024x700 to 2560x1440: none overlaps another
 // or leaves the window, with a real scan's worth of rows (walls, objects,
 // warnings) and the legend showing.

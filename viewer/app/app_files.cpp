@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "editor/script_writes.h"
+#include "editor/session.h"
 #include "editor/state_dir.h"
 #include "export/pipeline_exports.h"
 #include "io/atomic_file.h"
@@ -24,10 +25,37 @@ AppFiles::AppFiles(panels::Editor& e, panels::PanelState& flags, std::function<v
     if (!line.empty()) flags_.recent.push_back(line);
 }
 
+namespace {
+
+// The session saved beside a scan (SCAN_STEM.holorecon.json naming this very
+// scan), or "" when there is none or it cannot be read.
+std::string session_beside(const std::string& scan) {
+  const std::filesystem::path p(scan);
+  const std::string beside = (p.parent_path() / p.stem()).string() + ".holorecon.json";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(beside, ec)) return "";
+  try {
+    std::vector<std::string> ignored;
+    return same_file(panels::parse_session(beside, ignored).scan_path, scan) ? beside : "";
+  } catch (const std::exception&) {
+    return "";  // a damaged session is not opened in the scan's place
+  }
+}
+
+}  // namespace
+
 void AppFiles::open(const std::string& path) {
-  if (path.ends_with(".holorecon.json")) {
-    const auto warnings = editor_.open_session(path);
-    flags_.message = warnings.empty() ? "opened " + editor_.session_path() : warnings[0];
+  // A scan whose session lies beside it opens as that session: the work
+  // saved on it is not hidden behind a blank one (that Ctrl+S would replace).
+  const std::string beside = path.ends_with(".holorecon.json") ? "" : session_beside(path);
+  if (path.ends_with(".holorecon.json") || !beside.empty()) {
+    const auto warnings = editor_.open_session(beside.empty() ? path : beside);
+    flags_.message = !warnings.empty() ? warnings[0]
+                     : beside.empty()
+                         ? "opened " + editor_.session_path()
+                         : "opened the session saved beside the scan: " + editor_.session_path();
+    // A crash of this session left edits in its autosave: offered back.
+    flags_.recovery = editor_.recovery_path();
   } else {
     editor_.open_scan(path);
     flags_.message.clear();  // an earlier file's news is not this one's
