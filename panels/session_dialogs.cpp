@@ -5,6 +5,13 @@
 namespace holo::panels {
 namespace {
 
+// Escape pressed, but not the press that opened the dialog (Escape quits:
+// with unsaved edits the question opens in that same frame and would be
+// cancelled at once).
+bool escape_pressed() {
+  return !ImGui::IsWindowAppearing() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+}
+
 bool enter_pressed() {
   return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));
@@ -40,8 +47,7 @@ void unsaved_dialog(PanelState& f, UiRequests& r) {
   ImGui::SameLine();
   if (ImGui::Button("Discard")) r.unsaved = UiRequests::kNo;
   ImGui::SameLine();
-  if (ImGui::Button("Cancel (Esc)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-    r.unsaved = UiRequests::kCancel;
+  if (ImGui::Button("Cancel (Esc)") || escape_pressed()) r.unsaved = UiRequests::kCancel;
   if (r.unsaved != UiRequests::kNone) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
@@ -57,8 +63,7 @@ void replace_dialog(PanelState& f, UiRequests& r) {
   ImGui::TextUnformatted("Replace it? What it holds now is lost.");
   if (ImGui::Button("Replace")) r.replace = UiRequests::kYes;
   ImGui::SameLine();
-  if (ImGui::Button("Cancel (Esc)") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-    r.replace = UiRequests::kCancel;
+  if (ImGui::Button("Cancel (Esc)") || escape_pressed()) r.replace = UiRequests::kCancel;
   if (r.replace != UiRequests::kNone) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }

@@ -254,6 +254,36 @@ TEST(GuiWindow, SaveAsOntoAnExistingFileAsksAndEscapeKeepsIt) {
   EXPECT_EQ(read_file_bytes(scan), scan_bytes);
 }
 
+// Escape with unsaved edits asks (the question is not cancelled by the press
+// that opened it): Enter then saves and quits. Escape on the plan's
+// right-click menu closes the menu, not the editor.
+TEST(GuiWindow, EscapeAsksAboutUnsavedEditsAndClosesMenusNotTheEditor) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  SynthOptions o;
+  o.seed = 2;  // `holorecon synth --seed 2`: in the plan view at 1280x800, wall-4 runs through
+               // (640, 577)
+  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  tmp.write("edit.txt", "wait\nset walls.distance 0.042\nwait\n");
+  const Driven d = drive(tmp,
+                         "start room.obj --script edit.txt\n"
+                         "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+                         "keys p; sleep 0.5\n"
+                         "xdotool mousemove 640 577 click 3; sleep 0.7\n"
+                         "xdotool key Escape; sleep 1\n"
+                         "xdotool search --name 'unsaved session' >/dev/null || "
+                         "{ echo 'Escape on the menu closed the editor' >&2; exit 3; }\n"
+                         "keys Escape; sleep 0.7\n"
+                         "keys Return\n"
+                         "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  ASSERT_TRUE(std::filesystem::exists(tmp.path("room.holorecon.json"))) << d.log;
+  EXPECT_DOUBLE_EQ(
+      read_json(tmp.path("room.holorecon.json"))["params"]["walls.distance"].get<double>(), 0.042);
+  // The menu was open and Escape closed it: no edit was made from it.
+  EXPECT_TRUE(read_json(tmp.path("room.holorecon.json"))["layout_edits"].empty());
+}
+
 // Walls RANSAC at its most iterations on a dense cloud (a run of seconds),
 // then reset once it is running: the long run is cancelled, not waited for,
 // and the reset's run of the walls stage alone goes through. (How soon it is

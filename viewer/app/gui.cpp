@@ -238,7 +238,10 @@ void hand_over_keys(GLFWwindow* w, WindowHost& h) {
     // A repeat is a new press to ImGui 1.86: its "just pressed" is a duration of 0.
     if (action == GLFW_REPEAT && e.key >= 0 && e.key < IM_ARRAYSIZE(io.KeysDown))
       io.KeysDownDuration[e.key] = -1.0f;
-    if (action != GLFW_RELEASE && !io.WantCaptureKeyboard)
+    // An open popup (the plan's right-click menu, a dialog) takes the keys:
+    // Escape closes it, and does not go on to quit the editor.
+    if (action != GLFW_RELEASE && !io.WantCaptureKeyboard &&
+        !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
       h.app.key(
           {translate(e.key), (e.mods & GLFW_MOD_CONTROL) != 0, (e.mods & GLFW_MOD_SHIFT) != 0});
   });

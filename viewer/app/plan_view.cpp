@@ -391,6 +391,9 @@ std::optional<LayoutEdit> PlanView::draw_menu() {
     message_ = std::string(layout_edit_name(e->op)) + " at " + at_text(e->at);
     if (e->op != LayoutEdit::Op::kEditOpening) ImGui::CloseCurrentPopup();
   }
+  // Escape closes the menu (ImGui 1.86 closes a popup on a click outside
+  // only); the key goes no further (gui.cpp: an open popup takes the keys).
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
   return e;
 }
