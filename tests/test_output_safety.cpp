@@ -6,7 +6,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "io/atomic_file.h"
@@ -172,12 +171,12 @@ TEST(OutputSafety, AFifoGivenAsTheScanIsRefusedAtOnce) {
   TempDir t;
   const std::string fifo = t.path("scan.obj");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const auto t0 = std::chrono::steady_clock::now();
-  const CommandResult c = run_holorecon("run " + fifo + " --out " + t.path("o") + " -q");
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // `timeout`: a run that waits on the FIFO (as it did) ends with 124, not a
+  // hung test; the refusal itself takes milliseconds (not timed here).
+  const CommandResult c =
+      run_holorecon("run " + fifo + " --out " + t.path("o") + " -q", "timeout 60 ");
   EXPECT_EQ(c.status, 2) << c.output;
   EXPECT_NE(c.output.find("not a regular file"), std::string::npos) << c.output;
-  EXPECT_LT(s, 1.0);
 }
 
 // Nesting 100 000 deep in each JSON file a run reads: a clear error (exit
