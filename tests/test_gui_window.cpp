@@ -240,7 +240,8 @@ TEST(GuiWindow, SaveAsOntoAnExistingFileAsksAndEscapeKeepsIt) {
                          "await 'grep -q \"up to final\" app.log'\n"
                          "xdotool mousemove 1015 582 click 1; sleep 0.3; xdotool key ctrl+a\n"
                          "xdotool type --delay 20 \"$D/notes.json\"\n"
-                         "xdotool mousemove 1115 582 click 1; sleep 1\n"
+                         "xdotool mousemove 1115 582 click 1\n"
+                         "await 'grep -q \"notes.json is there already\" app.log'; sleep 0.5\n"
                          "keys Escape\n"
                          "await 'grep -q \"kept .*notes.json as it was\" app.log'\n"
                          "xdotool mousemove 1015 536 click 1; sleep 0.3; xdotool key ctrl+a\n"
@@ -268,13 +269,17 @@ TEST(GuiWindow, EscapeAsksAboutUnsavedEditsAndClosesMenusNotTheEditor) {
   const Driven d = drive(tmp,
                          "start room.obj --script edit.txt\n"
                          "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
-                         "keys p; sleep 0.5\n"
-                         "xdotool mousemove 640 577 click 3; sleep 0.7\n"
-                         "xdotool key Escape; sleep 1\n"
+                         "keys p; sleep 2\n"
+                         "xdotool mousemove 640 577 click 3; sleep 1.5\n"
+                         "xdotool key Escape; sleep 1.5\n"
                          "xdotool search --name 'unsaved session' >/dev/null || "
                          "{ echo 'Escape on the menu closed the editor' >&2; exit 3; }\n"
-                         "keys Escape; sleep 0.7\n"
+                         "if grep -q 'save them before quitting' app.log; then "
+                         "echo 'Escape on the menu went on to quit' >&2; kill -9 $app; exit 3; fi\n"
+                         "keys Escape\n"
+                         "await 'grep -q \"save them before quitting\" app.log'; sleep 0.5\n"
                          "keys Return\n"
+                         "await 'test -s room.holorecon.json'\n"
                          "finish\n");
   ASSERT_EQ(d.exit_status, 0) << d.log;
   ASSERT_TRUE(std::filesystem::exists(tmp.path("room.holorecon.json"))) << d.log;

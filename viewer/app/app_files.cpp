@@ -82,18 +82,24 @@ std::string AppFiles::title() const {
   return t;
 }
 
+// The status line says what the dialog asks (and the log has it: scripts
+// and tests wait for it).
 void AppFiles::request_quit() {
-  if (editor_.unsaved())
+  if (editor_.unsaved()) {
     flags_.pending = "quit";
-  else
+    flags_.message = "unsaved edits: save them before quitting?";
+  } else {
     quit_ = true;
+  }
 }
 
 void AppFiles::request_open(const std::string& path) {
-  if (editor_.unsaved())
+  if (editor_.unsaved()) {
     flags_.pending = path;
-  else
+    flags_.message = "unsaved edits: save them before opening " + path + "?";
+  } else {
     open(path);
+  }
 }
 
 // What the session dialogs answered.
@@ -179,6 +185,7 @@ bool AppFiles::must_ask(const std::string& what, const std::string& path) {
       !(what == "save" && same_file(path, editor_.session_path()))) {
     flags_.replace_what = what;
     flags_.replace_path = path;
+    flags_.message = path + " is there already: Replace it, or Escape to keep it";
     return true;
   }
   panels::note_script_write(path);
