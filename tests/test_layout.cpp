@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 
+#include "layout/room_cells.h"
 #include "testing/outline_metrics.h"
 #include "testing/test_support.h"
 
@@ -185,6 +186,30 @@ TEST(HardRoomWindows, AWindowSeenRoundIsFoundAndNoneIsInvented) {
       for (const Opening& op : r.pipeline->get<LayoutOut>().openings)
         EXPECT_TRUE(op.door()) << layout << " seed " << seed << ": " << op.id << " invented";
     }
+}
+
+}  // namespace
+}  // namespace holo::testing
+
+namespace holo::testing {
+namespace {
+
+// A rectangle whose long side has a 2 cm jog (one wall found twice, its
+// parts a step apart): straightened to four corners on the longer part's
+// line; a 30 cm step, a real one, stays.
+TEST(RoomShape, JogsShorterThanMinStepAreStraightened) {
+  RoomShape s;
+  s.polygon = {{0, 0}, {3, 0}, {3, 0.02}, {5, 0.02}, {5, 4}, {0, 4}};
+  s.line = {0, 1, 2, 3, 4, 5};
+  remove_jogs(s, 0.08);
+  ASSERT_EQ(s.polygon.size(), 4u);
+  EXPECT_NEAR(std::abs(signed_area(s.polygon)), 20.0, 1e-9);  // the 3 m part's line (y = 0)
+  EXPECT_EQ(s.line[0], 0);
+  RoomShape step;
+  step.polygon = {{0, 0}, {3, 0}, {3, 0.3}, {5, 0.3}, {5, 4}, {0, 4}};
+  step.line = {0, 1, 2, 3, 4, 5};
+  remove_jogs(step, 0.08);
+  EXPECT_EQ(step.polygon.size(), 6u);
 }
 
 }  // namespace

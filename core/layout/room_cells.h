@@ -27,6 +27,9 @@ struct CellOptions {
   // meshed (dark carpet, furniture, never looked down at).
   double enclosed_cover = 0.6;
   double enclosure_span = 8.0;  // m
+  // A jog of the outline shorter than this between parallel walls is
+  // straightened out (layout.min_step; 0: kept).
+  double min_step = 0;
   // Behind a wall seen from one side only, on the side it was not seen from,
   // lies what the scan saw through a door or over the wall (a corridor, the
   // next room): it counts as uncovered up to this far behind the wall, unless
@@ -56,6 +59,11 @@ struct CellRooms {
   size_t cells = 0, inside = 0;  // arrangement cells, and those inside some room
   size_t flips = 0;              // cells the corner penalty turned over
 };
+
+// Straightens every jog shorter than `min_step` between two parallel walls
+// (the shorter wall moves onto the longer's line; the wall beyond it runs
+// along the jog and stays straight). 0: none.
+void remove_jogs(RoomShape& s, double min_step);
 
 // `viewpoint`: where the wearer stood (a HoloLens scan's origin). Walls seen
 // from its side cast shadows (CellOptions::shadow_depth); without one, none do.

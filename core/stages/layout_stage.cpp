@@ -243,6 +243,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
     co.eye_height = o.eye_height;
     co.widest_door = o.widest_door;
     co.well_past = o.well_past;
+    co.min_step = o.min_step;
     cr = choose_rooms(out.lines, footprint, co, viewpoint, extent);
   } catch (const StageError&) {
     throw;
@@ -467,6 +468,9 @@ const OptionTable<LayoutOptions>& layout_options() {
         opt::real(&O::well_past, "well_past", "Walked past by", "m", 0, 5,
                   "how far behind such a wall the scan must start for the wearer to have gone "
                   "past it (closer, the head may be over furniture)"),
+        opt::real(&O::min_step, "min_step", "Min step", "m", 0, 1,
+                  "a jog of the outline shorter than this between two parallel walls is "
+                  "straightened: the shorter wall moves onto the longer's line (0: kept)"),
     };
     for (auto& f : opening_fields()) fields.push_back(std::move(f));
     return fields;

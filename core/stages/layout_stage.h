@@ -36,6 +36,7 @@ struct LayoutOptions {
   double eye_height = 1.8;        // m: a wall seen higher is no furniture, cannot be looked over
   double widest_door = 1.6;       // m: a wall the wearer walked past parts rooms across this
   double well_past = 1.0;         // m behind that wall the scan must start
+  double min_step = 0.08;         // m: a shorter jog between parallel walls is straightened
   OpeningOptions openings;        // what a door and a window are (layout.door_*, window_*)
 };
 
