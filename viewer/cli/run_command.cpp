@@ -79,8 +79,7 @@ void print_summary(const Pipeline& p, const RunOptions& o, const std::vector<std
   for (const auto& f : files)
     if (before.count(f))
       replaced += (replaced.empty() ? "" : ", ") + std::filesystem::path(f).filename().string();
-  if (!replaced.empty())
-    std::printf("  replaced   %s (an earlier run's)\n", replaced.c_str());
+  if (!replaced.empty()) std::printf("  replaced   %s (an earlier run's)\n", replaced.c_str());
 }
 
 // Every output: the stages' files, snapshots, report.json, the export.
