@@ -9,9 +9,10 @@
 namespace holo {
 namespace {
 
+// Made once per scan (in float: 28 bytes a triangle), each in double.
 struct Face {
-  Vec3d n, c;  // unit normal, centroid
-  double area;
+  Vec3 n, c;  // unit normal, centroid
+  float area;
 };
 
 std::vector<Face> faces_of(const Mesh& m) {
@@ -22,9 +23,27 @@ std::vector<Face> faces_of(const Mesh& m) {
                 c = m.vertices[t[2]].cast<double>();
     const Vec3d x = (b - a).cross(c - a);
     const double n = x.norm();
-    if (n > 0 && std::isfinite(n)) out.push_back({x / n, (a + b + c) / 3, n / 2});
+    if (n > 0 && std::isfinite(n))
+      out.push_back({(x / n).cast<float>(), ((a + b + c) / 3).cast<float>(), float(n / 2)});
   }
   return out;
+}
+
+// The share of the surface that faces the scan's centre (area-weighted,
+// -1 .. 1): HoloLens meshes face the sensor, which was inside the room.
+double inward_share(const std::vector<Face>& f) {
+  Vec3d centre = Vec3d::Zero();
+  double total = 0;
+  for (const Face& x : f) centre += double(x.area) * x.c.cast<double>(), total += x.area;
+  if (total <= 0) return 0;
+  centre /= total;
+  double in = 0;
+  for (const Face& x : f) {
+    const Vec3d d = centre - x.c.cast<double>();
+    const double len = d.norm();
+    if (len > 0) in += x.area * x.n.cast<double>().dot(d) / len;
+  }
+  return in / total;
 }
 
 // The largest flat surface across axis k: the area of the triangles facing
@@ -141,50 +160,41 @@ void transform_scan(Scan& s, const Eigen::Matrix3d& r, double scale) {
   }
 }
 
-}  // namespace
-
-double inward_share(const Mesh& m) {
-  const std::vector<Face> f = faces_of(m);
-  Vec3d centre = Vec3d::Zero();
-  double total = 0;
-  for (const Face& x : f) centre += x.area * x.c, total += x.area;
-  if (total <= 0) return 0;
-  centre /= total;
-  double in = 0;
-  for (const Face& x : f) {
-    const Vec3d d = centre - x.c;
-    const double len = d.norm();
-    if (len > 0) in += x.area * x.n.dot(d) / len;
-  }
-  return in / total;
+// The file's up, and the warning when it is not y.
+FrameGuessOptions::Up find_up(const Mesh& m, const std::vector<Face>& f, const FrameGuessOptions& o,
+                              FrameGuess& g) {
+  using U = FrameGuessOptions::Up;
+  if (o.up != U::kAuto) return o.up;
+  if (m.empty()) return U::kY;
+  Vec3d lo = Vec3d::Constant(1e300), hi = Vec3d::Constant(-1e300);
+  for (const Vec3& v : m.vertices)
+    lo = lo.cwiseMin(v.cast<double>()), hi = hi.cwiseMax(v.cast<double>());
+  const U up = guess_up(f, lo, hi, o.up_ratio, o.up_ratio_alone);
+  if (up != U::kY)
+    g.warnings.push_back(std::string("the scan looks ") + up_name(up) +
+                         " up (its largest flat surface, the floor, lies across that axis): "
+                         "turned Y up (--set import.up=y keeps it)");
+  return up;
 }
 
-FrameGuess fix_scan_frame(Scan& s, const FrameGuessOptions& o) {
+}  // namespace
+
+FrameGuess guess_scan_frame(const Scan& s, const FrameGuessOptions& o) {
   using O = FrameGuessOptions;
   FrameGuess g;
-  if (o.winding == O::Winding::kReverse ||
-      (o.winding == O::Winding::kAuto && !s.mesh.empty() && inward_share(s.mesh) < -0.1)) {
-    for (Tri& t : s.mesh.triangles) std::swap(t[1], t[2]);
-    g.reversed = true;
+  std::vector<Face> faces = faces_of(s.mesh);
+  g.reversed = o.winding == O::Winding::kReverse ||
+               (o.winding == O::Winding::kAuto && inward_share(faces) < -0.1);
+  if (g.reversed) {
+    for (Face& x : faces) x.n = -x.n;  // as the turned triangles face
     if (o.winding == O::Winding::kAuto)
       g.warnings.push_back(
           "the scan's surfaces face away from the space they enclose (its triangles are wound "
           "the other way): turned them (--set import.winding=keep keeps them)");
   }
-  O::Up up = o.up;
-  if (up == O::Up::kAuto && !s.mesh.empty()) {
-    Vec3d lo = Vec3d::Constant(1e300), hi = Vec3d::Constant(-1e300);
-    for (const Vec3& v : s.mesh.vertices)
-      lo = lo.cwiseMin(v.cast<double>()), hi = hi.cwiseMax(v.cast<double>());
-    up = guess_up(faces_of(s.mesh), lo, hi, o.up_ratio, o.up_ratio_alone);
-    if (up != O::Up::kY)
-      g.warnings.push_back(std::string("the scan looks ") + up_name(up) +
-                           " up (its largest flat surface, the floor, lies across that axis): "
-                           "turned Y up (--set import.up=y keeps it)");
-  }
-  if (up == O::Up::kAuto) up = O::Up::kY;
-  g.up_axis = up_name(up);
-  const Eigen::Matrix3d r = to_y_up(up);
+  g.up = find_up(s.mesh, faces, o, g);
+  g.up_axis = up_name(g.up);
+  const Eigen::Matrix3d r = to_y_up(g.up);
   std::vector<float> heights;
   const auto& vs = s.mesh.empty() ? s.points.positions : s.mesh.vertices;
   heights.reserve(vs.size());
@@ -199,8 +209,13 @@ FrameGuess fix_scan_frame(Scan& s, const FrameGuessOptions& o) {
                   g.scale == 0.001 ? "millimetres" : "centimetres", tall, g.scale);
     g.warnings.push_back(b);
   }
-  if (up != O::Up::kY || g.scale != 1) transform_scan(s, r, g.scale);
   return g;
+}
+
+void apply_scan_frame(Scan& s, const FrameGuess& g) {
+  if (g.reversed)
+    for (Tri& t : s.mesh.triangles) std::swap(t[1], t[2]);
+  if (g.up != FrameGuessOptions::Up::kY || g.scale != 1) transform_scan(s, to_y_up(g.up), g.scale);
 }
 
 }  // namespace holo

@@ -24,18 +24,19 @@ struct FrameGuessOptions {
   double up_ratio_alone = 8;
 };
 
-// What was found and done (warnings: one line each).
+// What was found, and is to be done (warnings: one line each).
 struct FrameGuess {
   bool reversed = false;
-  std::string up_axis = "y";  // the file's axis that became +Y
+  FrameGuessOptions::Up up = FrameGuessOptions::Up::kY;  // the file's axis that becomes +Y
+  std::string up_axis = "y";                             // its name
   double scale = 1;
   std::vector<std::string> warnings;
+  bool changes() const { return reversed || up != FrameGuessOptions::Up::kY || scale != 1; }
 };
 
-FrameGuess fix_scan_frame(Scan& scan, const FrameGuessOptions& o);
-
-// The share of the surface that faces the scan's centre (area-weighted,
-// -1 .. 1): HoloLens meshes face the sensor, which was inside the room.
-double inward_share(const Mesh& m);
+// Looks only: a scan handed over in memory is copied just when it changes.
+FrameGuess guess_scan_frame(const Scan& scan, const FrameGuessOptions& o);
+// Turns the scan as the guess says.
+void apply_scan_frame(Scan& scan, const FrameGuess& g);
 
 }  // namespace holo

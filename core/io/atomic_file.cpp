@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <random>
+#include <set>
 
 #include "error.h"
 
@@ -45,16 +47,22 @@ bool process_alive(long pid) {
   return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
 }
 
+// Whether this process has not yet swept `dir` (and now counts it swept): a
+// folder is listed once, not at every write (the autosave writes at every edit).
+bool first_write_in(const std::string& dir) {
+  static std::mutex m;
+  static std::set<std::string> swept;
+  std::lock_guard<std::mutex> lock(m);
+  return swept.insert(dir).second;
+}
+
 }  // namespace
 
-void remove_stale_temporaries(const std::string& dir, const std::string& of) {
+void remove_stale_temporaries(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const std::string prefix = of.empty() ? "" : "." + of + std::string(kMarker);
   for (const auto& e : fs::directory_iterator(dir.empty() ? "." : dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (!prefix.empty() && name.rfind(prefix, 0) != 0) continue;
-    const long pid = temporary_owner(name);
+    const long pid = temporary_owner(e.path().filename().string());
     // Plain files only: nothing of ours is a link or a folder.
     if (pid > 0 && pid != ::getpid() && !process_alive(pid) &&
         e.symlink_status(ec).type() == fs::file_type::regular)
@@ -89,9 +97,10 @@ void write_file_atomic(const std::string& path, std::string_view contents) {
     if (!tmp.empty()) ::unlink(tmp.c_str());
     throw OutputError(path, msg);
   };
-  // What a run killed while writing this very file left (an export outside
-  // any output folder is swept nowhere else).
-  remove_stale_temporaries(target.parent_path().string(), target.filename().string());
+  // What runs killed while writing left here (an export outside any output
+  // folder is swept nowhere else): once per folder and process.
+  if (const std::string dir = target.parent_path().string(); first_write_in(dir))
+    remove_stale_temporaries(dir);
   const int fd = create_temporary(target, tmp);
   if (fd < 0) {
     tmp.clear();  // nothing of ours to remove

@@ -19,8 +19,8 @@ std::string temporary_name(const std::string& file, long pid);
 // not one of ours (a user's `.draft.tmp-999999` is not).
 long temporary_owner(const std::string& name);
 // Removes the temporary files in `dir` that holorecon processes no longer
-// running left (of the file `of` only, when given): plain files with our
-// names, nothing else.
-void remove_stale_temporaries(const std::string& dir, const std::string& of = "");
+// running left: plain files with our names, nothing else. write_file_atomic
+// does it at its first write into a folder.
+void remove_stale_temporaries(const std::string& dir);
 
 }  // namespace holo

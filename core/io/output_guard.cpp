@@ -7,17 +7,14 @@
 #include "io/atomic_file.h"
 
 namespace holo {
-namespace {
-
 namespace fs = std::filesystem;
 
-fs::path resolved(const std::string& p) {
+fs::path resolved_path(const std::string& p) {
   std::error_code ec;
   fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
   return ec ? fs::absolute(p).lexically_normal() : r;
 }
 
-// Whether `inside` lies in the folder `dir` (at any depth).
 bool lies_in(const fs::path& inside, const fs::path& dir) {
   for (fs::path p = inside.parent_path(); !p.empty(); p = p.parent_path()) {
     if (p == dir) return true;
@@ -26,23 +23,21 @@ bool lies_in(const fs::path& inside, const fs::path& dir) {
   return false;
 }
 
-}  // namespace
-
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-  return resolved(a) == resolved(b);
+  return resolved_path(a) == resolved_path(b);
 }
 
 void check_output_folder(const std::string& dir, const std::vector<std::string>& inputs,
                          bool force) {
-  const fs::path d = resolved(dir);
+  const fs::path d = resolved_path(dir);
   if (d == d.root_path())
     throw OutputError(dir, "refusing to write into the root folder: name a folder of its own");
-  if (const char* home = std::getenv("HOME"); home && *home && d == resolved(home))
+  if (const char* home = std::getenv("HOME"); home && *home && d == resolved_path(home))
     throw OutputError(dir, "refusing to write into the home folder: name a folder of its own");
   for (const std::string& in : inputs)
-    if (!in.empty() && lies_in(resolved(in), d))
+    if (!in.empty() && lies_in(resolved_path(in), d))
       throw OutputError(dir, "the folder holds the input " + in +
                                  ", which the run's outputs could replace: choose another folder");
   std::error_code ec;

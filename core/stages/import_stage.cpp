@@ -16,18 +16,12 @@ std::shared_ptr<const Scan> fix_frame(Scan&& read, std::shared_ptr<const Scan> g
                                       const ImportOptions& o, ImportOut& out,
                                       const StageContext& ctx) {
   const FrameGuessOptions fo{o.winding, o.up, o.scale.value_or(0), o.up_ratio, o.up_ratio_alone};
-  std::shared_ptr<const Scan> result;
-  if (given) {
-    Scan probe = *given;
-    out.frame = fix_scan_frame(probe, fo);
-    const bool changed = out.frame.reversed || out.frame.up_axis != "y" || out.frame.scale != 1;
-    result = changed ? std::make_shared<const Scan>(std::move(probe)) : given;
-  } else {
-    out.frame = fix_scan_frame(read, fo);
-    result = std::make_shared<const Scan>(std::move(read));
-  }
+  out.frame = guess_scan_frame(given ? *given : read, fo);
   for (const auto& w : out.frame.warnings) ctx.warn(w);
-  return result;
+  if (given && !out.frame.changes()) return given;
+  Scan s = given ? *given : std::move(read);
+  apply_scan_frame(s, out.frame);
+  return std::make_shared<const Scan>(std::move(s));
 }
 
 void run_import(const PipelineData&, const ImportOptions& o, ImportOut& out,

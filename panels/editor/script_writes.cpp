@@ -7,22 +7,12 @@
 #include <set>
 
 #include "error.h"
+#include "io/output_guard.h"
 
 namespace holo::panels {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path resolved(const fs::path& p) {
-  std::error_code ec;
-  const fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
-  return ec ? fs::absolute(p).lexically_normal() : r;
-}
-
-bool lies_in(const fs::path& file, const fs::path& dir) {
-  const auto rel = file.lexically_relative(dir);
-  return !rel.empty() && *rel.begin() != "..";
-}
 
 std::mutex& written_mutex() {
   static std::mutex m;
@@ -36,10 +26,9 @@ std::set<fs::path>& written() {
 }  // namespace
 
 void check_script_write(const ScriptLine& l, const std::string& script_path) {
-  const fs::path target = resolved(l.words[1]);
-  const fs::path here = resolved(fs::current_path());
-  const fs::path script_dir =
-      script_path.empty() ? here : resolved(fs::path(script_path)).parent_path();
+  const fs::path target = resolved_path(l.words[1]);
+  const fs::path here = resolved_path(fs::current_path().string());
+  const fs::path script_dir = script_path.empty() ? here : resolved_path(script_path).parent_path();
   if (!lies_in(target, here) && !lies_in(target, script_dir))
     throw Error(l.words[1] + ": a script writes only inside its own folder (" +
                 script_dir.string() + ") or the folder the editor was started in (" +
@@ -54,12 +43,12 @@ void check_script_write(const ScriptLine& l, const std::string& script_path) {
 
 bool editor_wrote(const std::string& file) {
   std::lock_guard<std::mutex> lock(written_mutex());
-  return written().count(resolved(file)) > 0;
+  return written().count(resolved_path(file)) > 0;
 }
 
 void note_script_write(const std::string& file) {
   std::lock_guard<std::mutex> lock(written_mutex());
-  written().insert(resolved(file));
+  written().insert(resolved_path(file));
 }
 
 }  // namespace holo::panels

@@ -215,8 +215,9 @@ void add_run_command(CLI::App& app) {
                 "write into an output folder that holds other files (never into /, the home "
                 "folder or a folder holding an input)");
   cmd->footer(stages_help() +
-              "\nExit status: 0 done, 1 bad command line, 2 unreadable input, 3 a stage failed "
-              "(partial outputs written).\n");
+              "\nExit status: 0 done, 1 bad command line or parameter value, 2 unreadable input, 3 "
+              "a stage failed (partial outputs written), 5 an output could not be written or "
+              "the folder is refused, 6 out of memory or an internal error.\n");
   cmd->callback([o] { throw CLI::RuntimeError(run(*o)); });
 }
 
