@@ -42,6 +42,7 @@ add_library(holorecon_core STATIC
   colours.cpp
   display.cpp
   io/atomic_file.cpp
+  io/append_file.cpp
   io/ply_writer.cpp
   io/output_files.cpp
   io/output_folder.cpp

@@ -21,6 +21,7 @@ add_library(holorecon_panels STATIC
   editor/pipeline_worker.cpp
   editor/editor.cpp
   editor/session.cpp
+  editor/edit_journal.cpp
   editor/state_dir.cpp
   editor/script.cpp
   editor/script_syntax.cpp

@@ -80,6 +80,7 @@ holorecon_test(test_cli)
 add_dependencies(test_cli holorecon)
 holorecon_test(test_output_safety)
 add_dependencies(test_output_safety holorecon)
+target_link_libraries(test_output_safety PRIVATE holorecon_panels)
 
 add_subdirectory(bench)
 

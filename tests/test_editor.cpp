@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "editor/edit_journal.h"
 #include "editor/editor.h"
 #include "editor/script.h"
 #include "editor/session.h"
@@ -79,6 +80,44 @@ TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
   // The autosave has every edit.
   const auto j = nlohmann::json::parse(read_file_bytes(e.autosave_path()));
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.04);
+}
+
+// A newer state cancels only a stage it makes stale: outline edits streamed
+// while the scan is read and cleaned let those stages finish (each edit
+// restarted the clean, so a script's burst starved the whole run).
+TEST(Editor, OutlineEditsWhileTheScanLoadsDoNotRestartItsStages) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  panels::Editor e;
+  e.open_scan(room_file(tmp));
+  const int walls = Pipeline::stage_index("walls");
+  LayoutEdit edit;
+  edit.op = LayoutEdit::Op::kMoveWall;
+  edit.at = {1, 2};
+  bool done = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  // The bound only stops a starved run; a run that is not starved is done
+  // within a second or two.
+  for (int i = 0; !done && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60); ++i) {
+    edit.by = i % 2 ? 0.05 : -0.05;
+    e.apply(a::AddLayoutEdit{edit});
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    done = e.worker().status()[size_t(walls)].state == panels::StageStatus::State::kDone;
+  }
+  EXPECT_TRUE(done) << "the stages before the layout never finished while edits came";
+  // What cancels what, as the pipeline invalidates.
+  panels::EditorState a, b = a;
+  b.layout_edits.push_back(edit);
+  EXPECT_EQ(panels::first_changed_stage(a, b), Pipeline::stage_index("layout"));
+  b = a;
+  b.params.set("walls.distance", 0.05);
+  EXPECT_EQ(panels::first_changed_stage(a, b), walls);
+  b = a;
+  b.view = ViewPreset::kTop;
+  b.hidden.insert("wall-1");
+  EXPECT_EQ(panels::first_changed_stage(a, b), Pipeline::stage_count());
+  b.scan_path = "other.obj";
+  EXPECT_EQ(panels::first_changed_stage(a, b), 0);
 }
 
 // The window's first picture of a scan: the UI asks for the pipeline while a
@@ -334,6 +373,77 @@ TEST(Session, AnEditSurvivesKillDashNine) {
   EXPECT_TRUE(f.unsaved());
   ASSERT_TRUE(f.undo());  // recovering is one undoable step
   EXPECT_DOUBLE_EQ(f.state().params.get("walls.distance"), 0.03);
+}
+
+LayoutEdit moved_wall(double by) {
+  LayoutEdit e;
+  e.op = LayoutEdit::Op::kMoveWall;
+  e.at = {1, 2};
+  e.by = by;
+  return e;
+}
+
+// The outline edits of the autosave lie in its journal: after kill -9 the
+// next start has them as they were, through undo and a new edit (the undone
+// lines are replaced, not counted).
+TEST(Session, OutlineEditsSurviveKillDashNineThroughUndoAndNewEdits) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  const std::string scan = room_file(tmp);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    panels::Editor e;
+    e.open_scan(scan);
+    for (int i = 1; i <= 5; ++i) e.apply(a::AddLayoutEdit{moved_wall(0.01 * i)});
+    e.undo();
+    e.undo();
+    e.apply(a::AddLayoutEdit{moved_wall(-0.2)});
+    kill(getpid(), SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  panels::Editor f;
+  f.open_scan(scan);
+  ASSERT_NE(f.recovery_path(), "");
+  f.recover();
+  const std::vector<LayoutEdit> want = {moved_wall(0.01), moved_wall(0.02), moved_wall(0.03),
+                                        moved_wall(-0.2)};
+  EXPECT_EQ(f.state().layout_edits.to_vector(), want);
+  // A journal cut short (a disk that filled) is not offered as edits.
+  const std::string journal = f.autosave_path() + ".edits";
+  const std::string lines = read_file_bytes(journal);
+  std::filesystem::resize_file(journal, lines.find('\n') + 1);
+  panels::Editor g;
+  g.open_scan(scan);
+  EXPECT_EQ(g.recovery_path(), "");
+}
+
+// An edit writes one journal line and a small autosave, whatever came before:
+// the autosave is as large after 3000 edits as after 1000, the journal grows
+// by the edits' lines (each edit once rewrote every edit before it).
+TEST(Session, AnOutlineEditWritesALineNotTheHistory) {
+  TempDir tmp;
+  setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
+  panels::Editor e;
+  e.open_scan(room_file(tmp));
+  std::vector<uintmax_t> autosave, journal;
+  for (int i = 1; i <= 3000; ++i) {
+    e.apply(a::AddLayoutEdit{moved_wall(i % 2 ? 0.05 : -0.05)});
+    if (i % 1000 == 0) {
+      autosave.push_back(std::filesystem::file_size(e.autosave_path()));
+      journal.push_back(std::filesystem::file_size(e.autosave_path() + ".edits"));
+    }
+  }
+  EXPECT_NEAR(double(autosave[2]), double(autosave[0]), 2.0);  // the count's digits
+  EXPECT_LT(autosave[2], 8000u);
+  const uintmax_t line = panels::journal_line(moved_wall(0.05)).size();
+  EXPECT_NEAR(double(journal[2] - journal[1]), 1000.0 * double(line), 1000.0);
+  EXPECT_NEAR(double(journal[1] - journal[0]), 1000.0 * double(line), 1000.0);
+  // What was autosaved reads back as the 3000 edits.
+  std::vector<std::string> warnings;
+  EXPECT_EQ(panels::parse_autosave(e.autosave_path(), warnings).layout_edits.size(), 3000u);
 }
 
 // Outline edits through scripts: undoable, in the session, applied by the

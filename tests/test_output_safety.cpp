@@ -8,6 +8,9 @@
 
 #include <filesystem>
 
+#include "editor/edit_journal.h"
+#include "error.h"
+#include "io/append_file.h"
 #include "io/atomic_file.h"
 #include "io/output_guard.h"
 #include "io/read_file.h"
@@ -54,6 +57,33 @@ TEST(OutputSafety, WritesNeverGoThroughALinkUnderATemporaryName) {
   write_file_atomic(t.path("final.obj"), "o");
   EXPECT_EQ(read_file_bytes(victim), "mine");
   EXPECT_FALSE(fs::is_symlink(t.path("final.obj")));
+}
+
+// The editor's journal of outline edits (beside the autosave) is made new
+// and renamed into place, then appended to only as the regular file it is:
+// a link planted under its name is replaced, never written through, and a
+// link put there after it was opened is refused at the next open.
+TEST(OutputSafety, TheEditJournalWritesThroughNoPlantedLink) {
+  TempDir t;
+  const std::string victim = t.write("victim.txt", "mine");
+  const std::string journal = t.path("room.holorecon.json.autosave.edits");
+  fs::create_symlink(victim, journal);
+  panels::EditList edits;
+  LayoutEdit e;
+  e.op = LayoutEdit::Op::kMoveWall;
+  edits.push_back(e);
+  panels::EditJournal j;
+  j.sync(journal, edits);
+  edits.push_back(e);
+  j.sync(journal, edits);  // an append
+  EXPECT_EQ(read_file_bytes(victim), "mine");
+  EXPECT_FALSE(fs::is_symlink(journal));
+  EXPECT_EQ(panels::read_edit_journal(journal, 2).size(), 2u);
+  fs::remove(journal);
+  fs::create_symlink(victim, journal);
+  AppendFile f;
+  EXPECT_THROW(f.open(journal), Error);
+  EXPECT_EQ(read_file_bytes(victim), "mine");
 }
 
 // The start-up sweep removes only what holorecon left: its own temporaries

@@ -47,5 +47,7 @@ const char* layout_edit_name(LayoutEdit::Op op);
 std::vector<LayoutEdit> parse_layout_edits(const std::string& text, const std::string& path);
 std::vector<LayoutEdit> load_layout_edits_file(const std::string& path);
 std::string layout_edits_json(const std::vector<LayoutEdit>& edits);
+// One edit as an element of that list, compact, on one line (the editor's journal).
+std::string layout_edit_json_line(const LayoutEdit& e);
 
 }  // namespace holo

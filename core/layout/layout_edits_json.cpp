@@ -117,27 +117,37 @@ std::vector<LayoutEdit> load_layout_edits_file(const std::string& path) {
   return parse_layout_edits(read_file_bytes(path), path);
 }
 
+namespace {
+
+json edit_json(const LayoutEdit& e) {
+  json j = {{"op", layout_edit_name(e.op)}};
+  using Op = LayoutEdit::Op;
+  if (e.op == Op::kRemoveOpening && !e.id.empty()) {
+    j["id"] = e.id;
+  } else {
+    j["at"] = point_json(e.at);
+  }
+  if (e.op == Op::kMoveCorner || e.op == Op::kDrawWall || e.op == Op::kEditOpening)
+    j["to"] = point_json(e.to);
+  if (e.op == Op::kMoveWall) j["by"] = e.by;
+  if (e.op == Op::kAddOpening || e.op == Op::kEditOpening) {
+    j["kind"] = e.door ? "door" : "window";
+    j["width"] = e.width;
+    j["sill"] = e.sill;
+    j["head"] = e.head;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string layout_edit_json_line(const LayoutEdit& e) {
+  return edit_json(e).dump();
+}
+
 std::string layout_edits_json(const std::vector<LayoutEdit>& edits) {
   json list = json::array();
-  for (const LayoutEdit& e : edits) {
-    json j = {{"op", layout_edit_name(e.op)}};
-    using Op = LayoutEdit::Op;
-    if (e.op == Op::kRemoveOpening && !e.id.empty()) {
-      j["id"] = e.id;
-    } else {
-      j["at"] = point_json(e.at);
-    }
-    if (e.op == Op::kMoveCorner || e.op == Op::kDrawWall || e.op == Op::kEditOpening)
-      j["to"] = point_json(e.to);
-    if (e.op == Op::kMoveWall) j["by"] = e.by;
-    if (e.op == Op::kAddOpening || e.op == Op::kEditOpening) {
-      j["kind"] = e.door ? "door" : "window";
-      j["width"] = e.width;
-      j["sill"] = e.sill;
-      j["head"] = e.head;
-    }
-    list.push_back(j);
-  }
+  for (const LayoutEdit& e : edits) list.push_back(edit_json(e));
   return json{{"layout_edits", list}}.dump(2) + "\n";
 }
 

@@ -60,6 +60,23 @@ class EditList {
     for (const Node* n = last_.get(); n; n = n->prev.get()) out[--i] = n->edit;
     return out;
   }
+  // How many first edits this list and `o` share as the same nodes (the
+  // states of one editing history do; lists read apart share none). Costs
+  // the lists' difference in length plus the edits after the shared part.
+  size_t shared_prefix(const EditList& o) const {
+    const Node *a = last_.get(), *b = o.last_.get();
+    while (a && b && a->size > b->size) a = a->prev.get();
+    while (a && b && b->size > a->size) b = b->prev.get();
+    while (a && b && a != b) a = a->prev.get(), b = b->prev.get();
+    return a && b ? a->size : 0;
+  }
+  // The edits after the first `n`, in the order they were made.
+  std::vector<LayoutEdit> after(size_t n) const {
+    std::vector<LayoutEdit> out(size() > n ? size() - n : 0);
+    size_t i = out.size();
+    for (const Node* x = last_.get(); x && i > 0; x = x->prev.get()) out[--i] = x->edit;
+    return out;
+  }
   // Shared lists are equal at once; others edit by edit.
   bool operator==(const EditList& o) const {
     if (last_ == o.last_) return true;

@@ -46,7 +46,8 @@ void Editor::open_scan(const std::string& path) {
   s.scan_path = std::filesystem::absolute(path).lexically_normal().string();
   undo_.clear();
   redo_.clear();
-  state_ = saved_ = s;
+  state_ = saved_ = autosaved_ = s;
+  autosaved_edits_ = 0;
   session_path_.clear();  // a new scan is a new session: Save asks for a name
   scan_hash_ = file_hash(s.scan_path);
   found_.clear();
@@ -126,13 +127,11 @@ void Editor::save_session(const std::string& path) {
   const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
   refresh_found_objects();
   write_file_atomic(abs, session_json(state_, scan_hash_, found_));
-  std::error_code ec;
-  std::filesystem::remove(scan_autosave_path(), ec);
-  if (!session_path_.empty() && session_path_ != abs)
-    std::filesystem::remove(session_path_ + ".autosave", ec);
+  remove_autosave(scan_autosave_path());
+  if (!session_path_.empty() && session_path_ != abs) remove_autosave(session_path_ + ".autosave");
   session_path_ = abs;
-  std::filesystem::remove(session_path_ + ".autosave", ec);
-  saved_ = state_;
+  remove_autosave(session_path_ + ".autosave");
+  saved_ = autosaved_ = state_;
 }
 
 std::vector<std::string> Editor::open_session(const std::string& path) {
@@ -143,7 +142,8 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
   session_path_ = std::filesystem::absolute(path).lexically_normal().string();
   undo_.clear();
   redo_.clear();
-  state_ = saved_ = std::move(s);
+  state_ = saved_ = autosaved_ = std::move(s);
+  autosaved_edits_ = 0;
   scan_hash_ = file_hash(state_.scan_path);
   found_.clear();
   worker_.post(state_);
@@ -165,7 +165,7 @@ std::string Editor::recovery_path() const {
   // Only edits worth offering: the autosave differs from what is open now.
   try {
     std::vector<std::string> warnings;
-    EditorState s = parse_session(p, warnings);
+    EditorState s = parse_autosave(p, warnings);
     s.objects = state_.objects;
     return s == state_ ? "" : p;
   } catch (const Error&) {
@@ -177,18 +177,29 @@ std::vector<std::string> Editor::recover() {
   const std::string p = recovery_path();
   if (p.empty()) return {};
   std::vector<std::string> warnings;
-  EditorState s = parse_session(p, warnings);
+  EditorState s = parse_autosave(p, warnings);
   s.scan_path = state_.scan_path;
   undo_.push_back(state_);
   redo_.clear();
-  state_ = std::move(s);  // unsaved edits: saved_ stays what was opened
+  state_ = autosaved_ = std::move(s);             // unsaved edits: saved_ stays what was opened
+  autosaved_edits_ = state_.layout_edits.size();  // the autosave holds them
   worker_.post(state_);
   return warnings;
 }
 
 void Editor::discard_recovery() {
+  autosaved_ = state_;
+  remove_autosave(autosave_path());
+}
+
+void Editor::remove_autosave(const std::string& path) {
   std::error_code ec;
-  std::filesystem::remove(autosave_path(), ec);
+  std::filesystem::remove(path, ec);
+  std::filesystem::remove(path + ".edits", ec);
+  if (path == autosave_path()) {
+    journal_.forget();
+    autosaved_edits_ = 0;
+  }
 }
 
 void Editor::refresh_found_objects() {
@@ -219,12 +230,25 @@ std::vector<std::string> Editor::unmatched_decisions() {
 }
 
 void Editor::autosave() {
-  // A crash loses nothing: every edit is on disk (atomically) at once.
+  // A crash loses nothing: every edit is on disk (atomically) at once. The
+  // outline edits go to a journal beside the autosave, a line each (a long
+  // history is not rewritten at every edit); the autosave says how many of
+  // its lines count, so it is written after the journal, and first with
+  // fewer when the journal is to lose lines it still counts.
+  if (state_ == autosaved_) return;  // nothing the autosave holds changed
   try {
     const std::filesystem::path p = autosave_path();
     std::filesystem::create_directories(p.parent_path());
     refresh_found_objects();
-    write_file_atomic(p.string(), session_json(state_, scan_hash_, found_));
+    const std::string journal = p.string() + ".edits", name = p.filename().string() + ".edits";
+    const size_t keep = journal_.kept(journal, state_.layout_edits);
+    if (keep < autosaved_edits_)
+      write_file_atomic(p.string(), autosave_json(state_, scan_hash_, found_, name, keep));
+    journal_.sync(journal, state_.layout_edits);
+    write_file_atomic(p.string(),
+                      autosave_json(state_, scan_hash_, found_, name, state_.layout_edits.size()));
+    autosaved_ = state_;
+    autosaved_edits_ = state_.layout_edits.size();
   } catch (const std::exception&) {
     // Autosave is a safety net; a read-only home must not stop editing.
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "actions.h"
+#include "edit_journal.h"
 #include "editor_state.h"
 #include "pipeline_worker.h"
 
@@ -42,7 +43,10 @@ class Editor {
 
   // Every edit is written at once to the autosave: beside a named session
   // (NAME.autosave), else per scan, keyed by its content hash, in the state
-  // directory: another scan never overwrites it. After a crash, the next
+  // directory: another scan never overwrites it. Its outline edits lie in a
+  // journal beside it (AUTOSAVE.edits, a line each), so an edit costs the
+  // same after 10 000 as after 10. Nothing is written when nothing the
+  // session holds changed. After a crash, the next
   // open of the same scan offers it back (recovery_path), and recover() takes
   // it as unsaved edits. Saving removes the scan's autosave, so does
   // discard_recovery().
@@ -63,9 +67,13 @@ class Editor {
   void commit(EditorState next);
   bool step(std::vector<EditorState>& from, std::vector<EditorState>& to);
   void autosave();
+  void remove_autosave(const std::string& path);  // and its journal
   void refresh_found_objects();
   std::string scan_autosave_path() const;
   EditorState state_, saved_;
+  EditorState autosaved_;       // what the autosave holds (or the state opened)
+  size_t autosaved_edits_ = 0;  // the journal lines it counts
+  EditJournal journal_;
   std::vector<ObjectHint> found_;  // the current run's objects, scan frame
   std::string scan_hash_;
   std::vector<EditorState> undo_, redo_;

@@ -1,11 +1,28 @@
 #include "pipeline_worker.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "error.h"
 #include "stages/stage.h"
 
 namespace holo::panels {
+
+int first_changed_stage(const EditorState& a, const EditorState& b) {
+  if (a.scan_path != b.scan_path) return 0;
+  int k = Pipeline::stage_count();
+  for (const auto& d : b.params.decls())
+    if (!same_value(a.params.get(d.id), b.params.get(d.id)))
+      k = std::min(k, Pipeline::stage_index(d.stage()));
+  auto reader = [&](bool changed, unsigned input) {
+    if (changed) k = std::min(k, Pipeline::first_reader(input));
+  };
+  reader(a.excluded != b.excluded, kReadsExclusions);
+  reader(a.decisions != b.decisions, kReadsDecisions);
+  reader(a.objects != b.objects, kReadsObjectHints);
+  reader(!(a.layout_edits == b.layout_edits), kReadsLayoutEdits);
+  return k;
+}
 
 PipelineWorker::PipelineWorker() : status_(size_t(Pipeline::stage_count())) {
   thread_ = std::thread([this] { loop(); });
@@ -24,11 +41,16 @@ PipelineWorker::~PipelineWorker() {
 void PipelineWorker::post(const EditorState& s) {
   {
     std::lock_guard<std::mutex> l(m_);
+    // A newer value cancels the stage in flight only if it makes that stage
+    // stale: a layout edit while the scan is being cleaned lets the clean
+    // finish (it restarted at every edit). The run stops before its next
+    // stage either way and goes on with the newer state (run_stage).
+    if (running_stage_ >= 0 && first_changed_stage(running_, s) <= running_stage_) cancel_ = true;
     wanted_ = s;
     posted_at_ = std::chrono::steady_clock::now();
     ++posted_;
-    busy_ = true;    // from now: the picture on screen is older than what was asked for
-    cancel_ = true;  // a newer value cancels the run in flight
+    newer_ = true;
+    busy_ = true;  // from now: the picture on screen is older than what was asked for
   }
   cv_.notify_all();
   { std::lock_guard<std::mutex> t(turn_m_); }  // a turn waited for ends now (lost-wakeup safe)
@@ -90,7 +112,7 @@ void PipelineWorker::want_turn() {
 
 void PipelineWorker::give_turn() {
   std::unique_lock<std::mutex> t(turn_m_);
-  turn_cv_.wait_for(t, kTurnWait, [&] { return !turn_wanted_ || cancel_ || quit_; });
+  turn_cv_.wait_for(t, kTurnWait, [&] { return !turn_wanted_ || newer_ || quit_; });
   turn_wanted_ = false;  // one turn per request: unanswered, the run goes on
 }
 
@@ -128,8 +150,13 @@ void PipelineWorker::refresh_status() {
 
 bool PipelineWorker::run_stage(int i, double& compute_ms) {
   std::unique_lock<std::mutex> pl(pipeline_mutex_);
-  if (pipeline_.done(i)) return true;
-  set_status(i, {StageStatus::State::kRunning, 0, 0, ""});
+  {
+    std::lock_guard<std::mutex> l(m_);
+    if (newer_) return false;  // a newer state waits: the loop takes it first
+    if (pipeline_.done(i)) return true;
+    running_stage_ = i;
+    status_[size_t(i)] = {StageStatus::State::kRunning, 0, 0, ""};
+  }
   const auto t0 = std::chrono::steady_clock::now();
   bool go_on = true;
   try {
@@ -148,6 +175,10 @@ bool PipelineWorker::run_stage(int i, double& compute_ms) {
     set_status(i, {StageStatus::State::kFailed, 0, 0, e.what()});
     for (int k = i + 1; k < Pipeline::stage_count(); ++k) set_status(k, {});
     go_on = false;  // nothing after a failed stage can run
+  }
+  {
+    std::lock_guard<std::mutex> l(m_);
+    running_stage_ = -1;
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -174,10 +205,11 @@ void PipelineWorker::loop() {
       std::unique_lock<std::mutex> l(m_);
       cv_.wait(l, [&] { return quit_ || done_ < posted_; });
       if (quit_) return;
-      want = wanted_;
+      want = running_ = wanted_;
       ticket = posted_;
       posted_at = posted_at_;
       cancel_ = false;
+      newer_ = false;
       busy_ = true;
     }
     {

@@ -1,7 +1,8 @@
 // Runs the pipeline on a background thread so the UI never waits for it. The
-// UI posts the state it wants; the worker cancels the run in flight (between
-// steps), applies the new parameters and runs the stale stages up to the
-// selected one, one stage at a time, so each finished stage shows at once.
+// UI posts the state it wants; the worker cancels the stage in flight (between
+// steps) if the new state makes it stale, else stops before the next stage,
+// applies the new state and runs the stale stages up to the selected one,
+// one stage at a time, so each finished stage shows at once.
 #pragma once
 
 #include <atomic>
@@ -34,12 +35,17 @@ struct RunSummary {
   int stages_run = 0;     // stages it ran (0: all were up to date)
 };
 
+// The first stage that going from state a to b makes stale (the stage count
+// when none: a view change), as the pipeline's own invalidation decides it.
+int first_changed_stage(const EditorState& a, const EditorState& b);
+
 class PipelineWorker {
  public:
   PipelineWorker();
   ~PipelineWorker();
 
-  // Hands over the wanted state; cancels the run in flight if any.
+  // Hands over the wanted state; cancels the stage in flight if the state
+  // makes it stale.
   void post(const EditorState& s);
   // Blocks until every posted state has been applied and run (scripts, tests).
   void wait_idle();
@@ -86,8 +92,11 @@ class PipelineWorker {
   mutable std::mutex m_;
   std::condition_variable cv_, idle_cv_;
   EditorState wanted_;
+  EditorState running_;     // the state of the run in flight (under m_)
+  int running_stage_ = -1;  // the stage it is computing, -1 between stages (under m_)
   uint64_t posted_ = 0, done_ = 0;
   std::atomic<bool> cancel_{false}, quit_{false}, busy_{false};
+  std::atomic<bool> newer_{false};  // a state was posted since the run in flight took its own
   std::atomic<uint64_t> generation_{0};
   std::vector<StageStatus> status_;
   std::string scan_applied_;

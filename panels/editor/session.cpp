@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "edit_journal.h"
 #include "layout/layout_edits.h"
 
 #include <nlohmann/json.hpp>
@@ -44,8 +45,11 @@ const ObjectHint* hint_for(const std::string& id, const std::vector<ObjectHint>&
 
 }  // namespace
 
-std::string session_json(const EditorState& s, const std::string& scan_hash,
-                         const std::vector<ObjectHint>& found) {
+namespace {
+
+// A session's parts but its outline edits.
+json session_object(const EditorState& s, const std::string& scan_hash,
+                    const std::vector<ObjectHint>& found) {
   // As the decisions file: each decided object with its centre and box, so a
   // fresh run (which numbers objects anew) gives the decision to the same object.
   json objects = json::array();
@@ -69,8 +73,6 @@ std::string session_json(const EditorState& s, const std::string& scan_hash,
             {"solo", s.solo},
             {"objects", objects},
             {"stage", Pipeline::stage_id(s.stage)}};
-  // As a layout file has them: `holorecon run --layout SESSION` applies them too.
-  j["layout_edits"] = json::parse(layout_edits_json(s.layout_edits.to_vector()))["layout_edits"];
   j["camera"] = {
       {"view", view_name(s.view)}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
   j["display"] = {{"flat", s.flat},
@@ -78,6 +80,24 @@ std::string session_json(const EditorState& s, const std::string& scan_hash,
                   {"colour", colour_name(s.colour)},
                   {"point_size", s.point_size},
                   {"dimensions", s.dimensions}};
+  return j;
+}
+
+}  // namespace
+
+std::string session_json(const EditorState& s, const std::string& scan_hash,
+                         const std::vector<ObjectHint>& found) {
+  json j = session_object(s, scan_hash, found);
+  // As a layout file has them: `holorecon run --layout SESSION` applies them too.
+  j["layout_edits"] = json::parse(layout_edits_json(s.layout_edits.to_vector()))["layout_edits"];
+  return j.dump(2) + "\n";
+}
+
+std::string autosave_json(const EditorState& s, const std::string& scan_hash,
+                          const std::vector<ObjectHint>& found, const std::string& journal,
+                          size_t count) {
+  json j = session_object(s, scan_hash, found);
+  j["layout_edits_journal"] = {{"file", journal}, {"count", count}};
   return j.dump(2) + "\n";
 }
 
@@ -133,6 +153,22 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
   } catch (const std::exception& e) {
     throw InputError(path, "", e.what());
   }
+  return s;
+}
+
+EditorState parse_autosave(const std::string& path, std::vector<std::string>& warnings) {
+  EditorState s = parse_session(path, warnings);
+  const json j = read_json_object(path);
+  if (!j.contains("layout_edits_journal")) return s;
+  const json& jr = j["layout_edits_journal"];
+  const std::string file = jr.is_object() ? jr.value("file", "") : "";
+  const json count = jr.is_object() ? jr.value("count", json()) : json();
+  // Only a file beside the autosave: a name, not a path to elsewhere.
+  if (file.empty() || file.find('/') != std::string::npos || file == "." || file == ".." ||
+      !count.is_number_unsigned())
+    throw InputError(path, "layout_edits_journal", "expected {\"file\": NAME, \"count\": N}");
+  const auto folder = std::filesystem::absolute(path).parent_path();
+  s.layout_edits = read_edit_journal((folder / file).string(), count.get<size_t>());
   return s;
 }
 

@@ -3,11 +3,14 @@
 // about 300 thousand triangles, with the walls stage on screen (walls only
 // rerun) and with the final model on screen (walls through final rerun), and
 // the longest the UI thread was blocked in one frame meanwhile (the pipeline
-// runs on the worker thread).
+// runs on the worker thread). And a burst of outline edits (a script's):
+// per-edit cost and peak memory at 1 000 and 10 000 edits.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <condition_variable>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -16,6 +19,8 @@
 #include "app/editor_app.h"
 #include "bench_rooms.h"
 #include "render/offscreen_context.h"
+#include "stages/layout_stage.h"
+#include "stages/scan_frame_json.h"
 
 namespace holo::bench {
 namespace {
@@ -109,6 +114,62 @@ void BM_Editor_CancelLongWallsRun(benchmark::State& st) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
 }
+
+// A script's burst of st.range(0) outline edits on the room of 300 thousand
+// triangles with the final model on screen: each moves the outline's first
+// wall 5 cm out or back in (so the room stays a room), then the run that
+// applies them all. Per edit: the undo step, the autosave and the worker's
+// runs meanwhile. Linear means per_edit_us about equal at 1 000 and 10 000
+// (each edit once wrote the whole session: 10 000 took minutes).
+void BM_Editor_LayoutEditBurst(benchmark::State& st) {
+  const size_t n = size_t(st.range(0));
+  const std::filesystem::path state =
+      std::filesystem::temp_directory_path() / "holorecon-bench-state";
+  setenv("XDG_STATE_HOME", state.c_str(), 1);  // the autosaves: not the user's
+  auto ctx = view::create_offscreen_context(1280, 800);
+  for (auto _ : st) {
+    view::EditorApp app(1280, 800);  // manual time: the open is not timed
+    open_on(app, 300000, "final");
+    Eigen::Vector2d wall{0, 0};  // the middle of the outline's first wall, scan frame x z
+    app.editor().worker().with([&](const Pipeline& p) {
+      const auto& poly = p.get<LayoutOut>().polygon;
+      const Vec3d m = floor_point_in_scan(p, (poly[0] + poly[1]) / 2);
+      wall = {m.x(), m.z()};
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < n; ++i) {
+      LayoutEdit e;
+      e.op = LayoutEdit::Op::kMoveWall;
+      e.at = wall;
+      e.by = i % 2 ? -0.05 : 0.05;
+      app.editor().apply(panels::action::AddLayoutEdit{e});
+    }
+    app.editor().worker().wait_idle();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.SetIterationTime(s);
+    st.counters["per_edit_us"] = s / double(n) * 1e6;
+    std::string why = "no layout";
+    app.editor().worker().with([&](const Pipeline& p) {
+      if (const LayoutOut* o = p.find<LayoutOut>()) {
+        why = o->edit_results.size() == n ? "" : "not every edit was made";
+        for (const auto& r : o->edit_results)
+          if (!r.empty()) why = r;
+      }
+    });
+    if (!why.empty()) st.SkipWithError(why.c_str());
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  st.counters["peak_rss_mb"] = double(ru.ru_maxrss) / 1024;
+  std::filesystem::remove_all(state);
+}
+
+BENCHMARK(BM_Editor_LayoutEditBurst)
+    ->Unit(benchmark::kMillisecond)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->UseManualTime()
+    ->Iterations(3);
 
 BENCHMARK(BM_Editor_CancelLongWallsRun)
     ->Unit(benchmark::kMillisecond)
