@@ -375,6 +375,26 @@ TEST(Session, AnEditSurvivesKillDashNine) {
   EXPECT_DOUBLE_EQ(f.state().params.get("walls.distance"), 0.03);
 }
 
+// A session from elsewhere cannot give the view values the editor's own
+// controls never would (an infinite point size reached the renderer).
+TEST(Session, ViewValuesOutOfRangeAreRefusedNamingThem) {
+  TempDir tmp;
+  const std::string scan = room_file(tmp);
+  for (const auto& [part, bad] : {std::pair{"display", R"("point_size": 1e308)"},
+                                  std::pair{"camera", R"("cutaway_height": -3)"}}) {
+    const std::string f =
+        tmp.write("s.holorecon.json",
+                  std::string(R"({"scan": ")") + scan + R"(", ")" + part + R"(": {)" + bad + "}}");
+    std::vector<std::string> warnings;
+    try {
+      panels::parse_session(f, warnings);
+      ADD_FAILURE() << part << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(part) + "."), std::string::npos) << e.what();
+    }
+  }
+}
+
 LayoutEdit moved_wall(double by) {
   LayoutEdit e;
   e.op = LayoutEdit::Op::kMoveWall;

@@ -2,8 +2,11 @@
 // at the export path named, never through a planted link, never over an
 // input or a user's file; what a file from elsewhere gives cannot crash or
 // hang it. Each test plants the danger and checks the victim is untouched.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -272,6 +275,24 @@ TEST(OutputSafety, EditsFarBeyondTheScanAreRefused) {
   EXPECT_NE(c.output.find("'by' must be within"), std::string::npos) << c.output;
 }
 
+// A decided object's centre or box from a decisions file (or a session)
+// far beyond the scan is refused naming the object, as layout edits are.
+TEST(OutputSafety, DecisionsFarBeyondTheScanAreRefused) {
+  Room r;
+  for (const char* v : {"1e308", "1e30", "5000"}) {
+    const std::string f = r.t.write(
+        "d.json",
+        std::string(R"({"objects": [{"id": "object-1", "decision": "keep", "centroid": [)") + v +
+            R"(, 0, 0], "bbox_min": [0, 0, 0], "bbox_max": [1, 1, 1]}]})");
+    const CommandResult c = run_holorecon("run " + r.scan + " --out " + r.t.path("o") +
+                                          " --decisions " + f + " -q --force");
+    EXPECT_EQ(c.status, 2) << v << ": " << c.output;
+    EXPECT_NE(c.output.find("object decision 'object-1': its centre or box lies more than"),
+              std::string::npos)
+        << c.output;
+  }
+}
+
 // A link planted where the DXF writer (which opens by name) would put its
 // temporary file is never written through.
 TEST(OutputSafety, TheDxfExportWritesThroughNoPlantedLink) {
@@ -317,6 +338,65 @@ TEST(OutputSafety, ScriptsReplaceNothingUnaskedAndWriteOnlyWhereTheyLie) {
   const CommandResult twice =
       script("export " + r.t.path("m.glb") + "\nexport " + r.t.path("m.glb"));
   EXPECT_EQ(twice.status, 0) << twice.output;
+}
+
+// The peak memory (MB) of holorecon run with `args` (exec'd directly: wait4
+// gives its own maximum resident set); its exit status into `status`.
+double peak_mb(const std::vector<std::string>& args, int& status) {
+  std::vector<char*> argv{const_cast<char*>(HOLORECON_BINARY)};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execv(HOLORECON_BINARY, argv.data());
+    _exit(127);
+  }
+  int st = 0;
+  rusage ru{};
+  if (pid < 0 || wait4(pid, &st, 0, &ru) != pid) return -1;
+  status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return double(ru.ru_maxrss) / 1024;
+}
+
+// Memory follows the triangles, not the extent: the same room a thousand
+// times larger (a file in millimetres) takes the memory the room in metres
+// takes, within 20 % (it took 2.6 GB against 28 MB).
+TEST(OutputSafety, TheSameScanAThousandTimesLargerTakesTheSameMemory) {
+  Room r;
+  const std::string big =
+      r.t.write("big.obj",
+                moved_obj(read_file_bytes(r.scan), [](const Vec3d& p) { return Vec3d(1000 * p); }));
+  int s1 = -1, s2 = -1;
+  const double plain = peak_mb({"run", r.scan, "--out", r.t.path("o1"), "-q"}, s1);
+  const double large = peak_mb({"run", big, "--out", r.t.path("o2"), "-q"}, s2);
+  ASSERT_EQ(s1, 0);
+  ASSERT_EQ(s2, 0);
+  EXPECT_NEAR(large, plain, 0.2 * plain)
+      << plain << " MB for the room, " << large << " MB for it x1000";
+}
+
+// Out of memory inside a stage: exit status 6 naming the stage (the README's
+// table), the earlier stages' outputs kept. The address space is capped at
+// 1 GB and the room, 30 times larger, sampled at the densest: 50 million
+// points do not fit. (AddressSanitizer reserves terabytes of address space:
+// no cap can be set under it.)
+TEST(OutputSafety, OutOfMemoryInAStageExitsSixNamingTheStage) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no address-space cap under AddressSanitizer";
+#endif
+  Room r;
+  const std::string hall = r.t.write(
+      "hall.obj", moved_obj(read_file_bytes(r.scan), [](const Vec3d& p) { return Vec3d(30 * p); }));
+  const CommandResult c = run_holorecon(
+      "run " + hall + " --out " + r.t.path("o") +
+          " -q --set import.scale=1 --set sample.density=40000 --set sample.max_points=50000000",
+      "ulimit -v 1000000; ");
+  EXPECT_EQ(c.status, 6) << c.output;
+  EXPECT_NE(c.output.find("stage 'sample': out of memory"), std::string::npos) << c.output;
+  EXPECT_TRUE(fs::exists(r.t.path("o/report.json")));
 }
 
 }  // namespace

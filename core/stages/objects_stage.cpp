@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "align_stage.h"
 #include "colours.h"
@@ -73,6 +74,27 @@ void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& be
     if (o.id.empty()) o.id = make_id(IdKind::kObject, next++);
 }
 
+// A decided object's centre and box (a decisions file, a session: from
+// elsewhere) lie near the scan: within max(100 m, 10 times its diagonal) of
+// its points, as layout edits must (check_edit_reach). Else a clear error,
+// not a match against a planet-sized box.
+void check_hint_reach(const std::vector<ObjectHint>& hints, const PointCloud& cloud,
+                      const AlignOut& al) {
+  if (hints.empty() || cloud.positions.empty()) return;
+  Vec3d lo = Vec3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec3& q : cloud.positions) {
+    const Vec3d s = al.to_scan(Vec3d(q.cast<double>()));
+    lo = lo.cwiseMin(s), hi = hi.cwiseMax(s);
+  }
+  const double reach = std::max(100.0, 10 * (hi - lo).norm());
+  for (const ObjectHint& h : hints)
+    for (const Vec3d& q : {h.centroid, h.bbox_min, h.bbox_max})
+      if (!q.allFinite() || (lo - q).cwiseMax(q - hi).cwiseMax(Vec3d::Zero()).norm() > reach)
+        throw InputError("object decision '" + h.id + "'", "",
+                         "its centre or box lies more than " + std::to_string(int(reach)) +
+                             " m outside the scan (the scan frame, metres)");
+}
+
 // Where the objects were: this pipeline's last run, else the hints (a
 // decisions file or a session). New hints win over the last run: the user
 // opened a session whose ids name objects of its own run.
@@ -82,6 +104,8 @@ std::vector<ObjectHint> earlier_objects(const PipelineData& in, const StageConte
   if (last && last->hints_used == ctx.inputs.object_hints)
     for (const auto& o : last->objects)
       before.push_back({o.id, o.centroid, o.box.min.cast<double>(), o.box.max.cast<double>()});
+  if (before.empty())
+    check_hint_reach(ctx.inputs.object_hints, in.get<DownsampleOut>().cloud, in.get<AlignOut>());
   if (before.empty())
     for (ObjectHint h : ctx.inputs.object_hints) {
       h.centroid = in.get<AlignOut>().to_aligned_frame(h.centroid);

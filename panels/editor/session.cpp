@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 #include "decisions.h"
@@ -103,18 +104,30 @@ std::string autosave_json(const EditorState& s, const std::string& scan_hash,
 
 namespace {
 
-void read_view(const json& j, EditorState& s) {
+// A number of the view within [lo, hi] (the editor's own ranges: a session
+// from elsewhere cannot hand the renderer an infinite point size).
+float view_number(const json& j, const char* key, float fallback, float lo, float hi,
+                  const std::string& path, const std::string& part) {
+  const double v = j.value(key, double(fallback));
+  if (!std::isfinite(v) || v < lo || v > hi)
+    throw InputError(path, part + "." + key,
+                     "expected " + std::to_string(int(lo)) + " .. " + std::to_string(int(hi)));
+  return float(v);
+}
+
+void read_view(const json& j, EditorState& s, const std::string& path) {
   if (j.contains("display")) {
     s.flat = j["display"].value("flat", true);
     s.wireframe = j["display"].value("wireframe", false);
     s.colour = parse_colour(j["display"].value("colour", "segment"));
-    s.point_size = j["display"].value("point_size", 2.0f);
+    s.point_size = view_number(j["display"], "point_size", 2.0f, 1, 20, path, "display");
     s.dimensions = j["display"].value("dimensions", false);
   }
   if (j.contains("camera")) {
     s.view = parse_view(j["camera"].value("view", "iso"));
     s.cutaway = j["camera"].value("cutaway", true);
-    s.cutaway_height = j["camera"].value("cutaway_height", 2.0f);
+    // m above the floor: no room is taller than 100 m
+    s.cutaway_height = view_number(j["camera"], "cutaway_height", 2.0f, 0, 100, path, "camera");
   }
 }
 
@@ -147,7 +160,7 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
     if (j.contains("layout_edits"))
       s.layout_edits = parse_layout_edits(json{{"layout_edits", j["layout_edits"]}}.dump(), path);
     if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
-    read_view(j, s);
+    read_view(j, s, path);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
