@@ -120,6 +120,27 @@ TEST(Editor, OutlineEditsWhileTheScanLoadsDoNotRestartItsStages) {
   EXPECT_EQ(panels::first_changed_stage(a, b), 0);
 }
 
+// Choosing a stage, a view or a display mode changes how the model is seen,
+// not the model: no undo step, no unsaved edit; undo keeps the view as it is.
+TEST(Editor, ViewChangesAreNoUndoStepAndNoUnsavedEdit) {
+  OpenRoom room;
+  panels::Editor& e = room.e;
+  e.apply(a::SelectStage{"walls"});
+  e.apply(a::SetView{ViewPreset::kTop});
+  e.apply(a::SetWireframe{true});
+  EXPECT_FALSE(e.can_undo());
+  EXPECT_FALSE(e.unsaved());
+  e.apply(a::SetParam{"walls.distance", 0.04});
+  e.apply(a::SelectStage{"shell"});
+  EXPECT_TRUE(e.unsaved());
+  ASSERT_TRUE(e.undo());
+  EXPECT_FALSE(e.can_undo());
+  EXPECT_FALSE(e.unsaved());
+  EXPECT_EQ(e.state().stage, Pipeline::stage_index("shell"));  // still what is on screen
+  EXPECT_EQ(e.state().view, ViewPreset::kTop);
+  EXPECT_DOUBLE_EQ(e.state().params.get("walls.distance"), 0.03);
+}
+
 // The window's first picture of a scan: the UI asks for the pipeline while a
 // long run holds it (try_with fails between stages almost always), and gets it
 // at the next stage's end, long before the run is over.

@@ -157,8 +157,9 @@ TEST(GuiWindow, CtrlSAfterASecondScanLeavesTheFirstSessionAlone) {
                          "await 'grep -q \"type or paste\" app.log'; sleep 0.3\n"
                          "xdotool type --delay 20 \"$D/b.obj\"; keys Return\n"
                          "title 'b\\.obj \\(unsaved session\\)$'\n"
-                         "keys 2\n"  // the top view: an edit of b's session
-                         "title 'b\\.obj \\(unsaved session\\) \\*$'\n"
+                         // The top view: no unsaved edit, but saved with b's
+                         // session (the keys are handled in order).
+                         "keys 2\n"
                          "keys ctrl+s\n"
                          "title 'b\\.holorecon\\.json$'\n"
                          "keys Escape\n"

@@ -58,8 +58,11 @@ void Editor::open_scan(const std::string& path) {
 
 void Editor::commit(EditorState next) {
   if (next == state_) return;
-  if (!coalescing_ || undo_.empty()) undo_.push_back(state_);
-  redo_.clear();
+  // A view change (a stage chosen, the camera, the display) is no undo step.
+  if (!same_model(next, state_)) {
+    if (!coalescing_ || undo_.empty()) undo_.push_back(state_);
+    redo_.clear();
+  }
   state_ = std::move(next);
   worker_.post(state_);
   autosave();
@@ -108,7 +111,9 @@ void Editor::apply(const Action& a) {
 bool Editor::step(std::vector<EditorState>& from, std::vector<EditorState>& to) {
   if (from.empty()) return false;
   to.push_back(state_);
+  const ViewFields view = view_fields(state_);  // undo changes the model, not the view
   state_ = std::move(from.back());
+  set_view_fields(state_, view);
   from.pop_back();
   worker_.post(state_);
   autosave();
@@ -167,7 +172,7 @@ std::string Editor::recovery_path() const {
     std::vector<std::string> warnings;
     EditorState s = parse_autosave(p, warnings);
     s.objects = state_.objects;
-    return s == state_ ? "" : p;
+    return same_model(s, state_) ? "" : p;
   } catch (const Error&) {
     return "";  // a damaged autosave is not offered (nor deleted: the user may want it)
   }

@@ -38,8 +38,8 @@ class Editor {
   void save_session(const std::string& path);
   std::vector<std::string> open_session(const std::string& path);
   const std::string& session_path() const { return session_path_; }
-  // Edits since the session was opened or saved.
-  bool unsaved() const { return !(state_ == saved_); }
+  // Edits since the session was opened or saved (a view change is none).
+  bool unsaved() const { return !same_model(state_, saved_); }
 
   // Every edit is written at once to the autosave: beside a named session
   // (NAME.autosave), else per scan, keyed by its content hash, in the state

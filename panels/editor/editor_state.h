@@ -42,4 +42,40 @@ struct EditorState {
   bool operator==(const EditorState& o) const = default;
 };
 
+// How the model is looked at, not what it is: the stage shown, the camera
+// preset and cutaway, the display. Saved with a session, but no undo step and
+// no unsaved edit (choosing a stage marked a session unsaved); undo and redo
+// leave them as they are.
+struct ViewFields {
+  int stage;
+  ViewPreset view;
+  bool cutaway;
+  float cutaway_height;
+  bool flat, wireframe;
+  ColourMode colour;
+  float point_size;
+  bool dimensions;
+  bool operator==(const ViewFields&) const = default;
+};
+inline ViewFields view_fields(const EditorState& s) {
+  return {s.stage,     s.view,   s.cutaway,    s.cutaway_height, s.flat,
+          s.wireframe, s.colour, s.point_size, s.dimensions};
+}
+inline void set_view_fields(EditorState& s, const ViewFields& v) {
+  s.stage = v.stage;
+  s.view = v.view;
+  s.cutaway = v.cutaway;
+  s.cutaway_height = v.cutaway_height;
+  s.flat = v.flat;
+  s.wireframe = v.wireframe;
+  s.colour = v.colour;
+  s.point_size = v.point_size;
+  s.dimensions = v.dimensions;
+}
+// The two states are the same model, however they look.
+inline bool same_model(EditorState a, const EditorState& b) {
+  set_view_fields(a, view_fields(b));
+  return a == b;
+}
+
 }  // namespace holo::panels

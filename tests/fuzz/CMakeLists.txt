@@ -16,6 +16,9 @@ target_sources(fuzz_apply_edits PRIVATE ${CMAKE_SOURCE_DIR}/core/layout/apply_la
   ${CMAKE_SOURCE_DIR}/core/polygon2d.cpp ${CMAKE_SOURCE_DIR}/core/ids.cpp)
 # Sessions are read by the editor's session file, with the display names and
 # a stand-in for the pipeline's stage and parameter tables (see that file).
+# The autosave's journal of outline edits is read there too.
 target_sources(fuzz_session PRIVATE ${CMAKE_SOURCE_DIR}/panels/editor/session.cpp
-  ${CMAKE_SOURCE_DIR}/core/display.cpp pipeline_names_for_fuzz.cpp)
+  ${CMAKE_SOURCE_DIR}/panels/editor/edit_journal.cpp ${CMAKE_SOURCE_DIR}/core/io/append_file.cpp
+  ${CMAKE_SOURCE_DIR}/core/io/atomic_file.cpp ${CMAKE_SOURCE_DIR}/core/display.cpp
+  pipeline_names_for_fuzz.cpp)
 target_include_directories(fuzz_session PRIVATE ${CMAKE_SOURCE_DIR}/panels)
