@@ -74,6 +74,37 @@ TEST(LayoutEdits, MovingAWallOutGrowsTheShellByItsLengthTimesTheDistance) {
   EXPECT_TRUE(r.p->get<ShellOut>().watertight);
 }
 
+// A typed length: the wall is that long (report.json's length_m), its start
+// stays, the next wall moved parallel to itself, the room still a rectangle.
+TEST(LayoutEdits, AWallTypedToALengthIsThatLong) {
+  Room r = rect_room();
+  ASSERT_EQ(r.outline.size(), 4u);
+  const double len = (r.outline[1] - r.outline[0]).norm(),
+               across = (r.outline[2] - r.outline[1]).norm();
+  LayoutEdit e = make(Op::kSetWallLength, mid(r, 0));
+  e.by = 4.25;
+  edit(r, {e});
+  const LayoutOut& lay = r.p->get<LayoutOut>();
+  ASSERT_EQ(lay.edit_results, std::vector<std::string>{""});
+  ASSERT_EQ(lay.polygon.size(), 4u);
+  EXPECT_NEAR(lay.edge_length(0), 4.25, 1e-9);
+  EXPECT_NEAR((lay.polygon[0] - r.outline[0]).norm(), 0, 1e-9);
+  EXPECT_NEAR(lay.edge_length(1), across, 1e-6);  // moved parallel: as long as it was
+  EXPECT_NEAR(lay.edge_length(2), 4.25, 0.02);
+  EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area * 4.25 / len, 0.02 * r.area);
+  // Round trip through the layout file, and nonsense refused naming the key.
+  const auto back = parse_layout_edits(layout_edits_json({e}), "l.json");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0], e);
+  EXPECT_THROW(parse_layout_edits(R"({"layout_edits": [{"op": "set_wall_length", "at": [0, 0]}]})",
+                                  "l.json"),
+               InputError);
+  EXPECT_THROW(
+      parse_layout_edits(
+          R"({"layout_edits": [{"op": "set_wall_length", "at": [0, 0], "length": -1}]})", "l.json"),
+      InputError);
+}
+
 TEST(LayoutEdits, CornersCanBeMovedInsertedAndDeleted) {
   Room r = rect_room();
   // A corner pulled out diagonally by 0.5 m each way: a larger, non-right room.

@@ -135,6 +135,28 @@ std::string wall_edit(EditableOutline& o, const PlacedEdit& pe) {
   return "";
 }
 
+// A typed length: the wall's end (the corner after it) slides along its
+// line to the length; the next wall moves parallel to itself to meet it
+// there, its far end sliding along the wall after it (as a moved wall's do).
+std::string length_edit(EditableOutline& o, const PlacedEdit& pe) {
+  Ring& r = o.polygon;
+  const size_t n = r.size();
+  double d = 0;
+  const size_t i = nearest_edge(r, pe.at, d);
+  if (d > kReach) return at_text("wall", pe.edit.at);
+  const size_t j = (i + 1) % n, after = (j + 1) % n, beyond = (after + 1) % n;
+  const V2 u = (r[j] - r[i]).normalized(), v = r[after] - r[j];
+  // Parallel within about 0.5 deg: the next wall carries the line on, no corner to move.
+  if (std::abs(u.x() * v.y() - u.y() * v.x()) < 0.01 * v.norm())
+    return "the next wall runs on along this one: no corner to move";
+  const V2 end = r[i] + pe.edit.by * u;
+  const auto far = meet(end, end + v, r[after], r[beyond]);
+  r[j] = end;
+  r[after] = far ? *far : end + v;
+  o.corner_seen[j] = o.corner_seen[after] = false;
+  return "";
+}
+
 // Where the line through `a` along `u` crosses the outline: t along the
 // line, the edge crossed and the point.
 struct Crossing {
@@ -278,6 +300,8 @@ std::string apply_one(EditableOutline& o, const PlacedEdit& pe, size_t& next_lab
     case Op::kMoveWall:
     case Op::kDeleteWall:
       return wall_edit(o, pe);
+    case Op::kSetWallLength:
+      return length_edit(o, pe);
     case Op::kDrawWall:
       return draw_wall(o, pe, make_id(IdKind::kEdit, next_label++));
     case Op::kAddOpening:

@@ -28,10 +28,13 @@ struct LayoutEdit {
                      // both ways: the outline is cut along it and the larger part kept
     kEditOpening,    // the opening centred nearest `at` moves to `to` (on the nearest
                      // wall) with `width`, `sill` and `head`
+    kSetWallLength,  // the wall nearest `at` becomes `by` metres long: its end (the corner
+                     // after it, in the outline's order) slides along its line and the
+                     // next wall moves parallel to itself to meet it there
   };
   Op op = Op::kMoveCorner;
   Eigen::Vector2d at{0, 0}, to{0, 0};        // scan frame (x, z), m
-  double by = 0;                             // m
+  double by = 0;                             // m (set_wall_length: the length, "length")
   bool door = true;                          // add_opening: door or window
   double width = 0.9, sill = 0, head = 2.1;  // add_opening, edit_opening
   std::string id;                            // remove_opening

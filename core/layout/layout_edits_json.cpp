@@ -25,6 +25,7 @@ constexpr OpName kOps[] = {
     {LayoutEdit::Op::kRemoveOpening, "remove_opening"},
     {LayoutEdit::Op::kDrawWall, "draw_wall"},
     {LayoutEdit::Op::kEditOpening, "edit_opening"},
+    {LayoutEdit::Op::kSetWallLength, "set_wall_length"},
 };
 
 Eigen::Vector2d point(const json& e, const char* key, const std::string& path,
@@ -70,6 +71,10 @@ LayoutEdit parse_edit(const json& e, const std::string& path, const std::string&
   if (ed.op == Op::kMoveCorner || ed.op == Op::kDrawWall || ed.op == Op::kEditOpening)
     ed.to = point(e, "to", path, where);
   if (ed.op == Op::kMoveWall) ed.by = number(e, "by", 0, -20, 20, path, where);
+  if (ed.op == Op::kSetWallLength) {
+    if (!e.contains("length")) throw InputError(path, where, "set_wall_length needs a \"length\"");
+    ed.by = number(e, "length", 0, 0.05, 100, path, where);
+  }
   if (ed.op == Op::kAddOpening || ed.op == Op::kEditOpening) {
     const std::string kind = e.value("kind", "door");
     if (kind != "door" && kind != "window")
@@ -130,6 +135,7 @@ json edit_json(const LayoutEdit& e) {
   if (e.op == Op::kMoveCorner || e.op == Op::kDrawWall || e.op == Op::kEditOpening)
     j["to"] = point_json(e.to);
   if (e.op == Op::kMoveWall) j["by"] = e.by;
+  if (e.op == Op::kSetWallLength) j["length"] = e.by;
   if (e.op == Op::kAddOpening || e.op == Op::kEditOpening) {
     j["kind"] = e.door ? "door" : "window";
     j["width"] = e.width;

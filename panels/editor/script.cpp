@@ -236,6 +236,11 @@ void add_layout_edits(std::map<std::string, Command>& c) {
     e.by = number(w[3]);
     return e;
   });
+  c["set-wall-length"] = layout([](const Words& w) {
+    LayoutEdit e = layout_edit(Op::kSetWallLength, w);
+    e.by = number(w[3]);
+    return e;
+  });
   c["add-door"] = layout([](const Words& w) {
     LayoutEdit e = layout_edit(Op::kAddOpening, w);
     e.width = number(w[3]);
