@@ -186,5 +186,57 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
   EXPECT_NEAR(openings[0]["width_m"].get<double>(), 0.9, 1e-6);
 }
 
+// A wall's length typed: a right click on the wall opens its menu with the
+// length field taking the keys; 4.25 and Enter make the wall 4.25 m long,
+// in the editor and in the headless run of the saved session's edits.
+const char* kTypedLength = R"sh(start room.obj --script plan.txt
+title 'room\.obj'
+await '[ -s g.json ]'
+eval "$(python3 -c "import json; w = json.load(open('g.json'))['walls'][0]; print('WALL=%s WX=%d WY=%d' % (w['label'], round(w['px']), round(w['py'])))")"
+echo "$WALL" > wall.txt
+n=$(grep -c 'up to final' app.log)
+xdotool mousemove $WX $WY; sleep 0.4; xdotool click 3; sleep 0.6
+if command -v xwd >/dev/null; then xwd -root -silent > menu.xwd; fi
+xdotool type --delay 60 '4.25'; xdotool key Return
+await "[ \$(grep -c 'up to final' app.log) -gt $n ]"
+keys ctrl+s
+title 'room\.holorecon\.json$'
+keys Escape
+finish
+)sh";
+
+TEST(GuiPlanWindow, AWallsLengthTypedInItsMenuIsThatLong) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  if (std::system("command -v python3 >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+  const Driven d = drive(tmp, kTypedLength);
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  EXPECT_NE(d.log.find("set_wall_length at"), std::string::npos) << d.log;
+  const std::string session = tmp.path("room.holorecon.json");
+  const nlohmann::json s = read_json(session);
+  ASSERT_EQ(s["layout_edits"].size(), 1u) << s.dump(1);
+  EXPECT_EQ(s["layout_edits"][0]["op"], "set_wall_length");
+  EXPECT_NEAR(s["layout_edits"][0]["length"].get<double>(), 4.25, 1e-6);
+  const std::string headless = "cd '" + tmp.path("") + "' && '" + HOLORECON_BINARY +
+                               "' run room.obj --layout " + session + " --out out >run.log 2>&1";
+  ASSERT_EQ(std::system(headless.c_str()), 0) << read_file_bytes(tmp.path("run.log"));
+  const nlohmann::json report = read_json(tmp.path("out/report.json"));
+  std::string wall = read_file_bytes(tmp.path("wall.txt"));
+  wall.erase(wall.find_last_not_of("\n") + 1);
+  bool found = false;
+  for (const auto& w : report["layout"]["walls"])
+    if (w["label"] == wall) {
+      found = true;
+      EXPECT_NEAR(w["length_m"].get<double>(), 4.25, 1e-6) << report["layout"]["walls"].dump(1);
+    }
+  EXPECT_TRUE(found) << wall << " is not in the report";
+}
+
 }  // namespace
 }  // namespace holo::testing

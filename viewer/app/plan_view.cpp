@@ -336,6 +336,36 @@ void PlanView::open_menu(float x, float y) {
     const auto& o = plan_->openings[size_t(menu_.index)];
     menu_width_ = float(o.width), menu_sill_ = float(o.sill), menu_head_ = float(o.head);
   }
+  if (menu_.kind == Hit::Kind::kEdge) {
+    const Ring& r = plan_->outline;
+    const size_t i = size_t(menu_.index);
+    menu_length_ = float((r[(i + 1) % r.size()] - r[i]).norm());
+    menu_out_ = 0;
+    menu_focus_ = true;
+  }
+}
+
+// A wall's numbers typed (Enter): its length, its end after it moving (the
+// menu names the wall that follows it), or a move outwards.
+std::optional<LayoutEdit> PlanView::wall_numbers(size_t i) {
+  using Op = LayoutEdit::Op;
+  const Ring& r = plan_->outline;
+  const size_t next = (i + 1) % r.size();
+  ImGui::TextDisabled("the end at %s moves", plan_->labels[next].c_str());
+  if (menu_focus_) ImGui::SetKeyboardFocusHere(), menu_focus_ = false;
+  const auto enter = ImGuiInputTextFlags_EnterReturnsTrue;
+  if (ImGui::InputFloat("length (m)", &menu_length_, 0, 0, "%.3f", enter) &&
+      menu_length_ >= 0.05f) {
+    LayoutEdit e = edit(Op::kSetWallLength, (r[i] + r[next]) / 2);
+    e.by = menu_length_;
+    return e;
+  }
+  if (ImGui::InputFloat("move out (m)", &menu_out_, 0, 0, "%.3f", enter) && menu_out_ != 0) {
+    LayoutEdit e = edit(Op::kMoveWall, (r[i] + r[next]) / 2);
+    e.by = menu_out_;
+    return e;
+  }
+  return std::nullopt;
 }
 
 std::optional<LayoutEdit> PlanView::menu_items() {
@@ -372,6 +402,8 @@ std::optional<LayoutEdit> PlanView::menu_items() {
     return std::nullopt;
   }
   ImGui::TextUnformatted(plan_->labels[i].c_str());
+  if (auto e = wall_numbers(i)) return e;
+  ImGui::Separator();
   if (ImGui::MenuItem("Insert corner here", "I")) return edit(Op::kInsertCorner, menu_at_);
   if (ImGui::MenuItem("Add door here", "O")) return edit(Op::kAddOpening, menu_at_);
   if (ImGui::MenuItem("Add window here", "Shift+O")) {

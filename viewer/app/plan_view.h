@@ -79,6 +79,7 @@ class PlanView {
   void draw_outline(ImDrawList* dl) const;
   void draw_scale_bar(ImDrawList* dl) const;
   std::optional<LayoutEdit> menu_items();
+  std::optional<LayoutEdit> wall_numbers(size_t wall);
 
   // The caller's (EditorApp's model), not a copy: its evidence image is
   // large and the plan is drawn every frame. What it was last is kept apart.
@@ -101,6 +102,8 @@ class PlanView {
   V2 wall_to_{0, 0};
   std::string message_;
   float menu_width_ = 0.9f, menu_sill_ = 0, menu_head_ = 2.1f;
+  float menu_length_ = 0, menu_out_ = 0;  // a wall's typed length and move, m
+  bool menu_focus_ = false;               // the length field takes the keys when the menu opens
 };
 
 }  // namespace holo::view
