@@ -14,6 +14,7 @@ PACKAGES=(
   libcairo2-dev libdxflib-dev fonts-dejavu-core  # floor plans: SVG/PDF, DXF, the font drawn
   librsvg2-bin poppler-utils  # the plan tests render SVG and PDF to PNG (rsvg-convert, pdftoppm)
   xvfb xauth xdotool  # GUI tests in a real window, driven as a person would
+  x11-apps netpbm  # ... and their screenshots (xwd, xwdtopnm, pnmtopng)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )
 

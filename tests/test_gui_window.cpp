@@ -6,6 +6,7 @@
 // a typed path, Enter in a dialog, Escape to quit).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -356,6 +357,71 @@ TEST(GuiWindow, PanelsFitTheWindowAfterAResize) {
     EXPECT_EQ(boxes.size(), 6u) << j.dump(1);  // five panels and the legend
     EXPECT_EQ(panel_layout_problems(boxes, w, h), std::vector<std::string>{});
   }
+}
+
+// The bounding box (left, top, right, bottom) of what a screenshot of the
+// plan view draws over its background between the panels, above the scale
+// bar: the room, its outline and its wall labels (which move with it).
+std::array<int, 4> drawn_box(const view::Image& img) {
+  const auto px = [&](int x, int y) {
+    return &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+  };
+  const uint8_t* bg = px(330, 60);
+  std::array<int, 4> b{img.width, img.height, -1, -1};
+  for (int y = 45; y < 700; ++y)
+    for (int x = 320; x < 920; ++x) {
+      const uint8_t* p = px(x, y);
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) < 30) continue;
+      b = {std::min(b[0], x), std::min(b[1], y), std::max(b[2], x), std::max(b[3], y)};
+    }
+  return b;
+}
+
+// Map-like navigation in a real window (xdotool), measured in screenshots:
+// a drag moves the room with the mouse, both ways (the horizontal pan was
+// inverted); wheel turns zoom about the cursor (it zoomed about the middle).
+TEST(GuiWindow, PanFollowsTheMouseAndZoomKeepsWhatIsUnderTheCursor) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  if (std::system("command -v xwd >/dev/null && command -v xwdtopnm >/dev/null && "
+                  "command -v python3 >/dev/null") != 0)
+    GTEST_SKIP() << "xwd, netpbm or python3 not installed";
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+  // The zoom's cursor: the room's top left corner where the pan took it.
+  tmp.write("corner.py",
+            "import json\n"
+            "c = min(json.load(open('g.json'))['corners'], key=lambda c: c['px'] + c['py'])\n"
+            "print('CX=%d CY=%d' % (round(c['px']) - 80, round(c['py']) - 60))\n");
+  const Driven d =
+      drive(tmp,
+            "shot() { sleep 0.8; xwd -root -silent | xwdtopnm 2>/dev/null | pnmtopng > \"$1\"; }\n"
+            "start room.obj --script plan.txt\n"
+            "title 'room\\.obj'\n"
+            "await '[ -s g.json ]'\n"
+            "xdotool mousemove 640 420; shot a.png\n"
+            "xdotool mousedown 3; sleep 0.2\n"
+            "for i in 1 2 3 4; do xdotool mousemove_relative -- -20 -15; sleep 0.15; done\n"
+            "sleep 0.2; xdotool mouseup 3; shot b.png\n"
+            "eval \"$(python3 corner.py)\"\n"
+            "xdotool mousemove $CX $CY; sleep 0.3\n"
+            "xdotool click 4; sleep 0.3; xdotool click 4; shot c.png\n"
+            "keys Escape\n"
+            "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  const auto a = drawn_box(view::read_png(tmp.path("a.png")));
+  const auto b = drawn_box(view::read_png(tmp.path("b.png")));
+  const auto c = drawn_box(view::read_png(tmp.path("c.png")));
+  ASSERT_GT(a[2] - a[0], 200) << "no room drawn";
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(b[k] - a[k], k % 2 ? -60 : -80, 3) << "edge " << k;
+  // Zoomed in about the corner: it stays (its labels with it), the room grows.
+  EXPECT_NEAR(c[0], b[0], 4);
+  EXPECT_NEAR(c[1], b[1], 4);
+  EXPECT_GT(c[2] - c[0], (b[2] - b[0]) * 1.1);
 }
 
 }  // namespace

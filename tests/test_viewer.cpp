@@ -66,6 +66,44 @@ TEST(Camera, TopLooksDownAndOrbitStopsAtThePole) {
   EXPECT_NEAR((c.target() - t).y(), 0.0f, 1e-4f);  // seen from the top, pan stays horizontal
 }
 
+// Map-like: a drag moves what is under the mouse with it (the horizontal
+// pan was inverted), a wheel turn keeps what is under the cursor there;
+// in perspective (at the target's depth) and in the plan's orthographic view.
+TEST(Camera, PanFollowsTheMouseAndZoomKeepsThePointUnderTheCursor) {
+  const float aspect = 1280.0f / 800.0f;
+  for (const bool ortho : {false, true})
+    for (auto preset : {view::Camera::Preset::kIso, view::Camera::Preset::kTop}) {
+      view::Camera c;
+      c.set_preset(preset);
+      c.set_orthographic(ortho);
+      Box3 b;
+      b.extend({-3, -1.5f, -2});
+      b.extend({4, 1.2f, 3});
+      c.fit(b, aspect);
+      const Vec3 p = c.target();  // at the target's depth
+      const Eigen::Vector3f before = to_ndc(c, aspect, p);
+      // The mouse 80 px right and 40 px down on an 800 px high view.
+      c.pan(80.0f / 800, 40.0f / 800);
+      const Eigen::Vector3f after = to_ndc(c, aspect, p);
+      EXPECT_NEAR((after.x() - before.x()) * 1280 / 2, 80, 0.5) << ortho;
+      EXPECT_NEAR(-(after.y() - before.y()) * 800 / 2, 40, 0.5) << ortho;
+      // The point under the cursor at NDC (0.5, -0.3), at the target's depth.
+      const Eigen::Matrix4f v = c.view();
+      const Vec3 right = v.block<1, 3>(0, 0).transpose(), up = v.block<1, 3>(1, 0).transpose();
+      const Vec3 under =
+          c.target() + (0.5f * aspect * right - 0.3f * up) * c.distance() * std::tan(0.4f);
+      const Eigen::Vector3f u0 = to_ndc(c, aspect, under);
+      ASSERT_NEAR(u0.x(), 0.5f, 1e-3f);
+      ASSERT_NEAR(u0.y(), -0.3f, 1e-3f);
+      for (const float f : {0.9f, 1.1f, 0.5f}) {
+        c.zoom_at(f, u0.x(), u0.y(), aspect);
+        const Eigen::Vector3f u1 = to_ndc(c, aspect, under);
+        EXPECT_NEAR(u1.x(), 0.5f, 1e-3f) << ortho << " " << f;
+        EXPECT_NEAR(u1.y(), -0.3f, 1e-3f) << ortho << " " << f;
+      }
+    }
+}
+
 TEST(ParamPanel, DrawsOneWidgetPerParameterAndReturnsNoEditWithoutInput) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();

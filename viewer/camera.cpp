@@ -26,6 +26,16 @@ void Camera::zoom(float factor) {
   distance_ = std::clamp(distance_ * factor, 0.05f, 1e4f);
 }
 
+void Camera::zoom_at(float factor, float nx, float ny, float aspect) {
+  const float before = distance_;
+  zoom(factor);
+  const Eigen::Matrix4f v = view();
+  const Vec3 right = v.block<1, 3>(0, 0).transpose(), up = v.block<1, 3>(1, 0).transpose();
+  const float half_h = before * std::tan(fov_y_ / 2);  // half the view height at the target
+  const Vec3 off = (nx * aspect * right + ny * up) * half_h;
+  target_ += off * (1 - distance_ / before);
+}
+
 void Camera::fit(const Box3& box, float aspect) {
   if (!box.valid()) return;
   target_ = (box.min + box.max) / 2;

@@ -15,10 +15,15 @@ class Camera {
 
   // Angles in radians: yaw around +Y from +Z, pitch above the horizon.
   void orbit(float dyaw, float dpitch);
-  // Moves the target in the view plane; dx, dy in fractions of the view height.
+  // Moves the view so the scene follows the mouse, as a map does: dx, dy the
+  // mouse's move (x right, y down) in fractions of the view height. A point
+  // at the target's depth moves exactly with the mouse.
   void pan(float dx, float dy);
   // distance *= factor (factor < 1 moves closer).
   void zoom(float factor);
+  // The same, about the point under the cursor at (nx, ny) (normalised device
+  // coordinates, y up): that point, at the target's depth, stays under it.
+  void zoom_at(float factor, float nx, float ny, float aspect);
   // Frames the box (with a small margin) for a viewport of this aspect ratio.
   void fit(const Box3& box, float aspect);
   void set_preset(Preset p);

@@ -315,11 +315,13 @@ void EditorApp::drag(int button, float dx, float dy) {
   if (button == 0 && !plan_)
     camera_.orbit(-dx * 0.01f, dy * 0.01f);
   else
-    camera_.pan(-dx / float(height_), dy / float(height_));
+    camera_.pan(dx / float(height_), dy / float(height_));  // the scene follows the mouse
 }
 
-void EditorApp::scroll(float dy) {
-  camera_.zoom(dy > 0 ? 0.9f : 1.1f);
+void EditorApp::scroll(float dy, int x, int y) {
+  // About the cursor, as maps zoom: what is under it stays there.
+  camera_.zoom_at(dy > 0 ? 0.9f : 1.1f, 2.0f * float(x) / float(width_) - 1,
+                  1 - 2.0f * float(y) / float(height_), float(width_) / float(height_));
 }
 
 void EditorApp::click(int x, int y, bool shift) {

@@ -96,7 +96,7 @@ class EditorApp {
 
   // Mouse in the viewport (pixels from the top left), when ImGui does not want it.
   void drag(int button, float dx, float dy);
-  void scroll(float dy);
+  void scroll(float dy, int x, int y);  // a wheel turn with the cursor at (x, y)
   // Picks: an object flips keep / discard; anything else says what and where
   // it is. With Shift, measures: two points give their distance.
   void click(int x, int y, bool shift = false);

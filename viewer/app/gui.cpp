@@ -200,7 +200,7 @@ void on_button(GLFWwindow* w, int button, int action, int mods) {
 void on_scroll(GLFWwindow* w, double, double dy) {
   WindowHost& h = host_of(w);
   h.pending = 3;
-  if (!ImGui::GetIO().WantCaptureMouse) h.app.scroll(float(dy));
+  if (!ImGui::GetIO().WantCaptureMouse) h.app.scroll(float(dy), int(h.x), int(h.y));
 }
 
 void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
