@@ -264,15 +264,19 @@ TEST(GuiWindow, EscapeAsksAboutUnsavedEditsAndClosesMenusNotTheEditor) {
   if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
   TempDir tmp;
   SynthOptions o;
-  o.seed = 2;  // `holorecon synth --seed 2`: in the plan view at 1280x800, wall-4 runs through
-               // (640, 577)
+  o.seed = 2;
   tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  tmp.write("edit.txt", "wait\nset walls.distance 0.042\nwait\n");
+  // The plan view, and where its first wall is drawn (plan-geometry).
+  tmp.write("edit.txt", "wait\nset walls.distance 0.042\nwait\nplan on\nplan-geometry g.json\n");
+  tmp.write("wall.py",
+            "import json\n"
+            "w = json.load(open('g.json'))['walls'][0]\n"
+            "print('WX=%d WY=%d' % (round(w['px']), round(w['py'])))\n");
   const Driven d = drive(tmp,
                          "start room.obj --script edit.txt\n"
                          "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
-                         "keys p; sleep 2\n"
-                         "xdotool mousemove 640 577 click 3; sleep 1.5\n"
+                         "await '[ -s g.json ]'; eval \"$(python3 wall.py)\"\n"
+                         "xdotool mousemove $WX $WY click 3; sleep 1.5\n"
                          "xdotool key Escape; sleep 1.5\n"
                          "xdotool search --name 'unsaved session' >/dev/null || "
                          "{ echo 'Escape on the menu closed the editor' >&2; exit 3; }\n"

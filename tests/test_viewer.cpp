@@ -50,6 +50,39 @@ TEST(Camera, FitFramesEveryCornerOfTheScene) {
     }
 }
 
+// F fits into the columns the panels leave: every corner of the scene
+// projects between them; a map (orthographic) fills them, not the sphere.
+TEST(Camera, FitBetweenKeepsTheSceneBetweenThePanels) {
+  Box3 b;
+  b.extend({-3, -1.6f, -4});
+  b.extend({3, 1.1f, 4});
+  const float w = 1024, h = 700, x0 = 240, x1 = 700, y0 = 40, y1 = 600;
+  const float free[4] = {x0, y0, x1, y1};
+  for (const bool ortho : {false, true}) {
+    view::Camera c;
+    c.set_preset(ortho ? view::Camera::Preset::kTop : view::Camera::Preset::kIso);
+    c.set_orthographic(ortho);
+    c.fit_between(b, w, h, free);
+    float lo = w, hi = 0, top = h, bottom = 0;
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 p(i & 1 ? b.max.x() : b.min.x(), i & 2 ? b.max.y() : b.min.y(),
+                   i & 4 ? b.max.z() : b.min.z());
+      const Eigen::Vector3f n = to_ndc(c, w / h, p);
+      lo = std::min(lo, (n.x() + 1) * w / 2), hi = std::max(hi, (n.x() + 1) * w / 2);
+      top = std::min(top, (1 - n.y()) * h / 2), bottom = std::max(bottom, (1 - n.y()) * h / 2);
+    }
+    EXPECT_GE(lo, x0) << ortho;
+    EXPECT_LE(hi, x1) << ortho;
+    EXPECT_GE(top, y0) << ortho;
+    EXPECT_LE(bottom, y1) << ortho;
+    // Perspective draws the near side larger: its middle is the box's, not the picture's.
+    EXPECT_NEAR((lo + hi) / 2, (x0 + x1) / 2, ortho ? 2 : 0.05 * (x1 - x0)) << ortho;
+    if (ortho) {
+      EXPECT_GT(std::max((hi - lo) / (x1 - x0), (bottom - top) / (y1 - y0)), 0.9f);
+    }
+  }
+}
+
 TEST(Camera, TopLooksDownAndOrbitStopsAtThePole) {
   view::Camera c;
   c.set_preset(view::Camera::Preset::kTop);

@@ -44,6 +44,32 @@ void Camera::fit(const Box3& box, float aspect) {
   distance_ = 1.05f * scene_radius_ / std::sin(half);
 }
 
+void Camera::fit_between(const Box3& box, float w, float h, const float free[4]) {
+  const float x0 = free[0], y0 = free[1], x1 = free[2], y1 = free[3];
+  if (!box.valid() || x1 - x0 < 1 || y1 - y0 < 1) return;
+  const float aspect = (x1 - x0) / (y1 - y0), rows = h / (y1 - y0);
+  fit(box, aspect);
+  const Eigen::Matrix4f v = view();
+  const Vec3 right = v.block<1, 3>(0, 0).transpose(), up = v.block<1, 3>(1, 0).transpose();
+  if (ortho_) {
+    // A map has no perspective: the box's own extent across and up the view
+    // fits, not the sphere around it (a long room drawn small).
+    float ex = 0, ey = 0;
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 c(i & 1 ? box.max.x() : box.min.x(), i & 2 ? box.max.y() : box.min.y(),
+                   i & 4 ? box.max.z() : box.min.z());
+      ex = std::max(ex, std::abs((c - target_).dot(right)));
+      ey = std::max(ey, std::abs((c - target_).dot(up)));
+    }
+    distance_ = std::max(1.05f * std::max(ey, ex / aspect) / std::tan(fov_y_ / 2), 0.05f);
+  }
+  distance_ *= rows;  // the free rows are part of the view's height
+  // The box's middle at the free rectangle's middle (normalised device x, y).
+  const float nx = (x0 + x1) / w - 1, ny = 1 - (y0 + y1) / h;
+  const float half_h = distance_ * std::tan(fov_y_ / 2);
+  target_ -= (nx * (w / h) * right + ny * up) * half_h;
+}
+
 void Camera::set_preset(Preset p) {
   switch (p) {
     case Preset::kIso:

@@ -26,6 +26,10 @@ class Camera {
   void zoom_at(float factor, float nx, float ny, float aspect);
   // Frames the box (with a small margin) for a viewport of this aspect ratio.
   void fit(const Box3& box, float aspect);
+  // The same within the rectangle `free` (x0, y0, x1, y1 pixels, y down) of a
+  // w x h pixel viewport (the space the panels leave), the box's middle at its
+  // middle.
+  void fit_between(const Box3& box, float w, float h, const float free[4]);
   void set_preset(Preset p);
   void set_yaw(float yaw) { yaw_ = yaw; }  // radians around +Y from +Z
   // Orthographic (the plan view: a map, no perspective), spanning what the

@@ -77,7 +77,7 @@ void EditorApp::show_scene(Scene scene) {
   }
   if (!camera_fitted_ || last_view_ != shown_view()) {
     set_camera_preset();
-    camera_.fit(scene.bounds, float(width_) / float(height_));
+    fit_camera(scene.bounds);
     camera_fitted_ = true;
     last_view_ = shown_view();
   }
@@ -100,7 +100,7 @@ bool EditorApp::frame(double dt) {
   if (sync_.ready() && camera_fitted_ && last_view_ != shown_view() &&
       renderer_->scene().bounds.valid()) {
     set_camera_preset();
-    camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
+    fit_camera(renderer_->scene().bounds);
     last_view_ = shown_view();
   }
   files_.sync_session_field();
@@ -197,8 +197,7 @@ void EditorApp::toggle_plan() {
   camera_.set_orthographic(plan_);
   set_camera_preset();
   last_view_ = shown_view();
-  if (renderer_->scene().bounds.valid())
-    camera_.fit(renderer_->scene().bounds, float(width_) / float(height_));
+  if (renderer_->scene().bounds.valid()) fit_camera(renderer_->scene().bounds);
   sync_.invalidate();
 }
 
@@ -239,6 +238,24 @@ void EditorApp::apply_plan_edit(const std::optional<LayoutEdit>& e) {
   if (!e) return;
   editor_.apply(panels::action::AddLayoutEdit{*e});
   flags_.message = plan_view_.message();
+}
+
+// Fits the scene into the columns the panels leave free: those docked at the
+// left and right edges (the overlays at the top and bottom middle do not
+// count), the whole window before the panels are laid out. The plan keeps
+// room for its wall labels beside the outline, the figures above it and the
+// scale bar and legend below (pixels, at the font the editor draws).
+void EditorApp::fit_camera(const Box3& bounds) {
+  float x0 = 0, x1 = float(width_);
+  for (const PanelRect& r : panel_rects()) {
+    if (r.x < 20) x0 = std::max(x0, r.x + r.w);
+    if (r.x + r.w > float(width_) - 20) x1 = std::min(x1, r.x);
+  }
+  if (x1 - x0 < 0.25f * float(width_)) x0 = 0, x1 = float(width_);  // panels over everything
+  const float side = plan_ ? 70.0f : 0.0f, top = plan_ ? 40.0f : 0.0f,
+              bottom = plan_ ? 110.0f : 0.0f;
+  const float free[4] = {x0 + side, top, x1 - side, float(height_) - bottom};
+  camera_.fit_between(bounds, float(width_), float(height_), free);
 }
 
 std::vector<EditorApp::PanelRect> EditorApp::panel_rects() const {

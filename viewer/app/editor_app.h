@@ -117,6 +117,7 @@ class EditorApp {
   void run_command(const panels::KeyCommand& c);
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
   void set_camera_preset();
+  void fit_camera(const Box3& bounds);  // into the space between the panels
   void screenshot(const std::string& path);
   void answer_replace(panels::UiRequests::Answer a);
   bool dialog_needs_frames();
