@@ -125,10 +125,12 @@ void warnings(const PanelModel& m) {
   if (n == 0) return;
   const std::string title = "Warnings (" + std::to_string(n) + ")###warnings";
   if (!ImGui::CollapsingHeader(title.c_str())) return;
-  const ImVec4 amber(0.65f, 0.4f, 0, 1);
-  for (const auto& w : m.warnings) ImGui::TextColored(amber, "%s", w.c_str());
+  // Wrapped: a warning is read in full (a skipped edit's reason was cut off).
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.65f, 0.4f, 0, 1));
+  for (const auto& w : m.warnings) ImGui::TextWrapped("%s", w.c_str());
   for (const auto& u : m.unmatched)
-    ImGui::TextColored(amber, "decision %s: no such object in this run, not applied", u.c_str());
+    ImGui::TextWrapped("decision %s: no such object in this run, not applied", u.c_str());
+  ImGui::PopStyleColor();
 }
 
 }  // namespace

@@ -436,6 +436,26 @@ void settle(view::EditorApp& app) {
   for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
 }
 
+// An edit the layout stage skips says so, and why, once it has run: a wall
+// of a rectangle deleted (its neighbours are parallel) changed nothing, and
+// "deleted wall-2" alone said otherwise.
+TEST(EditorPlan, AnEditThatChangedNothingSaysWhy) {
+  EditorOnRoom room("rect", false, 1280, 800);
+  view::EditorApp& app = room.app;
+  settle(app);
+  app.key({view::Key::kP, false, false});
+  settle(app);
+  const auto corners = app.plan_corners();
+  ASSERT_EQ(corners.size(), 4u);
+  app.move_to(int((corners[0][0] + corners[1][0]) / 2), int((corners[0][1] + corners[1][1]) / 2));
+  app.key({view::Key::kDelete, false, false});
+  settle(app);
+  settle(app);
+  EXPECT_EQ(app.plan_corners().size(), 4u);
+  EXPECT_NE(app.message().find("nothing changed: deleted "), std::string::npos) << app.message();
+  EXPECT_NE(app.message().find("its neighbours are parallel"), std::string::npos) << app.message();
+}
+
 // The plan view's keys act on what the mouse is over (I inserts a corner on
 // a wall, Delete removes the corner, O adds a door), W and two clicks draw a
 // wall across the room, and Shift+click measures on the floor.

@@ -1,5 +1,7 @@
 #include "editor_app.h"
 
+#include "stages/layout_stage.h"
+
 #include <imgui.h>
 #include <imgui_internal.h>
 
@@ -15,6 +17,7 @@
 #include "io/atomic_file.h"
 #include "render/gl_api.h"
 #include "render/png_io.h"
+#include "stages/layout_stage.h"
 
 namespace holo::view {
 
@@ -107,6 +110,7 @@ bool EditorApp::frame(double dt) {
   if (stale()) rebuild_scene();
   if (editor_.worker().busy()) model_.stages = editor_.worker().status(model_.stages_scan);
   files_.note_import(model_.stages, model_.stages_scan);
+  judge_last_edit();
   ViewState v;
   v.view = camera_.view();
   v.projection = camera_.projection(float(width_) / float(height_));
@@ -238,6 +242,23 @@ void EditorApp::apply_plan_edit(const std::optional<LayoutEdit>& e) {
   if (!e) return;
   editor_.apply(panels::action::AddLayoutEdit{*e});
   flags_.message = plan_view_.message();
+  judged_edit_ = editor_.state().layout_edits.size();
+}
+
+// Once the layout stage has applied the plan's last edit: if it skipped it,
+// the status line says so and why ("deleted wall-2" while nothing changed).
+void EditorApp::judge_last_edit() {
+  if (!judged_edit_ || editor_.worker().busy()) return;
+  editor_.worker().try_with([&](const Pipeline& p) {
+    const LayoutOut* lay = p.find<LayoutOut>();
+    if (!lay || lay->edit_results.size() != judged_edit_) return;
+    if (!lay->edit_results.back().empty())
+      flags_.message =
+          "nothing changed: " + flags_.message + " was skipped, " + lay->edit_results.back();
+    judged_edit_ = 0;
+  });
+  if (editor_.state().layout_edits.size() != judged_edit_)
+    judged_edit_ = 0;  // undone, or more came
 }
 
 // Fits the scene into the columns the panels leave free: those docked at the

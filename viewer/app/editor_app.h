@@ -118,6 +118,8 @@ class EditorApp {
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
   void set_camera_preset();
   void fit_camera(const Box3& bounds);  // into the space between the panels
+  void judge_last_edit();
+  size_t judged_edit_ = 0;  // the plan edit (1-based) whose fate the status line awaits
   void screenshot(const std::string& path);
   void answer_replace(panels::UiRequests::Answer a);
   bool dialog_needs_frames();
