@@ -18,18 +18,20 @@ void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, 
   place_right(width, height, 2);
   ImGui::Begin("Stats and export", nullptr, kDocked);
   ImGui::SetNextItemWidth(150);
-  ImGui::InputText("##export", &f.export_path);
+  // Enter in a field does what its button does.
+  const auto enter = ImGuiInputTextFlags_EnterReturnsTrue;
+  if (ImGui::InputText("##export", &f.export_path, enter)) r.export_path = f.export_path;
   ImGui::SameLine();
   if (ImGui::Button("Export")) r.export_path = f.export_path;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("by the extension: the model as %s, or the floor plan as %s",
                       formats_list(false).c_str(), plan_formats_list().c_str());
   ImGui::SetNextItemWidth(150);
-  ImGui::InputText("##shot", &f.screenshot_path);
+  if (ImGui::InputText("##shot", &f.screenshot_path, enter)) r.screenshot_path = f.screenshot_path;
   ImGui::SameLine();
   if (ImGui::Button("Screenshot")) r.screenshot_path = f.screenshot_path;
   ImGui::SetNextItemWidth(150);
-  ImGui::InputText("##session", &f.session_path);
+  if (ImGui::InputText("##session", &f.session_path, enter)) r.save_session = f.session_path;
   ImGui::SameLine();
   if (ImGui::Button("Save")) r.save_session = f.session_path;
   ImGui::SameLine();

@@ -428,5 +428,31 @@ TEST(GuiWindow, PanFollowsTheMouseAndZoomKeepsWhatIsUnderTheCursor) {
   EXPECT_GT(c[2] - c[0], (b[2] - b[0]) * 1.1);
 }
 
+// The Export field acts on Enter, and a name typed there lands beside the
+// scan (as Save's does), not in the folder the editor was started from; the
+// status line gives the whole path.
+TEST(GuiWindow, EnterInTheExportFieldWritesBesideTheScan) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  std::filesystem::create_directories(tmp.path("elsewhere"));
+  // The Export field of Stats and export, in the 1280x800 layout.
+  const Driven d =
+      drive(tmp,
+            "cd elsewhere\n"
+            "start \"$D/room.obj\"\n"
+            "title 'room\\.obj'\n"
+            "await 'grep -q \"up to final\" ../app.log'\n"
+            "xdotool mousemove 1010 536 click 1; sleep 0.3\n"
+            "xdotool key ctrl+a; xdotool type --delay 20 'plan.svg'; xdotool key Return\n"
+            "await 'test -s ../plan.svg'\n"
+            "keys Escape\n"
+            "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  EXPECT_TRUE(std::filesystem::exists(tmp.path("plan.svg")));
+  EXPECT_FALSE(std::filesystem::exists(tmp.path("elsewhere/plan.svg")));
+  EXPECT_NE(d.log.find("exported " + tmp.path("plan.svg")), std::string::npos) << d.log;
+}
+
 }  // namespace
 }  // namespace holo::testing

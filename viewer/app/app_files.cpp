@@ -196,6 +196,15 @@ void AppFiles::request_save() {
   if (!must_ask("save", flags_.session_path)) save_session();
 }
 
+std::string AppFiles::beside_session(const std::string& path) const {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || path.empty()) return path;
+  const std::string& anchor =
+      editor_.session_path().empty() ? editor_.state().scan_path : editor_.session_path();
+  if (anchor.empty()) return path;
+  return (std::filesystem::path(anchor).parent_path() / p).lexically_normal().string();
+}
+
 void AppFiles::request_export(const std::string& path) {
   check_export_path(path, {editor_.state().scan_path, editor_.session_path()});
   if (!must_ask("export", path)) export_model(path);

@@ -37,6 +37,10 @@ class AppFiles {
   // export onto the scan or the session is refused.
   void request_save();
   void request_export(const std::string& path);
+  // A file field's path as written to: a relative one lies beside the open
+  // session, else beside the scan (as Save's does), not wherever the editor
+  // was started.
+  std::string beside_session(const std::string& path) const;
   // Whether a write to `path` must ask first; else notes that it will be ours.
   bool must_ask(const std::string& what, const std::string& path);
   // Keeps the Save field on the open session (each frame).

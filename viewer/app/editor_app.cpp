@@ -301,9 +301,9 @@ void EditorApp::apply(const panels::UiRequests& r) {
       files_.request_save();
     }
     if (!r.open_session.empty()) request_open(r.open_session);
-    if (!r.export_path.empty()) files_.request_export(r.export_path);
-    if (!r.screenshot_path.empty() && !files_.must_ask("screenshot", r.screenshot_path))
-      screenshot(r.screenshot_path);
+    if (!r.export_path.empty()) files_.request_export(files_.beside_session(r.export_path));
+    const std::string shot = files_.beside_session(r.screenshot_path);
+    if (!shot.empty() && !files_.must_ask("screenshot", shot)) screenshot(shot);
     if (r.toggle_plan) toggle_plan();
     if (r.quit) request_quit();
   } catch (const std::exception& e) {
