@@ -4,13 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace holo::panels {
 namespace {
 
-// The widget for one declaration, `width` wide; true when the user changed the value.
-bool value_widget(const ParamDecl& d, double value, double& next, float width) {
+constexpr float kNarrowest = 160;  // px: a slider narrower gets a row of its own
+
+// The widget for one declaration, `width` wide, labelled `label` ("##id":
+// none); true when the user changed the value.
+bool value_widget(const ParamDecl& d, const char* label, double value, double& next, float width) {
   if (d.allows_auto) {
     bool is_auto = std::isnan(value);
     const float before = ImGui::GetCursorPosX();
@@ -20,7 +25,7 @@ bool value_widget(const ParamDecl& d, double value, double& next, float width) {
     }
     if (is_auto) {
       ImGui::SameLine();
-      ImGui::TextDisabled("%s", d.label.c_str());
+      ImGui::TextDisabled("%s", label[0] == '#' ? "" : d.label.c_str());
       return false;
     }
     ImGui::SameLine();
@@ -30,7 +35,7 @@ bool value_widget(const ParamDecl& d, double value, double& next, float width) {
   if (d.is_choice()) {
     const int i = static_cast<int>(value);
     bool changed = false;
-    if (ImGui::BeginCombo(d.label.c_str(), d.choices[size_t(i)].c_str())) {
+    if (ImGui::BeginCombo(label, d.choices[size_t(i)].c_str())) {
       for (int k = 0; k < int(d.choices.size()); ++k)
         if (ImGui::Selectable(d.choices[size_t(k)].c_str(), k == i)) {
           next = k;
@@ -42,15 +47,20 @@ bool value_widget(const ParamDecl& d, double value, double& next, float width) {
   }
   if (d.integer) {
     int i = static_cast<int>(value);
-    const bool changed = ImGui::SliderInt(d.label.c_str(), &i, int(d.min), int(d.max));
+    const bool changed = ImGui::SliderInt(label, &i, int(d.min), int(d.max));
     next = i;
     return changed;
   }
   float f = static_cast<float>(value);
   const std::string fmt = "%.4g" + (d.unit.empty() ? std::string() : " " + d.unit);
-  const bool changed = ImGui::SliderFloat(d.label.c_str(), &f, float(d.min), float(d.max),
-                                          fmt.c_str(), ImGuiSliderFlags_AlwaysClamp);
-  next = f;
+  const bool changed = ImGui::SliderFloat(label, &f, float(d.min), float(d.max), fmt.c_str(),
+                                          ImGuiSliderFlags_AlwaysClamp);
+  // The slider holds a float: its value as the decimal it shows (0.03, not
+  // 0.0299999993), within the double range (float(0.005) is below 0.005, and
+  // a value typed at the bound was refused as outside it).
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g", double(f));
+  next = std::clamp(std::strtod(text, nullptr), d.min, d.max);
   return changed;
 }
 
@@ -65,17 +75,29 @@ std::optional<ParamEdit> param_panel(const ParamSet& params, const std::string& 
   for (const ParamDecl& d : params.decls())
     if (d.stage() == stage) label = std::max(label, ImGui::CalcTextSize(d.label.c_str()).x);
   const float reset = ImGui::CalcTextSize("reset").x + 2 * st.FramePadding.x;
-  const float width =
-      ImGui::GetContentRegionAvail().x - label - reset - st.ItemInnerSpacing.x - st.ItemSpacing.x;
+  const float avail = ImGui::GetContentRegionAvail().x - reset - st.ItemSpacing.x;
+  float width = avail - label - st.ItemInnerSpacing.x;
+  // A slider too narrow to set a value with (57 px: a pixel was 0.013 m of
+  // walls.distance) gets the row to itself, its label on the row above;
+  // Ctrl+click on a slider types the value.
+  const bool label_above = width < kNarrowest;
+  if (label_above) width = avail;
   for (const ParamDecl& d : params.decls()) {
     if (d.stage() != stage) continue;
     ImGui::PushID(d.id.c_str());
     const double value = params.get(d.id);
     double next = value;
-    const bool changed = value_widget(d, value, next, width);
+    if (label_above) {
+      ImGui::TextUnformatted(d.label.c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value", d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
+    }
+    const std::string hidden = "##" + d.id;
+    const bool changed =
+        value_widget(d, label_above ? hidden.c_str() : d.label.c_str(), value, next, width);
     const bool released = ImGui::IsItemDeactivatedAfterEdit();
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s\n%s  (%s)", d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
+      ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value", d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("reset") && !same_value(value, d.def))
       edit = ParamEdit{d.id, d.def, true};
