@@ -436,6 +436,38 @@ void settle(view::EditorApp& app) {
   for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
 }
 
+// A session reopens as it was left: the plan view on, the camera where it
+// was (panned and zoomed, not fitted anew); the view is no unsaved edit.
+TEST(EditorFiles, ASessionReopensWithItsPlanViewAndCamera) {
+  view::Camera kept;
+  std::string session;
+  {
+    EditorOnRoom room("rect", false, 1280, 800);
+    view::EditorApp& app = room.app;
+    settle(app);
+    app.key({view::Key::kP, false, false});
+    settle(app);
+    app.drag(1, 40, -25);
+    app.scroll(1, 700, 300);
+    settle(app);
+    EXPECT_FALSE(app.editor().unsaved());
+    app.key({view::Key::kS, true, false});  // Ctrl+S: beside the scan
+    settle(app);
+    session = app.editor().session_path();
+    ASSERT_FALSE(session.empty()) << app.message();
+    kept = app.camera();
+    view::EditorApp again(1280, 800);
+    again.open(session);
+    settle(again);
+    settle(again);
+    EXPECT_TRUE(again.plan());
+    EXPECT_NEAR(again.camera().distance(), kept.distance(), 1e-4f);
+    EXPECT_NEAR((again.camera().target() - kept.target()).norm(), 0, 1e-4f);
+    EXPECT_NEAR(again.camera().yaw(), kept.yaw(), 1e-5f);
+    EXPECT_FALSE(again.editor().unsaved());
+  }
+}
+
 // An edit the layout stage skips says so, and why, once it has run: a wall
 // of a rectangle deleted (its neighbours are parallel) changed nothing, and
 // "deleted wall-2" alone said otherwise.

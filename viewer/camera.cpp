@@ -22,6 +22,13 @@ void Camera::pan(float dx, float dy) {
   target_ += (-dx * right + dy * up) * h;
 }
 
+void Camera::set_pose(float yaw, float pitch, float distance, const Vec3& target) {
+  yaw_ = std::remainder(yaw, 2 * kPi);
+  pitch_ = std::clamp(pitch, -kMaxPitch, kMaxPitch);
+  distance_ = std::clamp(distance, 0.05f, 1e4f);
+  target_ = target;
+}
+
 void Camera::zoom(float factor) {
   distance_ = std::clamp(distance_ * factor, 0.05f, 1e4f);
 }

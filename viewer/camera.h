@@ -32,6 +32,9 @@ class Camera {
   void fit_between(const Box3& box, float w, float h, const float free[4]);
   void set_preset(Preset p);
   void set_yaw(float yaw) { yaw_ = yaw; }  // radians around +Y from +Z
+  float yaw() const { return yaw_; }
+  // Where it looks from, whole (a session keeps it): the pitch kept off the poles.
+  void set_pose(float yaw, float pitch, float distance, const Vec3& target);
   // Orthographic (the plan view: a map, no perspective), spanning what the
   // perspective view shows at the target's distance.
   void set_orthographic(bool on) { ortho_ = on; }

@@ -6,6 +6,7 @@
 #include <variant>
 #include <vector>
 
+#include "camera_pose.h"
 #include "display.h"
 #include "pipeline_inputs.h"
 #include "stages/objects_stage.h"
@@ -71,6 +72,12 @@ struct AddLayoutEdit {
   LayoutEdit edit;
 };
 struct ClearLayoutEdits {};
+// The camera and the plan view as they are, kept with the session when it is
+// saved (how it is looked at: no undo step, no unsaved edit).
+struct SetCameraPose {
+  CameraPose pose;
+  bool plan = false;
+};
 
 }  // namespace holo::panels::action
 
@@ -81,6 +88,6 @@ using Action =
                  action::Solo, action::SetExcluded, action::SetDecision, action::DecideKind,
                  action::SetView, action::SetCutaway, action::SetShading, action::SetWireframe,
                  action::SetColour, action::SetPointSize, action::AddLayoutEdit,
-                 action::ClearLayoutEdits, action::SetDimensions>;
+                 action::ClearLayoutEdits, action::SetDimensions, action::SetCameraPose>;
 
 }  // namespace holo::panels

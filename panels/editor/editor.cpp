@@ -102,6 +102,7 @@ void Editor::apply(const Action& a) {
                  [&](const action::AddLayoutEdit& x) { s.layout_edits.push_back(x.edit); },
                  [&](const action::ClearLayoutEdits&) { s.layout_edits.clear(); },
                  [&](const action::SetDimensions& x) { s.dimensions = x.on; },
+                 [&](const action::SetCameraPose& x) { s.pose = x.pose, s.plan = x.plan; },
              },
              a);
   commit(std::move(s));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "camera_pose.h"
 #include "display.h"
 #include "edit_list.h"
 #include "params.h"
@@ -38,6 +39,8 @@ struct EditorState {
   float point_size = 2;
   // The dimensions overlay: each wall's length over the view, the room's figures.
   bool dimensions = false;
+  bool plan = false;  // the plan view was on (restored with the pose)
+  CameraPose pose;
 
   bool operator==(const EditorState& o) const = default;
 };
@@ -55,11 +58,13 @@ struct ViewFields {
   ColourMode colour;
   float point_size;
   bool dimensions;
+  bool plan;
+  CameraPose pose;
   bool operator==(const ViewFields&) const = default;
 };
 inline ViewFields view_fields(const EditorState& s) {
-  return {s.stage,     s.view,   s.cutaway,    s.cutaway_height, s.flat,
-          s.wireframe, s.colour, s.point_size, s.dimensions};
+  return {s.stage,  s.view,       s.cutaway,    s.cutaway_height, s.flat, s.wireframe,
+          s.colour, s.point_size, s.dimensions, s.plan,           s.pose};
 }
 inline void set_view_fields(EditorState& s, const ViewFields& v) {
   s.stage = v.stage;
@@ -71,6 +76,8 @@ inline void set_view_fields(EditorState& s, const ViewFields& v) {
   s.colour = v.colour;
   s.point_size = v.point_size;
   s.dimensions = v.dimensions;
+  s.plan = v.plan;
+  s.pose = v.pose;
 }
 // The two states are the same model, however they look.
 inline bool same_model(EditorState a, const EditorState& b) {

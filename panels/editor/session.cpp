@@ -74,8 +74,15 @@ json session_object(const EditorState& s, const std::string& scan_hash,
             {"solo", s.solo},
             {"objects", objects},
             {"stage", Pipeline::stage_id(s.stage)}};
-  j["camera"] = {
-      {"view", view_name(s.view)}, {"cutaway", s.cutaway}, {"cutaway_height", s.cutaway_height}};
+  j["camera"] = {{"view", view_name(s.view)},
+                 {"cutaway", s.cutaway},
+                 {"cutaway_height", s.cutaway_height},
+                 {"plan", s.plan}};
+  if (s.pose.set)
+    j["camera"]["pose"] = {{"yaw", s.pose.yaw},
+                           {"pitch", s.pose.pitch},
+                           {"distance", s.pose.distance},
+                           {"target", {s.pose.target[0], s.pose.target[1], s.pose.target[2]}}};
   j["display"] = {{"flat", s.flat},
                   {"wireframe", s.wireframe},
                   {"colour", colour_name(s.colour)},
@@ -115,6 +122,25 @@ float view_number(const json& j, const char* key, float fallback, float lo, floa
   return float(v);
 }
 
+// The camera's pose: angles in radians, the distance and target in metres,
+// within what the camera itself allows (a session from elsewhere).
+void read_pose(const json& j, CameraPose& pose, const std::string& path) {
+  if (!j.is_object()) throw InputError(path, "camera.pose", "expected an object");
+  pose.yaw = view_number(j, "yaw", 0, -4, 4, path, "camera.pose");
+  pose.pitch = view_number(j, "pitch", 0, -2, 2, path, "camera.pose");
+  pose.distance = view_number(j, "distance", 6, 0.05f, 10000, path, "camera.pose");
+  const json t = j.value("target", json::array({0, 0, 0}));
+  if (!t.is_array() || t.size() != 3)
+    throw InputError(path, "camera.pose.target", "expected [x, y, z]");
+  for (int k = 0; k < 3; ++k) {
+    if (!t[size_t(k)].is_number() || !std::isfinite(t[size_t(k)].get<double>()) ||
+        std::abs(t[size_t(k)].get<double>()) > 1e6)
+      throw InputError(path, "camera.pose.target", "expected [x, y, z] within 1e6 m");
+    pose.target[k] = t[size_t(k)].get<float>();
+  }
+  pose.set = true;
+}
+
 void read_view(const json& j, EditorState& s, const std::string& path) {
   if (j.contains("display")) {
     s.flat = j["display"].value("flat", true);
@@ -128,6 +154,8 @@ void read_view(const json& j, EditorState& s, const std::string& path) {
     s.cutaway = j["camera"].value("cutaway", true);
     // m above the floor: no room is taller than 100 m
     s.cutaway_height = view_number(j["camera"], "cutaway_height", 2.0f, 0, 100, path, "camera");
+    s.plan = j["camera"].value("plan", false);
+    if (j["camera"].contains("pose")) read_pose(j["camera"]["pose"], s.pose, path);
   }
 }
 

@@ -212,6 +212,7 @@ void AppFiles::request_export(const std::string& path) {
 
 // Where the Save field says: the open session's file, or the one beside the scan.
 void AppFiles::save_session() {
+  if (before_save_) before_save_();
   editor_.save_session(flags_.session_path);
   flags_.session_path = editor_.session_path();
   flags_.message = "saved " + editor_.session_path();

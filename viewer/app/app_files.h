@@ -17,6 +17,9 @@ class AppFiles {
   // `opened` is called after each open, whatever asked for it (a dialog's
   // answer too): the view forgets the last file's picture and tools.
   AppFiles(panels::Editor& e, panels::PanelState& flags, std::function<void()> opened);
+  // Called just before a session is written: the view puts its camera into
+  // the state, so the session reopens as it was left.
+  void set_before_save(std::function<void()> fn) { before_save_ = std::move(fn); }
 
   // Opens a scan (offering back a crashed session's autosave) or, for a
   // *.holorecon.json, a session. Throws holo::Error; a failed open is not
@@ -57,6 +60,7 @@ class AppFiles {
   panels::Editor& editor_;
   panels::PanelState& flags_;
   std::function<void()> opened_;
+  std::function<void()> before_save_;
   std::string field_scan_, field_session_;  // what the Save field was set from
   std::string recent_candidate_;            // opened, not yet known to import
   bool quit_ = false;

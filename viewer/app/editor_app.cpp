@@ -33,6 +33,7 @@ EditorApp::EditorApp(int w, int h)
   ImGui::SetCurrentContext(imgui_);
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // a fixed layout: goldens and scripts see the same panels
+  files_.set_before_save([this] { keep_view(); });
   // Held keys repeat at the window system's pace and after its delay (each
   // GLFW_REPEAT is a new press, gui.cpp), not ImGui's on top of it.
   io.KeyRepeatDelay = 1e9f;
@@ -53,7 +54,29 @@ EditorApp::~EditorApp() {
 void EditorApp::opened() {
   tools_.clear();
   camera_fitted_ = false;
+  restore_view_ = editor_.state().pose.set;  // a session saved with its view
   sync_.forget();
+}
+
+// What a session is saved with: the camera and whether the plan was on.
+void EditorApp::keep_view() {
+  panels::CameraPose pose;
+  pose.set = true;
+  pose.yaw = camera_.yaw(), pose.pitch = camera_.pitch(), pose.distance = camera_.distance();
+  for (int k = 0; k < 3; ++k) pose.target[k] = camera_.target()[k];
+  editor_.apply(panels::action::SetCameraPose{pose, plan_});
+}
+
+// A session's view back, once its scene is there: the plan view as it was,
+// the camera where it was (no fit).
+void EditorApp::restore_view() {
+  restore_view_ = false;
+  const panels::EditorState& s = editor_.state();
+  if (s.plan != plan_) toggle_plan();
+  const auto& t = s.pose.target;
+  camera_.set_pose(s.pose.yaw, s.pose.pitch, s.pose.distance, Vec3(t[0], t[1], t[2]));
+  camera_fitted_ = true;
+  last_view_ = shown_view();
 }
 
 void EditorApp::resize(int w, int h) {
@@ -78,6 +101,7 @@ void EditorApp::show_scene(Scene scene) {
       if (it.segment.empty() || it.segment == s.solo) keep.push_back(std::move(it));
     scene.items = std::move(keep);
   }
+  if (restore_view_ && scene.bounds.valid()) restore_view();
   if (!camera_fitted_ || last_view_ != shown_view()) {
     set_camera_preset();
     fit_camera(scene.bounds);

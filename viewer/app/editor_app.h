@@ -80,6 +80,7 @@ class EditorApp {
   // (move_corner, undoable). The camera pans and zooms like a map.
   void toggle_plan();
   bool plan() const { return plan_; }
+  const Camera& camera() const { return camera_; }
   // A press on a corner, a wall or an opening starts dragging it, or places
   // a drawn wall's end: true when it did (the camera then stays); the release
   // makes the edit. `free` (Alt held): no snapping. The mouse moving over the
@@ -119,7 +120,10 @@ class EditorApp {
   void set_camera_preset();
   void fit_camera(const Box3& bounds);  // into the space between the panels
   void judge_last_edit();
-  size_t judged_edit_ = 0;  // the plan edit (1-based) whose fate the status line awaits
+  void keep_view();
+  void restore_view();
+  bool restore_view_ = false;  // an opened session's camera waits for its scene
+  size_t judged_edit_ = 0;     // the plan edit (1-based) whose fate the status line awaits
   void screenshot(const std::string& path);
   void answer_replace(panels::UiRequests::Answer a);
   bool dialog_needs_frames();
