@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "colours.h"
+#include "polygon2d.h"
 #include "report.h"
 #include "stages/align_stage.h"
 #include "stages/clean_stage.h"
@@ -16,6 +17,9 @@
 
 namespace holo::panels {
 namespace {
+
+// m above the floor: where a wall's label sits before the shell gives the ceiling.
+constexpr double kLabelHeight = 1.2;
 
 // Surface areas by orientation, as the HoloLens SDK's scan-quality numbers.
 void surface_areas(const Pipeline& p, PanelModel& m) {
@@ -74,6 +78,24 @@ void room_numbers(const Pipeline& p, const ShellOut& s, PanelModel& m) {
     m.wall_spans.push_back({s.edges[i].label, s.edge_length(i), at});
     m.perimeter += s.edge_length(i);
   }
+}
+
+// Before the shell stage has run (the layout stage shown, or an edit made
+// there): the walls' labels and lengths and the floor's area from the
+// outline itself, so they do not vanish with each edit until a later stage.
+void outline_numbers(const Pipeline& p, const LayoutOut& lay, PanelModel& m) {
+  const AlignOut& al = p.get<AlignOut>();
+  const FloorOut* fl = p.find<FloorOut>();
+  const double y = (fl && fl->floor ? fl->floor->level() : 0.0) + kLabelHeight;
+  const size_t n = lay.polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    const V2 mid = (lay.polygon[i] + lay.polygon[(i + 1) % n]) / 2;
+    m.wall_lengths.push_back({lay.edges[i].label, lay.edges[i].kind, lay.edge_length(i)});
+    m.wall_spans.push_back(
+        {lay.edges[i].label, lay.edge_length(i), al.to_scan(Vec3d(mid.x(), y, mid.y()))});
+    m.perimeter += lay.edge_length(i);
+  }
+  m.floor_area = std::abs(signed_area(lay.polygon));
 }
 
 void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
@@ -135,9 +157,11 @@ PanelModel build_panel_model(const Pipeline& p, const std::vector<StageStatus>& 
   std::sort(m.objects.begin(), m.objects.end(), [](const ObjectRow& a, const ObjectRow& b) {
     return a.id.size() != b.id.size() ? a.id.size() < b.id.size() : a.id < b.id;
   });
-  if (const ShellOut* s = p.find<ShellOut>()) room_numbers(p, *s, m);
+  const ShellOut* shell = p.find<ShellOut>();
+  if (shell) room_numbers(p, *shell, m);
   if (const LayoutOut* lay = p.find<LayoutOut>(); lay && p.done("layout")) {
     plan_model(p, *lay, m.plan);
+    if (!shell) outline_numbers(p, *lay, m);
   }
   m.warnings = warning_lines(p);
   return m;

@@ -22,6 +22,7 @@
 #include "import/import.h"
 #include "io/read_file.h"
 #include "panel_model.h"
+#include "polygon2d.h"
 #include "report.h"
 #include "stages/layout_stage.h"
 #include "stages/scan_frame_json.h"
@@ -80,6 +81,31 @@ TEST(Editor, EditsRunInTheBackgroundAndUndoRedo) {
   // The autosave has every edit.
   const auto j = nlohmann::json::parse(read_file_bytes(e.autosave_path()));
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.04);
+}
+
+// At the layout stage (the shell not run): the walls' labels and lengths and
+// the floor's area come from the outline, so an edit there does not make
+// them vanish until a later stage is shown.
+TEST(Editor, TheLayoutStageAloneGivesTheWallsTheirLabelsAndLengths) {
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  TempDir tmp;
+  Pipeline p;
+  p.set_scan_path(tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh)));
+  p.run_until(Pipeline::stage_index("layout"));
+  ASSERT_EQ(p.find<ShellOut>(), nullptr);
+  const auto m = panels::build_panel_model(p, {});
+  const LayoutOut& lay = p.get<LayoutOut>();
+  ASSERT_EQ(m.wall_spans.size(), lay.polygon.size());
+  EXPECT_FALSE(m.has_shell);
+  for (size_t i = 0; i < lay.polygon.size(); ++i) {
+    EXPECT_EQ(m.wall_spans[i].id, lay.edges[i].label);
+    EXPECT_NEAR(m.wall_spans[i].length, lay.edge_length(i), 1e-9);
+  }
+  EXPECT_NEAR(m.floor_area, std::abs(signed_area(lay.polygon)), 1e-9);
+  EXPECT_GT(m.perimeter, 0);
 }
 
 // A newer state cancels only a stage it makes stale: outline edits streamed

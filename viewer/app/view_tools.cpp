@@ -33,7 +33,7 @@ std::string at_text(const Vec3& p) {
 // middle is on screen, and the room's figures at the top of the view; drawn
 // under the panels (ImGui's background list), in the window's screenshots.
 void ViewTools::draw_dimensions(const ViewState& v, const panels::PanelModel& m) const {
-  if (!m.has_shell) return;
+  if (!m.has_shell && m.wall_spans.empty()) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   auto label = [&](const std::string& text, float x, float y) {
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
@@ -52,9 +52,13 @@ void ViewTools::draw_dimensions(const ViewState& v, const panels::PanelModel& m)
     std::snprintf(buf, sizeof buf, "%s %.2f m", w.id.c_str(), w.length);
     label(buf, x, y);
   }
-  std::snprintf(buf, sizeof buf,
-                "floor %.2f m2   perimeter %.2f m   ceiling %.2f m   volume %.1f m3", m.floor_area,
-                m.perimeter, m.ceiling_height, m.volume);
+  if (m.has_shell)
+    std::snprintf(buf, sizeof buf,
+                  "floor %.2f m2   perimeter %.2f m   ceiling %.2f m   volume %.1f m3",
+                  m.floor_area, m.perimeter, m.ceiling_height, m.volume);
+  else  // the outline alone: the shell stage gives the height
+    std::snprintf(buf, sizeof buf, "floor %.2f m2   perimeter %.2f m   (outline)", m.floor_area,
+                  m.perimeter);
   label(buf, float(v.width) / 2, 22);
 }
 
