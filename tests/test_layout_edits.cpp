@@ -105,6 +105,25 @@ TEST(LayoutEdits, AWallTypedToALengthIsThatLong) {
       InputError);
 }
 
+// An edge of an edited outline on a seen wall's line is that wall: both
+// halves of a wall a corner was inserted in keep its name (the second was
+// "edit-1"); pulled off the line, the new edge is the technician's.
+TEST(LayoutEdits, EdgesOnASeenWallsLineAreThatWall) {
+  Room r = rect_room();
+  const std::string wall = r.p->get<LayoutOut>().edges[0].label;
+  edit(r, {make(Op::kInsertCorner, mid(r, 0))});
+  const auto& edges = r.p->get<LayoutOut>().edges;
+  ASSERT_EQ(edges.size(), 5u);
+  EXPECT_EQ(edges[0].label, wall);
+  EXPECT_EQ(edges[1].label, wall);
+  EXPECT_EQ(edges[1].kind, EdgeKind::kWall);
+  LayoutEdit pull = make(Op::kMoveCorner, mid(r, 0));
+  const Eigen::Vector2d centre = (r.corners[0] + r.corners[2]) / 2;
+  pull.to = mid(r, 0) + (centre - mid(r, 0)).normalized() * 0.6;
+  edit(r, {make(Op::kInsertCorner, mid(r, 0)), pull});
+  EXPECT_EQ(r.p->get<LayoutOut>().edges[1].kind, EdgeKind::kDrawn);
+}
+
 TEST(LayoutEdits, CornersCanBeMovedInsertedAndDeleted) {
   Room r = rect_room();
   // A corner pulled out diagonally by 0.5 m each way: a larger, non-right room.

@@ -161,6 +161,34 @@ void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, L
   }
 }
 
+// An edited outline's gap or drawn edge that lies on a seen wall's line (a
+// wall moved or drawn onto it, the half of a wall a corner was inserted in)
+// is that wall: its name and seen share, not "gap-N" (a wall the scan never
+// saw) or "edit-N". On the line: parallel within 5 deg, both ends within
+// `near` of it (layout.near, as the automatic outline's walls are), and seen
+// along at least 0.3 of it (as label_edges asks).
+void name_edges_on_seen_walls(LayoutOut& out, double near) {
+  constexpr double kParallel = 0.087;  // sin 5 deg
+  const size_t n = out.polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    OutlineEdge& e = out.edges[i];
+    if (e.kind != EdgeKind::kGap && e.kind != EdgeKind::kDrawn) continue;
+    const V2 a = out.polygon[i], b = out.polygon[(i + 1) % n];
+    const V2 d = (b - a).normalized();
+    for (const LayoutLine& l : out.lines) {
+      if (l.wall.empty() || l.excluded ||
+          std::abs(d.x() * l.dir.y() - d.y() * l.dir.x()) > kParallel)
+        continue;
+      if (std::abs(l.offset_of(a)) > near || std::abs(l.offset_of(b)) > near) continue;
+      const double seen =
+          l.seen_share(std::min(l.t_of(a), l.t_of(b)), std::max(l.t_of(a), l.t_of(b)));
+      if (seen < 0.3) continue;
+      e = {l.wall, EdgeKind::kWall, seen};
+      break;
+    }
+  }
+}
+
 // The technician's corrections over the automatic outline (layout_edits.h):
 // their points from the scan frame to the aligned one, on the floor; the
 // openings kept by where they are and put back on the nearest wall.
@@ -262,7 +290,10 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   label_edges(room, out.lines, walls.size(), out);
   mark_corners(room, out.lines, out);
   out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near, o.openings);
-  if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx);
+  if (!ctx.inputs.layout_edits.empty()) {
+    apply_edits(in, out, ctx);
+    name_edges_on_seen_walls(out, lo.near);
+  }
   size_t gaps = 0;
   for (const OutlineEdge& e : out.edges) gaps += e.kind == EdgeKind::kGap;
   if (gaps) ctx.warn(std::to_string(gaps) + " edge(s) of the outline follow no seen wall (gap-N)");
