@@ -192,7 +192,7 @@ void name_edges_on_seen_walls(LayoutOut& out, double near) {
 // The technician's corrections over the automatic outline (layout_edits.h):
 // their points from the scan frame to the aligned one, on the floor; the
 // openings kept by where they are and put back on the nearest wall.
-void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx) {
+void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx, double near) {
   const AlignOut& al = in.get<AlignOut>();
   const Plane floor = al.to_scan(in.get<FloorOut>().floor->plane);
   const double y = std::abs(floor.normal.y()) > 1e-6 ? -floor.d / floor.normal.y() : 0;
@@ -226,6 +226,7 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
   out.corner_seen = eo.corner_seen;
   out.rooms[0].polygon = eo.polygon;
   out.rooms[0].area = signed_area(eo.polygon);
+  name_edges_on_seen_walls(out, near);  // before the openings take their walls' names
   out.openings.clear();
   for (const auto& op : eo.openings) {
     size_t edge = 0;
@@ -290,10 +291,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   label_edges(room, out.lines, walls.size(), out);
   mark_corners(room, out.lines, out);
   out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near, o.openings);
-  if (!ctx.inputs.layout_edits.empty()) {
-    apply_edits(in, out, ctx);
-    name_edges_on_seen_walls(out, lo.near);
-  }
+  if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx, lo.near);
   size_t gaps = 0;
   for (const OutlineEdge& e : out.edges) gaps += e.kind == EdgeKind::kGap;
   if (gaps) ctx.warn(std::to_string(gaps) + " edge(s) of the outline follow no seen wall (gap-N)");
