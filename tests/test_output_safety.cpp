@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "editor/edit_journal.h"
@@ -384,6 +385,9 @@ TEST(OutputSafety, TheSameScanAThousandTimesLargerTakesTheSameMemory) {
 // points do not fit. (AddressSanitizer reserves terabytes of address space:
 // no cap can be set under it.)
 TEST(OutputSafety, OutOfMemoryInAStageExitsSixNamingTheStage) {
+  // The binary is the sanitizer build's when scripts/sanitize.sh runs the tests (it sets
+  // ASAN_OPTIONS); this file itself may be built without the flag.
+  if (std::getenv("ASAN_OPTIONS")) GTEST_SKIP() << "no address-space cap under AddressSanitizer";
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "no address-space cap under AddressSanitizer";
 #endif
