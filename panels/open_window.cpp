@@ -14,11 +14,14 @@ void open_window(PanelState& f, UiRequests& r) {
   if (!f.show_open) return;
   ImGui::SetNextWindowSize(ImVec2(420, 360), ImGuiCond_FirstUseEver);
   ImGui::Begin("Open a scan", &f.show_open);
-  // A path typed (or pasted) and Enter, or a file picked below.
+  // A path typed (or pasted) and Enter, or a file picked below. The last
+  // path is selected: typing replaces it (it was appended to), an arrow key
+  // edits it.
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(-60);
   const bool typed =
-      ImGui::InputText("##open_path", &f.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+      ImGui::InputText("##open_path", &f.open_path,
+                       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   ImGui::SameLine();
   if ((ImGui::Button("Open") || typed) && !f.open_path.empty()) {
     r.open_scan = f.open_path;

@@ -454,5 +454,31 @@ TEST(GuiWindow, EnterInTheExportFieldWritesBesideTheScan) {
   EXPECT_NE(d.log.find("exported " + tmp.path("plan.svg")), std::string::npos) << d.log;
 }
 
+// The Open field offers the last path selected: what is typed replaces it
+// (it was appended to the old path, the cursor at its end).
+TEST(GuiWindow, TypingInTheOpenFieldReplacesTheLastPath) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  const Driven d = drive(tmp,
+                         "start room.obj\n"
+                         "title 'room\\.obj'\n"
+                         "await 'grep -q \"up to final\" app.log'\n"
+                         "keys ctrl+o\n"
+                         "await 'grep -q \"type or paste\" app.log'; sleep 0.3\n"
+                         "xdotool type --delay 20 \"$D/first.obj\"; keys Return\n"
+                         "await 'grep -q \"first.obj: no such file\" app.log'\n"
+                         "keys ctrl+o; sleep 0.5\n"
+                         "xdotool type --delay 20 \"$D/second.obj\"; keys Return\n"
+                         "await 'grep -q \"such file\" app.log && grep -q \"second.obj\" app.log'\n"
+                         "keys Escape\n"
+                         "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  const size_t at = d.log.find("/second.obj: no such file");
+  ASSERT_NE(at, std::string::npos) << d.log;
+  const size_t line = d.log.rfind('\n', at);
+  EXPECT_EQ(d.log.substr(line + 1, at - line).find("first.obj"), std::string::npos) << d.log;
+}
+
 }  // namespace
 }  // namespace holo::testing
