@@ -9,7 +9,9 @@
 
 #include "error.h"
 #include "io/read_file.h"
+#include "layout/apply_layout_edits.h"
 #include "layout/layout_edits.h"
+#include "polygon2d.h"
 #include "stages/layout_stage.h"
 #include "stages/scan_frame_json.h"
 #include "stages/shell_stage.h"
@@ -122,6 +124,26 @@ TEST(LayoutEdits, EdgesOnASeenWallsLineAreThatWall) {
   pull.to = mid(r, 0) + (centre - mid(r, 0)).normalized() * 0.6;
   edit(r, {make(Op::kInsertCorner, mid(r, 0)), pull});
   EXPECT_EQ(r.p->get<LayoutOut>().edges[1].kind, EdgeKind::kDrawn);
+}
+
+// Found by fuzzing (tests/fuzz/seeds/apply_edits/crash-infinite-corner.json):
+// edits that shrink a wall to a point made its neighbours meet at infinity,
+// and the outline took an infinite corner. Such an edit is skipped now.
+TEST(LayoutEdits, NoEditLeavesACornerAtInfinity) {
+  EditableOutline o;
+  o.polygon = {{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}};
+  for (size_t i = 0; i < o.polygon.size(); ++i) {
+    o.edges.push_back({"wall-" + std::to_string(i + 1), EdgeKind::kWall, 1});
+    o.corner_seen.push_back(true);
+  }
+  const auto edits =
+      load_layout_edits_file(std::string(HOLORECON_SOURCE_DIR) +
+                             "/tests/fuzz/seeds/apply_edits/crash-infinite-corner.json");
+  std::vector<PlacedEdit> placed;
+  for (const auto& e : edits) placed.push_back({e, V2(e.at.x(), e.at.y()), V2(e.to.x(), e.to.y())});
+  apply_layout_edits(o, placed);
+  for (const V2& q : o.polygon) EXPECT_TRUE(q.allFinite()) << q.transpose();
+  EXPECT_GT(signed_area(o.polygon), 0);
 }
 
 TEST(LayoutEdits, CornersCanBeMovedInsertedAndDeleted) {

@@ -36,7 +36,9 @@ size_t nearest_edge(const Ring& r, const V2& p, double& d) {
 std::optional<V2> meet(const V2& a, const V2& b, const V2& c, const V2& d) {
   const V2 r = b - a, s = d - c;
   const double cross = r.x() * s.y() - r.y() * s.x();
-  if (std::abs(cross) < 1e-9 * r.norm() * s.norm()) return std::nullopt;
+  // Parallel, or a line of no length (a wall shrunk to a point): no meeting
+  // point (it divided by zero: an infinite corner, found by fuzzing).
+  if (!(std::abs(cross) > 1e-9 * r.norm() * s.norm())) return std::nullopt;
   const V2 q = c - a;
   return a + r * ((q.x() * s.y() - q.y() * s.x()) / cross);
 }
@@ -51,7 +53,9 @@ bool segments_cross(const V2& a, const V2& b, const V2& c, const V2& d) {
 
 bool valid(const Ring& r) {
   const size_t n = r.size();
-  if (n < 3 || signed_area(r) < 0.05) return false;
+  for (const V2& q : r)
+    if (!q.allFinite()) return false;
+  if (n < 3 || !(signed_area(r) >= 0.05)) return false;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // neighbours through the closing corner
