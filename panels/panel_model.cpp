@@ -63,38 +63,37 @@ void segment_rows(const Pipeline& p, PanelModel& m) {
     for (const Segment& s : w->walls) row(s);
 }
 
+// Each wall's label and length, and where its label sits (height `y` above
+// the aligned frame's origin, scan frame): the shell's walls, or before the
+// shell the outline's (both have polygon, edges and edge_length).
+template <class Outline>
+void wall_numbers(const AlignOut& al, const Outline& o, double y, PanelModel& m) {
+  const size_t n = o.polygon.size();
+  for (size_t i = 0; i < n; ++i) {
+    const V2 mid = (o.polygon[i] + o.polygon[(i + 1) % n]) / 2;
+    m.wall_lengths.push_back({o.edges[i].label, o.edges[i].kind, o.edge_length(i)});
+    m.wall_spans.push_back(
+        {o.edges[i].label, o.edge_length(i), al.to_scan(Vec3d(mid.x(), y, mid.y()))});
+    m.perimeter += o.edge_length(i);
+  }
+}
+
 void room_numbers(const Pipeline& p, const ShellOut& s, PanelModel& m) {
   m.has_shell = true;
   m.watertight = s.watertight;
   m.floor_area = s.floor_area;
   m.ceiling_height = s.height;
   m.volume = s.volume;
-  const AlignOut& al = p.get<AlignOut>();
-  const size_t n = s.polygon.size();
-  for (size_t i = 0; i < n; ++i) {
-    m.wall_lengths.push_back({s.edges[i].label, s.edges[i].kind, s.edge_length(i)});
-    const V2 mid = (s.polygon[i] + s.polygon[(i + 1) % n]) / 2;
-    const Vec3d at = al.to_scan(Vec3d(mid.x(), (s.floor_y + s.ceiling_y) / 2, mid.y()));
-    m.wall_spans.push_back({s.edges[i].label, s.edge_length(i), at});
-    m.perimeter += s.edge_length(i);
-  }
+  wall_numbers(p.get<AlignOut>(), s, (s.floor_y + s.ceiling_y) / 2, m);
 }
 
 // Before the shell stage has run (the layout stage shown, or an edit made
 // there): the walls' labels and lengths and the floor's area from the
 // outline itself, so they do not vanish with each edit until a later stage.
 void outline_numbers(const Pipeline& p, const LayoutOut& lay, PanelModel& m) {
-  const AlignOut& al = p.get<AlignOut>();
   const FloorOut* fl = p.find<FloorOut>();
-  const double y = (fl && fl->floor ? fl->floor->level() : 0.0) + kLabelHeight;
-  const size_t n = lay.polygon.size();
-  for (size_t i = 0; i < n; ++i) {
-    const V2 mid = (lay.polygon[i] + lay.polygon[(i + 1) % n]) / 2;
-    m.wall_lengths.push_back({lay.edges[i].label, lay.edges[i].kind, lay.edge_length(i)});
-    m.wall_spans.push_back(
-        {lay.edges[i].label, lay.edge_length(i), al.to_scan(Vec3d(mid.x(), y, mid.y()))});
-    m.perimeter += lay.edge_length(i);
-  }
+  wall_numbers(p.get<AlignOut>(), lay, (fl && fl->floor ? fl->floor->level() : 0.0) + kLabelHeight,
+               m);
   m.floor_area = std::abs(signed_area(lay.polygon));
 }
 

@@ -90,14 +90,16 @@ std::optional<ParamEdit> param_panel(const ParamSet& params, const std::string& 
     if (label_above) {
       ImGui::TextUnformatted(d.label.c_str());
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value", d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
+        ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value", d.help.c_str(), d.id.c_str(),
+                          d.describe_range().c_str());
     }
     const std::string hidden = "##" + d.id;
     const bool changed =
         value_widget(d, label_above ? hidden.c_str() : d.label.c_str(), value, next, width);
     const bool released = ImGui::IsItemDeactivatedAfterEdit();
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value", d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
+      ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value", d.help.c_str(), d.id.c_str(),
+                        d.describe_range().c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("reset") && !same_value(value, d.def))
       edit = ParamEdit{d.id, d.def, true};

@@ -77,7 +77,11 @@ const std::vector<Shortcut>& shortcuts() {
       {C::kAddDoor, {{K::kO}}, "", "plan: add a door here", true},
       {C::kAddWindow, {{K::kO, false, true}}, "", "plan: add a window here", true},
       {C::kDelete, {{K::kDelete}}, "", "plan: delete the corner, wall or opening here", true},
-      {C::kNone, {}, "right click", "plan: a menu of these; an opening's sizes; a wall's length to type", true},
+      {C::kNone,
+       {},
+       "right click",
+       "plan: a menu of these; an opening's sizes; a wall's length to type",
+       true},
       {C::kHelp, {{K::kF1}}, "", "this help"},
       {C::kQuit, {{K::kEscape}}, "", "quit"},
   };

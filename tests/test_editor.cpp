@@ -394,23 +394,30 @@ TEST(Session, AutosavePerScanIsOfferedBackAfterACrash) {
   EXPECT_TRUE(std::filesystem::exists(f.autosave_path()));
 }
 
+// A child process opens the scan, makes the edits and is killed with
+// SIGKILL (no destructor, no flush): true once it died so.
+bool edited_then_killed(const std::string& scan, void (*edits)(panels::Editor&)) {
+  const pid_t child = fork();
+  if (child < 0) return false;
+  if (child == 0) {
+    panels::Editor e;
+    e.open_scan(scan);
+    edits(e);
+    kill(getpid(), SIGKILL);
+  }
+  int status = 0;
+  return waitpid(child, &status, 0) == child && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+}
+
 // kill -9 right after an edit: the next open of the scan offers the edit back.
 TEST(Session, AnEditSurvivesKillDashNine) {
   TempDir tmp;
   setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
   const std::string scan = room_file(tmp);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    panels::Editor e;
-    e.open_scan(scan);
+  ASSERT_TRUE(edited_then_killed(scan, [](panels::Editor& e) {
     e.apply(a::SetParam{"walls.distance", 0.042});
     e.apply(a::SetExcluded{"wall-3", true});
-    kill(getpid(), SIGKILL);
-  }
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  }));
   panels::Editor f;
   f.open_scan(scan);
   ASSERT_NE(f.recovery_path(), "");
@@ -457,20 +464,12 @@ TEST(Session, OutlineEditsSurviveKillDashNineThroughUndoAndNewEdits) {
   TempDir tmp;
   setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
   const std::string scan = room_file(tmp);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    panels::Editor e;
-    e.open_scan(scan);
+  ASSERT_TRUE(edited_then_killed(scan, [](panels::Editor& e) {
     for (int i = 1; i <= 5; ++i) e.apply(a::AddLayoutEdit{moved_wall(0.01 * i)});
     e.undo();
     e.undo();
     e.apply(a::AddLayoutEdit{moved_wall(-0.2)});
-    kill(getpid(), SIGKILL);
-  }
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  }));
   panels::Editor f;
   f.open_scan(scan);
   ASSERT_NE(f.recovery_path(), "");
