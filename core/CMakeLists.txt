@@ -20,6 +20,7 @@ add_library(holorecon_readers STATIC
   io/read_file.cpp
   pipeline_inputs.cpp
   decisions_json.cpp
+  ids.cpp
   layout/layout_edits_json.cpp
 )
 target_include_directories(holorecon_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -74,7 +75,6 @@ add_library(holorecon_core STATIC
   modules/module_loader.cpp
   decisions.cpp
   id_check.cpp
-  ids.cpp
 )
 if(HOLORECON_SANITIZE)
   # CGAL's Arrangement_2 reaches its DCEL records through its own Halfedge and

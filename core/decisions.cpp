@@ -6,6 +6,7 @@
 #include "io/json_file.h"
 #include "pipeline.h"
 #include "stages/objects_stage.h"
+#include "stages/walls_stage.h"
 
 namespace holo {
 
@@ -26,6 +27,7 @@ void load_decisions_file(const std::string& path, Pipeline& p) {
   }
   p.set_decisions(od.decisions);
   if (!od.hints.empty()) p.set_object_hints(od.hints);
+  if (j.contains("walls")) p.set_wall_hints(parse_wall_hints(j["walls"], path));
 }
 
 json objects_json(const Pipeline& p) {
@@ -39,6 +41,7 @@ std::string decisions_json(const Pipeline& p) {
   json j = {{"scan", p.inputs().scan_path},
             {"exclude", std::vector<std::string>(p.excluded().begin(), p.excluded().end())},
             {"objects", objects_json(p)}};
+  if (const WallsOut* w = p.find<WallsOut>()) j["walls"] = wall_hints_json(w->known);
   return j.dump(2) + "\n";
 }
 

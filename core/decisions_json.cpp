@@ -3,8 +3,11 @@
 // readers library (and its fuzz harness) has it without the pipeline.
 #include <nlohmann/json.hpp>
 
+#include <set>
+
 #include "decisions.h"
 #include "error.h"
+#include "ids.h"
 
 namespace holo {
 
@@ -54,6 +57,38 @@ ObjectDecisions parse_object_decisions(const json& o, const std::string& path) {
     throw InputError(path, "objects", "expected a list or an object");
   }
   return out;
+}
+
+std::vector<WallHint> parse_wall_hints(const json& walls, const std::string& path) {
+  if (!walls.is_array()) throw InputError(path, "walls", "expected a list");
+  std::vector<WallHint> out;
+  std::set<std::string> ids;
+  for (size_t k = 0; k < walls.size(); ++k) {
+    const json& e = walls[k];
+    const std::string where = "walls[" + std::to_string(k) + "]";
+    if (!e.is_object() || !e.contains("id") || !e["id"].is_string() ||
+        id_kind(e["id"].get<std::string>()) != IdKind::kWall ||
+        id_number(e["id"].get<std::string>()) <= 0 || !e.contains("start") || !e.contains("end"))
+      throw InputError(path, where,
+                       "expected {\"id\": \"wall-N\", \"start\": [..], \"end\": [..]}");
+    WallHint h{e["id"], vec3(e["start"], path, where + ".start"),
+               vec3(e["end"], path, where + ".end")};
+    if (!h.start.allFinite() || !h.end.allFinite() || h.start.cwiseAbs().maxCoeff() > 1e7 ||
+        h.end.cwiseAbs().maxCoeff() > 1e7)
+      throw InputError(path, where, "expected finite coordinates within 1e7 m");
+    if (!ids.insert(h.id).second) throw InputError(path, where, h.id + " is given twice");
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+json wall_hints_json(const std::vector<WallHint>& walls) {
+  json a = json::array();
+  for (const WallHint& h : walls)
+    a.push_back({{"id", h.id},
+                 {"start", {h.start.x(), h.start.y(), h.start.z()}},
+                 {"end", {h.end.x(), h.end.y(), h.end.z()}}});
+  return a;
 }
 
 }  // namespace holo

@@ -110,6 +110,12 @@ void Pipeline::set_object_hints(std::vector<ObjectHint> hints) {
   input_changed(kReadsObjectHints);
 }
 
+void Pipeline::set_wall_hints(std::vector<WallHint> hints) {
+  if (hints == inputs_.wall_hints) return;
+  inputs_.wall_hints = std::move(hints);
+  input_changed(kReadsWallHints);
+}
+
 void Pipeline::set_layout_edits(std::vector<LayoutEdit> edits) {
   if (edits == inputs_.layout_edits) return;
   inputs_.layout_edits = std::move(edits);

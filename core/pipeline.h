@@ -53,6 +53,7 @@ class Pipeline {
   void set_decisions(std::map<std::string, Decision> decisions);
   // Where objects were in an earlier run (a decisions file), to keep their ids.
   void set_object_hints(std::vector<ObjectHint> hints);
+  void set_wall_hints(std::vector<WallHint> hints);
   // The technician's outline corrections (layout/layout_edits.h), applied by the layout stage.
   void set_layout_edits(std::vector<LayoutEdit> edits);
 

@@ -32,12 +32,25 @@ struct ObjectHint {
   }
 };
 
+// Where a wall was in an earlier run (scan frame: the ends of its seen extent
+// at the aligned frame's y = 0, in the order that tells which way it faces,
+// see wall_ids.h): a new run gives the wall it finds there the same id, so
+// exclusions, colours and the plan's names survive parameter changes.
+struct WallHint {
+  std::string id;
+  Vec3d start{0, 0, 0}, end{0, 0, 0};
+  bool operator==(const WallHint& o) const {
+    return id == o.id && start == o.start && end == o.end;
+  }
+};
+
 struct PipelineInputs {
   std::string scan_path;                      // empty when the scan is held in memory
   std::shared_ptr<const Scan> scan;           // in memory (tests, generated rooms), else null
   std::set<std::string> excluded;             // segment ids the user turned off
   std::map<std::string, Decision> decisions;  // object id -> the user's decision
   std::vector<ObjectHint> object_hints;       // from a decisions file
+  std::vector<WallHint> wall_hints;           // from a session
   std::vector<LayoutEdit> layout_edits;       // the technician's outline corrections
 };
 
@@ -49,6 +62,7 @@ enum Reads : unsigned {
   kReadsDecisions = 4,
   kReadsObjectHints = 8,
   kReadsLayoutEdits = 16,
+  kReadsWallHints = 32,
 };
 
 }  // namespace holo

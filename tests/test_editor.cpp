@@ -323,6 +323,13 @@ TEST(Session, ADecisionFollowsTheObjectNotItsNumber) {
   e.save_session(session);
   // As if the session's run had numbered them the other way round.
   nlohmann::json j = nlohmann::json::parse(read_file_bytes(session));
+  // Every object is listed (its id kept on reopening), the decided ones with
+  // their decisions; as a session from elsewhere, only those two are kept.
+  ASSERT_EQ(j["objects"].size(), ids.size());
+  nlohmann::json decided = nlohmann::json::array();
+  for (const auto& o : j["objects"])
+    if (o.contains("decision")) decided.push_back(o);
+  j["objects"] = decided;
   ASSERT_EQ(j["objects"].size(), 2u);
   ASSERT_TRUE(j["objects"][0].contains("centroid"));
   j["objects"][0]["id"] = ids[1];
@@ -494,6 +501,7 @@ TEST(Session, AnOutlineEditWritesALineNotTheHistory) {
   setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1);
   panels::Editor e;
   e.open_scan(room_file(tmp));
+  e.worker().wait_idle();  // the walls and objects found, whose ids the autosave lists
   std::vector<uintmax_t> autosave, journal;
   for (int i = 1; i <= 3000; ++i) {
     e.apply(a::AddLayoutEdit{moved_wall(i % 2 ? 0.05 : -0.05)});

@@ -104,7 +104,8 @@ void check_outputs(const ScriptRun& r, const std::string& label) {
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.035) << label;
   EXPECT_EQ(j["hidden"], nlohmann::json::array({"wall-1"})) << label;
   std::map<std::string, std::string> dec;
-  for (const auto& o : j["objects"]) dec[o["id"]] = o["decision"];
+  for (const auto& o : j["objects"])
+    if (o.contains("decision")) dec[o["id"]] = o["decision"];
   EXPECT_EQ(dec["object-2"], "keep") << label;
   // The exported model: the shell (one closed part round the room) plus one
   // object's mesh, lying in one of the generator's objects; no other object.

@@ -69,6 +69,13 @@ TEST(GuiWindow, AReopenedSessionKeepsEveryDecisionOnItsObject) {
   ASSERT_EQ(first.exit_status, 0) << first.log;
   const std::string session = tmp.path("room.holorecon.json");
   nlohmann::json saved = read_json(session);
+  // Every object is listed (its id kept on reopening), two with decisions;
+  // as a session from elsewhere, only those two are kept.
+  ASSERT_EQ(saved["objects"].size(), objects.size()) << saved.dump(1);
+  nlohmann::json decided = nlohmann::json::array();
+  for (const auto& o : saved["objects"])
+    if (o.contains("decision")) decided.push_back(o);
+  saved["objects"] = decided;
   ASSERT_EQ(saved["objects"].size(), 2u) << saved.dump(1);
   std::vector<std::pair<Vec3d, std::string>> truth;  // centre, decision
   SynthOptions so;
@@ -96,7 +103,10 @@ TEST(GuiWindow, AReopenedSessionKeepsEveryDecisionOnItsObject) {
                               "finish\n");
   ASSERT_EQ(second.exit_status, 0) << second.log;
   const nlohmann::json again = read_json(tmp.path("again.holorecon.json"));
-  ASSERT_EQ(again["objects"].size(), 2u) << again.dump(1);
+  ASSERT_EQ(again["objects"].size(), objects.size()) << again.dump(1);
+  size_t decided_again = 0;
+  for (const auto& o : again["objects"]) decided_again += o.contains("decision");
+  EXPECT_EQ(decided_again, 2u) << again.dump(1);
   for (const auto& [centre, decision] : truth) {
     bool found = false;
     for (const auto& o : again["objects"])
@@ -115,24 +125,28 @@ TEST(GuiWindow, AfterKillDashNineTheNextStartOffersTheEditsBack) {
   TempDir tmp;
   room(tmp);
   tmp.write("edit.txt", "wait\nset walls.distance 0.042\nexclude wall-3\nwait\n");
-  const Driven d = drive(tmp,
-                         "start room.obj --script edit.txt\n"
-                         // Both edits made (the second waits for the pipeline): then the crash.
-                         "await 'grep -qs wall-3 \"$XDG_STATE_HOME\"/holorecon/autosave/*'\n"
-                         "kill -9 $app; wait $app\n"
-                         "start room.obj\n"
-                         "title 'room\\.obj \\(unsaved session\\)$'\n"
-                         // Enter, until the recovered edits show (the dialog's first frame may
-                         // come after the first press).
-                         "for i in $(seq 20); do\n"
-                         "  keys Return\n"
-                         "  xdotool search --name 'unsaved session\\) \\*$' >/dev/null && break\n"
-                         "done\n"
-                         "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
-                         "keys ctrl+s\n"
-                         "title 'room\\.holorecon\\.json$'\n"
-                         "keys Escape\n"
-                         "finish\n");
+  const Driven d =
+      drive(tmp,
+            "start room.obj --script edit.txt\n"
+            // Both edits made (the second waits for the pipeline; an autosave
+            // lists wall-3 among the walls found before, so the exclusion
+            // list is what tells): then the crash.
+            R"(await 'grep -qs "\"exclude\": \[$" "$XDG_STATE_HOME"/holorecon/autosave/*')"
+            "\n"
+            "kill -9 $app; wait $app\n"
+            "start room.obj\n"
+            "title 'room\\.obj \\(unsaved session\\)$'\n"
+            // Enter, until the recovered edits show (the dialog's first frame may
+            // come after the first press).
+            "for i in $(seq 20); do\n"
+            "  keys Return\n"
+            "  xdotool search --name 'unsaved session\\) \\*$' >/dev/null && break\n"
+            "done\n"
+            "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+            "keys ctrl+s\n"
+            "title 'room\\.holorecon\\.json$'\n"
+            "keys Escape\n"
+            "finish\n");
   ASSERT_EQ(d.exit_status, 0) << d.log;
   const nlohmann::json j = read_json(tmp.path("room.holorecon.json"));
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.042) << j.dump(1);

@@ -115,6 +115,14 @@ size_t primary_room(const CellRooms& cr, const std::optional<V2>& head) {
   return 0;
 }
 
+// Walls keep their ids across runs (wall_ids.h): a layout wall's fresh
+// number comes after the highest one, not after how many there are.
+size_t highest_wall_number(const std::vector<Segment>& walls) {
+  size_t n = 0;
+  for (const Segment& w : walls) n = std::max(n, size_t(std::max(0, id_number(w.id))));
+  return n;
+}
+
 // Edge labels: a detected wall's id; a wall seen only from above gets the next
 // wall-N; where nothing was seen, gap-N.
 void label_edges(const RoomShape& room, const std::vector<LayoutLine>& lines, size_t walls,
@@ -288,7 +296,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
     out.rooms.push_back({make_id(IdKind::kRoom, i + 1), cr.rooms[i].polygon, cr.rooms[i].area});
   const RoomShape& room = cr.rooms[0];
   out.polygon = room.polygon;
-  label_edges(room, out.lines, walls.size(), out);
+  label_edges(room, out.lines, highest_wall_number(walls), out);
   mark_corners(room, out.lines, out);
   out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near, o.openings);
   if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx, lo.near);

@@ -30,17 +30,11 @@
 namespace holo {
 namespace {
 
-int id_number(const std::string& id) {
-  const auto dash = id.rfind('-');
-  try {
-    return dash == std::string::npos ? 0 : std::stoi(id.substr(dash + 1));
-  } catch (...) {
-    return 0;
-  }
-}
-
-void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& before,
-                double match_distance) {
+// Returns what is known now: every earlier object (those found moved to where
+// they are now) and the new ones, so an object that goes and comes back with a
+// parameter gets its id back.
+std::vector<ObjectHint> assign_ids(std::vector<RoomObject>& objs,
+                                   const std::vector<ObjectHint>& before, double match_distance) {
   // Greedy matching, best pairs first: centres within match_distance, ranked
   // by centre distance plus half the difference in box size where the earlier
   // object's box is known (so a small blob beside a cabinet does not take the
@@ -63,15 +57,24 @@ void assign_ids(std::vector<RoomObject>& objs, const std::vector<ObjectHint>& be
     return a.dist != b.dist ? a.dist < b.dist : a.now != b.now ? a.now < b.now : a.then < b.then;
   });
   std::vector<bool> taken(before.size(), false);
-  int next = 1;
-  for (const auto& h : before) next = std::max(next, id_number(h.id) + 1);
+  size_t next = 1;
+  for (const auto& h : before) next = std::max(next, size_t(std::max(0, id_number(h.id))) + 1);
   for (const Pair& p : pairs)
     if (objs[p.now].id.empty() && !taken[p.then]) {
       objs[p.now].id = before[p.then].id;
       taken[p.then] = true;
     }
-  for (auto& o : objs)
+  std::vector<ObjectHint> known = before;
+  for (auto& o : objs) {
     if (o.id.empty()) o.id = make_id(IdKind::kObject, next++);
+    const ObjectHint h{o.id, o.centroid, o.box.min.cast<double>(), o.box.max.cast<double>()};
+    auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.id == o.id; });
+    if (it != known.end())
+      *it = h;
+    else
+      known.push_back(h);
+  }
+  return known;
 }
 
 // A decided object's centre and box (a decisions file, a session: from
@@ -101,9 +104,7 @@ void check_hint_reach(const std::vector<ObjectHint>& hints, const PointCloud& cl
 std::vector<ObjectHint> earlier_objects(const PipelineData& in, const StageContext& ctx) {
   std::vector<ObjectHint> before;
   const ObjectsOut* last = in.find<ObjectsOut>();
-  if (last && last->hints_used == ctx.inputs.object_hints)
-    for (const auto& o : last->objects)
-      before.push_back({o.id, o.centroid, o.box.min.cast<double>(), o.box.max.cast<double>()});
+  if (last && last->hints_used == ctx.inputs.object_hints) before = last->known;
   if (before.empty())
     check_hint_reach(ctx.inputs.object_hints, in.get<DownsampleOut>().cloud, in.get<AlignOut>());
   if (before.empty())
@@ -165,6 +166,7 @@ void run_objects(const PipelineData& in, const ObjectsOptions& o, ObjectsOut& ou
                  const StageContext& ctx) {
   const std::vector<ObjectHint> before = earlier_objects(in, ctx);
   out.hints_used = ctx.inputs.object_hints;
+  out.known = before;  // kept when nothing is found this time
   const std::vector<uint32_t>& interior = in.get<InteriorOut>().points;
   if (interior.empty()) return;
   const PointCloud& down = in.get<DownsampleOut>().cloud;
@@ -182,7 +184,7 @@ void run_objects(const PipelineData& in, const ObjectsOptions& o, ObjectsOut& ou
         std::make_pair(std::lround(b.centroid.x() * 10), std::lround(b.centroid.z() * 10));
     return ka != kb ? ka < kb : a.points < b.points;
   });
-  assign_ids(out.objects, before, o.match_distance);
+  out.known = assign_ids(out.objects, before, o.match_distance);
 }
 
 void report_objects(const Pipeline& p, const ObjectsOut& out, nlohmann::json& j) {

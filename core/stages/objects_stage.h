@@ -45,6 +45,7 @@ struct ObjectsOut {
   static constexpr const char* kStage = "objects";
   std::vector<RoomObject> objects;
   std::vector<ObjectHint> hints_used;  // the inputs' object hints this run was given
+  std::vector<ObjectHint> known;       // every object id given so far, where it was (aligned)
   const RoomObject* find(const std::string& id) const;
 };
 

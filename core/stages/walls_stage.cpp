@@ -27,6 +27,7 @@
 #include "stage.h"
 #include "union_find.h"
 #include "wall_detection.h"
+#include "wall_ids.h"
 
 namespace holo {
 namespace {
@@ -305,6 +306,15 @@ Segment to_segment(Piece& m, double y0, double y1, double voxel_area) {
   return s;
 }
 
+// Where walls were: this pipeline's last run, else the hints (a session).
+// New hints win over the last run: the user opened a session whose ids name
+// walls of its own run.
+std::vector<WallHint> earlier_walls(const PipelineData& in, const StageContext& ctx) {
+  const WallsOut* last = in.find<WallsOut>();
+  if (last && last->hints_used == ctx.inputs.wall_hints) return last->known;
+  return ctx.inputs.wall_hints;
+}
+
 void run_walls(const PipelineData& in, const WallsOptions& o, WallsOut& out,
                const StageContext& ctx) {
   const DownsampleOut& ds = in.get<DownsampleOut>();
@@ -338,13 +348,15 @@ void run_walls(const PipelineData& in, const WallsOptions& o, WallsOut& out,
       walls.emplace_back(std::atan2(mid.y() - room.centre.y(), mid.x() - room.centre.x()),
                          std::move(s));
   }
-  // Ids by azimuth around the room centre: the same input gives the same ids.
+  // Around the room centre, so that fresh ids are given in azimuth order
+  // (the same input gives the same ids); a wall where an earlier run had one
+  // takes that one's id.
   std::sort(walls.begin(), walls.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (auto& [az, s] : walls) {
-    s.id = make_id(IdKind::kWall, out.walls.size() + 1);
-    out.walls.push_back(std::move(s));
-  }
+  for (auto& [az, s] : walls) out.walls.push_back(std::move(s));
+  out.hints_used = ctx.inputs.wall_hints;
+  out.known = assign_wall_ids(out.walls, earlier_walls(in, ctx), in.get<AlignOut>(),
+                              {o.id_distance, o.id_angle, o.id_overlap});
   if (out.walls.empty()) ctx.warn("no walls found");
 }
 
@@ -396,11 +408,30 @@ void show_walls(const Pipeline& p, const WallsOut& out, Display& d) {
            .labels = &labels});
 }
 
+// How a wall keeps its id across runs (wall_ids.h).
+std::vector<OptionField<WallsOptions>> wall_id_options() {
+  using O = WallsOptions;
+  return {
+      opt::real(&O::id_distance, "id_distance", "Id match distance", "m", 0.01, 2,
+                "a wall keeps the id of an earlier one (a run before a parameter changed, a "
+                "session) whose line is this close to its middle"),
+      opt::real(&O::id_angle, "id_angle", "Id match angle", "deg", 0.5, 45,
+                "...and which faces the same way within this"),
+      opt::real(&O::id_overlap, "id_overlap", "Id match overlap", "ratio", 0, 1,
+                "...and overlaps it along the line by this share of the shorter one"),
+  };
+}
+
+std::vector<OptionField<WallsOptions>> with_wall_ids(std::vector<OptionField<WallsOptions>> f) {
+  for (auto& o : wall_id_options()) f.push_back(std::move(o));
+  return f;
+}
+
 const OptionTable<WallsOptions>& walls_options() {
   using O = WallsOptions;
   static const OptionTable<O> t(
       "walls",
-      {
+      with_wall_ids({
           opt::choice(&O::method, "method", "Algorithm", {"pcl", "cgal", "histogram"},
                       "pcl: repeated SACSegmentation; cgal: Efficient RANSAC; histogram: peaks "
                       "of the normals' directions and of the offsets along each (no random "
@@ -450,7 +481,7 @@ const OptionTable<WallsOptions>& walls_options() {
                     1, "the same, for candidates on the footprint's edge (walls seen low)"),
           opt::real(&O::min_length, "min_length", "Min length", "m", 0.1, 20,
                     "shorter vertical pieces (pillar faces, furniture sides) are not walls"),
-      });
+      }));
   return t;
 }
 
@@ -460,6 +491,7 @@ StageDef walls_stage() {
   return Stage<WallsOptions, WallsOut>("walls", "Walls", walls_options(), run_walls)
       .about("Finds the vertical planes (RANSAC) and keeps the walls, not the fronts of furniture.")
       .shows_inside()
+      .reads(kReadsWallHints)
       .report(report_walls)
       .summary(summarise_walls)
       .files(write_walls)

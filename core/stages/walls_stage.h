@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline_inputs.h"
 #include "segment.h"
 
 namespace holo {
@@ -33,6 +34,9 @@ struct WallsOptions {
   double min_height = 0.6;       // share of the room height a wall spans
   double edge_min_height = 0.4;  // the same on the footprint's edge
   double min_length = 0.6;       // m
+  double id_distance = 0.3;      // m: a wall keeps an earlier one's id this close (wall_ids.h)
+  double id_angle = 10;          // deg
+  double id_overlap = 0.5;       // share of the shorter one
 };
 
 // A merged vertical piece that failed validation, with the reason: what a
@@ -44,9 +48,11 @@ struct RejectedWall {
 
 struct WallsOut {
   static constexpr const char* kStage = "walls";
-  std::vector<Segment> walls;  // ordered around the room: wall-1, wall-2, ...
+  std::vector<Segment> walls;  // ordered around the room; ids kept across runs (wall_ids.h)
   size_t candidates = 0;       // pieces before merging
   std::vector<RejectedWall> rejected;
+  std::vector<WallHint> known;       // every wall id given so far, where it was (scan frame)
+  std::vector<WallHint> hints_used;  // the inputs' wall hints this run was given
 };
 
 StageDef walls_stage();

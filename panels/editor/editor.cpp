@@ -6,6 +6,7 @@
 #include "io/atomic_file.h"
 #include "session.h"
 #include "stages/objects_stage.h"
+#include "stages/walls_stage.h"
 #include "state_dir.h"
 
 namespace holo::panels {
@@ -50,7 +51,7 @@ void Editor::open_scan(const std::string& path) {
   autosaved_edits_ = 0;
   session_path_.clear();  // a new scan is a new session: Save asks for a name
   scan_hash_ = file_hash(s.scan_path);
-  found_.clear();
+  found_ = {};
   worker_.post(state_);
   // No autosave of the blank state: the scan's autosave may hold a crashed
   // session's edits, offered back by recovery_path().
@@ -131,7 +132,7 @@ bool Editor::redo() {
 
 void Editor::save_session(const std::string& path) {
   const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
-  refresh_found_objects();
+  refresh_found_ids();
   write_file_atomic(abs, session_json(state_, scan_hash_, found_));
   remove_autosave(scan_autosave_path());
   if (!session_path_.empty() && session_path_ != abs) remove_autosave(session_path_ + ".autosave");
@@ -151,7 +152,7 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
   state_ = saved_ = autosaved_ = std::move(s);
   autosaved_edits_ = 0;
   scan_hash_ = file_hash(state_.scan_path);
-  found_.clear();
+  found_ = {};
   worker_.post(state_);
   return warnings;
 }
@@ -172,7 +173,8 @@ std::string Editor::recovery_path() const {
   try {
     std::vector<std::string> warnings;
     EditorState s = parse_autosave(p, warnings);
-    s.objects = state_.objects;
+    s.objects = state_.objects;  // where things were is not an edit
+    s.walls = state_.walls;
     return same_model(s, state_) ? "" : p;
   } catch (const Error&) {
     return "";  // a damaged autosave is not offered (nor deleted: the user may want it)
@@ -208,14 +210,11 @@ void Editor::remove_autosave(const std::string& path) {
   }
 }
 
-void Editor::refresh_found_objects() {
-  // Never waits for a run in flight: the last objects found are kept then.
-  worker_.try_with([&](const Pipeline& p) {
-    const ObjectsOut* o = p.find<ObjectsOut>();
-    if (!o) return;
-    found_.clear();
-    for (const RoomObject& ob : o->objects) found_.push_back(object_in_scan_frame(p, ob));
-  });
+void Editor::refresh_found_ids() {
+  FoundIds f = worker_.found_ids();
+  if (f.scan != state_.scan_path) return;  // the scan just opened is not read yet
+  if (!f.walls.empty()) found_.walls = std::move(f.walls);
+  if (!f.objects.empty()) found_.objects = std::move(f.objects);
 }
 
 std::vector<std::string> unmatched_decisions(const Pipeline& p,
@@ -245,7 +244,7 @@ void Editor::autosave() {
   try {
     const std::filesystem::path p = autosave_path();
     std::filesystem::create_directories(p.parent_path());
-    refresh_found_objects();
+    refresh_found_ids();
     const std::string journal = p.string() + ".edits", name = p.filename().string() + ".edits";
     const size_t keep = journal_.kept(journal, state_.layout_edits);
     if (keep < autosaved_edits_)

@@ -17,6 +17,15 @@
 
 namespace holo::panels {
 
+// What the last run found, scan frame: each object's centre and box and
+// every wall id given so far, saved so that a reopened session gives the same
+// objects and walls the same ids (the pipeline worker keeps it).
+struct FoundIds {
+  std::string scan;  // the scan they are of
+  std::vector<ObjectHint> objects;
+  std::vector<WallHint> walls;
+};
+
 struct EditorState {
   std::string scan_path;
   ParamSet params = Pipeline::default_params();
@@ -27,6 +36,9 @@ struct EditorState {
   // Where the decided objects were when the session was saved (scan frame):
   // the objects stage gives those ids to the objects it finds there now.
   std::vector<ObjectHint> objects;
+  // Where the walls were (scan frame): the walls stage gives those ids to the
+  // walls it finds there now (wall_ids.h), so exclusions keep their walls.
+  std::vector<WallHint> walls;
   // The technician's outline corrections, applied by the layout stage.
   EditList layout_edits;
   int stage = Pipeline::stage_count() - 1;  // shown in the viewport; runs up to here

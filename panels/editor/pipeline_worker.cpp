@@ -4,7 +4,9 @@
 #include <chrono>
 
 #include "error.h"
+#include "stages/objects_stage.h"
 #include "stages/stage.h"
+#include "stages/walls_stage.h"
 
 namespace holo::panels {
 
@@ -20,6 +22,7 @@ int first_changed_stage(const EditorState& a, const EditorState& b) {
   reader(a.excluded != b.excluded, kReadsExclusions);
   reader(a.decisions != b.decisions, kReadsDecisions);
   reader(a.objects != b.objects, kReadsObjectHints);
+  reader(a.walls != b.walls, kReadsWallHints);
   reader(!(a.layout_edits == b.layout_edits), kReadsLayoutEdits);
   return k;
 }
@@ -132,6 +135,7 @@ void PipelineWorker::apply(const EditorState& s) {
     scan_applied_ = s.scan_path;
   }
   if (s.objects != pipeline_.inputs().object_hints) pipeline_.set_object_hints(s.objects);
+  pipeline_.set_wall_hints(s.walls);
 }
 
 void PipelineWorker::refresh_status() {
@@ -168,6 +172,7 @@ bool PipelineWorker::run_stage(int i, double& compute_ms) {
         },
         &cancel_);
     set_status(i, {StageStatus::State::kDone, pipeline_.time_ms(i), 1, ""});
+    keep_found_ids(i);
   } catch (const Cancelled&) {
     set_status(i, {});
     go_on = false;
@@ -189,6 +194,25 @@ bool PipelineWorker::run_stage(int i, double& compute_ms) {
   notify();
   if (go_on && turn_wanted_) give_turn();
   return go_on;
+}
+
+FoundIds PipelineWorker::found_ids() const {
+  std::lock_guard<std::mutex> l(m_);
+  return found_;
+}
+
+void PipelineWorker::keep_found_ids(int stage) {
+  // run_until ran every stale stage up to `stage`: those two may be among them.
+  if (stage < Pipeline::stage_index("walls")) return;
+  FoundIds f;
+  f.scan = scan_applied_;
+  if (const WallsOut* w = pipeline_.find<WallsOut>()) f.walls = w->known;
+  if (const ObjectsOut* o = pipeline_.find<ObjectsOut>(); o && pipeline_.done("objects"))
+    for (const RoomObject& ob : o->objects)
+      f.objects.push_back(object_in_scan_frame(pipeline_, ob));
+  std::lock_guard<std::mutex> l(m_);
+  if (f.objects.empty() && found_.scan == f.scan) f.objects = found_.objects;
+  found_ = std::move(f);
 }
 
 void PipelineWorker::set_status(int stage, StageStatus s) {

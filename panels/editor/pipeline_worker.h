@@ -63,6 +63,9 @@ class PipelineWorker {
   // they are still the previous scan's).
   std::vector<StageStatus> status(std::string& scan) const;
   RunSummary last_run() const;
+  // The walls and objects the last run found (kept from the walls and objects
+  // stages as each ends), without waiting for a run in flight.
+  FoundIds found_ids() const;
   // Calls fn with the pipeline if it is not being run right now; false if busy.
   bool try_with(const std::function<void(const Pipeline&)>& fn);
   // Asks for the pipeline between two stages of the run in flight: the worker
@@ -85,6 +88,7 @@ class PipelineWorker {
   // Runs stage i if stale; false when it was cancelled or failed (stop there).
   bool run_stage(int i, double& compute_ms);
   void set_status(int stage, StageStatus s);
+  void keep_found_ids(int stage);  // with the pipeline held, after stage ran
   void notify();
   void give_turn();  // after a stage, if the UI wants the pipeline
   Pipeline pipeline_;
@@ -110,6 +114,7 @@ class PipelineWorker {
   std::function<void()> notify_;                     // guarded by m_
   std::chrono::steady_clock::time_point posted_at_;  // of wanted_, guarded by m_
   RunSummary last_run_;                              // guarded by m_
+  FoundIds found_;                                   // guarded by m_
   std::thread thread_;
 };
 

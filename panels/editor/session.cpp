@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "decisions.h"
 #include "error.h"
@@ -48,23 +49,33 @@ const ObjectHint* hint_for(const std::string& id, const std::vector<ObjectHint>&
 
 namespace {
 
-// A session's parts but its outline edits.
-json session_object(const EditorState& s, const std::string& scan_hash,
-                    const std::vector<ObjectHint>& found) {
-  // As the decisions file: each decided object with its centre and box, so a
-  // fresh run (which numbers objects anew) gives the decision to the same object.
+// Every object known: found now, else as the session was opened; each with
+// its centre and box (so a fresh run, which numbers objects anew, gives the
+// ids and decisions to the same objects) and its decision where one was made.
+json session_objects(const EditorState& s, const FoundIds& found) {
   json objects = json::array();
-  for (const auto& [id, d] : s.decisions) {
-    json e = {{"id", id}, {"decision", decision_name(d)}};
-    const ObjectHint* h = hint_for(id, found);
-    if (!h) h = hint_for(id, s.objects);
+  std::set<std::string> listed;
+  auto add = [&](const std::string& id, const ObjectHint* h) {
+    if (!listed.insert(id).second) return;
+    json e = {{"id", id}};
+    if (const auto d = s.decisions.find(id); d != s.decisions.end())
+      e["decision"] = decision_name(d->second);
     if (h) {
       e["centroid"] = vec_json(h->centroid);
       e["bbox_min"] = vec_json(h->bbox_min);
       e["bbox_max"] = vec_json(h->bbox_max);
     }
     objects.push_back(e);
-  }
+  };
+  for (const ObjectHint& h : found.objects) add(h.id, &h);
+  for (const auto& [id, d] : s.decisions) add(id, hint_for(id, s.objects));
+  for (const ObjectHint& h : s.objects) add(h.id, &h);
+  return objects;
+}
+
+// A session's parts but its outline edits.
+json session_object(const EditorState& s, const std::string& scan_hash, const FoundIds& found) {
+  const json objects = session_objects(s, found);
   json j = {{"holorecon_session", 1},
             {"scan", s.scan_path},
             {"scan_hash", scan_hash},
@@ -73,6 +84,7 @@ json session_object(const EditorState& s, const std::string& scan_hash,
             {"hidden", std::vector<std::string>(s.hidden.begin(), s.hidden.end())},
             {"solo", s.solo},
             {"objects", objects},
+            {"walls", wall_hints_json(found.walls.empty() ? s.walls : found.walls)},
             {"stage", Pipeline::stage_id(s.stage)}};
   j["camera"] = {{"view", view_name(s.view)},
                  {"cutaway", s.cutaway},
@@ -94,16 +106,15 @@ json session_object(const EditorState& s, const std::string& scan_hash,
 }  // namespace
 
 std::string session_json(const EditorState& s, const std::string& scan_hash,
-                         const std::vector<ObjectHint>& found) {
+                         const FoundIds& found) {
   json j = session_object(s, scan_hash, found);
   // As a layout file has them: `holorecon run --layout SESSION` applies them too.
   j["layout_edits"] = json::parse(layout_edits_json(s.layout_edits.to_vector()))["layout_edits"];
   return j.dump(2) + "\n";
 }
 
-std::string autosave_json(const EditorState& s, const std::string& scan_hash,
-                          const std::vector<ObjectHint>& found, const std::string& journal,
-                          size_t count) {
+std::string autosave_json(const EditorState& s, const std::string& scan_hash, const FoundIds& found,
+                          const std::string& journal, size_t count) {
   json j = session_object(s, scan_hash, found);
   j["layout_edits_journal"] = {{"file", journal}, {"count", count}};
   return j.dump(2) + "\n";
@@ -185,6 +196,7 @@ EditorState parse_session(const std::string& path, std::vector<std::string>& war
       s.decisions = std::move(od.decisions);
       s.objects = std::move(od.hints);
     }
+    if (same_scan && j.contains("walls")) s.walls = parse_wall_hints(j["walls"], path);
     if (j.contains("layout_edits"))
       s.layout_edits = parse_layout_edits(json{{"layout_edits", j["layout_edits"]}}.dump(), path);
     if (j.contains("stage")) s.stage = Pipeline::stage_index(j["stage"].get<std::string>());
