@@ -60,6 +60,7 @@ add_library(holorecon_core STATIC
   layout/layout_lines.cpp
   layout/min_cut.cpp
   layout/room_cells.cpp
+  layout/short_walls.cpp
   layout/openings.cpp
   layout/apply_layout_edits.cpp
   layout/plan_snap.cpp

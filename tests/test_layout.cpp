@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "layout/room_cells.h"
+#include "layout/short_walls.h"
 #include "testing/outline_metrics.h"
 #include "testing/test_support.h"
 
@@ -213,4 +214,48 @@ TEST(RoomShape, JogsShorterThanMinStepAreStraightened) {
 }
 
 }  // namespace
+// Walls shorter than layout.min_wall go, their two corners made one: where
+// the neighbours meet (a sliver at a corner), else at the middle (a step
+// between walls almost in line); longer ones and the room's last three stay.
+TEST(ShortWalls, ASliverAtACornerBecomesTheCorner) {
+  RoomShape s;
+  s.polygon = {{0, 0}, {4, 0}, {4, 2.97}, {3.96, 3}, {0, 3}};  // a 5 cm bevel at (4, 3)
+  s.line = {0, 1, 2, 3, 4};
+  merge_short_walls(s, 0.1);
+  ASSERT_EQ(s.polygon.size(), 4u);
+  EXPECT_LT((s.polygon[2] - V2(4, 3)).norm(), 1e-9);
+  EXPECT_EQ(s.line, (std::vector<int>{0, 1, 3, 4}));
+  EXPECT_NEAR(s.area, 12, 1e-9);
+}
+
+TEST(ShortWalls, AStepBetweenWallsAlmostInLineGoesAtItsMiddle) {
+  RoomShape s;
+  // The bottom wall steps 4 cm at x = 2, its two parts 1 degree apart.
+  const double t = std::tan(M_PI / 180);
+  s.polygon = {{0, 0}, {2, 2 * t}, {2, 2 * t + 0.04}, {4, 0.04}, {4, 3}, {0, 3}};
+  s.line = {0, 1, 2, 3, 4, 5};
+  merge_short_walls(s, 0.1);
+  ASSERT_EQ(s.polygon.size(), 5u);
+  EXPECT_LT((s.polygon[1] - V2(2, 2 * t + 0.02)).norm(), 1e-9);
+  EXPECT_EQ(s.line, (std::vector<int>{0, 2, 3, 4, 5}));
+}
+
+TEST(ShortWalls, ItKeepsLongWallsTheLastThreeAndTheLastEdge) {
+  RoomShape s;
+  s.polygon = {{0.03, 0}, {4, 0}, {4, 3}, {0, 3}, {0, 0.02}};  // the short edge is the last one
+  s.line = {0, 1, 2, 3, 4};
+  merge_short_walls(s, 0.1);
+  ASSERT_EQ(s.polygon.size(), 4u);
+  EXPECT_LT(s.polygon[0].norm(), 1e-9);  // the merged corner, first as its edge's end was
+  EXPECT_EQ(s.line, (std::vector<int>{0, 1, 2, 3}));
+  RoomShape tiny;
+  tiny.polygon = {{0, 0}, {0.05, 0}, {0, 0.05}};
+  tiny.line = {0, 1, 2};
+  merge_short_walls(tiny, 0.1);
+  EXPECT_EQ(tiny.polygon.size(), 3u);
+  RoomShape off = s;
+  merge_short_walls(off, 0);
+  EXPECT_EQ(off.polygon, s.polygon);
+}
+
 }  // namespace holo::testing

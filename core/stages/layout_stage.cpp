@@ -16,6 +16,7 @@
 #include "layout/apply_layout_edits.h"
 #include "layout/openings.h"
 #include "layout/room_cells.h"
+#include "layout/short_walls.h"
 #include "outline_stage.h"
 #include "scan_frame_json.h"
 #include "stage.h"
@@ -290,6 +291,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   ctx.step(0.8);
   out.cells = cr.cells;
   out.flips = cr.flips;
+  for (RoomShape& room : cr.rooms) merge_short_walls(room, o.min_wall);
   const size_t primary = primary_room(cr, viewpoint);
   std::swap(cr.rooms[0], cr.rooms[primary]);
   for (size_t i = 0; i < cr.rooms.size(); ++i)
@@ -508,6 +510,10 @@ const OptionTable<LayoutOptions>& layout_options() {
         opt::real(&O::min_step, "min_step", "Min step", "m", 0, 1,
                   "a jog of the outline shorter than this between two parallel walls is "
                   "straightened: the shorter wall moves onto the longer's line (0: kept)"),
+        opt::real(&O::min_wall, "min_wall", "Min wall", "m", 0, 1,
+                  "an outline edge shorter than this (a sliver where lines cross near a "
+                  "corner) is merged: its two corners become one, where its neighbours meet "
+                  "(0: kept; the technician's edits are not merged)"),
     };
     for (auto& f : opening_fields()) fields.push_back(std::move(f));
     return fields;

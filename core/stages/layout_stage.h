@@ -37,6 +37,7 @@ struct LayoutOptions {
   double widest_door = 1.6;       // m: a wall the wearer walked past parts rooms across this
   double well_past = 1.0;         // m behind that wall the scan must start
   double min_step = 0.08;         // m: a shorter jog between parallel walls is straightened
+  double min_wall = 0.1;          // m: a shorter outline edge is merged into its neighbours
   OpeningOptions openings;        // what a door and a window are (layout.door_*, window_*)
 };
 

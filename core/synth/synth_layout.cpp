@@ -58,6 +58,22 @@ std::vector<V2> alcove_footprint(const Draw& U) {
           {ax, d}, {0, d}};
 }
 
+// A hall of 9-10 x 14-16 m, as real scans show it, with two pilasters
+// (0.25-0.35 m deep, 0.4-0.6 m wide) along one long wall: long walls, small
+// real steps, and the clutter of short pieces a scan this size makes.
+std::vector<V2> hall_footprint(const Draw& U) {
+  const double w = U(9.0, 10.0), d = U(14.0, 16.0);
+  std::vector<V2> f = {{0, 0}, {w, 0}};
+  for (double z0 : {U(3.5, 5.0), U(9.0, 11.0)}) {
+    const double deep = U(0.25, 0.35), wide = U(0.4, 0.6);
+    for (const V2& p : {V2(w, z0), V2(w - deep, z0), V2(w - deep, z0 + wide), V2(w, z0 + wide)})
+      f.push_back(p);
+  }
+  f.push_back({w, d});
+  f.push_back({0, d});
+  return f;
+}
+
 // rect, l-shape, angled, pillars: fully seen rooms; office, corridor,
 // alcove: rooms as real scans show them (LayoutKind::hard).
 const LayoutKind kKinds[] = {
@@ -68,6 +84,7 @@ const LayoutKind kKinds[] = {
     {"office", office_footprint, true, false, false, false, 2, 9, 0.6, 1.0, false},
     {"corridor", corridor_footprint, true, false, true},
     {"alcove", alcove_footprint, true, false, false, true},
+    {"hall", hall_footprint, true, false, false, false, 4, 4, 0.4, 0.8, true, false},
 };
 
 class LayoutBuilder {
@@ -339,7 +356,13 @@ const LayoutKind& layout_kind(const std::string& name) {
 std::vector<std::string> layout_names(bool hard) {
   std::vector<std::string> out;
   for (const LayoutKind& k : kKinds)
-    if (k.hard == hard) out.push_back(k.name);
+    if (k.hard == hard && k.in_suites) out.push_back(k.name);
+  return out;
+}
+
+std::vector<std::string> all_layout_names() {
+  std::vector<std::string> out;
+  for (const LayoutKind& k : kKinds) out.push_back(k.name);
   return out;
 }
 

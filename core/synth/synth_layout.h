@@ -109,11 +109,15 @@ struct LayoutKind {
   int floor_patches = 2;                  // hard rooms' large unseen floor patches...
   double patch_r0 = 0.4, patch_r1 = 0.8;  // ...of these radii, m
   bool big_ceiling_hole = true;           // a large unseen area of the ceiling
+  // In the suites' lists (synth_layouts, synth_hard_layouts): the hall is not
+  // yet, as the layout misses its pilasters (issue 26); `synth` makes it.
+  bool in_suites = true;
 };
 
 // Throws std::invalid_argument naming the layouts for an unknown name.
 const LayoutKind& layout_kind(const std::string& name);
 std::vector<std::string> layout_names(bool hard);
+std::vector<std::string> all_layout_names();  // every layout, in the suites or not
 
 Layout build_layout(const SynthOptions& opt, std::mt19937_64& rng);
 

@@ -144,6 +144,10 @@ std::vector<std::string> synth_hard_layouts() {
   return synth::layout_names(true);
 }
 
+std::vector<std::string> synth_all_layouts() {
+  return synth::all_layout_names();
+}
+
 std::vector<Vec3d> GroundTruth::footprint_in_scan() const {
   std::vector<Vec3d> out;
   for (const auto& p : footprint) out.push_back(rotation * (Vec3d(p.x(), 0, p.y()) - head));

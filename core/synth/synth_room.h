@@ -76,6 +76,8 @@ std::vector<std::string> synth_layouts();
 // walls, a wall seen only above furniture, a door onto a corridor seen through
 // it, a wall a degree or two off, floors seen in part, an alcove, a window.
 std::vector<std::string> synth_hard_layouts();
+// Every layout `holorecon synth` makes (the hall besides the suites' ones).
+std::vector<std::string> synth_all_layouts();
 
 // Ground truth as JSON text (the room.gt.json written beside a synthetic scan).
 std::string ground_truth_json(const GroundTruth& gt);

@@ -16,12 +16,8 @@ void add_synth_command(CLI::App& app) {
       app.add_subcommand("synth", "Write a synthetic HoloLens-like room scan and room.gt.json");
   cmd->add_option("--layout", o->layout,
                   "rect | l-shape | angled | pillars (fully seen); office | corridor | alcove "
-                  "(as real scans show rooms)")
-      ->check(CLI::IsMember([] {
-        auto all = holo::synth_layouts();
-        for (const auto& l : holo::synth_hard_layouts()) all.push_back(l);
-        return all;
-      }()))
+                  "| hall (as real scans show rooms; hall: 9-10 x 14-16 m with two pilasters)")
+      ->check(CLI::IsMember(holo::synth_all_layouts()))
       ->default_val("rect");
   cmd->add_option("--seed", o->seed, "random seed")->default_val(1);
   cmd->add_option("--triangles", o->target_triangles,
