@@ -53,6 +53,7 @@ add_library(holorecon_core STATIC
   synth/synth_surfaces.cpp
   synth/synth_io.cpp
   polygon2d.cpp
+  label_layout.cpp
   mesh/triangulate.cpp
   mesh/concave_outline.cpp
   mesh/room_prism.cpp
@@ -138,7 +139,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET GLOBAL dxflib)
 add_library(holorecon_plan MODULE export/plan_module_entry.cpp export/plan_cairo.cpp
-            export/plan_dxf.cpp polygon2d.cpp io/atomic_file.cpp)
+            export/plan_dxf.cpp polygon2d.cpp label_layout.cpp io/atomic_file.cpp)
 target_include_directories(holorecon_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_plan PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_plan PRIVATE PkgConfig::CAIRO PkgConfig::DXFLIB Eigen3::Eigen)

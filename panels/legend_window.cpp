@@ -13,20 +13,28 @@
 namespace holo::panels {
 namespace {
 
-// The plan view's evidence colours.
-void evidence_legend(const PanelModel& m) {
+// The plan view's evidence colours, each swatch with its words on one line:
+// an item that does not fit beside the last starts a line (wrapped, the
+// last one's words went a letter a line).
+void evidence_legend(const PanelModel& m, float room) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "wall seen above %.1f m", m.plan.evidence.eye_height);
   const std::string high = buf;
+  const float spacing = ImGui::GetStyle().ItemSpacing.x, start = ImGui::GetCursorPosX();
+  float x = start;
   for (const auto& [c, what] :
        {std::pair{kPlanSeenHigh, high.c_str()}, std::pair{kPlanSeenLow, "seen lower only"},
         std::pair{kPlanFloor, "floor seen"}}) {
+    const float w = 12 + spacing + ImGui::CalcTextSize(what).x;
+    if (x > start && x + w > start + room)
+      x = start;  // the line after the last item's words
+    else if (x > start)
+      ImGui::SameLine();
     ImGui::ColorButton(what, rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     ImGui::TextUnformatted(what);
-    ImGui::SameLine();
+    x += w + spacing;
   }
-  ImGui::NewLine();
 }
 
 }  // namespace
@@ -73,7 +81,7 @@ void legend_window(const EditorState& s, const PanelModel& m, bool plan, int wid
   if (normals) {
     ImGui::TextWrapped("normal: red = x, green = y (up), blue = z, each -1 dark to +1 bright");
   }
-  if (evidence) evidence_legend(m);
+  if (evidence) evidence_legend(m, room - 2 * ImGui::GetStyle().WindowPadding.x);
   if (gaps) {
     const Rgb c = kGapColour;
     ImGui::ColorButton("##gap", rgb(c), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));

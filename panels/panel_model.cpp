@@ -72,8 +72,10 @@ void wall_numbers(const AlignOut& al, const Outline& o, double y, PanelModel& m)
   for (size_t i = 0; i < n; ++i) {
     const V2 mid = (o.polygon[i] + o.polygon[(i + 1) % n]) / 2;
     m.wall_lengths.push_back({o.edges[i].label, o.edges[i].kind, o.edge_length(i)});
+    const V2 a = o.polygon[i], b = o.polygon[(i + 1) % n];
     m.wall_spans.push_back(
-        {o.edges[i].label, o.edge_length(i), al.to_scan(Vec3d(mid.x(), y, mid.y()))});
+        {o.edges[i].label, o.edge_length(i), al.to_scan(Vec3d(mid.x(), y, mid.y())),
+         al.to_scan(Vec3d(a.x(), y, a.y())), al.to_scan(Vec3d(b.x(), y, b.y()))});
     m.perimeter += o.edge_length(i);
   }
 }

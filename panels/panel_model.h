@@ -100,6 +100,7 @@ struct PanelModel {
     std::string id;
     double length = 0;
     Vec3d middle{0, 0, 0};
+    Vec3d a{0, 0, 0}, b{0, 0, 0};  // its ends at the middle's height (scan frame)
   };
   std::vector<WallSpan> wall_spans;
   double perimeter = 0;

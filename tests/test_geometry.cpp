@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "error.h"
+#include "label_layout.h"
 #include "layout/layout_lines.h"
 #include "layout/room_cells.h"
 #include "mesh/concave_outline.h"
@@ -454,3 +455,32 @@ TEST(LayoutLines, ADoorWidthGapIsFilledAWiderOneIsNot) {
 
 }  // namespace
 }  // namespace holo::testing
+
+namespace holo {
+namespace {
+
+// Labels: the most important takes its place, a second one there moves off
+// along its `away` (half its extent, then one), an obstacle is kept clear, and
+// one with no room left is dropped.
+TEST(LabelLayout, LabelsMoveOffEachOtherAndObstaclesOrAreDropped) {
+  const Eigen::Vector2d size(40, 10), down(0, 1);
+  const std::vector<LabelWish> wishes = {
+      {{100, 100}, size, down, 1}, {{100, 100}, size, down, 2}, {{100, 100}, size, {0, 0}, 0}};
+  const auto placed = place_labels(wishes, {}, 1);
+  ASSERT_TRUE(placed[1]);
+  EXPECT_EQ(placed[1]->y0, 95);  // the longer wall's, where it wanted to be
+  ASSERT_TRUE(placed[0]);
+  EXPECT_EQ(placed[0]->y0, 105);  // half its height down: clear of it
+  EXPECT_FALSE(placed[2]);        // may not move: no room
+  for (size_t i = 0; i < 2; ++i)
+    for (size_t j = i + 1; j < 2; ++j) EXPECT_FALSE(placed[i]->overlaps(*placed[j]));
+  const LabelBox handle = box_at({100, 100}, {8, 8});
+  const auto around = place_labels({wishes[0]}, {handle}, 1);
+  ASSERT_TRUE(around[0]);
+  EXPECT_FALSE(around[0]->overlaps(handle));
+  const auto none = place_labels({wishes[0]}, {box_at({100, 100}, {100, 100})}, 1);
+  EXPECT_FALSE(none[0]);
+}
+
+}  // namespace
+}  // namespace holo

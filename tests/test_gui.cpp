@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "decisions.h"
 #include "import/import.h"
 #include "io/read_file.h"
+#include "label_layout.h"
 #include "render/png_io.h"
 #include "report.h"
 #include "testing/image_compare.h"
@@ -154,6 +156,85 @@ TEST(Gui, OffscreenScriptMatchesGoldens) {
     EXPECT_TRUE(problem.empty()) << problem;
     EXPECT_EQ(check_golden_ink(img, std::string("editor-") + shot), "");
   }
+}
+
+// The boxes of an SVG's text as cairo draws it: each group of glyphs one
+// text, its box the glyphs' outlines (their symbols' path extents) at their
+// positions, page points.
+std::vector<LabelBox> svg_text_boxes(const std::string& svg) {
+  std::map<std::string, LabelBox> glyph;  // a symbol's extent about its origin
+  const std::regex symbol(
+      R"re(<symbol overflow="visible" id="([^"]+)">\s*<path style="[^"]*" d="([^"]*)")re");
+  for (std::sregex_iterator it(svg.begin(), svg.end(), symbol), end; it != end; ++it) {
+    const std::string d = (*it)[2];
+    std::vector<double> v;
+    const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
+    for (std::sregex_iterator n(d.begin(), d.end(), number), e; n != e; ++n)
+      v.push_back(std::stod(n->str()));
+    LabelBox b{1e9, 1e9, -1e9, -1e9};
+    for (size_t k = 0; k + 1 < v.size(); k += 2)
+      b = {std::min(b.x0, v[k]), std::min(b.y0, v[k + 1]), std::max(b.x1, v[k]),
+           std::max(b.y1, v[k + 1])};
+    if (b.x0 <= b.x1) glyph[(*it)[1]] = b;
+  }
+  std::vector<LabelBox> out;
+  const std::regex group(R"re(<g style="fill:[^"]*">\s*((<use [^>]*/>\s*)+)</g>)re");
+  const std::regex use(R"re(<use xlink:href="#([^"]+)" x="([-0-9.]+)" y="([-0-9.]+)"/>)re");
+  for (std::sregex_iterator g(svg.begin(), svg.end(), group), end; g != end; ++g) {
+    const std::string uses = (*g)[1];
+    LabelBox b{1e9, 1e9, -1e9, -1e9};
+    for (std::sregex_iterator u(uses.begin(), uses.end(), use), e; u != e; ++u) {
+      const auto it = glyph.find((*u)[1]);
+      if (it == glyph.end()) continue;  // a space
+      const double x = std::stod((*u)[2]), y = std::stod((*u)[3]);
+      b = {std::min(b.x0, x + it->second.x0), std::min(b.y0, y + it->second.y0),
+           std::max(b.x1, x + it->second.x1), std::max(b.y1, y + it->second.y1)};
+    }
+    if (b.x0 <= b.x1) out.push_back(b);
+  }
+  return out;
+}
+
+// A hall (9-10 x 14-16 m, with a pilaster's three short walls) in the plan
+// view and its floor plan: no wall under 10 cm (layout.min_wall), no label
+// over another or over a corner's handle, no text of the SVG over another.
+TEST(Gui, TheHallShowsNoShortWallAndNoLabelOverAnother) {
+  ScriptRun r;
+  r.options.layout = "hall";
+  r.options.seed = 3;
+  r.scan = r.tmp.write("hall.obj", mesh_to_obj(synth_room(r.options).mesh));
+  r.script = r.tmp.write("hall.txt", "wait\nplan on\nsize 1024x700\nwait\nplan-geometry " +
+                                         r.tmp.path("geo.json") + "\nexport " +
+                                         r.tmp.path("plan.svg") + "\nquit\n");
+  const std::string cmd = state_env(r) + HOLORECON_BINARY + " " + r.scan +
+                          " --offscreen --size 1024x700 --script " + r.script;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto geo = nlohmann::json::parse(read_file_bytes(r.tmp.path("geo.json")));
+  const auto& corners = geo["corners"];
+  ASSERT_GE(corners.size(), 8u) << "the pilaster's walls are the point of this room";
+  std::vector<LabelBox> handles;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const auto &a = corners[i], &b = corners[(i + 1) % corners.size()];
+    EXPECT_GE(std::hypot(double(a["x"]) - double(b["x"]), double(a["z"]) - double(b["z"])), 0.1)
+        << "wall " << i;
+    handles.push_back(box_at({double(a["px"]), double(a["py"])}, {11, 11}));  // a 5.5 px handle
+  }
+  std::vector<LabelBox> labels;
+  for (const auto& l : geo["labels"])
+    labels.push_back(
+        {double(l["box"][0]), double(l["box"][1]), double(l["box"][2]), double(l["box"][3])});
+  EXPECT_GE(labels.size(), 6u) << geo["labels"].dump();  // the long walls' and one short one
+  for (size_t i = 0; i < labels.size(); ++i) {
+    for (size_t j = i + 1; j < labels.size(); ++j)
+      EXPECT_FALSE(labels[i].overlaps(labels[j])) << geo["labels"][i] << geo["labels"][j];
+    for (const LabelBox& h : handles) EXPECT_FALSE(labels[i].overlaps(h)) << geo["labels"][i];
+  }
+  const std::vector<LabelBox> texts = svg_text_boxes(read_file_bytes(r.tmp.path("plan.svg")));
+  EXPECT_GE(texts.size(), 12u);  // lengths, names, the room's figures, the title block
+  for (size_t i = 0; i < texts.size(); ++i)
+    for (size_t j = i + 1; j < texts.size(); ++j)
+      EXPECT_FALSE(texts[i].overlaps(texts[j]))
+          << "SVG texts " << i << " and " << j << " at " << texts[i].x0 << ", " << texts[i].y0;
 }
 
 // A real HoloLens room in the plan view: the evidence under the outline

@@ -377,19 +377,22 @@ TEST(GuiWindow, PanelsFitTheWindowAfterAResize) {
   }
 }
 
-// The bounding box (left, top, right, bottom) of what a screenshot of the
-// plan view draws over its background between the panels, above the scale
-// bar: the room, its outline and its wall labels (which move with it).
+// The bounding box (left, top, right, bottom) of the room's outline in a
+// screenshot of the plan view, between the panels, above the scale bar: its
+// blue stroke (plan_view_draw.cpp kOutline). Not the labels: they keep clear
+// of the panels and of each other, so they do not move with the room.
 std::array<int, 4> drawn_box(const view::Image& img) {
   const auto px = [&](int x, int y) {
     return &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
   };
-  const uint8_t* bg = px(330, 60);
+  const int outline[3] = {30, 80, 200};
   std::array<int, 4> b{img.width, img.height, -1, -1};
   for (int y = 45; y < 700; ++y)
-    for (int x = 320; x < 920; ++x) {
+    for (int x = 312; x < 930; ++x) {
       const uint8_t* p = px(x, y);
-      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) < 30) continue;
+      if (std::abs(p[0] - outline[0]) + std::abs(p[1] - outline[1]) + std::abs(p[2] - outline[2]) >
+          40)
+        continue;
       b = {std::min(b[0], x), std::min(b[1], y), std::max(b[2], x), std::max(b[3], y)};
     }
   return b;
@@ -414,7 +417,7 @@ TEST(GuiWindow, PanFollowsTheMouseAndZoomKeepsWhatIsUnderTheCursor) {
   tmp.write("corner.py",
             "import json\n"
             "c = min(json.load(open('g.json'))['corners'], key=lambda c: c['px'] + c['py'])\n"
-            "print('CX=%d CY=%d' % (round(c['px']) - 80, round(c['py']) - 60))\n");
+            "print('CX=%d CY=%d' % (round(c['px']) - 60, round(c['py']) - 45))\n");
   const Driven d =
       drive(tmp,
             "shot() { sleep 0.8; xwd -root -silent | xwdtopnm 2>/dev/null | pnmtopng > \"$1\"; }\n"
@@ -423,7 +426,7 @@ TEST(GuiWindow, PanFollowsTheMouseAndZoomKeepsWhatIsUnderTheCursor) {
             "await '[ -s g.json ]'\n"
             "xdotool mousemove 640 420; shot a.png\n"
             "xdotool mousedown 3; sleep 0.2\n"
-            "for i in 1 2 3 4; do xdotool mousemove_relative -- -20 -15; sleep 0.15; done\n"
+            "for i in 1 2 3; do xdotool mousemove_relative -- -20 -15; sleep 0.15; done\n"
             "sleep 0.2; xdotool mouseup 3; shot b.png\n"
             "eval \"$(python3 corner.py)\"\n"
             "xdotool mousemove $CX $CY; sleep 0.3\n"
@@ -435,8 +438,8 @@ TEST(GuiWindow, PanFollowsTheMouseAndZoomKeepsWhatIsUnderTheCursor) {
   const auto b = drawn_box(view::read_png(tmp.path("b.png")));
   const auto c = drawn_box(view::read_png(tmp.path("c.png")));
   ASSERT_GT(a[2] - a[0], 200) << "no room drawn";
-  for (int k = 0; k < 4; ++k) EXPECT_NEAR(b[k] - a[k], k % 2 ? -60 : -80, 3) << "edge " << k;
-  // Zoomed in about the corner: it stays (its labels with it), the room grows.
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(b[k] - a[k], k % 2 ? -45 : -60, 3) << "edge " << k;
+  // Zoomed in about the corner: it stays, the room grows.
   EXPECT_NEAR(c[0], b[0], 4);
   EXPECT_NEAR(c[1], b[1], 4);
   EXPECT_GT(c[2] - c[0], (b[2] - b[0]) * 1.1);

@@ -51,7 +51,8 @@ void Camera::fit(const Box3& box, float aspect) {
   distance_ = 1.05f * scene_radius_ / std::sin(half);
 }
 
-void Camera::fit_between(const Box3& box, float w, float h, const float free[4]) {
+void Camera::fit_between(const Box3& box, float w, float h, const float free[4],
+                         const std::vector<Vec3>& corners) {
   const float x0 = free[0], y0 = free[1], x1 = free[2], y1 = free[3];
   if (!box.valid() || x1 - x0 < 1 || y1 - y0 < 1) return;
   const float aspect = (x1 - x0) / (y1 - y0), rows = h / (y1 - y0);
@@ -61,13 +62,21 @@ void Camera::fit_between(const Box3& box, float w, float h, const float free[4])
   if (ortho_) {
     // A map has no perspective: the box's own extent across and up the view
     // fits, not the sphere around it (a long room drawn small).
-    float ex = 0, ey = 0;
-    for (int i = 0; i < 8; ++i) {
-      const Vec3 c(i & 1 ? box.max.x() : box.min.x(), i & 2 ? box.max.y() : box.min.y(),
-                   i & 4 ? box.max.z() : box.min.z());
-      ex = std::max(ex, std::abs((c - target_).dot(right)));
-      ey = std::max(ey, std::abs((c - target_).dot(up)));
+    std::vector<Vec3> pts = corners;
+    if (pts.empty())
+      for (int i = 0; i < 8; ++i)
+        pts.emplace_back(i & 1 ? box.max.x() : box.min.x(), i & 2 ? box.max.y() : box.min.y(),
+                         i & 4 ? box.max.z() : box.min.z());
+    // About the points' own middle across and up the view (the box's centre
+    // is not the turned room's).
+    float lo_x = 1e30f, hi_x = -1e30f, lo_y = 1e30f, hi_y = -1e30f;
+    for (const Vec3& c : pts) {
+      lo_x = std::min(lo_x, (c - target_).dot(right)),
+      hi_x = std::max(hi_x, (c - target_).dot(right));
+      lo_y = std::min(lo_y, (c - target_).dot(up)), hi_y = std::max(hi_y, (c - target_).dot(up));
     }
+    target_ += (lo_x + hi_x) / 2 * right + (lo_y + hi_y) / 2 * up;
+    const float ex = (hi_x - lo_x) / 2, ey = (hi_y - lo_y) / 2;
     distance_ = std::max(1.05f * std::max(ey, ex / aspect) / std::tan(fov_y_ / 2), 0.05f);
   }
   distance_ *= rows;  // the free rows are part of the view's height

@@ -29,7 +29,11 @@ class Camera {
   // The same within the rectangle `free` (x0, y0, x1, y1 pixels, y down) of a
   // w x h pixel viewport (the space the panels leave), the box's middle at its
   // middle.
-  void fit_between(const Box3& box, float w, float h, const float free[4]);
+  // `corners`: in an orthographic view, the points whose extent across and
+  // up the view is fitted (a turned room's own corners: its box's are wider);
+  // none: the box's eight.
+  void fit_between(const Box3& box, float w, float h, const float free[4],
+                   const std::vector<Vec3>& corners = {});
   void set_preset(Preset p);
   void set_yaw(float yaw) { yaw_ = yaw; }  // radians around +Y from +Z
   float yaw() const { return yaw_; }

@@ -15,6 +15,7 @@
 
 #include "error.h"
 #include "io/atomic_file.h"
+#include "label_layout.h"
 #include "plan_module.h"
 
 namespace holo {
@@ -95,6 +96,7 @@ class Painter {
     for (const auto& r : plan_.rooms)
       for (const auto& w : r.walls) dimension(r, w);
     for (const auto& r : plan_.rooms) room_text(r);
+    place_and_draw_texts();
     scale_bar();
     title_block();
   }
@@ -108,6 +110,47 @@ class Painter {
     cairo_close_path(cr_);
   }
   void grey(double g) { cairo_set_source_rgb(cr_, g, g, g); }
+
+  // A text of the drawing placed with the others (label_layout.h) so that
+  // none covers another: a wall's length and name move off its dimension
+  // line (along `away`, page mm) or, with no room, are left out, the
+  // shortest walls' first; a room's figures (`must`) stay where they are.
+  struct PageText {
+    std::string s;
+    V2 at;
+    double size, angle, grey;
+    V2 away = V2::Zero();
+    double priority = 0;
+    bool must = false;
+  };
+  void queue(PageText t) { queued_.push_back(std::move(t)); }
+
+  void place_and_draw_texts() {
+    std::vector<LabelWish> wishes;
+    for (const PageText& t : queued_) {
+      cairo_save(cr_);
+      cairo_set_font_size(cr_, t.size);
+      cairo_text_extents_t e;
+      cairo_text_extents(cr_, t.s.c_str(), &e);
+      cairo_restore(cr_);
+      // The turned text's upright box, with a little air round it.
+      const double c = std::abs(std::cos(t.angle)), sn = std::abs(std::sin(t.angle));
+      const double w = e.width + 0.6, h = t.size + 0.4;
+      wishes.push_back(
+          {t.at, V2(w * c + h * sn, w * sn + h * c), t.away, t.must ? 1e12 : t.priority});
+    }
+    const auto placed = place_labels(wishes, {});
+    for (size_t i = 0; i < queued_.size(); ++i) {
+      const PageText& t = queued_[i];
+      if (!placed[i] && !t.must) continue;
+      grey(t.grey);
+      text(t.s,
+           placed[i] ? V2((placed[i]->x0 + placed[i]->x1) / 2, (placed[i]->y0 + placed[i]->y1) / 2)
+                     : t.at,
+           t.size, t.angle);
+    }
+    queued_.clear();
+  }
 
   // Text of `size` mm centred at page point p (mm), turned by `angle` radians.
   void text(const std::string& s, const V2& p, double size, double angle = 0) {
@@ -251,12 +294,10 @@ class Painter {
     const V2 page_out = (f_.mm(a + out) - pa).normalized();  // away from the room, on the page
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", w.length);
-    grey(0.05);
-    text(buf, (pa + pb) / 2 + 1.6 * page_out, 2.6, angle);
-    if (!w.label.empty()) {
-      grey(0.45);
-      text(w.label, (pa + pb) / 2 - 1.6 * page_out, 1.8, angle);
-    }
+    // Lengths before names: a drawing is read for its lengths.
+    queue({buf, (pa + pb) / 2 + 1.6 * page_out, 2.6, angle, 0.05, page_out, 1000 + w.length});
+    if (!w.label.empty())
+      queue({w.label, (pa + pb) / 2 - 1.6 * page_out, 1.8, angle, 0.45, page_out, w.length});
   }
 
   void room_text(const PlanRoom& r) {
@@ -273,11 +314,9 @@ class Painter {
     char area[48], height[48];
     std::snprintf(area, sizeof area, "%.2f m\u00b2", r.area);
     std::snprintf(height, sizeof height, "ceiling %.2f m", plan_.ceiling_height);
-    grey(0.05);
-    text(r.id, at + V2(0, -4.5), 3.2);
-    text(area, at, 3.2);
-    grey(0.3);
-    text(height, at + V2(0, 4.5), 2.4);
+    queue({r.id, at + V2(0, -4.5), 3.2, 0, 0.05, V2::Zero(), 0, true});
+    queue({area, at, 3.2, 0, 0.05, V2::Zero(), 0, true});
+    queue({height, at + V2(0, 4.5), 2.4, 0, 0.3, V2::Zero(), 0, true});
   }
 
   // Alternating bars of a round length (1, 2 or 5 times a power of ten
@@ -325,6 +364,7 @@ class Painter {
   cairo_t* cr_;
   const FloorPlan& plan_;
   Frame f_;
+  std::vector<PageText> queued_;  // texts placed together at the end (place_and_draw_texts)
 };
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {

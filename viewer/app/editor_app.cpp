@@ -160,7 +160,7 @@ bool EditorApp::frame(double dt) {
     plan_view_.draw(ImGui::GetBackgroundDrawList(),
                     underlay_.empty() ? nullptr : (void*)(intptr_t)underlay_.id());
   }
-  if (editor_.state().dimensions || plan_) tools_.draw_dimensions(v, model_);
+  if (editor_.state().dimensions || plan_) draw_dimensions(v);
   if (plan_) apply_plan_edit(plan_view_.draw_menu());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -235,9 +235,21 @@ std::vector<std::array<float, 2>> EditorApp::plan_corners() const {
   return out;
 }
 
+// The walls' labels and the room's figures, clear of the panels as the
+// last frame drew them.
+void EditorApp::draw_dimensions(const ViewState& v) const {
+  std::vector<LabelBox> panels;
+  for (const PanelRect& p : panel_rects()) panels.push_back({p.x, p.y, p.x + p.w, p.y + p.h});
+  tools_.draw_dimensions(v, model_, plan_, panels);
+}
+
 void EditorApp::write_plan_geometry(const std::string& path) const {
   if (!plan_) throw Error("plan-geometry: the plan view is not on (plan on)");
-  write_file_atomic(path, plan_view_.geometry().dump(1) + "\n");
+  nlohmann::json j = plan_view_.geometry();
+  j["labels"] = nlohmann::json::array();  // the wall labels drawn, pixel boxes
+  for (const ViewTools::DrawnLabel& l : tools_.drawn_labels())
+    j["labels"].push_back({{"text", l.text}, {"box", {l.box.x0, l.box.y0, l.box.x1, l.box.y1}}});
+  write_file_atomic(path, j.dump(1) + "\n");
 }
 
 bool EditorApp::press(int x, int y) {
@@ -290,17 +302,36 @@ void EditorApp::judge_last_edit() {
 // count), the whole window before the panels are laid out. The plan keeps
 // room for its wall labels beside the outline, the figures above it and the
 // scale bar and legend below (pixels, at the font the editor draws).
-void EditorApp::fit_camera(const Box3& bounds) {
+void EditorApp::fit_camera(const Box3& scene_bounds) {
+  // The plan fits the room's outline (with its other rooms), not what the
+  // scan saw far off (fragments, the corridor through a door) that made a
+  // hall a stamp in the middle of the view.
+  Box3 bounds = scene_bounds;
+  std::vector<Vec3> corners;
+  if (plan_ && model_.plan.valid && model_.plan.outline.size() >= 3) {
+    Box3 room;
+    auto add = [&](const V2& q) {
+      corners.push_back(model_.plan.scan(q).cast<float>());
+      room.extend(corners.back());
+    };
+    for (const V2& q : model_.plan.outline) add(q);
+    for (const auto& other : model_.plan.other_rooms)
+      for (const V2& q : other.polygon) add(q);
+    room.extend(Vec3(room.min.x(), scene_bounds.min.y(), room.min.z()));
+    room.extend(Vec3(room.max.x(), scene_bounds.max.y(), room.max.z()));
+    bounds = room;
+  }
   float x0 = 0, x1 = float(width_);
   for (const PanelRect& r : panel_rects()) {
     if (r.x < 20) x0 = std::max(x0, r.x + r.w);
     if (r.x + r.w > float(width_) - 20) x1 = std::min(x1, r.x);
   }
   if (x1 - x0 < 0.25f * float(width_)) x0 = 0, x1 = float(width_);  // panels over everything
-  const float side = plan_ ? 70.0f : 0.0f, top = plan_ ? 40.0f : 0.0f,
+  // Beside the room, as wide as a wall's label (at most an eighth of the space each).
+  const float side = plan_ ? std::min(110.0f, (x1 - x0) / 8) : 0.0f, top = plan_ ? 40.0f : 0.0f,
               bottom = plan_ ? 110.0f : 0.0f;
   const float free[4] = {x0 + side, top, x1 - side, float(height_) - bottom};
-  camera_.fit_between(bounds, float(width_), float(height_), free);
+  camera_.fit_between(bounds, float(width_), float(height_), free, corners);
 }
 
 std::vector<EditorApp::PanelRect> EditorApp::panel_rects() const {

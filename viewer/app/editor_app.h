@@ -119,6 +119,7 @@ class EditorApp {
   void apply_plan_edit(const std::optional<LayoutEdit>& e);
   void set_camera_preset();
   void fit_camera(const Box3& bounds);  // into the space between the panels
+  void draw_dimensions(const ViewState& v) const;
   void judge_last_edit();
   void keep_view();
   void restore_view();

@@ -32,26 +32,55 @@ std::string at_text(const Vec3& p) {
 // The dimensions overlay: each wall's label and length where the wall's
 // middle is on screen, and the room's figures at the top of the view; drawn
 // under the panels (ImGui's background list), in the window's screenshots.
-void ViewTools::draw_dimensions(const ViewState& v, const panels::PanelModel& m) const {
-  if (!m.has_shell && m.wall_spans.empty()) return;
-  ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  auto label = [&](const std::string& text, float x, float y) {
-    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-    const ImVec2 p0(x - size.x / 2 - 4, y - size.y / 2 - 2),
-        p1(x + size.x / 2 + 4, y + size.y / 2 + 2);
-    dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 225), 3);
-    dl->AddRect(p0, p1, IM_COL32(70, 70, 70, 255), 3);
-    dl->AddText(ImVec2(p0.x + 4, p0.y + 2), IM_COL32(20, 20, 20, 255), text.c_str());
-  };
+std::vector<ViewTools::DrawnLabel> ViewTools::place_wall_labels(
+    const ViewState& v, const panels::PanelModel& m, bool plan,
+    std::vector<LabelBox> covered) const {
+  std::vector<LabelWish> wishes;
+  std::vector<std::string> texts;
+  // Beyond the window's edges: a label there would be cut.
+  const double w = v.width, h = v.height, far = 1e6;
+  for (const LabelBox& b : {LabelBox{-far, -far, 0, far}, LabelBox{w, -far, far, far},
+                            LabelBox{-far, -far, far, 0}, LabelBox{-far, h, far, far}})
+    covered.push_back(b);
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
   char buf[160];
   for (const auto& w : m.wall_spans) {
     const auto at = on_screen(v, w.middle);
     if (!at || at->x < 0 || at->y < 0 || at->x > float(v.width) || at->y > float(v.height))
       continue;
-    const float x = at->x, y = at->y;
+    const auto a = on_screen(v, w.a), b = on_screen(v, w.b);
+    Eigen::Vector2d away(0, 1);  // off the wall, across it on the screen
+    if (a && b && std::hypot(b->x - a->x, b->y - a->y) > 1)
+      away = Eigen::Vector2d(-(b->y - a->y), b->x - a->x).normalized();
+    if (plan && a) covered.push_back(box_at({a->x, a->y}, {16, 16}));  // the corner's handle
     std::snprintf(buf, sizeof buf, "%s %.2f m", w.id.c_str(), w.length);
-    label(buf, x, y);
+    const ImVec2 size = ImGui::CalcTextSize(buf);
+    // The wall under the mouse first: its label shows whatever it covers.
+    const LabelBox here = box_at({at->x, at->y}, {size.x + 8, size.y + 4});
+    const bool hovered =
+        mouse.x >= here.x0 && mouse.x <= here.x1 && mouse.y >= here.y0 && mouse.y <= here.y1;
+    wishes.push_back({{at->x, at->y}, {size.x + 8, size.y + 4}, away, hovered ? 1e9 : w.length});
+    texts.push_back(buf);
   }
+  const auto placed = place_labels(wishes, covered, 1);  // half or one label's extent off
+  std::vector<DrawnLabel> out;
+  for (size_t i = 0; i < placed.size(); ++i)
+    if (placed[i]) out.push_back({texts[i], *placed[i]});
+  return out;
+}
+
+void ViewTools::draw_dimensions(const ViewState& v, const panels::PanelModel& m, bool plan,
+                                const std::vector<LabelBox>& covered) const {
+  drawn_.clear();
+  if (!m.has_shell && m.wall_spans.empty()) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  auto label = [&](const std::string& text, const LabelBox& b) {
+    const ImVec2 p0(float(b.x0), float(b.y0)), p1(float(b.x1), float(b.y1));
+    dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 225), 3);
+    dl->AddRect(p0, p1, IM_COL32(70, 70, 70, 255), 3);
+    dl->AddText(ImVec2(p0.x + 4, p0.y + 2), IM_COL32(20, 20, 20, 255), text.c_str());
+  };
+  char buf[160];
   if (m.has_shell)
     std::snprintf(buf, sizeof buf,
                   "floor %.2f m2   perimeter %.2f m   ceiling %.2f m   volume %.1f m3",
@@ -59,7 +88,26 @@ void ViewTools::draw_dimensions(const ViewState& v, const panels::PanelModel& m)
   else  // the outline alone: the shell stage gives the height
     std::snprintf(buf, sizeof buf, "floor %.2f m2   perimeter %.2f m   (outline)", m.floor_area,
                   m.perimeter);
-  label(buf, float(v.width) / 2, 22);
+  // Centred between the columns of panels at the window's sides; on two
+  // lines when one is wider than the space between them.
+  double x0 = 0, x1 = v.width;
+  for (const LabelBox& b : covered) {
+    if (b.x0 < 20) x0 = std::max(x0, b.x1);
+    if (b.x1 > v.width - 20) x1 = std::min(x1, b.x0);
+  }
+  std::string figures_text = buf;
+  if (ImGui::CalcTextSize(buf).x + 8 > x1 - x0) {
+    const size_t second = figures_text.find("   ", figures_text.find("   ") + 3);
+    if (second != std::string::npos) figures_text.replace(second, 3, "\n");
+  }
+  const ImVec2 size = ImGui::CalcTextSize(figures_text.c_str());
+  if (x1 - x0 < size.x + 8) x0 = 0, x1 = v.width;
+  const LabelBox figures = box_at({(x0 + x1) / 2, 8 + (size.y + 4) / 2}, {size.x + 8, size.y + 4});
+  std::vector<LabelBox> taken = covered;
+  taken.push_back(figures);
+  drawn_ = place_wall_labels(v, m, plan, std::move(taken));
+  for (const DrawnLabel& l : drawn_) label(l.text, l.box);
+  label(figures_text, figures);
 }
 
 // The segment or object under the mouse in the view (not over a panel, no

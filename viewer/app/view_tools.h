@@ -8,6 +8,7 @@
 
 #include "editor/editor.h"
 #include "editor_panels.h"
+#include "label_layout.h"
 #include "render/renderer.h"
 
 namespace holo::view {
@@ -32,12 +33,26 @@ class ViewTools {
   void add_measure_overlay(Scene& scene) const;
   // Each wall's label and length where the wall's middle is on screen, and
   // the room's figures at the top of the view (ImGui's background list).
-  void draw_dimensions(const ViewState& v, const panels::PanelModel& m) const;
+  // Labels do not cover each other, the panels (`covered`, pixels) nor, in
+  // the plan view, the corner handles: moved off the wall a little, else left
+  // out, the least long walls' first, and shown when the mouse is on their
+  // wall's middle.
+  void draw_dimensions(const ViewState& v, const panels::PanelModel& m, bool plan,
+                       const std::vector<LabelBox>& covered) const;
+  struct DrawnLabel {
+    std::string text;
+    LabelBox box;  // pixels
+  };
+  // The wall labels the last draw_dimensions drew (plan-geometry writes them).
+  const std::vector<DrawnLabel>& drawn_labels() const { return drawn_; }
 
  private:
   bool measure(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y);
   panels::Editor& editor_;
   panels::PanelState& flags_;
+  std::vector<DrawnLabel> place_wall_labels(const ViewState& v, const panels::PanelModel& m,
+                                            bool plan, std::vector<LabelBox> covered) const;
+  mutable std::vector<DrawnLabel> drawn_;
   std::vector<Vec3> measure_;         // the measuring points (scan frame), 0-2
   float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
 };
