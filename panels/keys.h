@@ -17,6 +17,7 @@ enum class Key {
   kC,
   kD,
   kP,
+  kM,  // clears the measurements
   kPageUp,
   kPageDown,
   kF1,

@@ -27,6 +27,8 @@ const char* key_name(Key k) {
       return "D";
     case Key::kP:
       return "P";
+    case Key::kM:
+      return "M";
     case Key::kPageUp:
       return "PageUp";
     case Key::kPageDown:
@@ -66,6 +68,12 @@ const std::vector<Shortcut>& shortcuts() {
       {C::kCutaway, {{K::kC}}, "", "cutaway on / off"},
       {C::kDimensions, {{K::kD}}, "", "dimensions on / off"},
       {C::kPlan, {{K::kP}}, "", "plan view on / off"},
+      {C::kNone,
+       {},
+       "Shift+click",
+       "two points: their distance, drawn on the line and kept (the plan snaps to corners "
+       "and walls; Alt: no snapping)"},
+      {C::kClearMeasurements, {{K::kM}}, "", "clear the measurements"},
       {C::kNone, {}, "drag", "plan: a corner, a wall or an opening (Alt: no snapping)", true},
       {C::kDrawWall,
        {{K::kW}},

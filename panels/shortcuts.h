@@ -23,6 +23,7 @@ enum class Command {
   kCutaway,
   kDimensions,
   kPlan,
+  kClearMeasurements,
   kHelp,
   kQuit,
   // The plan view's, while it is on (PlanView::command):

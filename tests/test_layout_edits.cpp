@@ -146,6 +146,44 @@ TEST(LayoutEdits, NoEditLeavesACornerAtInfinity) {
   EXPECT_GT(signed_area(o.polygon), 0);
 }
 
+// A wall dragged out moves parallel to itself: an end whose neighbour is
+// square to it slides along that neighbour; an end whose neighbour runs on in
+// line (the bottom wall in two parts) keeps the old corner and a step square
+// to the wall joins them (it made a kinked, slanted wall). The preview
+// (with_moved_wall) is the edit's ring.
+TEST(LayoutEdits, AWallDraggedOutMovesParallelWithAStepWhereItsNeighbourIsInLine) {
+  EditableOutline o;
+  o.polygon = {{0, 0}, {3, 0}, {6, 0}, {6, 4}, {0, 4}};  // the bottom wall split at x = 3
+  for (size_t i = 0; i < o.polygon.size(); ++i) {
+    o.edges.push_back({"wall-" + std::to_string(i + 1), EdgeKind::kWall, 1});
+    o.corner_seen.push_back(true);
+  }
+  const Ring before = o.polygon;
+  LayoutEdit e;
+  e.op = LayoutEdit::Op::kMoveWall;
+  e.by = 0.5;  // outwards: down, to z = -0.5
+  const std::vector<std::string> r = apply_layout_edits(o, {{e, V2(4.5, 0), V2(0, 0)}});
+  ASSERT_EQ(r, std::vector<std::string>{""});
+  const Ring want = {{0, 0}, {3, 0}, {3, -0.5}, {6, -0.5}, {6, 4}, {0, 4}};
+  ASSERT_EQ(o.polygon.size(), want.size());
+  for (size_t k = 0; k < want.size(); ++k)
+    EXPECT_LT((o.polygon[k] - want[k]).norm(), 1e-9) << k << ": " << o.polygon[k].transpose();
+  EXPECT_EQ(o.edges[1].kind, EdgeKind::kDrawn);  // the step
+  EXPECT_EQ(o.edges[2].label, "wall-2");         // the moved wall keeps its name
+  EXPECT_EQ(o.edges[3].label, "wall-3");
+  EXPECT_EQ(o.corner_seen, (std::vector<bool>{true, true, false, false, true, true}));
+  const MovedWall m = moved_wall(before, 1, 0.5);
+  EXPECT_EQ(with_moved_wall(before, 1, m), o.polygon);
+  // The last wall (wrapping round to the first corner), square neighbours: no step.
+  EditableOutline sq;
+  sq.polygon = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  sq.edges.assign(4, {"wall", EdgeKind::kWall, 1});
+  sq.corner_seen.assign(4, true);
+  e.by = 1;
+  ASSERT_EQ(apply_layout_edits(sq, {{e, V2(0, 2), V2(0, 0)}}), std::vector<std::string>{""});
+  EXPECT_EQ(sq.polygon, (Ring{{-1, 0}, {6, 0}, {6, 4}, {-1, 4}}));
+}
+
 TEST(LayoutEdits, CornersCanBeMovedInsertedAndDeleted) {
   Room r = rect_room();
   // A corner pulled out diagonally by 0.5 m each way: a larger, non-right room.

@@ -332,7 +332,8 @@ TEST(EditorLayout, PanelsNeitherOverlapNorLeaveTheWindow) {
 }
 
 // Shift+click measures: the points lie on what is drawn there (the floor, from
-// above, with the ceiling cut away), and a third click starts again.
+// above, with the ceiling cut away); a third click starts another, the first
+// kept (until M clears them).
 TEST(EditorMeasure, ShiftClicksPickPointsOnTheSurfaceDrawnThere) {
   EditorOnRoom room("rect", false, 800, 600);
   view::EditorApp& app = room.app;
@@ -343,16 +344,23 @@ TEST(EditorMeasure, ShiftClicksPickPointsOnTheSurfaceDrawnThere) {
   for (int i = 0; i < 3; ++i) app.frame(1.0 / 60);
   app.click(380, 280, true);
   app.click(440, 330, true);
-  ASSERT_EQ(app.measured().size(), 2u);
+  ASSERT_EQ(app.measurements().size(), 1u);
+  EXPECT_FALSE(app.measuring_from());
   Plane floor;
   app.editor().worker().with([&](const Pipeline& p) {
     floor = p.get<AlignOut>().to_scan(p.get<FloorOut>().floor->plane);
   });
-  for (const Vec3& q : app.measured())
+  const auto& m = app.measurements()[0];
+  for (const Vec3& q : {m.a, m.b})
     EXPECT_LT(std::abs(floor.signed_distance(q.cast<double>())), 0.04) << q.transpose();
-  EXPECT_GT((app.measured()[1] - app.measured()[0]).norm(), 0.1);
+  EXPECT_GT((m.b - m.a).norm(), 0.1);
   app.click(400, 300, true);
-  EXPECT_EQ(app.measured().size(), 1u);
+  EXPECT_EQ(app.measurements().size(), 1u);
+  EXPECT_TRUE(app.measuring_from());
+  app.click(420, 300, true);
+  EXPECT_EQ(app.measurements().size(), 2u);
+  app.key({view::Key::kM, false, false});
+  EXPECT_TRUE(app.measurements().empty());
 }
 
 // Pointing at an object in the view highlights it there and marks its row
@@ -523,17 +531,18 @@ TEST(EditorPlan, KeysClicksAndMeasuringActOnWhatTheMouseIsOver) {
   key_over(middle(1), view::Key::kO);
   ASSERT_EQ(edits.size(), 3u);
   EXPECT_EQ(edits.back().op, Op::kAddOpening);
-  // Measured on the floor between two corners: the wall's length.
+  // Measured on the floor between two corners, clicked a few pixels off
+  // them: snapped, the wall's length exactly.
   double length = 0, area = 0;
   app.editor().worker().with([&](const Pipeline& p) {
     EXPECT_EQ(p.get<LayoutOut>().openings.size(), 1u);
     length = p.get<LayoutOut>().edge_length(0);
     area = p.get<ShellOut>().floor_area;
   });
-  app.click(int(std::lround(corners[0][0])), int(std::lround(corners[0][1])), true);
-  app.click(int(std::lround(corners[1][0])), int(std::lround(corners[1][1])), true);
-  ASSERT_EQ(app.measured().size(), 2u);
-  EXPECT_NEAR((app.measured()[1] - app.measured()[0]).norm(), length, 0.05);
+  app.click(int(std::lround(corners[0][0])) + 4, int(std::lround(corners[0][1])) - 3, true);
+  app.click(int(std::lround(corners[1][0])) - 3, int(std::lround(corners[1][1])) + 4, true);
+  ASSERT_EQ(app.measurements().size(), 1u);
+  EXPECT_NEAR((app.measurements()[0].b - app.measurements()[0].a).norm(), length, 1e-3);
   // W, then a click at a quarter and one at three quarters across the room,
   // a third of the way along wall 0: the room loses a third.
   auto along = [&](double s, double t) {  // s along wall 0, t across towards wall 2

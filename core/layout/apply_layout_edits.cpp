@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 
 #include "error.h"
@@ -112,7 +113,7 @@ std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::str
 
 // The wall edits: move (its ends sliding along its neighbours' lines, so
 // square corners stay square), delete (its neighbours extended to meet).
-std::string wall_edit(EditableOutline& o, const PlacedEdit& pe) {
+std::string wall_edit(EditableOutline& o, const PlacedEdit& pe, size_t& next_label) {
   Ring& r = o.polygon;
   const size_t n = r.size();
   const LayoutEdit& e = pe.edit;
@@ -123,12 +124,31 @@ std::string wall_edit(EditableOutline& o, const PlacedEdit& pe) {
   if (d > kReach) return at_text("wall", e.at);
   const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
   if (!remove) {
-    const V2 dir = (r[j] - r[i]).normalized(), out(dir.y(), -dir.x());
-    const V2 a = r[i] + e.by * out, b = r[j] + e.by * out;
-    const auto na = meet(a, b, r[before], r[i]), nb = meet(a, b, r[j], r[after]);
-    r[i] = na ? *na : a;
-    r[j] = nb ? *nb : b;
-    o.corner_seen[i] = o.corner_seen[j] = false;
+    const MovedWall m = moved_wall(r, i, e.by);
+    EditableOutline moved;
+    moved.openings = std::move(o.openings);
+    // Each corner of the moved ring with the edge that starts at it and
+    // whether it was seen (with_moved_wall's order): a step is a drawn edge,
+    // the moved corners are unseen.
+    auto add = [&](const V2& p, OutlineEdge edge, bool seen) {
+      moved.polygon.push_back(p);
+      moved.edges.push_back(std::move(edge));
+      moved.corner_seen.push_back(seen);
+    };
+    for (size_t k = 0; k < n; ++k) {
+      if (k == i) {
+        if (m.step_at_start)
+          add(r[i], {make_id(IdKind::kEdit, next_label++), EdgeKind::kDrawn, 0}, o.corner_seen[i]);
+        add(m.start, o.edges[i], false);
+      } else if (k == j) {
+        if (m.step_at_end)
+          add(m.end, {make_id(IdKind::kEdit, next_label++), EdgeKind::kDrawn, 0}, false);
+        add(m.step_at_end ? r[j] : m.end, o.edges[j], m.step_at_end && o.corner_seen[j]);
+      } else {
+        add(r[k], o.edges[k], o.corner_seen[k]);
+      }
+    }
+    o = std::move(moved);
     return "";
   }
   const auto p = meet(r[before], r[i], r[j], r[after]);
@@ -303,7 +323,7 @@ std::string apply_one(EditableOutline& o, const PlacedEdit& pe, size_t& next_lab
       return corner_edit(o, pe, make_id(IdKind::kEdit, next_label++));
     case Op::kMoveWall:
     case Op::kDeleteWall:
-      return wall_edit(o, pe);
+      return wall_edit(o, pe, next_label);
     case Op::kSetWallLength:
       return length_edit(o, pe);
     case Op::kDrawWall:
@@ -317,6 +337,44 @@ std::string apply_one(EditableOutline& o, const PlacedEdit& pe, size_t& next_lab
 }
 
 }  // namespace
+
+MovedWall moved_wall(const Ring& r, size_t i, double by) {
+  const size_t n = r.size(), j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
+  const V2 dir = (r[j] - r[i]).normalized(), out(dir.y(), -dir.x());
+  const V2 a = r[i] + by * out, b = r[j] + by * out;
+  // A neighbour crossing the wall's line at more than this slides; nearer in
+  // line, its end would run off along it (1 / tan 20 deg = 2.7 m per metre).
+  const double in_line = std::cos(20 * std::numbers::pi / 180);
+  auto slide = [&](const V2& p, const V2& q) -> std::optional<V2> {
+    const V2 d = q - p;
+    if (!(d.norm() > 1e-9) || std::abs(d.normalized().dot(dir)) > in_line) return std::nullopt;
+    return meet(a, b, p, q);
+  };
+  const auto na = slide(r[before], r[i]), nb = slide(r[j], r[after]);
+  MovedWall m;
+  m.start = na ? *na : a;
+  m.end = nb ? *nb : b;
+  m.step_at_start = !na && std::abs(by) > 1e-9;
+  m.step_at_end = !nb && std::abs(by) > 1e-9;
+  return m;
+}
+
+Ring with_moved_wall(const Ring& r, size_t i, const MovedWall& m) {
+  const size_t n = r.size(), j = (i + 1) % n;
+  Ring out;
+  for (size_t k = 0; k < n; ++k) {
+    if (k == i) {
+      if (m.step_at_start) out.push_back(r[i]);
+      out.push_back(m.start);
+    } else if (k == j) {
+      out.push_back(m.end);
+      if (m.step_at_end) out.push_back(r[j]);
+    } else {
+      out.push_back(r[k]);
+    }
+  }
+  return out;
+}
 
 bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset) {
   double d = 0;

@@ -44,6 +44,22 @@ std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vecto
 // before. Throws InputError naming the edit (exit status 2).
 void check_edit_reach(const std::vector<PlacedEdit>& placed, const V2& lo, const V2& hi);
 
+// Where wall i (polygon[i] -> polygon[i + 1]) goes when moved `by` metres
+// outwards, parallel to itself: each end slides along its neighbour's line
+// (square corners stay square), unless that neighbour is within 20 degrees
+// of the wall's own line (a jog, or a wall split in two): the end would slide
+// far along it, so the old corner stays and a short wall square to the moved
+// one joins them (a step). What the edit does and the plan view draws while
+// the wall is dragged.
+struct MovedWall {
+  V2 start, end;               // the moved wall's ends
+  bool step_at_start = false;  // the old start corner stays, `start` after it
+  bool step_at_end = false;    // the old end corner stays, `end` before it
+};
+MovedWall moved_wall(const Ring& polygon, size_t i, double by);
+// The polygon with the move made (corners inserted for its steps).
+Ring with_moved_wall(const Ring& polygon, size_t i, const MovedWall& m);
+
 // The edge an opening centred at c lies on (within 0.3 m) and its offset
 // from the edge's first corner; false when none is near or it does not fit.
 bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset);

@@ -161,6 +161,7 @@ bool EditorApp::frame(double dt) {
                     underlay_.empty() ? nullptr : (void*)(intptr_t)underlay_.id());
   }
   if (editor_.state().dimensions || plan_) draw_dimensions(v);
+  tools_.draw_measurements(v);
   if (plan_) apply_plan_edit(plan_view_.draw_menu());
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -417,8 +418,8 @@ void EditorApp::scroll(float dy, int x, int y) {
                   1 - 2.0f * float(y) / float(height_), float(width_) / float(height_));
 }
 
-void EditorApp::click(int x, int y, bool shift) {
-  if (tools_.click(*renderer_, model_, plan_ ? &plan_view_ : nullptr, x, y, shift))
+void EditorApp::click(int x, int y, bool shift, bool free) {
+  if (tools_.click(*renderer_, model_, plan_ ? &plan_view_ : nullptr, x, y, shift, free))
     sync_.invalidate();  // the measuring overlay changed
 }
 

@@ -100,8 +100,10 @@ class EditorApp {
   void scroll(float dy, int x, int y);  // a wheel turn with the cursor at (x, y)
   // Picks: an object flips keep / discard; anything else says what and where
   // it is. With Shift, measures: two points give their distance.
-  void click(int x, int y, bool shift = false);
-  const std::vector<Vec3>& measured() const { return tools_.measured(); }
+  // `shift`: measure; `free` (Alt): a measured point is not snapped.
+  void click(int x, int y, bool shift = false, bool free = false);
+  const std::vector<ViewTools::Measurement>& measurements() const { return tools_.measurements(); }
+  const std::optional<Vec3>& measuring_from() const { return tools_.measuring_from(); }
   // The segment or object the mouse points at in the view ("" for none).
   const std::string& pointed() const { return flags_.pointed; }
   void key(const KeyPress& k);

@@ -53,6 +53,10 @@ void EditorApp::run_command(const panels::KeyCommand& c) {
       return editor_.apply(a::SetDimensions{!s.dimensions});
     case C::kPlan:
       return toggle_plan();
+    case C::kClearMeasurements:
+      tools_.clear();
+      flags_.message = "measurements cleared";
+      return sync_.invalidate();
     case C::kPreviousStage:
       if (s.stage > 0) editor_.apply(a::SelectStage{Pipeline::stage_id(s.stage - 1)});
       return;

@@ -107,6 +107,8 @@ Key translate(int glfw_key) {
       return Key::kD;
     case GLFW_KEY_P:
       return Key::kP;
+    case GLFW_KEY_M:
+      return Key::kM;
     case GLFW_KEY_PAGE_UP:
       return Key::kPageUp;
     case GLFW_KEY_PAGE_DOWN:
@@ -176,7 +178,8 @@ void on_button(GLFWwindow* w, int button, int action, int mods) {
     click.kind = InputEvent::Kind::kClick;
     h.keys.push(click);
     if (ImGui::GetIO().WantCaptureMouse) return;
-    if (button == 0 && h.app.press(int(h.x), int(h.y))) {
+    // Shift+click measures, on a wall too: no drag starts.
+    if (button == 0 && !(mods & GLFW_MOD_SHIFT) && h.app.press(int(h.x), int(h.y))) {
       h.dragging_corner = true;
       return;
     }
@@ -191,7 +194,7 @@ void on_button(GLFWwindow* w, int button, int action, int mods) {
       return;
     }
     if (h.down[button] && !h.moved && button == 0)
-      h.app.click(int(h.x), int(h.y), (mods & GLFW_MOD_SHIFT) != 0);
+      h.app.click(int(h.x), int(h.y), (mods & GLFW_MOD_SHIFT) != 0, alt_held(w));
     if (h.down[button] && !h.moved && button == 1) h.app.context_menu(int(h.x), int(h.y));
     h.down[button] = false;
   }

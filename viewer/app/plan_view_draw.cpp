@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "layout/apply_layout_edits.h"
 #include "plan_view.h"
 
 namespace holo::view {
@@ -59,16 +60,18 @@ void PlanView::draw_outline(ImDrawList* dl) const {
   if (r.size() < 3) return;
   const bool corner = dragged_.kind == Hit::Kind::kCorner, wall = dragged_.kind == Hit::Kind::kEdge;
   if (corner) r[size_t(dragged_.index)] = drag_to_;
-  if (wall) {  // the wall moved across itself, its neighbours along their lines (as the edit does)
-    const size_t i = size_t(dragged_.index), j = (i + 1) % r.size();
-    const V2 d = (r[j] - r[i]).normalized(), out(d.y(), -d.x());
-    r[i] += wall_by_ * out, r[j] += wall_by_ * out;
+  std::optional<MovedWall> moved;
+  if (wall) {  // parallel to itself, its neighbours following, as the edit does
+    moved = moved_wall(r, size_t(dragged_.index), wall_by_);
+    r = with_moved_wall(r, size_t(dragged_.index), *moved);
   }
   std::vector<ImVec2> pts;
   for (const V2& q : r) pts.push_back(im(on_screen(q)));
   dl->AddPolyline(pts.data(), int(pts.size()), kOutline, ImDrawFlags_Closed, 2.5f);
   const Hit hot = dragged_.kind != Hit::Kind::kNone ? dragged_ : hovered_;
-  if (hot.kind == Hit::Kind::kEdge)
+  if (moved)
+    dl->AddLine(im(on_screen(moved->start)), im(on_screen(moved->end)), kHot, 4.0f);
+  else if (hot.kind == Hit::Kind::kEdge)
     dl->AddLine(pts[size_t(hot.index)], pts[(size_t(hot.index) + 1) % pts.size()], kHot, 4.0f);
   for (size_t k = 0; k < plan_->openings.size(); ++k) {
     const auto& o = plan_->openings[k];

@@ -140,8 +140,8 @@ void ViewTools::point_at_view(Renderer& r, const panels::PanelModel& m, int widt
 }
 
 bool ViewTools::click(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y,
-                      bool shift) {
-  if (shift) return measure(r, m, plan, x, y);
+                      bool shift, bool free) {
+  if (shift) return measure(r, m, plan, x, y, free);
   const std::string id = r.pick(x, y);
   if (id_kind(id) != IdKind::kObject) {
     const auto p = r.pick_point(x, y);
@@ -165,39 +165,80 @@ bool ViewTools::click(Renderer& r, const panels::PanelModel& m, const PlanView* 
   return false;
 }
 
+namespace {
+
+// A plan point under the pixel (x, y), snapped to the outline's nearest
+// corner within 10 px, else onto its nearest wall within 8 px; `onto` says
+// which ("" where the mouse is).
+V2 snapped_plan_point(const PlanView& plan, const panels::PlanModel& m, float x, float y,
+                      std::string& onto) {
+  const V2 q = plan.under(x, y);
+  const Ring& r = m.outline;
+  const double ppm = std::max(plan.pixels_per_metre(), 1e-9);
+  for (size_t i = 0; i < r.size(); ++i)
+    if ((r[i] - q).norm() * ppm <= 10) {
+      onto = "corner " + std::to_string(i + 1);
+      return r[i];
+    }
+  double best = 8 / ppm;
+  V2 at = q;
+  for (size_t i = 0; i < r.size(); ++i) {
+    const V2 a = r[i], b = r[(i + 1) % r.size()];
+    const double len = (b - a).norm();
+    if (len < 1e-9) continue;
+    const V2 p = a + (b - a) * std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0);
+    if ((p - q).norm() < best) {
+      best = (p - q).norm(), at = p;
+      onto = i < m.labels.size() ? m.labels[i] : "a wall";
+    }
+  }
+  return at;
+}
+
+}  // namespace
+
 // Shift+click: a first point, then a second one and their distance, split
-// into its part along the floor's normal (vertical) and across it.
+// into its part along the floor's normal (vertical) and across it; kept
+// (the last few) until M clears them.
 bool ViewTools::measure(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x,
-                        int y) {
+                        int y, bool free) {
   // In the plan view, on the floor: a plan's distances are across the room.
-  const auto p =
-      plan && m.plan.valid
-          ? std::optional<Vec3>(m.plan.scan(plan->under(float(x), float(y))).cast<float>())
-          : r.pick_point(x, y);
+  std::string onto;
+  std::optional<Vec3> p;
+  if (plan && m.plan.valid) {
+    const V2 q = free ? plan->under(float(x), float(y))
+                      : snapped_plan_point(*plan, m.plan, float(x), float(y), onto);
+    p = m.plan.scan(q).cast<float>();
+  } else {
+    p = r.pick_point(x, y);
+  }
   if (!p) {
     flags_.message = "measure: nothing drawn there";
     return false;
   }
-  if (measure_.size() == 2) measure_.clear();
-  measure_.push_back(*p);
-  if (measure_.size() == 1) {
-    flags_.message = "measure from " + at_text(*p) + ": Shift+click the second point";
+  const std::string at = at_text(*p) + (onto.empty() ? "" : " (" + onto + ")");
+  if (!from_) {
+    from_ = *p;
+    flags_.message = "measure from " + at + ": Shift+click the second point";
     return true;  // the overlay changes
   }
-  const Vec3 d = measure_[1] - measure_[0];
+  const Vec3 d = *p - *from_;
+  measurements_.push_back({*from_, *p});
+  if (measurements_.size() > kKeptMeasurements) measurements_.erase(measurements_.begin());
+  from_.reset();
   const Scene& sc = r.scene();
   const Vec3 up = sc.has_floor ? Vec3(sc.floor.normal.cast<float>()) : Vec3::UnitY();
   const float v = std::abs(d.dot(up)), h = std::sqrt(std::max(d.squaredNorm() - v * v, 0.0f));
-  char buf[120];
-  std::snprintf(buf, sizeof buf, "distance %.3f m (across %.3f m, vertical %.3f m)",
-                double(d.norm()), double(h), double(v));
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "distance %.3f m (across %.3f m, vertical %.3f m) to %s; M clears",
+                double(d.norm()), double(h), double(v), at.c_str());
   flags_.message = buf;
   return true;
 }
 
-// The measuring points and the line between them, over the scene (not framed).
+// The measuring points and the lines between them, over the scene (not framed).
 void ViewTools::add_measure_overlay(Scene& scene) const {
-  if (measure_.empty()) return;
+  if (measurements_.empty() && !from_) return;
   DrawItem it;
   it.kind = DrawItem::Kind::kLines;
   it.key = "measure";
@@ -209,11 +250,31 @@ void ViewTools::add_measure_overlay(Scene& scene) const {
     it.positions.push_back(b);
     it.colors.insert(it.colors.end(), 2, Rgba{220, 30, 30, 255});
   };
-  for (const Vec3& p : measure_)
+  auto cross = [&](const Vec3& p) {
     for (int k = 0; k < 3; ++k) seg(p - r * Vec3::Unit(k), p + r * Vec3::Unit(k));
-  if (measure_.size() == 2) seg(measure_[0], measure_[1]);
+  };
+  for (const Measurement& mm : measurements_) {
+    cross(mm.a), cross(mm.b);
+    seg(mm.a, mm.b);
+  }
+  if (from_) cross(*from_);
   stamp(it);
   scene.items.push_back(std::move(it));
+}
+
+void ViewTools::draw_measurements(const ViewState& v) const {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  for (const Measurement& mm : measurements_) {
+    const auto at = on_screen(v, ((mm.a + mm.b) / 2).cast<double>());
+    if (!at) continue;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f m", double((mm.b - mm.a).norm()));
+    const ImVec2 size = ImGui::CalcTextSize(buf);
+    const ImVec2 p0(at->x - size.x / 2 - 3, at->y - size.y - 4),
+        p1(at->x + size.x / 2 + 3, at->y - 2);
+    dl->AddRectFilled(p0, p1, IM_COL32(255, 255, 255, 230), 2);
+    dl->AddText(ImVec2(p0.x + 3, p0.y + 1), IM_COL32(200, 20, 20, 255), buf);
+  }
 }
 
 }  // namespace holo::view

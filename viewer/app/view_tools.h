@@ -4,6 +4,7 @@
 // through the action layer; the status line says what happened.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "editor/editor.h"
@@ -23,14 +24,24 @@ class ViewTools {
   // held), from ImGui's mouse: marked in the view and in its list.
   void point_at_view(Renderer& r, const panels::PanelModel& m, int width, int height);
   // An object flips keep / discard; anything else says what and where it is.
-  // With Shift, measures: on the floor in the plan view (`plan`, null in 3D).
+  // With Shift, measures: on the floor in the plan view (`plan`, null in 3D),
+  // snapped to a corner or a wall there (not when `free`, Alt held).
   // Returns true when the measuring overlay changed.
   bool click(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y,
-             bool shift);
-  const std::vector<Vec3>& measured() const { return measure_; }
-  void clear() { measure_.clear(); }
-  // The measuring points and the line between them, over the scene (not framed).
+             bool shift, bool free = false);
+  struct Measurement {
+    Vec3 a, b;  // scan frame
+  };
+  // The measurements kept (the last kKeptMeasurements) and a first point
+  // waiting for its second.
+  const std::vector<Measurement>& measurements() const { return measurements_; }
+  const std::optional<Vec3>& measuring_from() const { return from_; }
+  static constexpr size_t kKeptMeasurements = 8;
+  void clear() { measurements_.clear(), from_.reset(); }
+  // The measuring points and the lines between them, over the scene (not framed).
   void add_measure_overlay(Scene& scene) const;
+  // Each measurement's length on its line (ImGui's background list).
+  void draw_measurements(const ViewState& v) const;
   // Each wall's label and length where the wall's middle is on screen, and
   // the room's figures at the top of the view (ImGui's background list).
   // Labels do not cover each other, the panels (`covered`, pixels) nor, in
@@ -47,13 +58,15 @@ class ViewTools {
   const std::vector<DrawnLabel>& drawn_labels() const { return drawn_; }
 
  private:
-  bool measure(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y);
+  bool measure(Renderer& r, const panels::PanelModel& m, const PlanView* plan, int x, int y,
+               bool free);
   panels::Editor& editor_;
   panels::PanelState& flags_;
   std::vector<DrawnLabel> place_wall_labels(const ViewState& v, const panels::PanelModel& m,
                                             bool plan, std::vector<LabelBox> covered) const;
   mutable std::vector<DrawnLabel> drawn_;
-  std::vector<Vec3> measure_;         // the measuring points (scan frame), 0-2
+  std::vector<Measurement> measurements_;
+  std::optional<Vec3> from_;
   float pointed_from_[2] = {-1, -1};  // where the mouse was at the last pick
 };
 
