@@ -23,6 +23,7 @@ add_library(holorecon_panels STATIC
   editor/session.cpp
   editor/edit_journal.cpp
   editor/state_dir.cpp
+  editor/known_sessions.cpp
   editor/script.cpp
   editor/script_syntax.cpp
   editor/script_writes.cpp

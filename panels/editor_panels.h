@@ -21,6 +21,7 @@ struct UiRequests {
   Answer recover = kNone;  // recover the crashed session's autosave (yes) or discard it
   Answer unsaved = kNone;  // save the unsaved edits first (yes), drop them (no), cancel
   Answer replace = kNone;  // replace the existing file (yes) or keep it (cancel)
+  Answer offered = kNone;  // open the session found for the scan (yes) or the scan alone (no)
 };
 
 struct PanelState {
@@ -39,6 +40,9 @@ struct PanelState {
   // The session dialogs: an autosave to offer back ("" for none), and what
   // waits on unsaved edits ("" for nothing, "quit", or the file to open).
   std::string recovery, pending;
+  // A session found for the scan just opened (beside it, or the last one
+  // saved for its bytes), offered before the scan alone ("" for none).
+  std::string offered_session;
   // A write that waits on "replace the existing file?": what it is ("save",
   // "export" or "screenshot"; "" for none) and the file.
   std::string replace_what, replace_path;

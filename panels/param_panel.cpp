@@ -14,6 +14,41 @@ namespace {
 constexpr float kNarrowest = 160;  // px: a slider narrower gets a row of its own
 constexpr double kFine = 10;       // Shift while dragging: this many times finer
 
+// A real value's slider. Shift: fine steps, a tenth of a pixel's worth a
+// pixel, to the drag's end (the slider itself would jump to where the mouse
+// is): the value follows the mouse's motion, not its place on the slider,
+// and is what the slider shows (a format with no conversion is printed as it is).
+bool float_slider(const ParamDecl& d, const char* label, double value, double& next, float width) {
+  float f = static_cast<float>(value);
+  const std::string unit = d.unit.empty() ? std::string() : " " + d.unit;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGuiStorage* fine = ImGui::GetStateStorage();
+  const ImGuiID id = ImGui::GetID(label);  // the slider's own id
+  char shown[64];
+  std::snprintf(shown, sizeof shown, "%.4g%s (fine)", value, unit.c_str());
+  const std::string fmt = fine->GetBool(id) ? shown : "%.4g" + unit;
+  const bool changed = ImGui::SliderFloat(label, &f, float(d.min), float(d.max), fmt.c_str(),
+                                          ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemActive() && ((io.KeyShift && !io.KeyCtrl) || fine->GetBool(id))) {
+    fine->SetBool(id, true);
+    const double per_px = (d.max - d.min) / std::max(double(width), 1.0) / kFine;
+    next = std::clamp(value + double(io.MouseDelta.x) * per_px, d.min, d.max);
+    return io.MouseDelta.x != 0;
+  }
+  if (fine->GetBool(id)) {  // the release: the value the fine drag made
+    fine->SetBool(id, false);
+    next = value;
+    return false;
+  }
+  // The slider holds a float: its value as the decimal it shows (0.03, not
+  // 0.0299999993), within the double range (float(0.005) is below 0.005, and
+  // a value typed at the bound was refused as outside it).
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g", double(f));
+  next = std::clamp(std::strtod(text, nullptr), d.min, d.max);
+  return changed;
+}
+
 // The widget for one declaration, `width` wide, labelled `label` ("##id":
 // none); true when the user changed the value.
 bool value_widget(const ParamDecl& d, const char* label, double value, double& next, float width) {
@@ -52,38 +87,7 @@ bool value_widget(const ParamDecl& d, const char* label, double value, double& n
     next = i;
     return changed;
   }
-  float f = static_cast<float>(value);
-  const std::string unit = d.unit.empty() ? std::string() : " " + d.unit;
-  // Shift: fine steps, a tenth of a pixel's worth a pixel, to the drag's end
-  // (the slider itself would jump to where the mouse is). The value follows
-  // the mouse's motion, not its place on the slider, and is what the slider
-  // shows (a format with no conversion is printed as it is).
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGuiStorage* fine = ImGui::GetStateStorage();
-  const ImGuiID id = ImGui::GetID(label);  // the slider's own id
-  char shown[64];
-  std::snprintf(shown, sizeof shown, "%.4g%s (fine)", value, unit.c_str());
-  const std::string fmt = fine->GetBool(id) ? shown : "%.4g" + unit;
-  const bool changed = ImGui::SliderFloat(label, &f, float(d.min), float(d.max), fmt.c_str(),
-                                          ImGuiSliderFlags_AlwaysClamp);
-  if (ImGui::IsItemActive() && ((io.KeyShift && !io.KeyCtrl) || fine->GetBool(id))) {
-    fine->SetBool(id, true);
-    const double per_px = (d.max - d.min) / std::max(double(width), 1.0) / kFine;
-    next = std::clamp(value + double(io.MouseDelta.x) * per_px, d.min, d.max);
-    return io.MouseDelta.x != 0;
-  }
-  if (fine->GetBool(id)) {  // the release: the value the fine drag made
-    fine->SetBool(id, false);
-    next = value;
-    return false;
-  }
-  // The slider holds a float: its value as the decimal it shows (0.03, not
-  // 0.0299999993), within the double range (float(0.005) is below 0.005, and
-  // a value typed at the bound was refused as outside it).
-  char text[32];
-  std::snprintf(text, sizeof text, "%.7g", double(f));
-  next = std::clamp(std::strtod(text, nullptr), d.min, d.max);
-  return changed;
+  return float_slider(d, label, value, next, width);
 }
 
 }  // namespace

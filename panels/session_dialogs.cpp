@@ -35,6 +35,22 @@ void recovery_dialog(PanelState& f, UiRequests& r) {
   ImGui::EndPopup();
 }
 
+// A session of the scan just opened: Enter opens it (the answer that loses
+// nothing), Escape keeps the scan alone (Save then asks before replacing it).
+void offered_dialog(PanelState& f, UiRequests& r) {
+  if (f.offered_session.empty()) return;
+  if (!ImGui::IsPopupOpen("Open its session?")) ImGui::OpenPopup("Open its session?");
+  if (!ImGui::BeginPopupModal("Open its session?", nullptr, ImGuiWindowFlags_AlwaysAutoResize))
+    return;
+  ImGui::TextUnformatted("A session of this scan is saved:");
+  ImGui::TextDisabled("%s", f.offered_session.c_str());
+  if (ImGui::Button("Open the session (Enter)") || enter_pressed()) r.offered = UiRequests::kYes;
+  ImGui::SameLine();
+  if (ImGui::Button("The scan alone (Esc)") || escape_pressed()) r.offered = UiRequests::kNo;
+  if (r.offered != UiRequests::kNone) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void unsaved_dialog(PanelState& f, UiRequests& r) {
   if (f.pending.empty()) return;
   if (!ImGui::IsPopupOpen("Unsaved edits")) ImGui::OpenPopup("Unsaved edits");
@@ -71,6 +87,8 @@ void replace_dialog(PanelState& f, UiRequests& r) {
 }  // namespace
 
 void session_dialogs(PanelState& f, UiRequests& r) {
+  offered_dialog(f, r);
+  if (!f.offered_session.empty()) return;  // one question at a time
   recovery_dialog(f, r);
   unsaved_dialog(f, r);
   replace_dialog(f, r);

@@ -154,6 +154,87 @@ TEST(GuiWindow, AfterKillDashNineTheNextStartOffersTheEditsBack) {
   EXPECT_NE(d.log.find("recovered the unsaved edits"), std::string::npos) << d.log;
 }
 
+// Opened again (the command line here; Open and Recent take the same way:
+// AppFiles::open), a scan with a saved session is offered it: Escape keeps
+// the scan alone, whose Ctrl+S then asks before replacing the session
+// (Escape keeps it, byte for byte); at the next start Enter opens it.
+TEST(GuiWindow, AScanWithASavedSessionIsOfferedItAndCtrlSAsksBeforeReplacingIt) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  tmp.write("edit.txt", "wait\nset walls.distance 0.042\nwait\n");
+  const Driven first = drive(tmp,
+                             "start room.obj --script edit.txt\n"
+                             "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+                             "keys ctrl+s\n"
+                             "title 'room\\.holorecon\\.json$'\n"
+                             "keys Escape\n"
+                             "finish\n");
+  ASSERT_EQ(first.exit_status, 0) << first.log;
+  const std::string saved = read_file_bytes(tmp.path("room.holorecon.json"));
+  tmp.write("again.txt", "wait\nset walls.distance 0.05\nwait\n");
+  const Driven d =
+      drive(tmp,
+            "start room.obj --script again.txt\n"
+            "await 'grep -q \"a session of this scan is saved\" app.log'; sleep 0.5\n"
+            "keys Escape\n"
+            "await 'grep -q \"the scan alone\" app.log'\n"
+            "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+            "keys ctrl+s\n"
+            "await 'grep -q \"is there already\" app.log'; sleep 0.5\n"
+            "keys Escape; sleep 0.5\n"
+            "kill -9 $app; wait $app\n"
+            "start room.obj\n"
+            "await '[ $(grep -c \"a session of this scan is saved\" app.log) -ge 2 ]'; sleep 0.5\n"
+            "keys Return\n"
+            "title 'room\\.holorecon\\.json$'\n"
+            "keys Escape\n"
+            "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  EXPECT_EQ(read_file_bytes(tmp.path("room.holorecon.json")), saved);
+  EXPECT_NE(d.log.find("opened the session of this scan"), std::string::npos) << d.log;
+}
+
+// kill -9 of a named session after edits: started again on the session,
+// its autosave (beside it) is offered, Enter recovers the edits exactly, and
+// Ctrl+S saves them into the session.
+TEST(GuiWindow, AfterKillDashNineOfANamedSessionItsEditsAreOfferedBackExactly) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  TempDir tmp;
+  room(tmp);
+  tmp.write("first.txt", "wait\nset walls.distance 0.042\nwait\n");
+  tmp.write("edit.txt", "wait\nset walls.distance 0.047\nexclude wall-3\nwait\n");
+  const Driven d =
+      drive(tmp,
+            "start room.obj --script first.txt\n"
+            "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+            "keys ctrl+s\n"
+            "title 'room\\.holorecon\\.json$'\n"
+            "keys Escape\n"
+            "finish\n"
+            "start room.holorecon.json --script edit.txt\n"
+            R"(await 'grep -qs "\"exclude\": \[$" room.holorecon.json.autosave')"
+            "\n"
+            "kill -9 $app; wait $app\n"
+            "start room.holorecon.json\n"
+            "title 'room\\.holorecon\\.json$'\n"
+            "for i in $(seq 20); do\n"
+            "  keys Return\n"
+            "  xdotool search --name 'room\\.holorecon\\.json \\*$' >/dev/null && break\n"
+            "done\n"
+            "title 'room\\.holorecon\\.json \\*$'\n"
+            "keys ctrl+s\n"
+            "title 'room\\.holorecon\\.json$'\n"
+            "keys Escape\n"
+            "finish\n");
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  const nlohmann::json j = read_json(tmp.path("room.holorecon.json"));
+  EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.047) << j.dump(1);
+  EXPECT_EQ(j["exclude"], nlohmann::json::array({"wall-3"})) << j.dump(1);
+  EXPECT_NE(d.log.find("recovered the unsaved edits"), std::string::npos) << d.log;
+  EXPECT_FALSE(std::filesystem::exists(tmp.path("room.holorecon.json.autosave")));
+}
+
 // Ctrl+O and a typed path open a second scan: Ctrl+S then saves its own
 // session, beside it, and the first scan's session file stays as it was.
 TEST(GuiWindow, CtrlSAfterASecondScanLeavesTheFirstSessionAlone) {

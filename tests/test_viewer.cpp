@@ -281,32 +281,56 @@ TEST(EditorFiles, AnOpensImportIsJudgedOnItsOwnStagesNotTheLastScans) {
 }
 
 // A scan opened (from Recent, Open or the command line) whose session lies
-// beside it opens as that session, its edits there: Ctrl+S then saves them
-// again instead of replacing them with a blank session. A session of
-// another scan under that name is not taken.
-TEST(EditorFiles, AScanWithASessionBesideItOpensAsThatSession) {
+// beside it, or was saved elsewhere for its bytes, is offered that session
+// first: Enter opens it; declined, Ctrl+S asks before replacing it. A session
+// of another scan under that name is not offered.
+TEST(EditorFiles, AScanWithASessionIsOfferedItAndSavingTheScanAloneAsks) {
   TempDir tmp;
   ASSERT_EQ(setenv("XDG_STATE_HOME", tmp.path("state").c_str(), 1), 0);
   const std::string room = tmp.write("room.obj", mesh_to_obj(synth_room({}).mesh));
+  const std::string beside = tmp.path("room.holorecon.json");
   {
     panels::Editor e;
     e.open_scan(room);
     e.apply(panels::action::SetParam{"walls.distance", 0.042});
-    e.save_session(tmp.path("room.holorecon.json"));
+    e.save_session(beside);
   }
   panels::Editor editor;
   panels::PanelState flags;
   view::AppFiles files(editor, flags, [] {});
   files.open(room);
-  EXPECT_EQ(editor.session_path(), tmp.path("room.holorecon.json"));
-  EXPECT_DOUBLE_EQ(editor.state().params.get("walls.distance"), 0.042);
-  EXPECT_NE(flags.message.find("opened the session saved beside the scan"), std::string::npos)
+  EXPECT_EQ(flags.offered_session, beside);
+  EXPECT_NE(flags.message.find("a session of this scan is saved"), std::string::npos)
       << flags.message;
-  // Another scan's session under this one's name stays closed.
-  const std::string other = tmp.write("other.obj", read_file_bytes(room) + "# other\n");
-  std::filesystem::copy_file(tmp.path("room.holorecon.json"), tmp.path("other.holorecon.json"));
-  files.open(other);
+  panels::UiRequests yes;
+  yes.offered = panels::UiRequests::kYes;
+  files.answer_dialogs(yes);
+  EXPECT_EQ(editor.session_path(), beside);
+  EXPECT_DOUBLE_EQ(editor.state().params.get("walls.distance"), 0.042);
+  // Declined: the scan alone, and Ctrl+S asks before replacing the session.
+  files.open(room);
+  panels::UiRequests no;
+  no.offered = panels::UiRequests::kNo;
+  files.answer_dialogs(no);
   EXPECT_EQ(editor.session_path(), "");
+  EXPECT_TRUE(flags.offered_session.empty());
+  editor.apply(panels::action::SetParam{"walls.distance", 0.05});
+  files.request_save();
+  EXPECT_EQ(flags.replace_what, "save");
+  EXPECT_EQ(flags.replace_path, beside);
+  flags.replace_what.clear();
+  // Saved elsewhere (Save As) and gone from beside the scan: found by its bytes.
+  std::filesystem::create_directories(tmp.path("work"));
+  const std::string elsewhere = tmp.path("work/mine.holorecon.json");
+  editor.save_session(elsewhere);
+  std::filesystem::remove(beside);
+  files.open(room);
+  EXPECT_EQ(flags.offered_session, elsewhere);
+  // Another scan's session under this one's name is not offered.
+  const std::string other = tmp.write("other.obj", read_file_bytes(room) + "# other\n");
+  std::filesystem::copy_file(elsewhere, tmp.path("other.holorecon.json"));
+  files.open(other);
+  EXPECT_TRUE(flags.offered_session.empty());
   EXPECT_EQ(editor.state().scan_path, other);
   editor.worker().wait_idle();
 }

@@ -1,4 +1,5 @@
 #include "editor.h"
+#include "known_sessions.h"
 
 #include <filesystem>
 
@@ -139,6 +140,7 @@ void Editor::save_session(const std::string& path) {
   session_path_ = abs;
   remove_autosave(session_path_ + ".autosave");
   saved_ = autosaved_ = state_;
+  remember_session(scan_hash_, session_path_);
 }
 
 std::vector<std::string> Editor::open_session(const std::string& path) {
@@ -154,6 +156,7 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
   scan_hash_ = file_hash(state_.scan_path);
   found_ = {};
   worker_.post(state_);
+  remember_session(scan_hash_, session_path_);
   return warnings;
 }
 

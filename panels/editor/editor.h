@@ -39,6 +39,7 @@ class Editor {
   void save_session(const std::string& path);
   std::vector<std::string> open_session(const std::string& path);
   const std::string& session_path() const { return session_path_; }
+  const std::string& scan_hash() const { return scan_hash_; }  // file_hash of the open scan
   // Edits since the session was opened or saved (a view change is none).
   bool unsaved() const { return !same_model(state_, saved_); }
 

@@ -1,5 +1,7 @@
 #include "app_files.h"
 
+#include "editor/known_sessions.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -45,21 +47,25 @@ std::string session_beside(const std::string& scan) {
 }  // namespace
 
 void AppFiles::open(const std::string& path) {
-  // A scan whose session lies beside it opens as that session: the work
-  // saved on it is not hidden behind a blank one (that Ctrl+S would replace).
-  const std::string beside = path.ends_with(".holorecon.json") ? "" : session_beside(path);
-  if (path.ends_with(".holorecon.json") || !beside.empty()) {
-    const auto warnings = editor_.open_session(beside.empty() ? path : beside);
-    flags_.message = !warnings.empty() ? warnings[0]
-                     : beside.empty()
-                         ? "opened " + editor_.session_path()
-                         : "opened the session saved beside the scan: " + editor_.session_path();
+  flags_.offered_session.clear();
+  if (path.ends_with(".holorecon.json")) {
+    const auto warnings = editor_.open_session(path);
+    flags_.message = !warnings.empty() ? warnings[0] : "opened " + editor_.session_path();
     // A crash of this session left edits in its autosave: offered back.
     flags_.recovery = editor_.recovery_path();
   } else {
     editor_.open_scan(path);
     flags_.message.clear();  // an earlier file's news is not this one's
     flags_.recovery = editor_.recovery_path();
+    // A session of this scan (beside it, else the last saved for its bytes)
+    // is offered first: the work saved on it is not hidden behind a blank
+    // session that Ctrl+S would write over.
+    std::string found = session_beside(path);
+    if (found.empty()) found = panels::remembered_session(editor_.scan_hash(), path);
+    if (!found.empty()) {
+      flags_.offered_session = found;
+      flags_.message = "a session of this scan is saved: " + found + ": open it?";
+    }
   }
   sync_session_field();
   flags_.pending.clear();
@@ -104,6 +110,17 @@ void AppFiles::request_open(const std::string& path) {
 
 // What the session dialogs answered.
 void AppFiles::answer_dialogs(const panels::UiRequests& r) {
+  if (r.offered == panels::UiRequests::kYes) {
+    const std::string session = flags_.offered_session;
+    open(session);
+    flags_.message = "opened the session of this scan: " + editor_.session_path();
+    return;
+  }
+  if (r.offered == panels::UiRequests::kNo) {
+    flags_.message = "the scan alone: saving asks before replacing " + flags_.offered_session;
+    flags_.offered_session.clear();
+    return;
+  }
   if (r.recover == panels::UiRequests::kYes) {
     const auto warnings = editor_.recover();
     flags_.message = warnings.empty() ? "recovered the unsaved edits" : warnings[0];
