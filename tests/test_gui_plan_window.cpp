@@ -238,5 +238,50 @@ TEST(GuiPlanWindow, AWallsLengthTypedInItsMenuIsThatLong) {
   EXPECT_TRUE(found) << wall << " is not in the report";
 }
 
+// A corner's place typed in its right-click menu: x (focused) replaced by a
+// value 0.3 m over, Enter; the corner is there in report.json.
+const char* kTypedCorner = R"sh(start room.obj --script plan.txt
+title 'room\.obj'
+await '[ -s g.json ]'
+eval "$(python3 -c "import json; c = json.load(open('g.json'))['corners'][0]; print('CX=%d CY=%d TO=%.3f Z=%.3f' % (round(c['px']), round(c['py']), c['x'] + 0.3, c['z']))")"
+echo "$TO $Z" > corner.txt
+n=$(grep -c 'up to final' app.log)
+xdotool mousemove $CX $CY; sleep 0.4; xdotool click 3; sleep 0.6
+xdotool type --delay 60 "$TO"; xdotool key Return
+await "[ \$(grep -c 'up to final' app.log) -gt $n ]"
+keys ctrl+s
+title 'room\.holorecon\.json$'
+keys Escape
+finish
+)sh";
+
+TEST(GuiPlanWindow, ACornersPlaceTypedInItsMenuIsWhereItGoes) {
+  if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
+  if (std::system("command -v python3 >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  TempDir tmp;
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+  const Driven d = drive(tmp, kTypedCorner);
+  ASSERT_EQ(d.exit_status, 0) << d.log;
+  double x = 0, z = 0;
+  ASSERT_EQ(std::sscanf(read_file_bytes(tmp.path("corner.txt")).c_str(), "%lf %lf", &x, &z), 2);
+  const nlohmann::json s = read_json(tmp.path("room.holorecon.json"));
+  ASSERT_EQ(s["layout_edits"].size(), 1u) << s.dump(1);
+  EXPECT_EQ(s["layout_edits"][0]["op"], "move_corner");
+  const std::string headless =
+      "cd '" + tmp.path("") + "' && '" + HOLORECON_BINARY +
+      "' run room.obj --layout room.holorecon.json --out out >run.log 2>&1";
+  ASSERT_EQ(std::system(headless.c_str()), 0) << read_file_bytes(tmp.path("run.log"));
+  const nlohmann::json report = read_json(tmp.path("out/report.json"));
+  bool found = false;
+  for (const auto& w : report["layout"]["walls"])
+    found |= std::hypot(w["start"][0].get<double>() - x, w["start"][2].get<double>() - z) < 2e-3;
+  EXPECT_TRUE(found) << x << ", " << z << " is no corner of " << report["layout"]["walls"].dump(1);
+}
+
 }  // namespace
 }  // namespace holo::testing

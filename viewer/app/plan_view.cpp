@@ -336,6 +336,11 @@ void PlanView::open_menu(float x, float y) {
     const auto& o = plan_->openings[size_t(menu_.index)];
     menu_width_ = float(o.width), menu_sill_ = float(o.sill), menu_head_ = float(o.head);
   }
+  if (menu_.kind == Hit::Kind::kCorner) {
+    const Eigen::Vector2d at = plan_->edit_point(plan_->outline[size_t(menu_.index)]);
+    menu_x_ = float(at.x()), menu_z_ = float(at.y());
+    menu_focus_ = true;
+  }
   if (menu_.kind == Hit::Kind::kEdge) {
     const Ring& r = plan_->outline;
     const size_t i = size_t(menu_.index);
@@ -368,6 +373,22 @@ std::optional<LayoutEdit> PlanView::wall_numbers(size_t i) {
   return std::nullopt;
 }
 
+// A corner's place typed (Enter in either field): x and z in the scan's
+// frame, metres, as the scripts and the status line give them.
+std::optional<LayoutEdit> PlanView::corner_numbers(size_t i) {
+  using Op = LayoutEdit::Op;
+  ImGui::TextDisabled("its place, scan frame:");
+  if (menu_focus_) ImGui::SetKeyboardFocusHere(), menu_focus_ = false;
+  const auto enter = ImGuiInputTextFlags_EnterReturnsTrue;
+  bool typed = ImGui::InputFloat("x (m)", &menu_x_, 0, 0, "%.3f", enter);
+  typed |= ImGui::InputFloat("z (m)", &menu_z_, 0, 0, "%.3f", enter);
+  if (!typed || !std::isfinite(menu_x_) || !std::isfinite(menu_z_)) return std::nullopt;
+  LayoutEdit e = edit(Op::kMoveCorner, plan_->outline[i]);
+  e.to = Eigen::Vector2d(menu_x_, menu_z_);
+  message_ = "moved the corner at " + at_text(e.at) + " to " + at_text(e.to);
+  return e;
+}
+
 std::optional<LayoutEdit> PlanView::menu_items() {
   using Op = LayoutEdit::Op;
   const size_t i = size_t(menu_.index);
@@ -379,7 +400,7 @@ std::optional<LayoutEdit> PlanView::menu_items() {
   }
   if (menu_.kind == Hit::Kind::kCorner) {
     if (ImGui::MenuItem("Delete corner", "Del")) return edit(Op::kDeleteCorner, plan_->outline[i]);
-    return std::nullopt;
+    return corner_numbers(i);
   }
   if (menu_.kind == Hit::Kind::kOpening) {
     const auto& o = plan_->openings[i];

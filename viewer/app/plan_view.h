@@ -80,6 +80,7 @@ class PlanView {
   void draw_scale_bar(ImDrawList* dl) const;
   std::optional<LayoutEdit> menu_items();
   std::optional<LayoutEdit> wall_numbers(size_t wall);
+  std::optional<LayoutEdit> corner_numbers(size_t corner);
 
   // The caller's (EditorApp's model), not a copy: its evidence image is
   // large and the plan is drawn every frame. What it was last is kept apart.
@@ -103,6 +104,7 @@ class PlanView {
   std::string message_;
   float menu_width_ = 0.9f, menu_sill_ = 0, menu_head_ = 2.1f;
   float menu_length_ = 0, menu_out_ = 0;  // a wall's typed length and move, m
+  float menu_x_ = 0, menu_z_ = 0;         // a corner's typed place (scan frame x, z), m
   bool menu_focus_ = false;               // the length field takes the keys when the menu opens
 };
 
