@@ -189,6 +189,17 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
 // A wall's length typed: a right click on the wall opens its menu with the
 // length field taking the keys; 4.25 and Enter make the wall 4.25 m long,
 // in the editor and in the headless run of the saved session's edits.
+// A bare rectangular room and a script that shows the plan and writes where
+// it is drawn (g.json): what the typed-numbers tests click on.
+void rect_room_in_the_plan(const TempDir& tmp) {
+  SynthOptions o;
+  o.layout = "rect";
+  o.seed = 3;
+  o.furniture = false;
+  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
+  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+}
+
 const char* kTypedLength = R"sh(start room.obj --script plan.txt
 title 'room\.obj'
 await '[ -s g.json ]'
@@ -209,12 +220,7 @@ TEST(GuiPlanWindow, AWallsLengthTypedInItsMenuIsThatLong) {
   if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
   if (std::system("command -v python3 >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
   TempDir tmp;
-  SynthOptions o;
-  o.layout = "rect";
-  o.seed = 3;
-  o.furniture = false;
-  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+  rect_room_in_the_plan(tmp);
   const Driven d = drive(tmp, kTypedLength);
   ASSERT_EQ(d.exit_status, 0) << d.log;
   EXPECT_NE(d.log.find("set_wall_length at"), std::string::npos) << d.log;
@@ -259,12 +265,7 @@ TEST(GuiPlanWindow, ACornersPlaceTypedInItsMenuIsWhereItGoes) {
   if (!have_window_tools()) GTEST_SKIP() << "xvfb-run or xdotool not installed";
   if (std::system("command -v python3 >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
   TempDir tmp;
-  SynthOptions o;
-  o.layout = "rect";
-  o.seed = 3;
-  o.furniture = false;
-  tmp.write("room.obj", mesh_to_obj(synth_room(o).mesh));
-  tmp.write("plan.txt", "wait\nplan on\nplan-geometry g.json\n");
+  rect_room_in_the_plan(tmp);
   const Driven d = drive(tmp, kTypedCorner);
   ASSERT_EQ(d.exit_status, 0) << d.log;
   double x = 0, z = 0;

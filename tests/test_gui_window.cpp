@@ -44,6 +44,14 @@ Vec3d centroid_of(const nlohmann::json& o) {
           o["centroid"][2].get<double>()};
 }
 
+// The script's edits on room.obj saved beside it (Ctrl+S), then quit.
+const std::string kSaveBesideAndQuit =
+    "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
+    "keys ctrl+s\n"
+    "title 'room\\.holorecon\\.json$'\n"
+    "keys Escape\n"
+    "finish\n";
+
 // Save with Ctrl+S, quit with Escape, reopen the session in a fresh process
 // (as if its run had numbered the objects the other way round): every
 // decision sits on the object at the same centre.
@@ -59,13 +67,7 @@ TEST(GuiWindow, AReopenedSessionKeepsEveryDecisionOnItsObject) {
   const std::string keep = objects[0].id, discard = objects[1].id;
   tmp.write("edit.txt", "wait\nkeep " + keep + "\ndiscard " + discard + "\nwait\n");
   tmp.write("again.txt", "wait\nsave-session " + tmp.path("again.holorecon.json") + "\nquit\n");
-  const Driven first = drive(tmp,
-                             "start room.obj --script edit.txt\n"
-                             "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
-                             "keys ctrl+s\n"
-                             "title 'room\\.holorecon\\.json$'\n"
-                             "keys Escape\n"
-                             "finish\n");
+  const Driven first = drive(tmp, "start room.obj --script edit.txt\n" + kSaveBesideAndQuit);
   ASSERT_EQ(first.exit_status, 0) << first.log;
   const std::string session = tmp.path("room.holorecon.json");
   nlohmann::json saved = read_json(session);
@@ -163,13 +165,7 @@ TEST(GuiWindow, AScanWithASavedSessionIsOfferedItAndCtrlSAsksBeforeReplacingIt) 
   TempDir tmp;
   room(tmp);
   tmp.write("edit.txt", "wait\nset walls.distance 0.042\nwait\n");
-  const Driven first = drive(tmp,
-                             "start room.obj --script edit.txt\n"
-                             "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
-                             "keys ctrl+s\n"
-                             "title 'room\\.holorecon\\.json$'\n"
-                             "keys Escape\n"
-                             "finish\n");
+  const Driven first = drive(tmp, "start room.obj --script edit.txt\n" + kSaveBesideAndQuit);
   ASSERT_EQ(first.exit_status, 0) << first.log;
   const std::string saved = read_file_bytes(tmp.path("room.holorecon.json"));
   tmp.write("again.txt", "wait\nset walls.distance 0.05\nwait\n");
@@ -205,28 +201,22 @@ TEST(GuiWindow, AfterKillDashNineOfANamedSessionItsEditsAreOfferedBackExactly) {
   tmp.write("first.txt", "wait\nset walls.distance 0.042\nwait\n");
   tmp.write("edit.txt", "wait\nset walls.distance 0.047\nexclude wall-3\nwait\n");
   const Driven d =
-      drive(tmp,
-            "start room.obj --script first.txt\n"
-            "title 'room\\.obj \\(unsaved session\\) \\*$'\n"
-            "keys ctrl+s\n"
-            "title 'room\\.holorecon\\.json$'\n"
-            "keys Escape\n"
-            "finish\n"
-            "start room.holorecon.json --script edit.txt\n"
-            R"(await 'grep -qs "\"exclude\": \[$" room.holorecon.json.autosave')"
-            "\n"
-            "kill -9 $app; wait $app\n"
-            "start room.holorecon.json\n"
-            "title 'room\\.holorecon\\.json$'\n"
-            "for i in $(seq 20); do\n"
-            "  keys Return\n"
-            "  xdotool search --name 'room\\.holorecon\\.json \\*$' >/dev/null && break\n"
-            "done\n"
-            "title 'room\\.holorecon\\.json \\*$'\n"
-            "keys ctrl+s\n"
-            "title 'room\\.holorecon\\.json$'\n"
-            "keys Escape\n"
-            "finish\n");
+      drive(tmp, "start room.obj --script first.txt\n" + kSaveBesideAndQuit +
+                     "start room.holorecon.json --script edit.txt\n"
+                     R"(await 'grep -qs "\"exclude\": \[$" room.holorecon.json.autosave')"
+                     "\n"
+                     "kill -9 $app; wait $app\n"
+                     "start room.holorecon.json\n"
+                     "title 'room\\.holorecon\\.json$'\n"
+                     "for i in $(seq 20); do\n"
+                     "  keys Return\n"
+                     "  xdotool search --name 'room\\.holorecon\\.json \\*$' >/dev/null && break\n"
+                     "done\n"
+                     "title 'room\\.holorecon\\.json \\*$'\n"
+                     "keys ctrl+s\n"
+                     "title 'room\\.holorecon\\.json$'\n"
+                     "keys Escape\n"
+                     "finish\n");
   ASSERT_EQ(d.exit_status, 0) << d.log;
   const nlohmann::json j = read_json(tmp.path("room.holorecon.json"));
   EXPECT_DOUBLE_EQ(j["params"]["walls.distance"].get<double>(), 0.047) << j.dump(1);
