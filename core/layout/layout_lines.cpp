@@ -358,7 +358,8 @@ std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vec
   // metre is half a degree): it snaps within the angle its length allows.
   for (LayoutLine& l : lines)
     if (l.source == LayoutLine::Source::kWall) {
-      const double tol = std::max(o.snap_angle * kDeg, std::atan2(0.08, std::max(l.support, 0.1)));
+      const double tol =
+          std::max(o.snap_angle * kDeg, std::atan2(o.snap_offset, std::max(l.support, 0.1)));
       for (const V2& d : directions)
         if (angle_between(l.dir, d) < tol) l.dir = d;
     }

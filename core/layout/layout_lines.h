@@ -63,6 +63,7 @@ void fill_gaps(std::vector<uint8_t>& seen, size_t max_gap);
 
 struct LineOptions {
   double snap_angle = 1.0;     // deg: detected walls this close to a dominant direction snap to it
+  double snap_offset = 0.08;   // m: ...or whose end moves no more than this when turned onto it
   double footprint_snap = 12;  // deg: footprint edges this close snap
   double merge_angle = 2;      // deg: lines this close in angle and...
   double merge_distance = 0.08;   // m: ...offset are one line

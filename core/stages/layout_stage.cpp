@@ -66,6 +66,7 @@ std::vector<WallPoint> wall_points(const PointCloud& down, const Heights& h,
 LineOptions line_options(const LayoutOptions& o, const Heights& h) {
   LineOptions l;
   l.snap_angle = o.snap_angle;
+  l.snap_offset = o.snap_offset;
   l.merge_distance = o.merge_distance;
   l.near = o.near;
   l.max_gap = o.max_gap;
@@ -474,6 +475,10 @@ const OptionTable<LayoutOptions>& layout_options() {
     std::vector<OptionField<O>> fields = {
         opt::real(&O::snap_angle, "snap_angle", "Snap angle", "deg", 0, 10,
                   "detected walls this close to a dominant direction are turned onto it"),
+        opt::real(&O::snap_offset, "snap_offset", "Snap offset", "m", 0, 0.5,
+                  "...and those a turn onto it moves no more than this at the far end (a short "
+                  "wall's fitted direction is uncertain: it snaps within the angle its length "
+                  "allows; 0: the angle alone)"),
         opt::real(&O::merge_distance, "merge_distance", "Merge distance", "m", 0.01, 0.5,
                   "parallel candidate lines closer than this are one"),
         opt::real(&O::near, "near", "On-line distance", "m", 0.01, 0.3,

@@ -22,6 +22,7 @@ struct StageDef;
 
 struct LayoutOptions {
   double snap_angle = 1.0;        // deg: detected walls this near a dominant direction snap to it
+  double snap_offset = 0.08;      // m: ...or whose far end moves no more than this turned onto it
   double merge_distance = 0.08;   // m: parallel lines closer than this are one
   double near = 0.06;             // m: vertical points this close to a line are on it
   double max_gap = 1.2;           // m: a gap in a wall up to this wide (a door) continues it
