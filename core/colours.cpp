@@ -16,7 +16,7 @@ constexpr size_t kPaletteSize = sizeof kPalette / sizeof kPalette[0];
 }  // namespace
 
 Rgb id_colour(const std::string& id) {
-  const size_t n = size_t(std::max(0, id_number(id)));
+  const size_t n = size_t(id_number(id));
   switch (id_kind(id)) {
     case IdKind::kFloor:
       return {200, 180, 120};

@@ -25,7 +25,7 @@ enum class IdKind {
 // "wall-3" for (kWall, 3); "floor" and "ceiling" take no number.
 std::string make_id(IdKind kind, size_t number);
 IdKind id_kind(std::string_view id);
-// The N of a numbered id; 0 for none.
+// The N of a numbered id; 0 for none (never negative).
 int id_number(std::string_view id);
 
 }  // namespace holo

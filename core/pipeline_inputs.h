@@ -44,6 +44,18 @@ struct WallHint {
   }
 };
 
+// `hint` into `known` by its id: it replaces the entry of that id, else it is
+// added (how the walls and objects stages keep every id they gave).
+template <class Hint>
+void keep_hint(std::vector<Hint>& known, Hint hint) {
+  for (Hint& k : known)
+    if (k.id == hint.id) {
+      k = std::move(hint);
+      return;
+    }
+  known.push_back(std::move(hint));
+}
+
 struct PipelineInputs {
   std::string scan_path;                      // empty when the scan is held in memory
   std::shared_ptr<const Scan> scan;           // in memory (tests, generated rooms), else null

@@ -121,7 +121,7 @@ size_t primary_room(const CellRooms& cr, const std::optional<V2>& head) {
 // number comes after the highest one, not after how many there are.
 size_t highest_wall_number(const std::vector<Segment>& walls) {
   size_t n = 0;
-  for (const Segment& w : walls) n = std::max(n, size_t(std::max(0, id_number(w.id))));
+  for (const Segment& w : walls) n = std::max(n, size_t(id_number(w.id)));
   return n;
 }
 

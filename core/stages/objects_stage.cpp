@@ -58,7 +58,7 @@ std::vector<ObjectHint> assign_ids(std::vector<RoomObject>& objs,
   });
   std::vector<bool> taken(before.size(), false);
   size_t next = 1;
-  for (const auto& h : before) next = std::max(next, size_t(std::max(0, id_number(h.id))) + 1);
+  for (const auto& h : before) next = std::max(next, size_t(id_number(h.id)) + 1);
   for (const Pair& p : pairs)
     if (objs[p.now].id.empty() && !taken[p.then]) {
       objs[p.now].id = before[p.then].id;
@@ -67,12 +67,7 @@ std::vector<ObjectHint> assign_ids(std::vector<RoomObject>& objs,
   std::vector<ObjectHint> known = before;
   for (auto& o : objs) {
     if (o.id.empty()) o.id = make_id(IdKind::kObject, next++);
-    const ObjectHint h{o.id, o.centroid, o.box.min.cast<double>(), o.box.max.cast<double>()};
-    auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.id == o.id; });
-    if (it != known.end())
-      *it = h;
-    else
-      known.push_back(h);
+    keep_hint(known, {o.id, o.centroid, o.box.min.cast<double>(), o.box.max.cast<double>()});
   }
   return known;
 }

@@ -79,16 +79,11 @@ std::vector<WallHint> assign_wall_ids(std::vector<Segment>& walls,
       taken[p.then] = true;
     }
   size_t next = 1;
-  for (const WallHint& h : known) next = std::max(next, size_t(std::max(0, id_number(h.id))) + 1);
+  for (const WallHint& h : known) next = std::max(next, size_t(id_number(h.id)) + 1);
   std::vector<WallHint> now = known;
   for (Segment& w : walls) {
     if (w.id.empty()) w.id = make_id(IdKind::kWall, next++);
-    const WallHint h = wall_hint(w, al);
-    auto it = std::find_if(now.begin(), now.end(), [&](const WallHint& k) { return k.id == w.id; });
-    if (it != now.end())
-      *it = h;
-    else
-      now.push_back(h);
+    keep_hint(now, wall_hint(w, al));
   }
   return now;
 }

@@ -52,7 +52,6 @@ void Editor::open_scan(const std::string& path) {
   autosaved_edits_ = 0;
   session_path_.clear();  // a new scan is a new session: Save asks for a name
   scan_hash_ = file_hash(s.scan_path);
-  found_ = {};
   worker_.post(state_);
   // No autosave of the blank state: the scan's autosave may hold a crashed
   // session's edits, offered back by recovery_path().
@@ -133,8 +132,7 @@ bool Editor::redo() {
 
 void Editor::save_session(const std::string& path) {
   const std::string abs = std::filesystem::absolute(path).lexically_normal().string();
-  refresh_found_ids();
-  write_file_atomic(abs, session_json(state_, scan_hash_, found_));
+  write_file_atomic(abs, session_json(state_, scan_hash_, found_ids()));
   remove_autosave(scan_autosave_path());
   if (!session_path_.empty() && session_path_ != abs) remove_autosave(session_path_ + ".autosave");
   session_path_ = abs;
@@ -154,7 +152,6 @@ std::vector<std::string> Editor::open_session(const std::string& path) {
   state_ = saved_ = autosaved_ = std::move(s);
   autosaved_edits_ = 0;
   scan_hash_ = file_hash(state_.scan_path);
-  found_ = {};
   worker_.post(state_);
   remember_session(scan_hash_, session_path_);
   return warnings;
@@ -213,11 +210,10 @@ void Editor::remove_autosave(const std::string& path) {
   }
 }
 
-void Editor::refresh_found_ids() {
+FoundIds Editor::found_ids() const {
   FoundIds f = worker_.found_ids();
-  if (f.scan != state_.scan_path) return;  // the scan just opened is not read yet
-  if (!f.walls.empty()) found_.walls = std::move(f.walls);
-  if (!f.objects.empty()) found_.objects = std::move(f.objects);
+  if (f.scan != state_.scan_path) return {};  // the scan just opened is not read yet
+  return f;
 }
 
 std::vector<std::string> unmatched_decisions(const Pipeline& p,
@@ -247,14 +243,14 @@ void Editor::autosave() {
   try {
     const std::filesystem::path p = autosave_path();
     std::filesystem::create_directories(p.parent_path());
-    refresh_found_ids();
+    const FoundIds found = found_ids();
     const std::string journal = p.string() + ".edits", name = p.filename().string() + ".edits";
     const size_t keep = journal_.kept(journal, state_.layout_edits);
     if (keep < autosaved_edits_)
-      write_file_atomic(p.string(), autosave_json(state_, scan_hash_, found_, name, keep));
+      write_file_atomic(p.string(), autosave_json(state_, scan_hash_, found, name, keep));
     journal_.sync(journal, state_.layout_edits);
     write_file_atomic(p.string(),
-                      autosave_json(state_, scan_hash_, found_, name, state_.layout_edits.size()));
+                      autosave_json(state_, scan_hash_, found, name, state_.layout_edits.size()));
     autosaved_ = state_;
     autosaved_edits_ = state_.layout_edits.size();
   } catch (const std::exception&) {

@@ -70,13 +70,13 @@ class Editor {
   bool step(std::vector<EditorState>& from, std::vector<EditorState>& to);
   void autosave();
   void remove_autosave(const std::string& path);  // and its journal
-  void refresh_found_ids();
+  // What the worker's last run found, if it is of the open scan (sessions save it).
+  FoundIds found_ids() const;
   std::string scan_autosave_path() const;
   EditorState state_, saved_;
   EditorState autosaved_;       // what the autosave holds (or the state opened)
   size_t autosaved_edits_ = 0;  // the journal lines it counts
   EditJournal journal_;
-  FoundIds found_;  // the current run's objects and walls, scan frame
   std::string scan_hash_;
   std::vector<EditorState> undo_, redo_;
   std::string dragging_;  // parameter whose slider is being dragged
