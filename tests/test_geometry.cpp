@@ -1,6 +1,7 @@
 // The 2D helpers under the outline and shell stages, on tiny hand-built
 // inputs whose answers are known exactly: polygon helpers, triangulation,
-// concave outlines and the room polygon from wall lines.
+// concave outlines, the layout's candidate lines and label placement (the
+// room cells have test_room_cells.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,22 +10,13 @@
 #include "error.h"
 #include "label_layout.h"
 #include "layout/layout_lines.h"
-#include "layout/room_cells.h"
 #include "mesh/concave_outline.h"
 #include "mesh/triangulate.h"
 #include "polygon2d.h"
+#include "testing/cell_fixtures.h"
 
 namespace holo::testing {
 namespace {
-
-Ring rect(double x0, double y0, double x1, double y1) {
-  return {V2(x0, y0), V2(x1, y0), V2(x1, y1), V2(x0, y1)};
-}
-
-// An L: a 4 x 4 square without its 2 x 2 top-right quarter (area 12).
-Ring l_shape() {
-  return {V2(0, 0), V2(4, 0), V2(4, 2), V2(2, 2), V2(2, 4), V2(0, 4)};
-}
 
 TEST(Polygon2d, AreaSignFollowsOrientation) {
   const Ring r = rect(0, 0, 2, 3);
@@ -133,242 +125,6 @@ TEST(ConcaveOutline, CgalAndPclAgreeOnARoomsFloor) {
   ASSERT_FALSE(ours.empty());
   ASSERT_FALSE(pcl.empty());
   EXPECT_NEAR(std::abs(signed_area(ours[0])), std::abs(signed_area(pcl[0])), 0.05);
-}
-
-// Lines along the edges of a ring, seen over their whole length (wall-1 ...).
-std::vector<LayoutLine> walls_along(const Ring& r, std::vector<size_t> skip = {},
-                                    bool high = true) {
-  std::vector<LayoutLine> out;
-  for (size_t i = 0; i < r.size(); ++i) {
-    if (std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
-    const V2 a = r[i], b = r[(i + 1) % r.size()];
-    LayoutLine l;
-    l.source = LayoutLine::Source::kWall;
-    l.wall = "wall-" + std::to_string(i + 1);
-    l.point = a;
-    l.dir = (b - a).normalized();
-    l.t0 = 0;
-    const size_t n = size_t(std::round((b - a).norm() / l.step));
-    l.seen.assign(n, 1);
-    l.high.assign(n, high ? 1 : 0);
-    out.push_back(l);
-  }
-  return out;
-}
-
-// The footprint as a scan sees it: a few centimetres inside the walls.
-Ring shrunk(const Ring& r, double by) {
-  Ring out;
-  for (size_t i = 0; i < r.size(); ++i) {
-    const V2 p = r[(i + r.size() - 1) % r.size()], q = r[i], n = r[(i + 1) % r.size()];
-    auto inward = [](V2 d) { return V2(-d.y(), d.x()).normalized(); };  // left of a CCW edge
-    const V2 u = inward(q - p), v = inward(n - q);
-    const V2 bis = (u + v).normalized();
-    out.push_back(q + bis * (by / std::max(0.2, bis.dot(u))));
-  }
-  return out;
-}
-
-const CellOptions kCells;
-
-TEST(RoomCells, FourSeenWallsMakeTheRectangle) {
-  const Ring room = rect(0, 0, 4, 3);
-  const CellRooms cr = choose_rooms(walls_along(room), shrunk(room, 0.05), kCells);
-  ASSERT_EQ(cr.rooms.size(), 1u);
-  const RoomShape& s = cr.rooms[0];
-  ASSERT_EQ(s.polygon.size(), 4u);
-  EXPECT_NEAR(signed_area(s.polygon), 12.0, 1e-6);  // counter-clockwise, on the wall lines
-  for (const V2& c : s.polygon) EXPECT_NEAR(distance_to_ring(room, c), 0.0, 1e-6);
-  for (int l : s.line) EXPECT_GE(l, 0);  // every edge on a wall line
-  EXPECT_EQ(cr.inside, 1u);
-}
-
-TEST(RoomCells, TheLShapeKeepsItsSixCorners) {
-  const Ring room = l_shape();
-  const CellRooms cr = choose_rooms(walls_along(room), shrunk(room, 0.05), kCells);
-  ASSERT_EQ(cr.rooms.size(), 1u);
-  EXPECT_EQ(cr.rooms[0].polygon.size(), 6u);
-  EXPECT_NEAR(cr.rooms[0].area, 12.0, 1e-6);
-  EXPECT_FALSE(point_in_ring(cr.rooms[0].polygon, V2(3, 3)));
-}
-
-TEST(RoomCells, AWallNeverSeenIsTheStraightContinuationNotAZigzag) {
-  // The right wall was never seen: only the footprint (jagged, 5-20 cm inside
-  // it) says where the room ends. The outline stays a rectangle.
-  const Ring room = rect(0, 0, 4, 3);
-  std::vector<LayoutLine> lines = walls_along(room, {1});
-  const Ring fp = {V2(0.05, 0.05), V2(3.9, 0.05),  V2(3.8, 1.0),
-                   V2(3.95, 1.6),  V2(3.85, 2.95), V2(0.05, 2.95)};
-  for (double x : {3.8, 3.85, 3.9, 3.95}) {  // a line along each jag of the footprint
-    LayoutLine l;
-    l.point = V2(x, 0);
-    l.dir = V2(0, 1);
-    lines.push_back(l);
-  }
-  const CellRooms cr = choose_rooms(lines, fp, kCells);
-  ASSERT_EQ(cr.rooms.size(), 1u);
-  EXPECT_EQ(cr.rooms[0].polygon.size(), 4u);
-  EXPECT_NEAR(cr.rooms[0].area, 12.0, 0.6);
-}
-
-TEST(RoomCells, AWallSeenUpToTheCeilingPartsTwoRoomsACounterFrontDoesNot) {
-  // Two 3 x 3 rooms side by side, the wall between them seen up to the ceiling.
-  std::vector<LayoutLine> lines = walls_along(rect(0, 0, 6, 3));
-  LayoutLine mid = walls_along(rect(3, 0, 3.1, 3))[3];  // x = 3, seen along its length
-  lines.push_back(mid);
-  const Ring both = shrunk(rect(0, 0, 6, 3), 0.05);
-  const CellRooms parted = choose_rooms(lines, both, kCells);
-  ASSERT_EQ(parted.rooms.size(), 2u);
-  EXPECT_NEAR(parted.rooms[0].area, 9.0, 1e-6);
-  EXPECT_NEAR(parted.rooms[1].area, 9.0, 1e-6);
-  // Seen only low (a counter front): one room.
-  lines.back().high.assign(lines.back().high.size(), 0);
-  const CellRooms one = choose_rooms(lines, both, kCells);
-  ASSERT_EQ(one.rooms.size(), 1u);
-  EXPECT_NEAR(one.rooms[0].area, 18.0, 1e-6);
-  EXPECT_EQ(one.rooms[0].polygon.size(), 4u);
-}
-
-// Walls seen from inside (their front the ring's inside, CCW) and above eye height.
-std::vector<LayoutLine> seen_from_inside(std::vector<LayoutLine> lines, double top = 2.4) {
-  for (LayoutLine& l : lines) {
-    l.front = l.normal();
-    l.top = top;
-    l.support = double(std::count(l.seen.begin(), l.seen.end(), 1)) * l.step;
-  }
-  return lines;
-}
-
-TEST(RoomCells, WhatIsSeenBehindAWallFromTheWearersSideStaysOutside) {
-  // A 4 x 3 room; through a door in its right wall (x = 4, the door's gap
-  // filled) the scan saw a corridor, 2 m wide, out to x = 6.
-  const Ring room = rect(0, 0, 4, 3);
-  const Ring fp = {V2(0.05, 0.05), V2(3.95, 0.05), V2(3.95, 0.5),  V2(6, 0.5),
-                   V2(6, 2.5),     V2(3.95, 2.5),  V2(3.95, 2.95), V2(0.05, 2.95)};
-  std::vector<LayoutLine> lines = seen_from_inside(walls_along(room, {}, false));
-  for (const V2& at : {V2(6, 0), V2(0, 0.5), V2(0, 2.5)}) {  // the corridor's sides
-    LayoutLine l;
-    l.point = at;
-    l.dir = at.x() > 0 ? V2(0, 1) : V2(1, 0);
-    lines.push_back(l);
-  }
-  const CellRooms out = choose_rooms(lines, fp, kCells, V2(2, 1.5));
-  ASSERT_EQ(out.rooms.size(), 1u);
-  EXPECT_NEAR(out.rooms[0].area, 12.0, 1e-6);
-  EXPECT_EQ(out.rooms[0].polygon.size(), 4u);
-  // Without a viewpoint (a scan from elsewhere) the corridor is room.
-  const CellRooms open = choose_rooms(lines, fp, kCells);
-  EXPECT_GT(open.rooms[0].area, 14.0);
-  // A wall seen only below the eyes (a counter) was looked over: no shadow.
-  lines[1].top = 1.0;
-  EXPECT_GT(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms[0].area, 14.0);
-  // A room beyond, behind a wall of its own facing it: a room, not a shadow.
-  lines[1].top = 2.4;
-  LayoutLine own = seen_from_inside(walls_along(rect(4.2, 0, 6, 3)))[3];  // x = 4.2, facing +x
-  lines.push_back(own);
-  const Ring both = {V2(0.05, 0.05), V2(5.95, 0.05), V2(5.95, 2.95), V2(0.05, 2.95)};
-  const CellRooms two = choose_rooms(lines, both, kCells, V2(2, 1.5));
-  double total = 0;
-  for (const RoomShape& r : two.rooms) total += r.area;
-  EXPECT_GT(total, 16.0);
-}
-
-TEST(RoomCells, AWallTheWearerWalkedPastPartsTheRoomBeyondAtItsDoor) {
-  // A 4 x 3 room and a 3 x 3 room beyond its right wall (x = 4). The wearer
-  // started in the first, went through the door (1.4 m, y 0.8 .. 2.2) and saw
-  // the wall only from the far side, up to 2.1 m (not near the ceiling).
-  const Ring both = rect(0, 0, 7, 3);
-  std::vector<LayoutLine> lines = seen_from_inside(walls_along(both, {}, false));
-  LayoutLine mid = walls_along(rect(4, 0, 4.1, 3), {}, false)[3];  // x = 4, from (4, 3) down
-  mid.point = V2(4, 0);
-  mid.dir = V2(0, 1);
-  std::fill(mid.seen.begin() + 16, mid.seen.begin() + 44, 0);  // the door
-  mid.front = V2(1, 0);                                        // seen from the room beyond
-  mid.top = 2.1;
-  lines.push_back(mid);
-  const Ring fp = shrunk(both, 0.05);
-  const CellRooms parted = choose_rooms(lines, fp, kCells, V2(2, 1.5));
-  ASSERT_EQ(parted.rooms.size(), 2u);
-  EXPECT_NEAR(parted.rooms[0].area, 12.0, 1e-6);
-  EXPECT_NEAR(parted.rooms[1].area, 9.0, 1e-6);
-  EXPECT_EQ(parted.rooms[0].polygon.size(), 4u);
-  // Without a viewpoint (a scan from elsewhere), one space.
-  EXPECT_EQ(choose_rooms(lines, fp, kCells).rooms.size(), 1u);
-  // The head 0.3 m behind it (leaning over furniture whose front it is):
-  // which side it was seen from says nothing, one space.
-  EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(3.7, 1.5)).rooms.size(), 1u);
-  // Seen only below the eyes (a counter's back): looked over, one space.
-  lines.back().top = 1.2;
-  EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms.size(), 1u);
-  // An opening wider than any door (2.4 m): an open plan, one space.
-  lines.back().top = 2.1;
-  std::fill(lines.back().seen.begin() + 6, lines.back().seen.begin() + 54, 0);
-  EXPECT_EQ(choose_rooms(lines, fp, kCells, V2(2, 1.5)).rooms.size(), 1u);
-}
-
-TEST(RoomCells, TheFarEndBetweenTwoWallsFacingEachOtherIsRoomThoughUnseen) {
-  // A 4 x 3 room: the right wall seen its whole length, the left wall only in
-  // its lower half, facing each other; nothing at all seen in the upper left
-  // (no floor, no wall), the top never seen. A person draws the rectangle.
-  const Ring room = rect(0, 0, 4, 3);
-  std::vector<LayoutLine> lines = seen_from_inside(walls_along(room, {2}));
-  lines[2].seen.assign(lines[2].seen.size(), 0);  // the left wall (from (0, 3) down)...
-  std::fill(lines[2].seen.begin() + 30, lines[2].seen.end(), 1);  // ...seen below y = 1.5
-  lines[2].support = 1.5;
-  const Ring fp = {V2(0.05, 0.05), V2(3.95, 0.05), V2(3.95, 2.95),
-                   V2(2, 2.95),    V2(2, 1.5),     V2(0.05, 1.5)};
-  for (const auto& [at, dir] : {std::pair{V2(0, 3), V2(1, 0)}, std::pair{V2(2, 0), V2(0, 1)},
-                                std::pair{V2(0, 1.5), V2(1, 0)}}) {  // the footprint's sides
-    LayoutLine l;
-    l.point = at;
-    l.dir = dir;
-    lines.push_back(l);
-  }
-  const CellRooms cr = choose_rooms(lines, fp, kCells, V2(2, 1));
-  ASSERT_EQ(cr.rooms.size(), 1u);
-  EXPECT_EQ(cr.rooms[0].polygon.size(), 4u);
-  EXPECT_NEAR(cr.rooms[0].area, 12.0, 1e-6);
-  // Without the side they were seen from, the unseen quarter stays out.
-  for (LayoutLine& l : lines) l.front = V2(0, 0);
-  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(2, 1)).rooms[0].area, 9.0, 1e-6);
-}
-
-TEST(RoomCells, TheUnseenCornerBetweenTwoSidesNeverSeenIsRoom) {
-  // A 4 x 3 room: the bottom and left walls seen, the top and right never;
-  // no floor seen in its top right corner (x > 2.5, y > 1.8: a bite of
-  // 1.8 m2 the alpha shape took). Where the scan saw the room (its extent
-  // bands) says 4 x 3: a person draws the rectangle.
-  const Ring room = rect(0, 0, 4, 3);
-  std::vector<LayoutLine> lines = seen_from_inside(walls_along(room, {1, 2}));
-  const Ring fp = {V2(0.05, 0.05), V2(3.95, 0.05), V2(3.95, 1.8),
-                   V2(2.5, 1.8),   V2(2.5, 2.95),  V2(0.05, 2.95)};
-  for (const auto& [at, dir] : {std::pair{V2(4, 0), V2(0, 1)}, std::pair{V2(0, 3), V2(1, 0)},
-                                std::pair{V2(2.5, 0), V2(0, 1)}, std::pair{V2(0, 1.8), V2(1, 0)}}) {
-    LayoutLine l;  // the footprint's sides, and the bands' ends
-    l.point = at;
-    l.dir = dir;
-    lines.push_back(l);
-  }
-  const std::vector<ExtentBand> extent = {{V2(1, 0), 0, 4}, {V2(0, 1), 0, 3}};
-  const CellRooms cr = choose_rooms(lines, fp, kCells, V2(1, 1), extent);
-  ASSERT_EQ(cr.rooms.size(), 1u);
-  EXPECT_EQ(cr.rooms[0].polygon.size(), 4u);
-  EXPECT_NEAR(cr.rooms[0].area, 12.0, 1e-6);
-  // Without the bands, or without a viewpoint (the box is the wearer's room:
-  // no telling without one), the bite stays out.
-  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(1, 1)).rooms[0].area, 10.2, 1e-6);
-  EXPECT_NEAR(choose_rooms(lines, fp, kCells, std::nullopt, extent).rooms[0].area, 10.2, 1e-6);
-  // Past a wall seen above the eyes from where the wearer stood (x = 2.5,
-  // for y > 1.8: the corner is another room's), the box is no room.
-  LayoutLine wall =
-      seen_from_inside(walls_along(rect(2.5, 1.8, 4, 3)))[3];  // x = 2.5, from y = 3 down
-  wall.front = V2(-1, 0);                                      // seen from the wearer's side
-  lines.push_back(wall);
-  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(1, 1), extent).rooms[0].area, 10.2, 1e-6);
-}
-
-TEST(RoomCells, NoFootprintIsAnError) {
-  EXPECT_THROW(choose_rooms(walls_along(rect(0, 0, 1, 1)), {}, kCells), Error);
 }
 
 TEST(LayoutLines, DominantDirectionsAndEvidenceLines) {

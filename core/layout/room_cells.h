@@ -11,6 +11,7 @@
 
 #include "layout_lines.h"
 #include "polygon2d.h"
+#include "room_shape.h"
 
 namespace holo {
 
@@ -48,22 +49,11 @@ struct CellOptions {
   double well_past = 1.0;  // m
 };
 
-struct RoomShape {
-  Ring polygon;           // counter-clockwise
-  std::vector<int> line;  // per edge i -> i+1: index of its line, -1 for none
-  double area = 0;
-};
-
 struct CellRooms {
   std::vector<RoomShape> rooms;  // largest first
   size_t cells = 0, inside = 0;  // arrangement cells, and those inside some room
   size_t flips = 0;              // cells the corner penalty turned over
 };
-
-// Straightens every jog shorter than `min_step` between two parallel walls
-// (the shorter wall moves onto the longer's line; the wall beyond it runs
-// along the jog and stays straight). 0: none.
-void remove_jogs(RoomShape& s, double min_step);
 
 // `viewpoint`: where the wearer stood (a HoloLens scan's origin). Walls seen
 // from its side cast shadows (CellOptions::shadow_depth); without one, none do.
