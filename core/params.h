@@ -19,6 +19,7 @@ struct ParamDecl {
   std::vector<std::string> choices;  // non-empty: an enumeration, the value is the index
   bool integer = false;
   bool allows_auto = false;  // NaN means "auto": the stage decides (written "auto")
+  bool advanced = false;     // rarely touched: the sliders fold it away under "Advanced"
 
   std::string stage() const { return id.substr(0, id.find('.')); }
   bool is_choice() const { return !choices.empty(); }

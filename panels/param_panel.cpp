@@ -90,6 +90,34 @@ bool value_widget(const ParamDecl& d, const char* label, double value, double& n
   return float_slider(d, label, value, next, width);
 }
 
+// One parameter's row: its widget (label beside it, or above when narrow),
+// its tooltip and its reset button; an edit made there goes to `edit`.
+void param_row(const ParamSet& params, const ParamDecl& d, bool label_above, float width,
+               std::optional<ParamEdit>& edit) {
+  ImGui::PushID(d.id.c_str());
+  const double value = params.get(d.id);
+  double next = value;
+  if (label_above) {
+    ImGui::TextUnformatted(d.label.c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value; Shift+drag: fine steps",
+                        d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
+  }
+  const std::string hidden = "##" + d.id;
+  const bool changed =
+      value_widget(d, label_above ? hidden.c_str() : d.label.c_str(), value, next, width);
+  const bool released = ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value; Shift+drag: fine steps",
+                      d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
+  ImGui::SameLine();
+  if (ImGui::SmallButton("reset") && !same_value(value, d.def)) edit = ParamEdit{d.id, d.def, true};
+  if (changed || released)
+    edit =
+        ParamEdit{d.id, next, released || d.is_choice() || std::isnan(next) != std::isnan(value)};
+  ImGui::PopID();
+}
+
 }  // namespace
 
 std::optional<ParamEdit> param_panel(const ParamSet& params, const std::string& stage) {
@@ -98,8 +126,12 @@ std::optional<ParamEdit> param_panel(const ParamSet& params, const std::string& 
   // reset button, so that no label or button is cut at the panel's edge.
   const ImGuiStyle& st = ImGui::GetStyle();
   float label = 0;
+  size_t advanced = 0;
   for (const ParamDecl& d : params.decls())
-    if (d.stage() == stage) label = std::max(label, ImGui::CalcTextSize(d.label.c_str()).x);
+    if (d.stage() == stage) {
+      label = std::max(label, ImGui::CalcTextSize(d.label.c_str()).x);
+      advanced += d.advanced;
+    }
   const float reset = ImGui::CalcTextSize("reset").x + 2 * st.FramePadding.x;
   const float avail = ImGui::GetContentRegionAvail().x - reset - st.ItemSpacing.x;
   float width = avail - label - st.ItemInnerSpacing.x;
@@ -108,31 +140,17 @@ std::optional<ParamEdit> param_panel(const ParamSet& params, const std::string& 
   // Ctrl+click on a slider types the value.
   const bool label_above = width < kNarrowest;
   if (label_above) width = avail;
-  for (const ParamDecl& d : params.decls()) {
-    if (d.stage() != stage) continue;
-    ImGui::PushID(d.id.c_str());
-    const double value = params.get(d.id);
-    double next = value;
-    if (label_above) {
-      ImGui::TextUnformatted(d.label.c_str());
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value; Shift+drag: fine steps",
-                          d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
-    }
-    const std::string hidden = "##" + d.id;
-    const bool changed =
-        value_widget(d, label_above ? hidden.c_str() : d.label.c_str(), value, next, width);
-    const bool released = ImGui::IsItemDeactivatedAfterEdit();
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s\n%s  (%s)\nCtrl+click: type a value; Shift+drag: fine steps",
-                        d.help.c_str(), d.id.c_str(), d.describe_range().c_str());
-    ImGui::SameLine();
-    if (ImGui::SmallButton("reset") && !same_value(value, d.def))
-      edit = ParamEdit{d.id, d.def, true};
-    if (changed || released)
-      edit =
-          ParamEdit{d.id, next, released || d.is_choice() || std::isnan(next) != std::isnan(value)};
-    ImGui::PopID();
+  for (const ParamDecl& d : params.decls())
+    if (d.stage() == stage && !d.advanced) param_row(params, d, label_above, width, edit);
+  // The rarely touched rules fold away (closed at first), each still a slider.
+  const std::string fold = "Advanced (" + std::to_string(advanced) + ")";
+  // Unindented, so their rows are as wide as the others (reset buttons whole).
+  if (advanced && ImGui::TreeNode(fold.c_str())) {
+    ImGui::Unindent(st.IndentSpacing);
+    for (const ParamDecl& d : params.decls())
+      if (d.stage() == stage && d.advanced) param_row(params, d, label_above, width, edit);
+    ImGui::Indent(st.IndentSpacing);
+    ImGui::TreePop();
   }
   return edit;
 }

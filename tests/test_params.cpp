@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "error.h"
 #include "params.h"
@@ -24,6 +26,24 @@ TEST(Params, EveryStageDeclaresCompleteParameters) {
       EXPECT_LE(p.def, p.max) << p.id;
     }
   EXPECT_GT(Pipeline::all_params().size(), 30u);
+}
+
+// Issue 26's one declared model: the room cells' finer rules are layout
+// parameters, folded away as advanced; the main ones stay in view.
+TEST(Params, TheLayoutsFinerRulesAreDeclaredAndFoldedAsAdvanced) {
+  std::map<std::string, bool> advanced;
+  for (const ParamDecl& d : Pipeline::all_params()) advanced[d.id] = d.advanced;
+  for (const char* id :
+       {"length_cost", "enclosed_cover", "enclosure_span", "enclosure_reach", "enclosure_seen",
+        "facing_support", "parallel_angle", "shadow_start", "seen_through_angle", "twice_apart",
+        "twice_angle", "parting_share", "trim_cover", "kink_angle", "kink_offset"}) {
+    const std::string full = std::string("layout.") + id;
+    ASSERT_TRUE(advanced.count(full)) << full;
+    EXPECT_TRUE(advanced[full]) << full;
+  }
+  for (const char* id : {"layout.boundary_cost", "layout.corner_cost", "layout.eye_height",
+                         "layout.widest_door", "walls.distance"})
+    EXPECT_FALSE(advanced.at(id)) << id;
 }
 
 TEST(Params, AutoValuesRoundTrip) {

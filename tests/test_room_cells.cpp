@@ -127,13 +127,13 @@ TEST(RoomShapeTidy, AShallowKinkGoesACornerDoesNot) {
   RoomShape s;
   s.polygon = {V2(0, 0), V2(2, 0.01), V2(4, 0), V2(4, 3), V2(0, 3)};  // 1 cm kink on the bottom
   s.line = {0, 1, 2, 3, 4};
-  straighten(s);
+  straighten(s, 4, 0.03);
   EXPECT_EQ(s.polygon.size(), 4u);
   EXPECT_EQ(s.line[0], 0);  // the longer part's line (equal: the first)
   RoomShape step;
   step.polygon = {V2(0, 0), V2(2, 0.2), V2(4, 0), V2(4, 3), V2(0, 3)};  // 20 cm: a real corner
   step.line = {0, 1, 2, 3, 4};
-  straighten(step);
+  straighten(step, 4, 0.03);
   EXPECT_EQ(step.polygon.size(), 5u);
 }
 
@@ -187,6 +187,10 @@ TEST(RoomCells, AWallSeenUpToTheCeilingPartsTwoRoomsACounterFrontDoesNot) {
   ASSERT_EQ(parted.rooms.size(), 2u);
   EXPECT_NEAR(parted.rooms[0].area, 9.0, 1e-6);
   EXPECT_NEAR(parted.rooms[1].area, 9.0, 1e-6);
+  // Asked to be seen high along more than all of it (layout.parting_share): one room.
+  CellOptions strict = kCells;
+  strict.parting_share = 1.01;
+  EXPECT_EQ(choose_rooms(lines, both, strict).rooms.size(), 1u);
   // Seen only low (a counter front): one room.
   lines.back().high.assign(lines.back().high.size(), 0);
   const CellRooms one = choose_rooms(lines, both, kCells);

@@ -85,7 +85,8 @@ class Cells {
     if (e.line < 0) return false;
     const LayoutLine& l = lines_[size_t(e.line)];
     const double ta = std::min(l.t_of(e.p), l.t_of(e.q)), tb = std::max(l.t_of(e.p), l.t_of(e.q));
-    return l.seen_share(ta, tb, true) >= 0.5 || sight_.parting_share(size_t(e.line), ta, tb) >= 0.5;
+    return l.seen_share(ta, tb, true) >= o_.parting_share ||
+           sight_.parting_share(size_t(e.line), ta, tb) >= o_.parting_share;
   }
 
   const std::vector<LayoutLine>& lines_;

@@ -154,7 +154,7 @@ size_t Cells::fill_notches(std::vector<bool>& in) const {
 
 // The converse of filling notches: a side frayed into steps (cells the scan
 // covered in part) is cut straight along one candidate line, every inside
-// cell past it turned out at once (if together they are less than 40 %
+// cell past it turned out at once (if together they are at most trim_cover
 // covered), kept when the full energy goes down and no corner is added. Each line
 // is tried from both sides, the best cut first, until none helps.
 size_t Cells::trim_sides(std::vector<bool>& in) const {
@@ -177,7 +177,7 @@ size_t Cells::trim_sides(std::vector<bool>& in) const {
             covered += area_[f] * cover_[f];
           }
         // Only what the scan mostly did not cover: never a part of the room it saw.
-        if (cut.empty() || covered > 0.4 * area) continue;
+        if (cut.empty() || covered > o_.trim_cover * area) continue;
         for (size_t f : cut) in[f] = false;
         const double e = energy(in);
         const bool straighter = corners(in) <= current_corners;  // a cut, not new steps

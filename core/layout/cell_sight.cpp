@@ -30,14 +30,14 @@ double Sight::parting_share(size_t k, double ta, double tb) const {
 // `sides` is scratch space (a seen line's direction and p's offset from it),
 // kept by the caller: this runs once per raster block.
 bool Sight::enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const {
-  static const double parallel = std::cos(3 * std::numbers::pi / 180);
+  const double parallel = std::cos(o_.parallel_angle * std::numbers::pi / 180);
   sides.clear();
   facing_.clear();  // the lines seen here, seen from p's side: their fronts
   for (size_t k = 0; k < lines_.size(); ++k) {
     const LayoutLine& l = lines_[k];
     const double off = l.offset_of(p), t = l.t_of(p);
     if (l.excluded || std::abs(off) > o_.enclosure_span || std::abs(off) < 1e-6) continue;
-    if (l.seen_share(t - 0.25, t + 0.25) < 0.5) continue;
+    if (l.seen_share(t - o_.enclosure_reach, t + o_.enclosure_reach) < o_.enclosure_seen) continue;
     for (const auto& [dir, other] : sides) {
       const double along = dir.dot(l.dir);
       // The same side of both lines' frames, flipped when they point opposite ways.
@@ -53,7 +53,7 @@ bool Sight::enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) con
   // side of the room the scan never saw (its far end) would continue them;
   // not past the footprint's extent (along and across the wall seen here).
   for (const LayoutLine& m : lines_) {
-    if (m.excluded || !m.seen_from_one_side() || m.support < 1.0 ||
+    if (m.excluded || !m.seen_from_one_side() || m.support < o_.facing_support ||
         std::abs(m.offset_of(p)) > o_.enclosure_span)
       continue;
     if (m.front.dot(p - m.point) <= 0) continue;
@@ -104,8 +104,9 @@ void Sight::mark_enclosed(Raster& ras) const {
 // the wall while facing p (p is then in front of that line, in a space of its
 // own), or crosses the way on from the foot through p to the shadow's depth
 // facing like the wall (the scan saw it through or over the wall: the wall is
-// not opaque there: a low front, a wall found on furniture). A line within
-// 8 cm of the wall (closer than lines merge) is the wall seen again.
+// not opaque there: a low front, a wall found on furniture), within
+// seen_through_angle of its way. A line closer to the wall than lines merge
+// (merge_distance) is the wall seen again.
 bool Sight::blocked(const V2& p, const V2& foot, size_t wall) const {
   const LayoutLine& l = lines_[wall];
   const V2 far = foot - o_.shadow_depth * l.front;
@@ -117,12 +118,13 @@ bool Sight::blocked(const V2& p, const V2& foot, size_t wall) const {
     const double across = d.dot(m.normal());
     if (std::abs(across) < 1e-9) continue;  // along the way, not across it
     const double s = -m.offset_of(foot) / across;
-    if (s * o_.shadow_depth < 0.08 || s > 1) continue;
+    if (s * o_.shadow_depth < o_.merge_distance || s > 1) continue;
     const V2 x = foot + s * d;
     if (!m.seen_at(x) || !m.seen_from_one_side()) continue;
     const bool before_p = s * o_.shadow_depth < to_p;
     if (before_p && m.front.dot(p - x) > 0) return true;
-    if (m.front.dot(l.front) > 0.5) return true;
+    if (m.front.dot(l.front) > std::cos(o_.seen_through_angle * std::numbers::pi / 180))
+      return true;
   }
   return false;
 }
@@ -142,13 +144,11 @@ void Sight::mark_shadows(Raster& ras) const {
       for (int i = 0; i < ras.nx; ++i) {
         const V2 p = ras.centre(i, j);
         const double behind = -l.front.dot(p - l.point);
-        if (behind < 0.05 || behind > o_.shadow_depth || !l.seen_at(p)) continue;
+        if (behind < o_.shadow_start || behind > o_.shadow_depth || !l.seen_at(p)) continue;
         if (!blocked(p, p + behind * l.front, w)) ras.shadow[size_t(j * ras.nx + i)] = 1;
       }
   }
 }
-
-constexpr double kTwiceApart = 0.2;  // m: two parallel lines this close may be one wall
 
 // A wall seen only from the side away from where the scan started, higher
 // than the wearer's eyes: the wearer walked past it, through a door in it,
@@ -170,11 +170,12 @@ void Sight::mark_parting() {
   // that much): each parts where either does, or the thin strip between the
   // two would join the rooms around one's end.
   const std::vector<std::vector<uint8_t>> own = parting_;
+  const double twice = std::cos(o_.twice_angle * std::numbers::pi / 180);
   for (size_t i = 0; i < lines_.size(); ++i)
     for (size_t j = 0; j < lines_.size(); ++j) {
       const LayoutLine &a = lines_[i], &b = lines_[j];
-      if (i == j || own[i].empty() || own[j].empty() || std::abs(a.dir.dot(b.dir)) < 0.999 ||
-          a.front.dot(b.front) < 0.999 || std::abs(a.offset_of(b.point)) > kTwiceApart)
+      if (i == j || own[i].empty() || own[j].empty() || std::abs(a.dir.dot(b.dir)) < twice ||
+          a.front.dot(b.front) < twice || std::abs(a.offset_of(b.point)) > o_.twice_apart)
         continue;
       for (size_t k = 0; k < own[j].size(); ++k) {
         if (!own[j][k]) continue;

@@ -193,8 +193,8 @@ RoomShape Cells::shape(const std::vector<int>& cells) const {
         id = int(k);
     s.line.push_back(id);
   }
-  straighten(s);
-  remove_jogs(s, o_.min_step);
+  straighten(s, o_.kink_angle, o_.kink_offset);
+  remove_jogs(s, o_.min_step, o_.parallel_angle);
   s.area = signed_area(s.polygon);
   return s;
 }

@@ -47,6 +47,28 @@ struct CellOptions {
   // gone past it: closer, the head may be over furniture whose front it is
   // (layout.well_past).
   double well_past = 1.0;  // m
+  // The finer rules, each a layout parameter of the same name (layout.*):
+  // a wall counts as seen at a point's foot where it was seen over
+  // enclosure_seen of enclosure_reach either side; across from a wall seen
+  // at a point, one facing back needs facing_support m seen.
+  double enclosure_reach = 0.25;  // m
+  double enclosure_seen = 0.5;    // share
+  double facing_support = 1.0;    // m
+  double parallel_angle = 3.0;    // deg: lines this close in direction are parallel
+  // Shadows start this far behind a wall's line (its own surface's spread)...
+  double shadow_start = 0.05;  // m
+  // ...and a line seen through the wall (facing within this of it) is no wall.
+  double seen_through_angle = 60;  // deg
+  double merge_distance = 0.08;    // m: a line this close to a wall is the wall again
+  // One wall found twice: two lines this close, facing alike within twice_angle.
+  double twice_apart = 0.2;    // m
+  double twice_angle = 2.56;   // deg
+  double parting_share = 0.5;  // of an edge seen up to the ceiling (or walked past): it parts rooms
+  double trim_cover = 0.4;     // a frayed side is trimmed where at most this share was covered
+  // A corner where the outline turns less than kink_angle, within kink_offset
+  // of the straight edge past it, goes (a wall found twice, a degree apart).
+  double kink_angle = 4.0;    // deg
+  double kink_offset = 0.03;  // m
 };
 
 struct CellRooms {

@@ -8,14 +8,15 @@ namespace holo {
 // Two nearly parallel lines meeting at a shallow kink (a wall found twice, a
 // degree apart) make one edge: the corner is dropped when it lies within 3 cm
 // of the straight edge past it; the longer part's line stays.
-void straighten(RoomShape& s) {
+void straighten(RoomShape& s, double angle_deg, double offset) {
+  const double kink = std::cos(angle_deg * std::numbers::pi / 180);
   for (bool changed = true; changed && s.polygon.size() > 3;) {
     changed = false;
     for (size_t i = 0; i < s.polygon.size() && s.polygon.size() > 3; ++i) {
       const size_t n = s.polygon.size(), prev = (i + n - 1) % n, next = (i + 1) % n;
       const V2 a = s.polygon[prev], c = s.polygon[i], b = s.polygon[next];
-      if ((c - a).normalized().dot((b - c).normalized()) < std::cos(0.07) ||
-          distance_to_segment(c, a, b) > 0.03)
+      if ((c - a).normalized().dot((b - c).normalized()) < kink ||
+          distance_to_segment(c, a, b) > offset)
         continue;
       s.line[prev] = (c - a).norm() >= (b - c).norm() ? s.line[prev] : s.line[i];
       s.polygon.erase(s.polygon.begin() + long(i));
@@ -30,8 +31,7 @@ void straighten(RoomShape& s) {
 // no step a person would draw: the shorter wall moves onto the longer's line,
 // carried along the wall beyond it (which must run along the jog, so it
 // stays straight). Both of the jog's corners go.
-static bool remove_one_jog(RoomShape& s, double min_step) {
-  const double parallel = std::cos(3 * std::numbers::pi / 180);
+static bool remove_one_jog(RoomShape& s, double min_step, double parallel) {
   const size_t n = s.polygon.size();
   for (size_t i = 0; i < n && n > 5; ++i) {
     const size_t a = (i + n - 1) % n, b = (i + 1) % n, c = (i + 2) % n, d = (i + 3) % n;
@@ -61,8 +61,9 @@ static bool remove_one_jog(RoomShape& s, double min_step) {
   return false;
 }
 
-void remove_jogs(RoomShape& s, double min_step) {
-  while (min_step > 0 && remove_one_jog(s, min_step)) {
+void remove_jogs(RoomShape& s, double min_step, double parallel_deg) {
+  const double parallel = std::cos(parallel_deg * std::numbers::pi / 180);
+  while (min_step > 0 && remove_one_jog(s, min_step, parallel)) {
   }
 }
 

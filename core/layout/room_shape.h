@@ -15,14 +15,15 @@ struct RoomShape {
   double area = 0;
 };
 
-// Drops each corner where two nearly parallel edges meet (within 0.07 rad)
-// and that lies within 3 cm of the straight edge past it; the longer part's
-// line stays.
-void straighten(RoomShape& s);
+// Drops each corner where two edges meet turning less than `angle_deg` and
+// that lies within `offset` m of the straight edge past it (a wall found
+// twice, a degree apart); the longer part's line stays.
+void straighten(RoomShape& s, double angle_deg, double offset);
 
 // Straightens every jog shorter than `min_step` between two parallel walls
 // (the shorter wall moves onto the longer's line; the wall beyond it runs
-// along the jog and stays straight). 0: none.
-void remove_jogs(RoomShape& s, double min_step);
+// along the jog and stays straight; walls within `parallel_deg` of each
+// other count as parallel). 0: none.
+void remove_jogs(RoomShape& s, double min_step, double parallel_deg = 3);
 
 }  // namespace holo

@@ -250,6 +250,24 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
   }
 }
 
+// The room cells' options: their finer rules (layout.cells), and the ones
+// the layout's other steps share.
+CellOptions cell_options(const LayoutOptions& o) {
+  CellOptions co = o.cells;
+  co.cell = o.cell;
+  co.margin = o.margin;
+  co.boundary_cost = o.boundary_cost;
+  co.corner_cost = o.corner_cost;
+  co.min_room_area = o.min_room_area;
+  co.merge_distance = o.merge_distance;
+  co.shadow_depth = o.shadow_depth;
+  co.eye_height = o.eye_height;
+  co.widest_door = o.widest_door;
+  co.well_past = o.well_past;
+  co.min_step = o.min_step;
+  return co;
+}
+
 void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
                 const StageContext& ctx) {
   const FloorOut& fl = in.get<FloorOut>();
@@ -277,13 +295,7 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   ctx.step(0.3);
   CellRooms cr;
   try {
-    CellOptions co{o.cell, o.margin, o.boundary_cost, 0.02, o.corner_cost, o.min_room_area};
-    co.shadow_depth = o.shadow_depth;
-    co.eye_height = o.eye_height;
-    co.widest_door = o.widest_door;
-    co.well_past = o.well_past;
-    co.min_step = o.min_step;
-    cr = choose_rooms(out.lines, footprint, co, viewpoint, extent);
+    cr = choose_rooms(out.lines, footprint, cell_options(o), viewpoint, extent);
   } catch (const StageError&) {
     throw;
   } catch (const Error& e) {
@@ -469,6 +481,55 @@ std::vector<OptionField<LayoutOptions>> opening_fields() {
   };
 }
 
+// The room cells' finer rules: rarely touched, each declared (issue 26's
+// "no literal with a meaning"), defaults as the rules were written.
+std::vector<OptionField<LayoutOptions>> cell_fields() {
+  using O = LayoutOptions;
+  using C = CellOptions;
+  return {
+      opt::real(&O::cells, &C::length_cost, "length_cost", "Boundary length cost", "m2/m", 0, 1,
+                "energy per metre of any outline, seen or not: of two outlines explaining the "
+                "scan alike, the shorter"),
+      opt::real(&O::cells, &C::enclosed_cover, "enclosed_cover", "Enclosed cover", "", 0, 1,
+                "floor not seen between two walls seen facing each other counts as covered "
+                "this much (the space between walls the wearer saw is room)"),
+      opt::real(&O::cells, &C::enclosure_span, "enclosure_span", "Enclosure span", "m", 0.5, 30,
+                "...when the walls are no farther than this from it"),
+      opt::real(&O::cells, &C::enclosure_reach, "enclosure_reach", "Enclosure reach", "m", 0.05, 2,
+                "a wall counts as seen at a point's foot where it was seen within this either "
+                "side of it..."),
+      opt::real(&O::cells, &C::enclosure_seen, "enclosure_seen", "Enclosure seen share", "", 0.05,
+                1, "...over at least this share"),
+      opt::real(&O::cells, &C::facing_support, "facing_support", "Facing wall length", "m", 0, 10,
+                "a wall facing back across the room from one seen at a point encloses it when "
+                "seen over this length"),
+      opt::real(&O::cells, &C::parallel_angle, "parallel_angle", "Parallel within", "deg", 0.1, 15,
+                "lines this close in direction are parallel (enclosure, jogs)"),
+      opt::real(&O::cells, &C::shadow_start, "shadow_start", "Shadow start", "m", 0, 0.5,
+                "a wall's shadow starts this far behind its line (its surface's own spread)"),
+      opt::real(&O::cells, &C::seen_through_angle, "seen_through_angle", "Seen-through angle",
+                "deg", 0, 90,
+                "a line behind a wall facing its way within this was seen through or over it: "
+                "the wall casts no shadow there"),
+      opt::real(&O::cells, &C::twice_apart, "twice_apart", "One wall twice", "m", 0, 1,
+                "two parallel walls this close, facing alike, are one wall found twice (each "
+                "parts rooms where either does)..."),
+      opt::real(&O::cells, &C::twice_angle, "twice_angle", "One wall twice angle", "deg", 0, 15,
+                "...when their directions and facings agree within this"),
+      opt::real(&O::cells, &C::parting_share, "parting_share", "Parting share", "", 0, 1,
+                "an outline edge seen up to the ceiling (or walked past) along this share of it "
+                "parts two rooms"),
+      opt::real(&O::cells, &C::trim_cover, "trim_cover", "Trim cover", "", 0, 1,
+                "a frayed side is cut straight where what it cuts off was covered this share at "
+                "most"),
+      opt::real(&O::cells, &C::kink_angle, "kink_angle", "Kink angle", "deg", 0, 20,
+                "a corner where the outline turns less than this..."),
+      opt::real(&O::cells, &C::kink_offset, "kink_offset", "Kink offset", "m", 0, 0.5,
+                "...and lies within this of the straight edge past it goes (a wall found twice, "
+                "a degree apart)"),
+  };
+}
+
 const OptionTable<LayoutOptions>& layout_options() {
   using O = LayoutOptions;
   static const OptionTable<O> t("layout", [] {
@@ -521,6 +582,10 @@ const OptionTable<LayoutOptions>& layout_options() {
                   "(0: kept; the technician's edits are not merged)"),
     };
     for (auto& f : opening_fields()) fields.push_back(std::move(f));
+    for (auto& f : cell_fields()) {
+      f.decl.advanced = true;
+      fields.push_back(std::move(f));
+    }
     return fields;
   }());
   return t;

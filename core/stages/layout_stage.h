@@ -12,6 +12,7 @@
 #include "layout/layout_lines.h"
 #include "layout/layout_result.h"
 #include "layout/openings.h"
+#include "layout/room_cells.h"
 #include "polygon2d.h"
 
 namespace holo {
@@ -40,6 +41,7 @@ struct LayoutOptions {
   double min_step = 0.08;         // m: a shorter jog between parallel walls is straightened
   double min_wall = 0.1;          // m: a shorter outline edge is merged into its neighbours
   OpeningOptions openings;        // what a door and a window are (layout.door_*, window_*)
+  CellOptions cells;              // the room cells' finer rules (layout.enclosure_* ... kink_*)
 };
 
 struct LayoutOut {
