@@ -20,6 +20,31 @@ TEST(Synth, SameSeedSameScanOtherSeedOtherScan) {
   EXPECT_NE(a.mesh.vertices.size(), c.mesh.vertices.size());
 }
 
+// Another session of a room: the same room (footprint, height, furniture,
+// openings), seen from another start pose and yaw with another coverage.
+TEST(Synth, AnotherSessionIsTheSameRoomFromElsewhere) {
+  SynthOptions o;
+  o.layout = "office";
+  o.seed = 4;
+  const SynthRoom first = synth_room(o);
+  o.session = 1;
+  const SynthRoom one = synth_room(o), again = synth_room(o);
+  o.session = 2;
+  const SynthRoom two = synth_room(o);
+  EXPECT_EQ(mesh_to_obj(one.mesh), mesh_to_obj(again.mesh));  // deterministic
+  for (const SynthRoom* s : {&one, &two}) {
+    EXPECT_EQ(s->truth.footprint, first.truth.footprint);
+    EXPECT_EQ(s->truth.ceiling_height, first.truth.ceiling_height);
+    EXPECT_EQ(s->truth.objects.size(), first.truth.objects.size());
+    EXPECT_EQ(s->truth.openings.size(), first.truth.openings.size());
+    EXPECT_GT((s->truth.head - first.truth.head).norm() +
+                  (s->truth.rotation - first.truth.rotation).norm(),
+              0.01);
+    EXPECT_NE(s->mesh.triangle_count(), first.mesh.triangle_count());  // other unseen patches
+  }
+  EXPECT_NE(mesh_to_obj(one.mesh), mesh_to_obj(two.mesh));
+}
+
 TEST(Synth, EveryLayoutHasItsShape) {
   std::map<std::string, size_t> walls;
   for (const auto& layout : synth_layouts()) {

@@ -19,6 +19,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr size_t kMaxPoints = 20000;  // ICP's work: every k-th vertical point
 constexpr size_t kMinPoints = 50;
+constexpr size_t kCoarsePoints = 2000;  // the quarter turns' trial fits
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
@@ -68,13 +69,9 @@ void score(const Cloud& a, const pcl::KdTreeFLANN<pcl::PointXYZ>& b, double with
   f.rms = in ? std::sqrt(sum / double(in)) : 0;
 }
 
-// ICP from a quarter turn (k * 90 deg) with the centroids put together.
-Fit fit_from(const Cloud::Ptr& a, const Cloud::Ptr& b, int k, const AlignmentOptions& o) {
-  const float t = float(k) * float(M_PI) / 2;
-  Eigen::Matrix4f guess = Eigen::Matrix4f::Identity();
-  guess.block<2, 2>(0, 0) << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
-  const Eigen::Vector2f shift = centroid(*b) - guess.block<2, 2>(0, 0) * centroid(*a);
-  guess.block<2, 1>(0, 3) = shift;
+// PCL's ICP in the plan (2-D estimate) from `guess`.
+Fit icp_from(const Cloud::Ptr& a, const Cloud::Ptr& b, const Eigen::Matrix4f& guess,
+             const AlignmentOptions& o) {
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
   icp.setTransformationEstimation(
       pcl::make_shared<
@@ -87,6 +84,23 @@ Fit fit_from(const Cloud::Ptr& a, const Cloud::Ptr& b, int k, const AlignmentOpt
   Cloud moved;
   icp.align(moved, guess);
   return {icp.getFinalTransformation(), 0, 0};
+}
+
+// A quarter turn (k * 90 deg) with the centroids put together.
+Eigen::Matrix4f quarter_turn(const Cloud& a, const Cloud& b, int k) {
+  const float t = float(k) * float(M_PI) / 2;
+  Eigen::Matrix4f guess = Eigen::Matrix4f::Identity();
+  guess.block<2, 2>(0, 0) << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+  guess.block<2, 1>(0, 3) = centroid(b) - guess.block<2, 2>(0, 0) * centroid(a);
+  return guess;
+}
+
+// Every k-th point, about `n` of them.
+Cloud::Ptr thinned(const Cloud& c, size_t n) {
+  Cloud::Ptr out(new Cloud);
+  const size_t step = std::max<size_t>(1, c.size() / n);
+  for (size_t k = 0; k < c.size(); k += step) out->push_back(c[k]);
+  return out;
 }
 
 // The floor's height in the aligned frame (0 without one).
@@ -104,15 +118,23 @@ Vec3d PlanMove::apply(const Vec3d& p) const {
 
 ScanAlignment align_scans(const Pipeline& a, const Pipeline& b, const AlignmentOptions& o) {
   const Cloud::Ptr pa = plan_points(a, "A"), pb = plan_points(b, "B");
+  // The four quarter turns tried on a few of the points (which one fits is
+  // plain at that density), the best refined on them all: a quarter of the
+  // work of four full fits.
+  const Cloud::Ptr ca = thinned(*pa, kCoarsePoints), cb = thinned(*pb, kCoarsePoints);
+  pcl::KdTreeFLANN<pcl::PointXYZ> coarse_tree;
+  coarse_tree.setInputCloud(cb);
+  Fit coarse;
+  coarse.share = -1;
+  for (int k = 0; k < 4; ++k) {
+    Fit f = icp_from(ca, cb, quarter_turn(*ca, *cb, k), o);
+    score(*ca, coarse_tree, o.inlier_distance, f);
+    if (f.share > coarse.share) coarse = f;
+  }
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(pb);
-  Fit best;
-  best.share = -1;
-  for (int k = 0; k < 4; ++k) {
-    Fit f = fit_from(pa, pb, k, o);
-    score(*pa, tree, o.inlier_distance, f);
-    if (f.share > best.share) best = f;
-  }
+  Fit best = icp_from(pa, pb, coarse.m, o);
+  score(*pa, tree, o.inlier_distance, best);
   // The plan fit as a 3-D move of the aligned frames: (x, z) turned and
   // shifted, y by the floors' difference.
   Eigen::Matrix3d m = Eigen::Matrix3d::Identity();

@@ -22,6 +22,7 @@ std::string ground_truth_json(const GroundTruth& gt) {
   nlohmann::json j;
   j["layout"] = gt.layout;
   j["seed"] = gt.seed;
+  j["session"] = gt.session;
   j["frame"] = "scan (metres, Y up before tilt; planes a*x+b*y+c*z+d=0, normals into the room)";
   j["up"] = vec(gt.up);
   j["floor"] = {{"plane", plane(gt.floor)}};

@@ -114,6 +114,17 @@ class LayoutBuilder {
     return L;
   }
 
+  void redraw_coverage(Layout& L) {
+    layout_ = &L;
+    L.wall_holes.clear();
+    L.floor_holes.clear();
+    L.ceiling_holes.clear();
+    L.fragments.clear();
+    if (hard()) floor_patches();
+    if (opt_.holes) make_holes();
+    if (opt_.hallucinations) make_fragments();
+  }
+
  private:
   bool hard() const { return kind_.hard; }
   double U(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
@@ -232,8 +243,12 @@ class LayoutBuilder {
     }
     const int desks = kind_.desks > 0 ? kind_.desks : 1 + int(U(0, 2));
     for (int i = 0; i < desks; ++i) place_table(i % 2 ? "desk" : "table");
-    // Floors seen only in part: large unseen patches (under rugs, clutter, never
-    // looked at). The office's floor is barely seen: far less than its ceiling.
+    floor_patches();
+  }
+
+  // Floors seen only in part: large unseen patches (under rugs, clutter, never
+  // looked at). The office's floor is barely seen: far less than its ceiling.
+  void floor_patches() {
     for (int i = 0; i < kind_.floor_patches; ++i)
       layout_->floor_holes.push_back({random_point(), U(kind_.patch_r0, kind_.patch_r1)});
   }
@@ -368,6 +383,10 @@ std::vector<std::string> all_layout_names() {
 
 Layout build_layout(const SynthOptions& opt, std::mt19937_64& rng) {
   return LayoutBuilder(opt, rng).build();
+}
+
+void redraw_coverage(Layout& L, const SynthOptions& opt, std::mt19937_64& rng) {
+  LayoutBuilder(opt, rng).redraw_coverage(L);
 }
 
 }  // namespace holo::synth

@@ -120,5 +120,9 @@ std::vector<std::string> layout_names(bool hard);
 std::vector<std::string> all_layout_names();  // every layout, in the suites or not
 
 Layout build_layout(const SynthOptions& opt, std::mt19937_64& rng);
+// Another session's coverage of the same room: its unseen patches (walls,
+// floor, ceiling; a hard room's large floor patches) and its fragments drawn
+// anew from `rng`; the room itself (footprint, furniture, openings) kept.
+void redraw_coverage(Layout& L, const SynthOptions& opt, std::mt19937_64& rng);
 
 }  // namespace holo::synth

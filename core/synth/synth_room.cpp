@@ -106,8 +106,14 @@ double truth_objects(const Layout& L, const HeadPose& hp, GroundTruth& gt) {
 SynthRoom build(const SynthOptions& opt, double step) {
   std::mt19937_64 layout_rng(opt.seed * 7919ull + 17);
   std::mt19937_64 surface_rng(opt.seed * 104729ull + 3);
-  const Layout L = build_layout(opt, layout_rng);
-  const HeadPose hp = head_pose(L, opt, layout_rng);
+  Layout L = build_layout(opt, layout_rng);
+  // Another session: the same room, drawn on from a stream of its own.
+  std::mt19937_64 session_rng(opt.seed * 15485863ull + opt.session * 2654435761ull + 5);
+  if (opt.session > 0) {
+    redraw_coverage(L, opt, session_rng);
+    surface_rng.seed(opt.seed * 104729ull + opt.session * 40503ull + 7);
+  }
+  const HeadPose hp = head_pose(L, opt, opt.session > 0 ? session_rng : layout_rng);
   const Surfaces s = emit_room(L, opt, step, surface_rng, hp.head);
 
   SynthRoom out;
@@ -115,6 +121,7 @@ SynthRoom build(const SynthOptions& opt, double step) {
   GroundTruth& gt = out.truth;
   gt.layout = opt.layout;
   gt.seed = opt.seed;
+  gt.session = opt.session;
   gt.rotation = hp.R;
   gt.head = hp.head;
   gt.footprint = L.footprint;

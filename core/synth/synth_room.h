@@ -21,6 +21,11 @@ struct SynthOptions {
   bool furniture = true;
   bool holes = true;
   bool hallucinations = true;
+  // 0: the room's one scan. K > 0: another session of the same room (the
+  // same footprint, furniture, doors and windows): another start pose, yaw
+  // and tilt, another coverage (unseen patches, fragments) and other surface
+  // noise and warp (the centimetres by which sessions' surfaces disagree).
+  uint32_t session = 0;
 };
 
 struct GtWall {
@@ -48,7 +53,7 @@ struct GtOpening {
 
 struct GroundTruth {
   std::string layout;
-  uint32_t seed = 0;
+  uint32_t seed = 0, session = 0;
   Vec3d up;              // scan frame
   Plane floor, ceiling;  // scan frame, normals into the room
   std::vector<GtWall> walls;

@@ -20,6 +20,10 @@ void add_synth_command(CLI::App& app) {
       ->check(CLI::IsMember(holo::synth_all_layouts()))
       ->default_val("rect");
   cmd->add_option("--seed", o->seed, "random seed")->default_val(1);
+  cmd->add_option("--session", o->session,
+                  "0: the room's scan; K > 0: another session of the same room (another start "
+                  "pose and yaw, coverage, surface noise and warp)")
+      ->default_val(0);
   cmd->add_option("--triangles", o->target_triangles,
                   "about this many triangles (overrides --triangle-size)");
   cmd->add_option("--triangle-size", o->triangle_size, "m, grid step of the surfaces")
