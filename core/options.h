@@ -75,6 +75,16 @@ requires std::is_integral_v<I> OptionField<T> integer(I T::*field, std::string n
       [field](T& o, double v) { o.*field = static_cast<I>(v); }};
 }
 
+// An integer in a group of the options (o.group.field).
+template <class T, class G, class I>
+requires std::is_integral_v<I> OptionField<T> integer(G T::*group, I G::*field, std::string name,
+                                                      std::string label, double min, double max,
+                                                      std::string help) {
+  return {int_param(std::move(name), std::move(label), min, max, double(T{}.*group.*field),
+                    std::move(help)),
+          [group, field](T& o, double v) { o.*group.*field = static_cast<I>(v); }};
+}
+
 // A real that may be "auto": empty while auto.
 template <class T>
 OptionField<T> real_or_auto(std::optional<double> T::*field, std::string name, std::string label,

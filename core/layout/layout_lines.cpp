@@ -33,23 +33,27 @@ V2 from_angle(double a) {
   return V2(std::cos(a), std::sin(a));
 }
 
-// A weighted histogram of folded angles in 1 degree bins, smoothed over +-3.
-std::vector<double> angle_histogram(const std::vector<std::pair<double, double>>& aw) {
+// A weighted histogram of folded angles in 1 degree bins (its resolution),
+// smoothed over +-`smooth` degrees.
+std::vector<double> angle_histogram(const std::vector<std::pair<double, double>>& aw,
+                                    double smooth) {
   std::vector<double> h(180, 0.0), s(180, 0.0);
+  const int r = int(std::lround(smooth));
   for (const auto& [a, w] : aw) h[size_t(std::floor(a / kDeg)) % 180] += w;
   for (int i = 0; i < 180; ++i)
-    for (int k = -3; k <= 3; ++k) s[size_t(i)] += h[size_t((i + k + 180) % 180)];
+    for (int k = -r; k <= r; ++k) s[size_t(i)] += h[size_t(((i + k) % 180 + 180) % 180)];
   return s;
 }
 
-// The weighted circular mean of the angles within 5 degrees of `around`.
-double refine_angle(const std::vector<std::pair<double, double>>& aw, double around) {
+// The weighted circular mean of the angles within `within` degrees of `around`.
+double refine_angle(const std::vector<std::pair<double, double>>& aw, double around,
+                    double within) {
   double sx = 0, sy = 0;
   for (const auto& [a, w] : aw) {
     double d = a - around;
     if (d > kPi / 2) d -= kPi;
     if (d < -kPi / 2) d += kPi;
-    if (std::abs(d) > 5 * kDeg) continue;
+    if (std::abs(d) > within * kDeg) continue;
     sx += w * std::cos(2 * a);
     sy += w * std::sin(2 * a);
   }
@@ -68,7 +72,7 @@ void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions
   l.top = 0;
   if (l.excluded) return;
   const V2 nrm = l.normal();
-  const double cos_n = std::cos(20 * kDeg);
+  const double cos_n = std::cos(o.measure_angle * kDeg);
   double facing = 0, on = 0;
   for (const WallPoint& w : pts) {
     if (std::abs(l.offset_of(w.p)) > o.near || std::abs(w.n.dot(nrm)) < cos_n) continue;
@@ -83,8 +87,10 @@ void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions
   size_t seen = 0;
   for (uint8_t s : l.seen) seen += s;
   l.support = double(seen) * l.step;
-  // Four in five points facing one way: seen from that side.
-  l.front = on >= 8 && std::abs(facing) >= 0.6 * on ? V2(facing > 0 ? nrm : V2(-nrm)) : V2(0, 0);
+  // Four in five points facing one way (by default): seen from that side.
+  l.front = on >= o.front_points && std::abs(facing) >= o.front_agreement * on
+                ? V2(facing > 0 ? nrm : V2(-nrm))
+                : V2(0, 0);
   const size_t gap = size_t(std::round(o.max_gap / l.step));
   fill_gaps(l.seen, gap);
   fill_gaps(l.high, gap);
@@ -103,11 +109,13 @@ int priority(LayoutLine::Source s) {
 // seen, along the dominant direction nearest its perpendicular: where a room
 // seen only in part ends, unless a line already runs there.
 std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
-                                       const std::vector<V2>& directions) {
+                                       const std::vector<V2>& directions, const LineOptions& o) {
   std::vector<LayoutLine> out;
   for (const LayoutLine& l : lines) {
     double ta = 0, tb = 0;
-    if (l.source != LayoutLine::Source::kWall || l.support < 1.0 || !l.seen_ends(ta, tb)) continue;
+    if (l.source != LayoutLine::Source::kWall || l.support < o.wall_end_support ||
+        !l.seen_ends(ta, tb))
+      continue;
     V2 across = l.normal();
     double best = 0;
     for (const V2& d : directions)
@@ -117,7 +125,9 @@ std::vector<LayoutLine> wall_end_lines(const std::vector<LayoutLine>& lines,
       e.source = LayoutLine::Source::kWallEnd;
       e.point = l.point + t * l.dir;
       e.dir = across;
-      auto near_e = [&](const LayoutLine& k) { return same_line(k, e, 8 * kDeg, 0.2); };
+      auto near_e = [&](const LayoutLine& k) {
+        return same_line(k, e, o.same_angle * kDeg, o.same_distance);
+      };
       if (std::none_of(lines.begin(), lines.end(), near_e) &&
           std::none_of(out.begin(), out.end(), near_e))
         out.push_back(e);
@@ -167,25 +177,26 @@ bool LayoutLine::seen_ends(double& ta, double& tb) const {
 }
 
 std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& weighted_dirs,
-                                    const std::vector<WallPoint>& pts) {
+                                    const std::vector<WallPoint>& pts, const LineOptions& o) {
   std::vector<std::pair<double, double>> aw;
   for (const auto& [d, w] : weighted_dirs) aw.emplace_back(fold(d), w);
   if (aw.empty())
     for (const WallPoint& p : pts) aw.emplace_back(fold(V2(-p.n.y(), p.n.x())), 1.0);
   std::vector<V2> dirs;
   if (aw.empty()) return {V2(1, 0), V2(0, 1)};
-  std::vector<double> h = angle_histogram(aw);
+  std::vector<double> h = angle_histogram(aw, o.direction_smooth);
   const double top = *std::max_element(h.begin(), h.end());
   for (int k = 0; k < 4; ++k) {
     const size_t i = size_t(std::max_element(h.begin(), h.end()) - h.begin());
-    if (h[i] <= 0.15 * top) break;
-    const double a = refine_angle(aw, (double(i) + 0.5) * kDeg);
+    if (h[i] <= o.direction_share * top) break;
+    const double a = refine_angle(aw, (double(i) + 0.5) * kDeg, o.direction_refine);
     dirs.push_back(from_angle(a));
-    for (int j = -8; j <= 8; ++j) h[size_t((int(i) + j + 180) % 180)] = 0;
+    const int clear = int(std::lround(o.direction_clear));
+    for (int j = -clear; j <= clear; ++j) h[size_t(((int(i) + j) % 180 + 180) % 180)] = 0;
   }
   const V2 perp(-dirs[0].y(), dirs[0].x());
   bool have = false;
-  for (const V2& d : dirs) have |= angle_between(d, perp) < 5 * kDeg;
+  for (const V2& d : dirs) have |= angle_between(d, perp) < o.direction_perp * kDeg;
   if (!have) dirs.push_back(perp);
   return dirs;
 }
@@ -193,7 +204,7 @@ std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& we
 std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
                                        const std::vector<V2>& directions, const LineOptions& o) {
   std::vector<LayoutLine> out;
-  const double bin = 0.02, cos_n = std::cos(25 * kDeg);
+  const double bin = o.evidence_bin, cos_n = std::cos(o.evidence_angle * kDeg);
   for (const V2& d : directions) {
     const V2 nrm(-d.y(), d.x());
     std::map<long, std::vector<const WallPoint*>> bins;  // offset bin -> points
@@ -217,27 +228,28 @@ std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
         if (it == bins.end()) continue;
         for (const WallPoint* w : it->second) {
           sum += w->p.dot(nrm);
-          along.insert(long(std::floor(w->p.dot(d) / 0.1)));
+          along.insert(long(std::floor(w->p.dot(d) / o.support_bin)));
           ++n;
         }
       }
-      if (double(n) < o.evidence_points || double(along.size()) * 0.1 < o.evidence_support)
+      if (double(n) < o.evidence_points ||
+          double(along.size()) * o.support_bin < o.evidence_support)
         continue;
       LayoutLine l;
       l.source = LayoutLine::Source::kEvidence;
       l.dir = d;
       l.point = nrm * (sum / double(n));
-      l.support = double(along.size()) * 0.1;
+      l.support = double(along.size()) * o.support_bin;
       found.emplace_back(l.support, l);
     }
-    // The strongest first; weaker ones within 12 cm of a stronger are its echo.
+    // The strongest first; weaker ones near a stronger (echo_distance) are its echo.
     std::sort(found.begin(), found.end(),
               [](const auto& a, const auto& b) { return a.first > b.first; });
     std::vector<LayoutLine> kept;
     for (const auto& [s, l] : found) {
       bool echo = false;
-      for (const LayoutLine& k : kept) echo |= std::abs(k.offset_of(l.point)) < 0.12;
-      if (!echo && kept.size() < 12) kept.push_back(l);
+      for (const LayoutLine& k : kept) echo |= std::abs(k.offset_of(l.point)) < o.echo_distance;
+      if (!echo && kept.size() < size_t(o.evidence_max_lines)) kept.push_back(l);
     }
     out.insert(out.end(), kept.begin(), kept.end());
   }
@@ -248,10 +260,10 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
                                         const LineOptions& o,
                                         const std::vector<ExtentBand>& extent) {
   std::vector<LayoutLine> out;
-  const Ring r = simplify_ring(footprint, 0.1);
+  const Ring r = simplify_ring(footprint, o.footprint_simplify);
   for (size_t i = 0; i < r.size(); ++i) {
     const V2 a = r[i], b = r[(i + 1) % r.size()];
-    if ((b - a).norm() < 0.5) continue;
+    if ((b - a).norm() < o.footprint_min_edge) continue;
     LayoutLine l;
     l.source = LayoutLine::Source::kFootprint;
     l.point = (a + b) / 2;
@@ -263,7 +275,7 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
         snapped = true;
       }
     // Short edges off every direction are where the alpha shape cut a corner.
-    if (snapped || (b - a).norm() >= 1.5) out.push_back(l);
+    if (snapped || (b - a).norm() >= o.footprint_free_edge) out.push_back(l);
   }
   // A side never seen has no wall and often no straight footprint edge (the
   // floor seen there frays out diagonally): offer the straight side a person
@@ -296,7 +308,7 @@ std::vector<LayoutLine> footprint_lines(const Ring& footprint, const std::vector
 }
 
 std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vector<V2>& directions,
-                                    double share) {
+                                    double share, const LineOptions& o) {
   std::vector<ExtentBand> out;
   if (low.size() < 100) return out;
   std::vector<double> off(low.size());
@@ -305,7 +317,7 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
     // The room's two main directions: a third (a slanted wall) would cut the
     // corners of the box.
     const double c = std::abs(d.dot(directions[0]));
-    b.main = c > 0.996 || c < 0.087;
+    b.main = c > std::cos(o.main_angle * kDeg) || c < std::sin(o.main_angle * kDeg);
     b.normal = V2(-d.y(), d.x());
     for (size_t i = 0; i < low.size(); ++i) off[i] = low[i].dot(b.normal);
     const size_t a = size_t(double(off.size() - 1) * share), z = off.size() - 1 - a;
@@ -320,18 +332,19 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
 
 void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
                      std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint,
-                     double eye_height) {
+                     double eye_height, const LineOptions& o) {
   const std::vector<ExtentBand> before = extent;
   for (const LayoutLine& l : lines) {
     double ta = 0, tb = 0;
     if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
-        l.excluded || !l.seen_from_one_side() || l.top < eye_height || l.support < 1.0 ||
-        (viewpoint && l.front.dot(*viewpoint - l.point) <= 0) || !l.seen_ends(ta, tb))
+        l.excluded || !l.seen_from_one_side() || l.top < eye_height ||
+        l.support < o.extend_support || (viewpoint && l.front.dot(*viewpoint - l.point) <= 0) ||
+        !l.seen_ends(ta, tb))
       continue;
     for (const double t : {ta, tb}) {
       const V2 q = l.point + t * l.dir;
       for (ExtentBand& b : extent) {
-        if (std::abs(b.normal.dot(l.dir)) < 0.9) continue;  // along this band only
+        if (std::abs(b.normal.dot(l.dir)) < std::cos(o.band_angle * kDeg)) continue;  // this band's
         b.lo = std::min(b.lo, q.dot(b.normal));
         b.hi = std::max(b.hi, q.dot(b.normal));
       }
@@ -340,14 +353,15 @@ void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& dir
   for (size_t k = 0; k < extent.size() && k < directions.size(); ++k)
     for (const auto& [now, was] :
          {std::pair{extent[k].lo, before[k].lo}, std::pair{extent[k].hi, before[k].hi}}) {
-      if (std::abs(now - was) < 0.05) continue;  // a few centimetres: no side of its own
+      if (std::abs(now - was) < o.band_step) continue;  // a few centimetres: no side of its own
       LayoutLine e;
       e.source = LayoutLine::Source::kFootprint;
       e.point = extent[k].normal * now;
       e.dir = directions[k];
       // Unless a line runs there already (as footprint lines merge).
-      if (std::none_of(lines.begin(), lines.end(),
-                       [&](const LayoutLine& m) { return same_line(m, e, 8 * kDeg, 0.2); }))
+      if (std::none_of(lines.begin(), lines.end(), [&](const LayoutLine& m) {
+            return same_line(m, e, o.same_angle * kDeg, o.same_distance);
+          }))
         lines.push_back(e);
     }
 }
@@ -370,8 +384,9 @@ std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vec
   std::vector<LayoutLine> kept;
   for (LayoutLine& l : lines) {
     // The footprint runs a cell or two inside the walls it follows.
-    const double dist = l.source == LayoutLine::Source::kFootprint ? 0.2 : o.merge_distance;
-    const double angle = (l.source == LayoutLine::Source::kFootprint ? 8 : o.merge_angle) * kDeg;
+    const bool fp = l.source == LayoutLine::Source::kFootprint;
+    const double dist = fp ? o.same_distance : o.merge_distance;
+    const double angle = (fp ? o.same_angle : o.merge_angle) * kDeg;
     bool merged = false;
     for (LayoutLine& k : kept)
       if (same_line(k, l, angle, dist)) {
@@ -392,7 +407,7 @@ std::vector<LayoutLine> regularize(std::vector<LayoutLine> lines, const std::vec
     }
   };
   measure_all(kept);
-  std::vector<LayoutLine> ends = wall_end_lines(kept, directions);
+  std::vector<LayoutLine> ends = wall_end_lines(kept, directions, o);
   measure_all(ends);
   for (LayoutLine& e : ends) kept.push_back(std::move(e));
   return kept;

@@ -72,13 +72,39 @@ struct LineOptions {
   double near = 0.06;             // m: a vertical point this close to a line is on it
   double max_gap = 1.2;           // m: a gap up to this wide (a door) continues the wall
   double high_from = 2.3;         // m above the floor: points this high are near the ceiling
+  // The finer rules (layout.* parameters of the same names, advanced):
+  double measure_angle = 20;         // deg: a point's normal within this of a line's sees it
+  int front_points = 8;              // a line seen from one side needs this many points...
+  double front_agreement = 0.6;      // ...(one way - the other) / all at least this: 4 in 5
+  double wall_end_support = 1.0;     // m: a wall seen over this gets lines across its ends
+  double same_angle = 8;             // deg: a line this close in direction...
+  double same_distance = 0.2;        // m: ...and offset to one on offer is that line
+  double direction_share = 0.15;     // a direction this share of the strongest's weight is one
+  double direction_smooth = 3;       // deg: the directions' histogram is smoothed over +-this
+  double direction_refine = 5;       // deg: a direction is the mean of the angles this close
+  double direction_clear = 8;        // deg: the next direction is at least this far away
+  double direction_perp = 5;         // deg: the main direction's perpendicular is there within this
+  double evidence_bin = 0.02;        // m: the vertical points' offset histogram's bins
+  double evidence_angle = 25;        // deg: a point's normal within this of the direction's counts
+  double support_bin = 0.1;          // m: a line's support is counted in bins this long
+  double echo_distance = 0.12;       // m: a weaker line this close to a stronger is its echo
+  int evidence_max_lines = 12;       // lines of the vertical surfaces per direction, at most
+  double footprint_simplify = 0.1;   // m: the footprint's outline is simplified by this first
+  double footprint_min_edge = 0.5;   // m: shorter footprint edges give no line
+  double footprint_free_edge = 1.5;  // m: an edge off every direction gives one this long
+  double main_angle = 5;             // deg: a direction this close to the main or its
+                                     // perpendicular is one of the room's two
+  double extend_support = 1.0;       // m: a wall seen over this widens the room's extent...
+  double band_angle = 25.84;         // deg: ...along a band its direction is within this of
+  double band_step = 0.05;           // m: a band end that moves less gets no side of its own
+  double extent_trim = 0.005;        // the room's extent leaves this share out at each end
 };
 
 // Dominant directions (unit, angle mod 180 deg) from wall directions weighted by
 // length, else from the vertical points' normals; the strongest's perpendicular
 // is added when missing (rooms are mostly rectangular).
 std::vector<V2> dominant_directions(const std::vector<std::pair<V2, double>>& weighted_dirs,
-                                    const std::vector<WallPoint>& pts);
+                                    const std::vector<WallPoint>& pts, const LineOptions& o = {});
 
 // Lines where vertical points pile up, for each dominant direction.
 std::vector<LayoutLine> evidence_lines(const std::vector<WallPoint>& pts,
@@ -98,7 +124,7 @@ struct ExtentBand {
 // `low`: the points of the surfaces from just under the floor to 2 m above
 // it (floor, furniture, the foot of the walls; not what was seen over them).
 std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vector<V2>& directions,
-                                    double share = 0.005);
+                                    double share = 0.005, const LineOptions& o = {});
 
 // Widens each band to the ends of where the room's walls were seen (lines
 // seen from one side, from the wearer's when there is a viewpoint, higher
@@ -108,7 +134,7 @@ std::vector<ExtentBand> room_extent(const std::vector<V2>& low, const std::vecto
 // could not be looked over, and is no furniture.
 void extend_to_walls(std::vector<ExtentBand>& extent, const std::vector<V2>& directions,
                      std::vector<LayoutLine>& lines, const std::optional<V2>& viewpoint,
-                     double eye_height);
+                     double eye_height, const LineOptions& o = {});
 
 // The footprint's edges longer than 0.5 m, snapped to a dominant direction
 // when close; and a side at each end of each extent band (where a side never

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "ids.h"
@@ -39,14 +40,15 @@ EdgeFrame frame(const Ring& poly, size_t i) {
 }
 
 WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double height, double near,
-                 double step) {
+                 double step, double facing) {
   WallGrid g;
   g.step = step;
   g.nt = int(std::ceil(f.length / step));
   g.nh = int(std::ceil(height / step));
   g.seen.assign(size_t(g.nt) * size_t(g.nh), 0);
   for (const WallPoint& w : pts) {
-    if (std::abs((w.p - f.a).dot(f.inward)) > near || std::abs(w.n.dot(f.inward)) < 0.85) continue;
+    if (std::abs((w.p - f.a).dot(f.inward)) > near || std::abs(w.n.dot(f.inward)) < facing)
+      continue;
     const int t = int(std::floor((w.p - f.a).dot(f.dir) / step)), h = int(std::floor(w.h / step));
     if (t >= 0 && h >= 0 && t < g.nt && h < g.nh) g.seen[size_t(h * g.nt + t)] = 1;
   }
@@ -54,17 +56,20 @@ WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double h
 }
 
 // Something tall standing in front of the wall over [t0, t1] (a wardrobe, not
-// a table): vertical points 0.2-1.0 m inside the room facing like the wall,
-// over at least a metre of height.
-bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, double t1) {
-  std::set<int> heights;  // 10 cm bands
+// a table): vertical points front_near-front_far inside the room facing like
+// the wall, between front_low and front_high, over front_tall of height (1 m:
+// ten 10 cm bands).
+bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, double t1,
+              const OpeningOptions& o) {
+  const double facing = std::cos(o.opening_normal_angle * std::numbers::pi / 180);
+  std::set<int> heights;  // bands of front_band
   for (const WallPoint& w : pts) {
     const double d = (w.p - f.a).dot(f.inward), t = (w.p - f.a).dot(f.dir);
-    if (d > 0.2 && d < 1.0 && t > t0 && t < t1 && w.h > 0.1 && w.h < 1.9 &&
-        std::abs(w.n.dot(f.inward)) > 0.85)
-      heights.insert(int(w.h / 0.1));
+    if (d > o.front_near && d < o.front_far && t > t0 && t < t1 && w.h > o.front_low &&
+        w.h < o.front_high && std::abs(w.n.dot(f.inward)) > facing)
+      heights.insert(int(w.h / o.front_band));
   }
-  return heights.size() >= 10;
+  return double(heights.size()) >= std::round(o.front_tall / o.front_band);
 }
 
 // Doors: runs of columns empty from the floor to the clear height, between
@@ -72,19 +77,20 @@ bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, 
 void find_doors(const EdgeFrame& f, const WallGrid& g, const std::vector<WallPoint>& pts,
                 double height, const OpeningOptions& o, size_t edge, const std::string& wall,
                 std::vector<Opening>& out) {
-  const double clear = o.door_clear_height, step = g.step;
+  const double clear = o.door_clear_height, step = g.step, low = o.door_floor;
+  const int jamb = int(std::lround(o.door_jamb / step));  // cells past the gap's last empty one
   for (int t = 0; t < g.nt;) {
-    if (g.any(t, 0.1, clear)) {
+    if (g.any(t, low, clear)) {
       ++t;
       continue;
     }
     int e = t;
-    while (e < g.nt && !g.any(e, 0.1, clear)) ++e;
+    while (e < g.nt && !g.any(e, low, clear)) ++e;
     const double w = (e - t) * step;
-    const bool jambs =
-        g.any(std::max(0, t - 3), 0.1, clear) && g.any(std::min(g.nt - 1, e + 2), 0.1, clear);
+    const bool jambs = g.any(std::max(0, t - jamb - 1), low, clear) &&
+                       g.any(std::min(g.nt - 1, e + jamb), low, clear);
     if (w >= o.door_min_width && w <= o.door_max_width && jambs &&
-        !occluded(f, pts, t * step, e * step)) {
+        !occluded(f, pts, t * step, e * step, o)) {
       // The head: the lowest wall seen above the gap (the lintel), else the ceiling.
       double head = height;
       for (int c = t; c < e; ++c)
@@ -143,13 +149,14 @@ bool window_shaped(const WallGrid& g, const OpeningOptions& o, int t0, int t1, d
   const int k0 = cell_of(g, sill), k1 = cell_of(g, head);
   if (1 - seen_share(g, t0, t1, k0, k1) < o.window_glass) return false;
   const double seen = o.window_frame;
-  const bool frame = seen_share(g, t0 - 2, t0, k0 + 2, k1 - 2) >= seen &&
-                     seen_share(g, t1, t1 + 2, k0 + 2, k1 - 2) >= seen &&
-                     seen_share(g, t0 + 1, t1 - 1, k0 - 2, k0) >= seen &&
-                     seen_share(g, t0 + 1, t1 - 1, k1, k1 + 2) >= seen;
+  const int b = std::max(1, int(std::lround(o.window_frame_band / g.step)));  // 2 cells
+  const bool frame = seen_share(g, t0 - b, t0, k0 + b, k1 - b) >= seen &&
+                     seen_share(g, t1, t1 + b, k0 + b, k1 - b) >= seen &&
+                     seen_share(g, t0 + 1, t1 - 1, k0 - b, k0) >= seen &&
+                     seen_share(g, t0 + 1, t1 - 1, k1, k1 + b) >= seen;
   const double corners =
-      (seen_share(g, t0, t0 + 2, k0, k0 + 2) + seen_share(g, t1 - 2, t1, k0, k0 + 2) +
-       seen_share(g, t0, t0 + 2, k1 - 2, k1) + seen_share(g, t1 - 2, t1, k1 - 2, k1)) /
+      (seen_share(g, t0, t0 + b, k0, k0 + b) + seen_share(g, t1 - b, t1, k0, k0 + b) +
+       seen_share(g, t0, t0 + b, k1 - b, k1) + seen_share(g, t1 - b, t1, k1 - b, k1)) /
       4;
   return frame && corners <= o.window_corners;
 }
@@ -183,7 +190,7 @@ void find_windows(const WallGrid& g, const OpeningOptions& o, size_t edge, const
     const int k0 = cell_of(g, holes[size_t(t)].sill) + 1,
               k1 = cell_of(g, holes[size_t(t)].head) - 1;
     int e = t + 1;
-    while (e < g.nt && seen_share(g, e, e + 1, k0, k1) <= 0.2) ++e;
+    while (e < g.nt && seen_share(g, e, e + 1, k0, k1) <= o.window_column) ++e;
     std::vector<double> sills, heads;
     for (int k = t; k < e; ++k)
       if (holes[size_t(k)].any)
@@ -205,7 +212,8 @@ std::vector<Opening> find_openings(const Ring& polygon, const std::vector<Outlin
   for (size_t i = 0; i < polygon.size(); ++i) {
     if (edges[i].kind == EdgeKind::kGap) continue;
     const EdgeFrame f = frame(polygon, i);
-    const WallGrid g = grid_of(f, pts, room_height, near, o.cell);
+    const WallGrid g = grid_of(f, pts, room_height, near, o.cell,
+                               std::cos(o.opening_normal_angle * std::numbers::pi / 180));
     find_doors(f, g, pts, room_height, o, i, edges[i].label, out);
     find_windows(g, o, i, edges[i].label, out);
   }

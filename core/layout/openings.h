@@ -25,6 +25,16 @@ struct OpeningOptions {
   double window_glass = 0.95;                         // share of its rectangle unseen, at least
   double window_frame = 0.6;    // share of the wall seen beside, under and over it, at least
   double window_corners = 0.3;  // share of its corners seen, at most
+  // The finer rules (advanced layout parameters of the same names):
+  double opening_normal_angle = 31.79;       // deg: a point facing the wall within this sees it
+  double door_floor = 0.1;                   // m: a door's gap is empty from this over the floor
+  double door_jamb = 0.1;                    // m: the wall is seen within this beside a door
+  double front_near = 0.2, front_far = 1.0;  // m: furniture stands this far before a wall...
+  double front_low = 0.1, front_high = 1.9;  // m: ...seen between these heights...
+  double front_tall = 1.0;                   // m: ...over this much of them: no door there
+  double front_band = 0.1;                   // m: the heights are counted in bands this tall
+  double window_frame_band = 0.1;  // m: the wall beside, under and over a window, this wide
+  double window_column = 0.2;      // a window goes on while a column is seen this share, at most
 };
 
 // Edges along which no wall was seen (EdgeKind::kGap) are skipped; openings

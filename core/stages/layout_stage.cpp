@@ -32,7 +32,7 @@ struct Heights {
   double floor = 0, top = 0;
 };
 
-Heights room_heights(const PointCloud& down, const FloorOut& fl) {
+Heights room_heights(const PointCloud& down, const FloorOut& fl, const LayoutOptions& o) {
   Heights h;
   h.floor = fl.floor->level();
   if (fl.ceiling) {
@@ -40,7 +40,7 @@ Heights room_heights(const PointCloud& down, const FloorOut& fl) {
   } else {
     std::vector<float> ys;
     for (const Vec3& p : down.positions) ys.push_back(p.y());
-    const size_t k = std::min(ys.size() - 1, size_t(double(ys.size()) * 0.995));
+    const size_t k = std::min(ys.size() - 1, size_t(double(ys.size()) * o.top_share));
     std::nth_element(ys.begin(), ys.begin() + long(k), ys.end());
     h.top = ys[k];
   }
@@ -49,13 +49,14 @@ Heights room_heights(const PointCloud& down, const FloorOut& fl) {
 
 // The vertical surfaces of the room seen from above (and their indices).
 std::vector<WallPoint> wall_points(const PointCloud& down, const Heights& h,
-                                   std::vector<uint32_t>& index) {
-  const double sin_n = std::sin(30 * kDeg);
+                                   std::vector<uint32_t>& index, const LayoutOptions& o) {
+  const double sin_n = std::sin(o.wall_angle * kDeg);
   std::vector<WallPoint> out;
   for (size_t i = 0; i < down.size(); ++i) {
     const Vec3& q = down.positions[i];
     const Vec3& n = down.normals[i];
-    if (std::abs(n.y()) > sin_n || q.y() < h.floor + 0.05 || q.y() > h.top - 0.05) continue;
+    if (std::abs(n.y()) > sin_n || q.y() < h.floor + o.wall_margin || q.y() > h.top - o.wall_margin)
+      continue;
     const V2 n2 = V2(n.x(), n.z()).normalized();
     out.push_back({V2(q.x(), q.z()), n2, q.y() - h.floor});
     index.push_back(uint32_t(i));
@@ -64,7 +65,7 @@ std::vector<WallPoint> wall_points(const PointCloud& down, const Heights& h,
 }
 
 LineOptions line_options(const LayoutOptions& o, const Heights& h) {
-  LineOptions l;
+  LineOptions l = o.lines;
   l.snap_angle = o.snap_angle;
   l.snap_offset = o.snap_offset;
   l.merge_distance = o.merge_distance;
@@ -72,7 +73,7 @@ LineOptions line_options(const LayoutOptions& o, const Heights& h) {
   l.max_gap = o.max_gap;
   l.evidence_points = o.evidence_points;
   l.evidence_support = o.evidence_support;
-  l.high_from = h.top - h.floor - 0.2;
+  l.high_from = h.top - h.floor - o.high_band;
   return l;
 }
 
@@ -96,8 +97,8 @@ std::vector<LayoutLine> candidate_lines(const std::vector<Segment>& walls, const
     if (!l.excluded) weighted.emplace_back(l.dir, w.length);
     lines.push_back(l);
   }
-  directions = dominant_directions(weighted, pts);
-  extent = room_extent(low, directions);
+  directions = dominant_directions(weighted, pts, lo);
+  extent = room_extent(low, directions, lo.extent_trim, lo);
   for (auto& l : evidence_lines(pts, directions, lo)) lines.push_back(l);
   for (auto& l : footprint_lines(footprint, directions, lo, extent)) lines.push_back(l);
   return regularize(std::move(lines), directions, pts, lo);
@@ -128,7 +129,7 @@ size_t highest_wall_number(const std::vector<Segment>& walls) {
 // Edge labels: a detected wall's id; a wall seen only from above gets the next
 // wall-N; where nothing was seen, gap-N.
 void label_edges(const RoomShape& room, const std::vector<LayoutLine>& lines, size_t walls,
-                 LayoutOut& out) {
+                 double edge_seen, LayoutOut& out) {
   std::map<int, std::string> by_line;
   size_t next_wall = walls, next_gap = 0;
   for (size_t i = 0; i < room.polygon.size(); ++i) {
@@ -142,9 +143,9 @@ void label_edges(const RoomShape& room, const std::vector<LayoutLine>& lines, si
     e.kind = EdgeKind::kWall;
     if (li >= 0 && !lines[size_t(li)].wall.empty() && !lines[size_t(li)].excluded)
       e.label = lines[size_t(li)].wall;
-    else if (li >= 0 && e.seen >= 0.3 && by_line.count(li))
+    else if (li >= 0 && e.seen >= edge_seen && by_line.count(li))
       e.label = by_line[li];
-    else if (li >= 0 && e.seen >= 0.3)
+    else if (li >= 0 && e.seen >= edge_seen)
       e.label = by_line[li] = make_id(IdKind::kWall, ++next_wall);
     else
       e.label = make_id(IdKind::kGap, ++next_gap), e.kind = EdgeKind::kGap;
@@ -153,15 +154,16 @@ void label_edges(const RoomShape& room, const std::vector<LayoutLine>& lines, si
 }
 
 // A corner is seen when the walls on both sides of it were seen next to it.
-void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, LayoutOut& out) {
+void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines,
+                  const LayoutOptions& o, LayoutOut& out) {
   const size_t n = room.polygon.size();
   auto seen_near = [&](size_t edge, const V2& corner, const V2& other) {
     const int li = room.line[edge];
     if (li < 0 || out.edges[edge].kind == EdgeKind::kGap) return false;
     const LayoutLine& l = lines[size_t(li)];
     const double tc = l.t_of(corner), to = l.t_of(other);
-    const double t1 = tc + std::clamp(to - tc, -0.4, 0.4);
-    return l.seen_share(std::min(tc, t1), std::max(tc, t1)) >= 0.5;
+    const double t1 = tc + std::clamp(to - tc, -o.corner_reach, o.corner_reach);
+    return l.seen_share(std::min(tc, t1), std::max(tc, t1)) >= o.corner_seen;
   };
   for (size_t i = 0; i < n; ++i) {
     const size_t before = (i + n - 1) % n;
@@ -176,9 +178,9 @@ void mark_corners(const RoomShape& room, const std::vector<LayoutLine>& lines, L
 // is that wall: its name and seen share, not "gap-N" (a wall the scan never
 // saw) or "edit-N". On the line: parallel within 5 deg, both ends within
 // `near` of it (layout.near, as the automatic outline's walls are), and seen
-// along at least 0.3 of it (as label_edges asks).
-void name_edges_on_seen_walls(LayoutOut& out, double near) {
-  constexpr double kParallel = 0.087;  // sin 5 deg
+// along at least edge_seen of it (as label_edges asks).
+void name_edges_on_seen_walls(LayoutOut& out, double near, const LayoutOptions& o) {
+  const double parallel = std::sin(o.edge_parallel * kDeg);
   const size_t n = out.polygon.size();
   for (size_t i = 0; i < n; ++i) {
     OutlineEdge& e = out.edges[i];
@@ -187,12 +189,12 @@ void name_edges_on_seen_walls(LayoutOut& out, double near) {
     const V2 d = (b - a).normalized();
     for (const LayoutLine& l : out.lines) {
       if (l.wall.empty() || l.excluded ||
-          std::abs(d.x() * l.dir.y() - d.y() * l.dir.x()) > kParallel)
+          std::abs(d.x() * l.dir.y() - d.y() * l.dir.x()) > parallel)
         continue;
       if (std::abs(l.offset_of(a)) > near || std::abs(l.offset_of(b)) > near) continue;
       const double seen =
           l.seen_share(std::min(l.t_of(a), l.t_of(b)), std::max(l.t_of(a), l.t_of(b)));
-      if (seen < 0.3) continue;
+      if (seen < o.edge_seen) continue;
       e = {l.wall, EdgeKind::kWall, seen};
       break;
     }
@@ -202,7 +204,8 @@ void name_edges_on_seen_walls(LayoutOut& out, double near) {
 // The technician's corrections over the automatic outline (layout_edits.h):
 // their points from the scan frame to the aligned one, on the floor; the
 // openings kept by where they are and put back on the nearest wall.
-void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx, double near) {
+void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx, double near,
+                 const LayoutOptions& o) {
   const AlignOut& al = in.get<AlignOut>();
   const Plane floor = al.to_scan(in.get<FloorOut>().floor->plane);
   const double y = std::abs(floor.normal.y()) > 1e-6 ? -floor.d / floor.normal.y() : 0;
@@ -236,7 +239,7 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
   out.corner_seen = eo.corner_seen;
   out.rooms[0].polygon = eo.polygon;
   out.rooms[0].area = signed_area(eo.polygon);
-  name_edges_on_seen_walls(out, near);  // before the openings take their walls' names
+  name_edges_on_seen_walls(out, near, o);  // before the openings take their walls' names
   out.openings.clear();
   for (const auto& op : eo.openings) {
     size_t edge = 0;
@@ -275,8 +278,8 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   const OutlineOut& ol = in.get<OutlineOut>();
   if (ol.footprint.empty()) ctx.fail("no footprint (outline stage) to find the room in");
   const PointCloud& down = in.get<DownsampleOut>().cloud;
-  const Heights h = room_heights(down, fl);
-  const std::vector<WallPoint> pts = wall_points(down, h, out.wall_points);
+  const Heights h = room_heights(down, fl, o);
+  const std::vector<WallPoint> pts = wall_points(down, h, out.wall_points, o);
   const LineOptions lo = line_options(o, h);
   const Ring footprint = to_ring(ol.footprint[0]);
   const auto& walls = in.get<WallsOut>().walls;
@@ -284,14 +287,15 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   // 2 m above it, and the room's walls.
   std::vector<V2> low;
   for (const Vec3& q : down.positions)
-    if (q.y() > h.floor - 0.1 && q.y() < h.floor + 2.0) low.emplace_back(q.x(), q.z());
+    if (q.y() > h.floor - o.below_floor && q.y() < h.floor + o.low_band)
+      low.emplace_back(q.x(), q.z());
   std::vector<ExtentBand> extent;
   out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions, low, extent);
   // Where the wearer stood: a HoloLens scan's origin (floor stage).
   const std::optional<V2> viewpoint =
       fl.head_at_origin() ? std::optional<V2>(V2(fl.head.x(), fl.head.z())) : std::nullopt;
   out.eye_height = o.eye_height;
-  extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height);
+  extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height, lo);
   ctx.step(0.3);
   CellRooms cr;
   try {
@@ -311,10 +315,10 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
     out.rooms.push_back({make_id(IdKind::kRoom, i + 1), cr.rooms[i].polygon, cr.rooms[i].area});
   const RoomShape& room = cr.rooms[0];
   out.polygon = room.polygon;
-  label_edges(room, out.lines, highest_wall_number(walls), out);
-  mark_corners(room, out.lines, out);
+  label_edges(room, out.lines, highest_wall_number(walls), o.edge_seen, out);
+  mark_corners(room, out.lines, o, out);
   out.openings = find_openings(out.polygon, out.edges, pts, h.top - h.floor, lo.near, o.openings);
-  if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx, lo.near);
+  if (!ctx.inputs.layout_edits.empty()) apply_edits(in, out, ctx, lo.near, o);
   size_t gaps = 0;
   for (const OutlineEdge& e : out.edges) gaps += e.kind == EdgeKind::kGap;
   if (gaps) ctx.warn(std::to_string(gaps) + " edge(s) of the outline follow no seen wall (gap-N)");
@@ -481,6 +485,130 @@ std::vector<OptionField<LayoutOptions>> opening_fields() {
   };
 }
 
+// The openings' finer rules, advanced.
+std::vector<OptionField<LayoutOptions>> opening_detail_fields() {
+  using O = LayoutOptions;
+  using P = OpeningOptions;
+  auto r = [](double P::*f, const char* id, const char* label, const char* unit, double lo,
+              double hi, const char* help) {
+    return opt::real(&O::openings, f, id, label, unit, lo, hi, help);
+  };
+  return {
+      r(&P::opening_normal_angle, "opening_normal_angle", "Opening facing", "deg", 1, 89,
+        "a vertical point facing a wall within this sees it (its grid, the fronts before it)"),
+      r(&P::door_floor, "door_floor", "Door floor band", "m", 0, 0.5,
+        "a door's gap is empty from this over the floor up (the floor's own points under it)"),
+      r(&P::door_jamb, "door_jamb", "Door jamb", "m", 0, 0.5,
+        "the wall is seen within this beside a door's gap, on each side"),
+      r(&P::front_near, "front_near", "Front near", "m", 0, 2,
+        "furniture stands at least this far before a wall..."),
+      r(&P::front_far, "front_far", "Front far", "m", 0.1, 3, "...and at most this far..."),
+      r(&P::front_low, "front_low", "Front low", "m", 0, 1, "...seen from this height..."),
+      r(&P::front_high, "front_high", "Front high", "m", 0.5, 3, "...up to this..."),
+      r(&P::front_tall, "front_tall", "Front tall", "m", 0.1, 3,
+        "...over this much of its height: a gap behind it is no door"),
+      r(&P::front_band, "front_band", "Front band", "m", 0.01, 0.5,
+        "the front's height is counted in bands this tall"),
+      r(&P::window_frame_band, "window_frame_band", "Window frame band", "m", 0.02, 0.5,
+        "the wall beside, under and over a window (and its corners) is looked at this wide"),
+      r(&P::window_column, "window_column", "Window column", "", 0, 1,
+        "a window goes on along the wall while a column over its hole is seen this share at "
+        "most"),
+  };
+}
+
+// The stage's own finer rules, advanced too.
+std::vector<OptionField<LayoutOptions>> stage_fields() {
+  using O = LayoutOptions;
+  return {
+      opt::real(
+          &O::top_share, "top_share", "Top share", "", 0.5, 1,
+          "without a ceiling the room's top is the height this share of its points lie under"),
+      opt::real(&O::wall_angle, "wall_angle", "Wall point angle", "deg", 1, 60,
+                "a point whose normal is within this of horizontal is a vertical surface..."),
+      opt::real(&O::wall_margin, "wall_margin", "Wall point margin", "m", 0, 0.5,
+                "...when at least this far over the floor and under the top"),
+      opt::real(&O::high_band, "high_band", "Near the ceiling", "m", 0, 1,
+                "a wall seen within this under the room's top is seen up to the ceiling"),
+      opt::real(&O::low_band, "low_band", "Low band", "m", 0.2, 3,
+                "the room's extent comes from its surfaces up to this over the floor..."),
+      opt::real(&O::below_floor, "below_floor", "Below the floor", "m", 0, 0.5,
+                "...and from this far under it"),
+      opt::real(&O::edge_seen, "edge_seen", "Wall seen share", "", 0, 1,
+                "an outline edge seen along this share of it is a wall, else gap-N"),
+      opt::real(&O::edge_parallel, "edge_parallel", "Edited edge on a wall", "deg", 0, 20,
+                "an edited edge this close in direction to a seen wall's line (and within "
+                "layout.near of it) is that wall"),
+      opt::real(&O::corner_reach, "corner_reach", "Corner reach", "m", 0.05, 2,
+                "a corner is seen where both its walls were seen within this of it..."),
+      opt::real(&O::corner_seen, "corner_seen", "Corner seen share", "", 0, 1,
+                "...along this share of it"),
+  };
+}
+
+// The candidate lines' finer rules (core/layout/layout_lines.h), advanced
+// as the cells' are.
+std::vector<OptionField<LayoutOptions>> line_fields() {
+  using O = LayoutOptions;
+  using L = LineOptions;
+  auto r = [](double L::*f, const char* id, const char* label, const char* unit, double lo,
+              double hi,
+              const char* help) { return opt::real(&O::lines, f, id, label, unit, lo, hi, help); };
+  return {
+      r(&L::measure_angle, "measure_angle", "Seeing angle", "deg", 1, 60,
+        "a vertical point whose normal is within this of a line's sees the line"),
+      opt::integer(&O::lines, &L::front_points, "front_points", "Front points", 1, 1000,
+                   "a line is seen from one side when this many points see it..."),
+      r(&L::front_agreement, "front_agreement", "Front agreement", "", 0, 1,
+        "...and (those facing one way - the other) / all is at least this (0.6: four in five)"),
+      r(&L::wall_end_support, "wall_end_support", "Wall end length", "m", 0, 10,
+        "a wall seen over this length offers a line across each of its seen ends"),
+      r(&L::same_angle, "same_angle", "Same line angle", "deg", 0, 30,
+        "a line this close in direction..."),
+      r(&L::same_distance, "same_distance", "Same line distance", "m", 0, 1,
+        "...and offset to one already on offer is that line (footprint, extent, wall ends)"),
+      r(&L::direction_share, "direction_share", "Direction share", "", 0, 1,
+        "a wall direction with this share of the strongest's weight is a dominant direction"),
+      r(&L::direction_smooth, "direction_smooth", "Direction smoothing", "deg", 0, 20,
+        "the directions' histogram (1 degree bins) is smoothed over +- this"),
+      r(&L::direction_refine, "direction_refine", "Direction refine", "deg", 0.5, 20,
+        "a dominant direction is the mean of the wall directions this close to its peak"),
+      r(&L::direction_clear, "direction_clear", "Direction spacing", "deg", 1, 45,
+        "the next dominant direction lies at least this far from the ones found"),
+      r(&L::direction_perp, "direction_perp", "Perpendicular within", "deg", 0.5, 20,
+        "the main direction's perpendicular is added unless a direction lies this close"),
+      r(&L::evidence_bin, "evidence_bin", "Evidence bin", "m", 0.005, 0.2,
+        "the vertical points' offsets along each direction are counted in bins this wide"),
+      r(&L::evidence_angle, "evidence_angle", "Evidence angle", "deg", 1, 60,
+        "a vertical point counts for a direction when its normal is within this"),
+      r(&L::support_bin, "support_bin", "Support bin", "m", 0.01, 1,
+        "how much of a line was seen is counted in bins this long"),
+      r(&L::echo_distance, "echo_distance", "Echo distance", "m", 0, 1,
+        "a weaker line of vertical surfaces this close to a stronger one is its echo"),
+      opt::integer(&O::lines, &L::evidence_max_lines, "evidence_max_lines", "Evidence lines", 1,
+                   200, "lines of the vertical surfaces kept per direction, the strongest"),
+      r(&L::footprint_simplify, "footprint_simplify", "Footprint simplify", "m", 0, 1,
+        "the footprint's outline is simplified by this before its edges are lines"),
+      r(&L::footprint_min_edge, "footprint_min_edge", "Footprint edge", "m", 0, 5,
+        "a shorter footprint edge offers no line..."),
+      r(&L::footprint_free_edge, "footprint_free_edge", "Footprint free edge", "m", 0, 10,
+        "...and one along no dominant direction only when at least this long"),
+      r(&L::main_angle, "main_angle", "Main directions", "deg", 0.5, 30,
+        "a direction this close to the main one or its perpendicular is one of the room's two "
+        "(the extent's box)"),
+      r(&L::extend_support, "extend_support", "Extent wall length", "m", 0, 10,
+        "a wall seen over this (from the wearer's side, above the eyes) widens the room's "
+        "extent to its ends..."),
+      r(&L::band_angle, "band_angle", "Extent band angle", "deg", 1, 89,
+        "...along each band whose direction is within this of the wall's"),
+      r(&L::band_step, "band_step", "Extent step", "m", 0, 1,
+        "an extent end that moves less than this offers no side of its own"),
+      r(&L::extent_trim, "extent_trim", "Extent trim", "", 0, 0.2,
+        "the room's extent leaves out this share of its surfaces near the floor at each end "
+        "(strays, a whisker seen through a door)"),
+  };
+}
+
 // The room cells' finer rules: rarely touched, each declared (issue 26's
 // "no literal with a meaning"), defaults as the rules were written.
 std::vector<OptionField<LayoutOptions>> cell_fields() {
@@ -528,6 +656,15 @@ std::vector<OptionField<LayoutOptions>> cell_fields() {
                 "...and lies within this of the straight edge past it goes (a wall found twice, "
                 "a degree apart)"),
   };
+}
+
+// The finer rules, folded away under "Advanced" in the parameter panel.
+void append_advanced(std::vector<OptionField<LayoutOptions>>& fields) {
+  for (auto* more : {&stage_fields, &opening_detail_fields, &cell_fields, &line_fields})
+    for (auto& f : (*more)()) {
+      f.decl.advanced = true;
+      fields.push_back(std::move(f));
+    }
 }
 
 const OptionTable<LayoutOptions>& layout_options() {
@@ -582,10 +719,7 @@ const OptionTable<LayoutOptions>& layout_options() {
                   "(0: kept; the technician's edits are not merged)"),
     };
     for (auto& f : opening_fields()) fields.push_back(std::move(f));
-    for (auto& f : cell_fields()) {
-      f.decl.advanced = true;
-      fields.push_back(std::move(f));
-    }
+    append_advanced(fields);
     return fields;
   }());
   return t;

@@ -40,8 +40,20 @@ struct LayoutOptions {
   double well_past = 1.0;         // m behind that wall the scan must start
   double min_step = 0.08;         // m: a shorter jog between parallel walls is straightened
   double min_wall = 0.1;          // m: a shorter outline edge is merged into its neighbours
-  OpeningOptions openings;        // what a door and a window are (layout.door_*, window_*)
-  CellOptions cells;              // the room cells' finer rules (layout.enclosure_* ... kink_*)
+  // The finer rules of the stage itself (advanced parameters of the same names):
+  double top_share = 0.995;   // no ceiling: the room's top has this share of points below
+  double wall_angle = 30;     // deg: a point whose normal is this near horizontal is wall
+  double wall_margin = 0.05;  // m: ...between the floor and the top, this far from each
+  double high_band = 0.2;     // m under the top: a wall seen there is seen near the ceiling
+  double low_band = 2.0;      // m over the floor: the surfaces the room's extent comes from
+  double below_floor = 0.1;   // m: ...from this far under the floor
+  double edge_seen = 0.3;     // an edge seen along this share of it is a wall, not a gap
+  double edge_parallel = 5;   // deg: an edited edge this close to a wall's line is on it
+  double corner_reach = 0.4;  // m: a corner is seen where both walls were seen within this...
+  double corner_seen = 0.5;   // ...along this share of it
+  OpeningOptions openings;    // what a door and a window are (layout.door_*, window_*)
+  CellOptions cells;          // the room cells' finer rules (layout.enclosure_* ... kink_*)
+  LineOptions lines;          // the candidate lines' finer rules (layout.measure_angle ...)
 };
 
 struct LayoutOut {
