@@ -85,6 +85,28 @@ requires std::is_integral_v<I> OptionField<T> integer(G T::*group, I G::*field, 
           [group, field](T& o, double v) { o.*group.*field = static_cast<I>(v); }};
 }
 
+// The fields of one group of the options, declared without naming the group
+// at each: `const auto g = opt::group(&O::cells); g.real(&CellOptions::x, ...)`.
+template <class T, class G>
+struct GroupFields {
+  G T::*group;
+  OptionField<T> real(double G::*field, std::string name, std::string label, std::string unit,
+                      double min, double max, std::string help) const {
+    return opt::real(group, field, std::move(name), std::move(label), std::move(unit), min, max,
+                     std::move(help));
+  }
+  template <class I>
+  OptionField<T> integer(I G::*field, std::string name, std::string label, double min, double max,
+                         std::string help) const {
+    return opt::integer(group, field, std::move(name), std::move(label), min, max, std::move(help));
+  }
+};
+
+template <class T, class G>
+GroupFields<T, G> group(G T::*g) {
+  return {g};
+}
+
 // A real that may be "auto": empty while auto.
 template <class T>
 OptionField<T> real_or_auto(std::optional<double> T::*field, std::string name, std::string label,

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <set>
 
 #include "ids.h"
@@ -61,7 +60,7 @@ WallGrid grid_of(const EdgeFrame& f, const std::vector<WallPoint>& pts, double h
 // ten 10 cm bands).
 bool occluded(const EdgeFrame& f, const std::vector<WallPoint>& pts, double t0, double t1,
               const OpeningOptions& o) {
-  const double facing = std::cos(o.opening_normal_angle * std::numbers::pi / 180);
+  const double facing = o.facing();
   std::set<int> heights;  // bands of front_band
   for (const WallPoint& w : pts) {
     const double d = (w.p - f.a).dot(f.inward), t = (w.p - f.a).dot(f.dir);
@@ -212,8 +211,7 @@ std::vector<Opening> find_openings(const Ring& polygon, const std::vector<Outlin
   for (size_t i = 0; i < polygon.size(); ++i) {
     if (edges[i].kind == EdgeKind::kGap) continue;
     const EdgeFrame f = frame(polygon, i);
-    const WallGrid g = grid_of(f, pts, room_height, near, o.cell,
-                               std::cos(o.opening_normal_angle * std::numbers::pi / 180));
+    const WallGrid g = grid_of(f, pts, room_height, near, o.cell, o.facing());
     find_doors(f, g, pts, room_height, o, i, edges[i].label, out);
     find_windows(g, o, i, edges[i].label, out);
   }

@@ -4,6 +4,8 @@
 // with the wall seen below, above and beside it.
 #pragma once
 
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,8 @@ struct OpeningOptions {
   double front_band = 0.1;                   // m: the heights are counted in bands this tall
   double window_frame_band = 0.1;  // m: the wall beside, under and over a window, this wide
   double window_column = 0.2;      // a window goes on while a column is seen this share, at most
+  // The least |normal . inward| of a point that sees the wall (opening_normal_angle).
+  double facing() const { return std::cos(opening_normal_angle * std::numbers::pi / 180); }
 };
 
 // Edges along which no wall was seen (EdgeKind::kGap) are skipped; openings

@@ -487,33 +487,29 @@ std::vector<OptionField<LayoutOptions>> opening_fields() {
 
 // The openings' finer rules, advanced.
 std::vector<OptionField<LayoutOptions>> opening_detail_fields() {
-  using O = LayoutOptions;
   using P = OpeningOptions;
-  auto r = [](double P::*f, const char* id, const char* label, const char* unit, double lo,
-              double hi, const char* help) {
-    return opt::real(&O::openings, f, id, label, unit, lo, hi, help);
-  };
+  const auto g = opt::group(&LayoutOptions::openings);
   return {
-      r(&P::opening_normal_angle, "opening_normal_angle", "Opening facing", "deg", 1, 89,
-        "a vertical point facing a wall within this sees it (its grid, the fronts before it)"),
-      r(&P::door_floor, "door_floor", "Door floor band", "m", 0, 0.5,
-        "a door's gap is empty from this over the floor up (the floor's own points under it)"),
-      r(&P::door_jamb, "door_jamb", "Door jamb", "m", 0, 0.5,
-        "the wall is seen within this beside a door's gap, on each side"),
-      r(&P::front_near, "front_near", "Front near", "m", 0, 2,
-        "furniture stands at least this far before a wall..."),
-      r(&P::front_far, "front_far", "Front far", "m", 0.1, 3, "...and at most this far..."),
-      r(&P::front_low, "front_low", "Front low", "m", 0, 1, "...seen from this height..."),
-      r(&P::front_high, "front_high", "Front high", "m", 0.5, 3, "...up to this..."),
-      r(&P::front_tall, "front_tall", "Front tall", "m", 0.1, 3,
-        "...over this much of its height: a gap behind it is no door"),
-      r(&P::front_band, "front_band", "Front band", "m", 0.01, 0.5,
-        "the front's height is counted in bands this tall"),
-      r(&P::window_frame_band, "window_frame_band", "Window frame band", "m", 0.02, 0.5,
-        "the wall beside, under and over a window (and its corners) is looked at this wide"),
-      r(&P::window_column, "window_column", "Window column", "", 0, 1,
-        "a window goes on along the wall while a column over its hole is seen this share at "
-        "most"),
+      g.real(&P::opening_normal_angle, "opening_normal_angle", "Opening facing", "deg", 1, 89,
+             "a vertical point facing a wall within this sees it (its grid, the fronts before it)"),
+      g.real(&P::door_floor, "door_floor", "Door floor band", "m", 0, 0.5,
+             "a door's gap is empty from this over the floor up (the floor's own points under it)"),
+      g.real(&P::door_jamb, "door_jamb", "Door jamb", "m", 0, 0.5,
+             "the wall is seen within this beside a door's gap, on each side"),
+      g.real(&P::front_near, "front_near", "Front near", "m", 0, 2,
+             "furniture stands at least this far before a wall..."),
+      g.real(&P::front_far, "front_far", "Front far", "m", 0.1, 3, "...and at most this far..."),
+      g.real(&P::front_low, "front_low", "Front low", "m", 0, 1, "...seen from this height..."),
+      g.real(&P::front_high, "front_high", "Front high", "m", 0.5, 3, "...up to this..."),
+      g.real(&P::front_tall, "front_tall", "Front tall", "m", 0.1, 3,
+             "...over this much of its height: a gap behind it is no door"),
+      g.real(&P::front_band, "front_band", "Front band", "m", 0.01, 0.5,
+             "the front's height is counted in bands this tall"),
+      g.real(&P::window_frame_band, "window_frame_band", "Window frame band", "m", 0.02, 0.5,
+             "the wall beside, under and over a window (and its corners) is looked at this wide"),
+      g.real(&P::window_column, "window_column", "Window column", "", 0, 1,
+             "a window goes on along the wall while a column over its hole is seen this share at "
+             "most"),
   };
 }
 
@@ -549,112 +545,109 @@ std::vector<OptionField<LayoutOptions>> stage_fields() {
 // The candidate lines' finer rules (core/layout/layout_lines.h), advanced
 // as the cells' are.
 std::vector<OptionField<LayoutOptions>> line_fields() {
-  using O = LayoutOptions;
   using L = LineOptions;
-  auto r = [](double L::*f, const char* id, const char* label, const char* unit, double lo,
-              double hi,
-              const char* help) { return opt::real(&O::lines, f, id, label, unit, lo, hi, help); };
+  const auto g = opt::group(&LayoutOptions::lines);
   return {
-      r(&L::measure_angle, "measure_angle", "Seeing angle", "deg", 1, 60,
-        "a vertical point whose normal is within this of a line's sees the line"),
-      opt::integer(&O::lines, &L::front_points, "front_points", "Front points", 1, 1000,
-                   "a line is seen from one side when this many points see it..."),
-      r(&L::front_agreement, "front_agreement", "Front agreement", "", 0, 1,
-        "...and (those facing one way - the other) / all is at least this (0.6: four in five)"),
-      r(&L::wall_end_support, "wall_end_support", "Wall end length", "m", 0, 10,
-        "a wall seen over this length offers a line across each of its seen ends"),
-      r(&L::same_angle, "same_angle", "Same line angle", "deg", 0, 30,
-        "a line this close in direction..."),
-      r(&L::same_distance, "same_distance", "Same line distance", "m", 0, 1,
-        "...and offset to one already on offer is that line (footprint, extent, wall ends)"),
-      r(&L::direction_share, "direction_share", "Direction share", "", 0, 1,
-        "a wall direction with this share of the strongest's weight is a dominant direction"),
-      r(&L::direction_smooth, "direction_smooth", "Direction smoothing", "deg", 0, 20,
-        "the directions' histogram (1 degree bins) is smoothed over +- this"),
-      r(&L::direction_refine, "direction_refine", "Direction refine", "deg", 0.5, 20,
-        "a dominant direction is the mean of the wall directions this close to its peak"),
-      r(&L::direction_clear, "direction_clear", "Direction spacing", "deg", 1, 45,
-        "the next dominant direction lies at least this far from the ones found"),
-      r(&L::direction_perp, "direction_perp", "Perpendicular within", "deg", 0.5, 20,
-        "the main direction's perpendicular is added unless a direction lies this close"),
-      r(&L::evidence_bin, "evidence_bin", "Evidence bin", "m", 0.005, 0.2,
-        "the vertical points' offsets along each direction are counted in bins this wide"),
-      r(&L::evidence_angle, "evidence_angle", "Evidence angle", "deg", 1, 60,
-        "a vertical point counts for a direction when its normal is within this"),
-      r(&L::support_bin, "support_bin", "Support bin", "m", 0.01, 1,
-        "how much of a line was seen is counted in bins this long"),
-      r(&L::echo_distance, "echo_distance", "Echo distance", "m", 0, 1,
-        "a weaker line of vertical surfaces this close to a stronger one is its echo"),
-      opt::integer(&O::lines, &L::evidence_max_lines, "evidence_max_lines", "Evidence lines", 1,
-                   200, "lines of the vertical surfaces kept per direction, the strongest"),
-      r(&L::footprint_simplify, "footprint_simplify", "Footprint simplify", "m", 0, 1,
-        "the footprint's outline is simplified by this before its edges are lines"),
-      r(&L::footprint_min_edge, "footprint_min_edge", "Footprint edge", "m", 0, 5,
-        "a shorter footprint edge offers no line..."),
-      r(&L::footprint_free_edge, "footprint_free_edge", "Footprint free edge", "m", 0, 10,
-        "...and one along no dominant direction only when at least this long"),
-      r(&L::main_angle, "main_angle", "Main directions", "deg", 0.5, 30,
-        "a direction this close to the main one or its perpendicular is one of the room's two "
-        "(the extent's box)"),
-      r(&L::extend_support, "extend_support", "Extent wall length", "m", 0, 10,
-        "a wall seen over this (from the wearer's side, above the eyes) widens the room's "
-        "extent to its ends..."),
-      r(&L::band_angle, "band_angle", "Extent band angle", "deg", 1, 89,
-        "...along each band whose direction is within this of the wall's"),
-      r(&L::band_step, "band_step", "Extent step", "m", 0, 1,
-        "an extent end that moves less than this offers no side of its own"),
-      r(&L::extent_trim, "extent_trim", "Extent trim", "", 0, 0.2,
-        "the room's extent leaves out this share of its surfaces near the floor at each end "
-        "(strays, a whisker seen through a door)"),
+      g.real(&L::measure_angle, "measure_angle", "Seeing angle", "deg", 1, 60,
+             "a vertical point whose normal is within this of a line's sees the line"),
+      g.integer(&L::front_points, "front_points", "Front points", 1, 1000,
+                "a line is seen from one side when this many points see it..."),
+      g.real(
+          &L::front_agreement, "front_agreement", "Front agreement", "", 0, 1,
+          "...and (those facing one way - the other) / all is at least this (0.6: four in five)"),
+      g.real(&L::wall_end_support, "wall_end_support", "Wall end length", "m", 0, 10,
+             "a wall seen over this length offers a line across each of its seen ends"),
+      g.real(&L::same_angle, "same_angle", "Same line angle", "deg", 0, 30,
+             "a line this close in direction..."),
+      g.real(&L::same_distance, "same_distance", "Same line distance", "m", 0, 1,
+             "...and offset to one already on offer is that line (footprint, extent, wall ends)"),
+      g.real(&L::direction_share, "direction_share", "Direction share", "", 0, 1,
+             "a wall direction with this share of the strongest's weight is a dominant direction"),
+      g.real(&L::direction_smooth, "direction_smooth", "Direction smoothing", "deg", 0, 20,
+             "the directions' histogram (1 degree bins) is smoothed over +- this"),
+      g.real(&L::direction_refine, "direction_refine", "Direction refine", "deg", 0.5, 20,
+             "a dominant direction is the mean of the wall directions this close to its peak"),
+      g.real(&L::direction_clear, "direction_clear", "Direction spacing", "deg", 1, 45,
+             "the next dominant direction lies at least this far from the ones found"),
+      g.real(&L::direction_perp, "direction_perp", "Perpendicular within", "deg", 0.5, 20,
+             "the main direction's perpendicular is added unless a direction lies this close"),
+      g.real(&L::evidence_bin, "evidence_bin", "Evidence bin", "m", 0.005, 0.2,
+             "the vertical points' offsets along each direction are counted in bins this wide"),
+      g.real(&L::evidence_angle, "evidence_angle", "Evidence angle", "deg", 1, 60,
+             "a vertical point counts for a direction when its normal is within this"),
+      g.real(&L::support_bin, "support_bin", "Support bin", "m", 0.01, 1,
+             "how much of a line was seen is counted in bins this long"),
+      g.real(&L::echo_distance, "echo_distance", "Echo distance", "m", 0, 1,
+             "a weaker line of vertical surfaces this close to a stronger one is its echo"),
+      g.integer(&L::evidence_max_lines, "evidence_max_lines", "Evidence lines", 1, 200,
+                "lines of the vertical surfaces kept per direction, the strongest"),
+      g.real(&L::footprint_simplify, "footprint_simplify", "Footprint simplify", "m", 0, 1,
+             "the footprint's outline is simplified by this before its edges are lines"),
+      g.real(&L::footprint_min_edge, "footprint_min_edge", "Footprint edge", "m", 0, 5,
+             "a shorter footprint edge offers no line..."),
+      g.real(&L::footprint_free_edge, "footprint_free_edge", "Footprint free edge", "m", 0, 10,
+             "...and one along no dominant direction only when at least this long"),
+      g.real(&L::main_angle, "main_angle", "Main directions", "deg", 0.5, 30,
+             "a direction this close to the main one or its perpendicular is one of the room's two "
+             "(the extent's box)"),
+      g.real(&L::extend_support, "extend_support", "Extent wall length", "m", 0, 10,
+             "a wall seen over this (from the wearer's side, above the eyes) widens the room's "
+             "extent to its ends..."),
+      g.real(&L::band_angle, "band_angle", "Extent band angle", "deg", 1, 89,
+             "...along each band whose direction is within this of the wall's"),
+      g.real(&L::band_step, "band_step", "Extent step", "m", 0, 1,
+             "an extent end that moves less than this offers no side of its own"),
+      g.real(&L::extent_trim, "extent_trim", "Extent trim", "", 0, 0.2,
+             "the room's extent leaves out this share of its surfaces near the floor at each end "
+             "(strays, a whisker seen through a door)"),
   };
 }
 
 // The room cells' finer rules: rarely touched, each declared (issue 26's
 // "no literal with a meaning"), defaults as the rules were written.
 std::vector<OptionField<LayoutOptions>> cell_fields() {
-  using O = LayoutOptions;
   using C = CellOptions;
+  const auto g = opt::group(&LayoutOptions::cells);
   return {
-      opt::real(&O::cells, &C::length_cost, "length_cost", "Boundary length cost", "m2/m", 0, 1,
-                "energy per metre of any outline, seen or not: of two outlines explaining the "
-                "scan alike, the shorter"),
-      opt::real(&O::cells, &C::enclosed_cover, "enclosed_cover", "Enclosed cover", "", 0, 1,
-                "floor not seen between two walls seen facing each other counts as covered "
-                "this much (the space between walls the wearer saw is room)"),
-      opt::real(&O::cells, &C::enclosure_span, "enclosure_span", "Enclosure span", "m", 0.5, 30,
-                "...when the walls are no farther than this from it"),
-      opt::real(&O::cells, &C::enclosure_reach, "enclosure_reach", "Enclosure reach", "m", 0.05, 2,
-                "a wall counts as seen at a point's foot where it was seen within this either "
-                "side of it..."),
-      opt::real(&O::cells, &C::enclosure_seen, "enclosure_seen", "Enclosure seen share", "", 0.05,
-                1, "...over at least this share"),
-      opt::real(&O::cells, &C::facing_support, "facing_support", "Facing wall length", "m", 0, 10,
-                "a wall facing back across the room from one seen at a point encloses it when "
-                "seen over this length"),
-      opt::real(&O::cells, &C::parallel_angle, "parallel_angle", "Parallel within", "deg", 0.1, 15,
-                "lines this close in direction are parallel (enclosure, jogs)"),
-      opt::real(&O::cells, &C::shadow_start, "shadow_start", "Shadow start", "m", 0, 0.5,
-                "a wall's shadow starts this far behind its line (its surface's own spread)"),
-      opt::real(&O::cells, &C::seen_through_angle, "seen_through_angle", "Seen-through angle",
-                "deg", 0, 90,
-                "a line behind a wall facing its way within this was seen through or over it: "
-                "the wall casts no shadow there"),
-      opt::real(&O::cells, &C::twice_apart, "twice_apart", "One wall twice", "m", 0, 1,
-                "two parallel walls this close, facing alike, are one wall found twice (each "
-                "parts rooms where either does)..."),
-      opt::real(&O::cells, &C::twice_angle, "twice_angle", "One wall twice angle", "deg", 0, 15,
-                "...when their directions and facings agree within this"),
-      opt::real(&O::cells, &C::parting_share, "parting_share", "Parting share", "", 0, 1,
-                "an outline edge seen up to the ceiling (or walked past) along this share of it "
-                "parts two rooms"),
-      opt::real(&O::cells, &C::trim_cover, "trim_cover", "Trim cover", "", 0, 1,
-                "a frayed side is cut straight where what it cuts off was covered this share at "
-                "most"),
-      opt::real(&O::cells, &C::kink_angle, "kink_angle", "Kink angle", "deg", 0, 20,
-                "a corner where the outline turns less than this..."),
-      opt::real(&O::cells, &C::kink_offset, "kink_offset", "Kink offset", "m", 0, 0.5,
-                "...and lies within this of the straight edge past it goes (a wall found twice, "
-                "a degree apart)"),
+      g.real(&C::length_cost, "length_cost", "Boundary length cost", "m2/m", 0, 1,
+             "energy per metre of any outline, seen or not: of two outlines explaining the "
+             "scan alike, the shorter"),
+      g.real(&C::enclosed_cover, "enclosed_cover", "Enclosed cover", "", 0, 1,
+             "floor not seen between two walls seen facing each other counts as covered "
+             "this much (the space between walls the wearer saw is room)"),
+      g.real(&C::enclosure_span, "enclosure_span", "Enclosure span", "m", 0.5, 30,
+             "...when the walls are no farther than this from it"),
+      g.real(&C::enclosure_reach, "enclosure_reach", "Enclosure reach", "m", 0.05, 2,
+             "a wall counts as seen at a point's foot where it was seen within this either "
+             "side of it..."),
+      g.real(&C::enclosure_seen, "enclosure_seen", "Enclosure seen share", "", 0.05, 1,
+             "...over at least this share"),
+      g.real(&C::facing_support, "facing_support", "Facing wall length", "m", 0, 10,
+             "a wall facing back across the room from one seen at a point encloses it when "
+             "seen over this length"),
+      g.real(&C::parallel_angle, "parallel_angle", "Parallel within", "deg", 0.1, 15,
+             "lines this close in direction are parallel (enclosure, jogs)"),
+      g.real(&C::shadow_start, "shadow_start", "Shadow start", "m", 0, 0.5,
+             "a wall's shadow starts this far behind its line (its surface's own spread)"),
+      g.real(&C::seen_through_angle, "seen_through_angle", "Seen-through angle", "deg", 0, 90,
+             "a line behind a wall facing its way within this was seen through or over it: "
+             "the wall casts no shadow there"),
+      g.real(&C::twice_apart, "twice_apart", "One wall twice", "m", 0, 1,
+             "two parallel walls this close, facing alike, are one wall found twice (each "
+             "parts rooms where either does)..."),
+      g.real(&C::twice_angle, "twice_angle", "One wall twice angle", "deg", 0, 15,
+             "...when their directions and facings agree within this"),
+      g.real(&C::parting_share, "parting_share", "Parting share", "", 0, 1,
+             "an outline edge seen up to the ceiling (or walked past) along this share of it "
+             "parts two rooms"),
+      g.real(&C::trim_cover, "trim_cover", "Trim cover", "", 0, 1,
+             "a frayed side is cut straight where what it cuts off was covered this share at "
+             "most"),
+      g.real(&C::kink_angle, "kink_angle", "Kink angle", "deg", 0, 20,
+             "a corner where the outline turns less than this..."),
+      g.real(&C::kink_offset, "kink_offset", "Kink offset", "m", 0, 0.5,
+             "...and lies within this of the straight edge past it goes (a wall found twice, "
+             "a degree apart)"),
   };
 }
 
