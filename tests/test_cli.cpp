@@ -176,6 +176,40 @@ TEST(Cli, HelpListsStagesAndParameters) {
   EXPECT_NE(r.output.find("walls.method"), std::string::npos);
 }
 
+// `holorecon params` says which parameters the editor folds away as advanced.
+TEST(Cli, ParamsMarksTheAdvancedOnes) {
+  const Result p = holorecon("params");
+  ASSERT_EQ(p.status, 0);
+  auto line_of = [&](const std::string& id) {
+    const size_t at = p.output.find("      " + id + " ");
+    return at == std::string::npos ? std::string()
+                                   : p.output.substr(at, p.output.find('\n', at) - at);
+  };
+  EXPECT_NE(line_of("layout.kink_offset").find("(advanced)"), std::string::npos);
+  EXPECT_NE(line_of("layout.extent_trim").find("(advanced)"), std::string::npos);
+  const std::string corner = line_of("layout.corner_cost");
+  ASSERT_FALSE(corner.empty());
+  EXPECT_EQ(corner.find("(advanced)"), std::string::npos);
+}
+
+// `synth --session K` scans the same room again: another scan, the same
+// footprint, the session in the ground truth.
+TEST(Cli, SynthSessionScansTheSameRoomAgain) {
+  TempDir t;
+  ASSERT_EQ(holorecon("synth --layout rect --seed 5 --out " + t.path("a/room.obj")).status, 0);
+  const Result s =
+      holorecon("synth --layout rect --seed 5 --session 2 --out " + t.path("b/room.obj"));
+  ASSERT_EQ(s.status, 0) << s.output;
+  const auto a = read_json(t.path("a/room.gt.json")), b = read_json(t.path("b/room.gt.json"));
+  EXPECT_EQ(a["session"], 0);
+  EXPECT_EQ(b["session"], 2);
+  EXPECT_EQ(a["floor_area_m2"], b["floor_area_m2"]);
+  EXPECT_EQ(a["ceiling_height_m"], b["ceiling_height_m"]);
+  EXPECT_NE(a["head_in_room_frame"], b["head_in_room_frame"]);
+  EXPECT_NE(load_scan(t.path("a/room.obj")).mesh.vertices,
+            load_scan(t.path("b/room.obj")).mesh.vertices);
+}
+
 }  // namespace
 }  // namespace holo::testing
 
