@@ -77,6 +77,9 @@ add_library(holorecon_core STATIC
   export/export.cpp
   export/glb_writer.cpp
   export/floor_plan.cpp
+  export/bim_model.cpp
+  export/bim_from_pipeline.cpp
+  export/ifc_file.cpp
   export/pipeline_exports.cpp
   modules/module_loader.cpp
   decisions.cpp
@@ -149,8 +152,19 @@ target_compile_options(holorecon_plan PRIVATE ${HOLORECON_WARNINGS})
 target_link_libraries(holorecon_plan PRIVATE PkgConfig::CAIRO PkgConfig::DXFLIB Eigen3::Eigen)
 set_target_properties(holorecon_plan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                                                 CXX_VISIBILITY_PRESET hidden)
+# libholorecon_ifc.so: the IFC writer, IFC++ (libifcplusplus-dev: a thousand
+# IFC4 entity classes and their STEP writer), loaded by core/export/ifc_file.cpp
+# when a run writes .ifc only.
+find_library(IFCPP_LIBRARY IfcPlusPlus REQUIRED)
+add_library(holorecon_ifc MODULE export/ifc_module_entry.cpp export/ifc_writer.cpp
+            export/bim_model.cpp polygon2d.cpp io/atomic_file.cpp)
+target_include_directories(holorecon_ifc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(holorecon_ifc PRIVATE ${HOLORECON_WARNINGS})
+target_link_libraries(holorecon_ifc PRIVATE ${IFCPP_LIBRARY} Eigen3::Eigen)
+set_target_properties(holorecon_ifc PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                               CXX_VISIBILITY_PRESET hidden)
 # Only the loader needs the build tree's path (where the tests find the modules).
 set_property(SOURCE modules/module_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              HOLORECON_MODULE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(holorecon_core PRIVATE ${CMAKE_DL_LIBS})
-add_dependencies(holorecon_core holorecon_poisson holorecon_plan)
+add_dependencies(holorecon_core holorecon_poisson holorecon_plan holorecon_ifc)

@@ -16,6 +16,7 @@ const std::vector<FileFormat>& file_formats() {
       {"svg", "floor plan (SVG)", false, false, true},
       {"pdf", "floor plan (PDF)", false, false, true},
       {"dxf", "floor plan (DXF, metres)", false, false, true},
+      {"ifc", "building model (IFC4, STEP)", false, false, false, true},
   };
   return f;
 }
@@ -56,12 +57,18 @@ bool is_model_file(const std::string& path) {
 bool is_plan_file(const std::string& path) {
   return has(path, &FileFormat::plan);
 }
+bool is_building_file(const std::string& path) {
+  return has(path, &FileFormat::building);
+}
 
 std::string formats_list(bool scans) {
   return listed(scans ? &FileFormat::scan : &FileFormat::model);
 }
 std::string plan_formats_list() {
   return listed(&FileFormat::plan);
+}
+std::string building_formats_list() {
+  return listed(&FileFormat::building);
 }
 
 }  // namespace holo

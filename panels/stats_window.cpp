@@ -24,8 +24,10 @@ void stats_window(const PanelModel& m, PanelState& f, UiRequests& r, int width, 
   ImGui::SameLine();
   if (ImGui::Button("Export")) r.export_path = f.export_path;
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("by the extension: the model as %s, or the floor plan as %s",
-                      formats_list(false).c_str(), plan_formats_list().c_str());
+    ImGui::SetTooltip(
+        "by the extension: the model as %s, the floor plan as %s, or the building "
+        "model as %s",
+        formats_list(false).c_str(), plan_formats_list().c_str(), building_formats_list().c_str());
   ImGui::SetNextItemWidth(150);
   if (ImGui::InputText("##shot", &f.screenshot_path, enter)) r.screenshot_path = f.screenshot_path;
   ImGui::SameLine();

@@ -17,6 +17,14 @@ target_compile_definitions(holorecon_testing PUBLIC
   HOLORECON_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 target_compile_options(holorecon_testing PRIVATE ${HOLORECON_WARNINGS})
 
+# The IFC files read back with IFC++ (its STEP reader and Carve geometry
+# converter), kept out of holorecon_testing: its headers are heavy.
+find_library(IFCPP_LIBRARY IfcPlusPlus REQUIRED)
+find_library(CARVE_LIBRARY carve REQUIRED)
+add_library(holorecon_ifc_reading STATIC testing/ifc_reading.cpp)
+target_include_directories(holorecon_ifc_reading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(holorecon_ifc_reading PUBLIC ${IFCPP_LIBRARY} ${CARVE_LIBRARY})
+
 function(holorecon_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE holorecon_testing GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -62,6 +70,10 @@ holorecon_test(test_gui_window)
 add_dependencies(test_gui_window holorecon)
 holorecon_test(test_gui_plan_window)
 add_dependencies(test_gui_plan_window holorecon)
+target_link_libraries(test_gui_plan_window PRIVATE holorecon_ifc_reading)
+holorecon_test(test_ifc_export)
+target_link_libraries(test_ifc_export PRIVATE holorecon_ifc_reading)
+add_dependencies(test_ifc_export holorecon)
 holorecon_test(test_objects)
 holorecon_test(test_export)
 holorecon_test(test_plan_export)

@@ -6,6 +6,7 @@
 #include "export.h"
 #include "formats.h"
 #include "ids.h"
+#include "ifc_module.h"
 #include "io/output_files.h"
 #include "pipeline.h"
 #include "stages/align_stage.h"
@@ -29,6 +30,10 @@ FloorPlan make_floor_plan(const Pipeline& p) {
   plan.title = scan.empty() ? "scan" : std::filesystem::path(scan).filename().string();
   plan.date = plan_date();
   plan.ceiling_height = shell->ceiling_y - shell->floor_y;
+  // The walls as thick as the building model's (final.wall_thickness; its
+  // default before the final stage has run).
+  const FinalOut* final_out = p.find<FinalOut>();
+  plan.wall_thickness = (final_out ? final_out->options : FinalOptions{}).wall_thickness;
   plan.rooms.push_back(plan_room(lay->rooms.empty() ? make_id(IdKind::kRoom, 1) : lay->rooms[0].id,
                                  lay->polygon, lay->edges));
   for (size_t r = 1; r < lay->rooms.size(); ++r)
@@ -53,16 +58,20 @@ FloorPlan make_floor_plan(const Pipeline& p) {
 }
 
 void check_export_format(const std::string& path) {
-  if (!is_plan_file(path) && !is_model_file(path))
+  if (!is_plan_file(path) && !is_model_file(path) && !is_building_file(path))
     throw Error(path + ": unknown export format '." + extension_of(path) + "' (use " +
                 formats_list(false) + " for the model, " + plan_formats_list() +
-                " for the floor plan)");
+                " for the floor plan, " + building_formats_list() + " for the building model)");
 }
 
 std::vector<std::string> export_pipeline(const Pipeline& p, const std::string& path) {
   check_export_format(path);
   if (is_plan_file(path)) {
     write_floor_plan(make_floor_plan(p), path);
+    return {path};
+  }
+  if (is_building_file(path)) {
+    write_ifc(make_bim_model(p, std::filesystem::path(path).filename().string()), path);
     return {path};
   }
   const FinalOut* f = p.find<FinalOut>();

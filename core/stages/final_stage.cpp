@@ -15,7 +15,9 @@
 namespace holo {
 namespace {
 
-void run_final(const PipelineData& in, const NoOptions&, FinalOut& out, const StageContext& ctx) {
+void run_final(const PipelineData& in, const FinalOptions& o, FinalOut& out,
+               const StageContext& ctx) {
+  out.options = o;
   out.model = in.get<ShellOut>().mesh;
   const auto& objects = in.get<ObjectsOut>().objects;
   const auto& meshes = in.get<MeshesOut>().meshes;
@@ -56,10 +58,22 @@ void show_final(const Pipeline& p, const FinalOut&, Display& d) {
   show_object_meshes(p, p.get<MeshesOut>(), d);
 }
 
+const OptionTable<FinalOptions>& final_options() {
+  static const OptionTable<FinalOptions> t(
+      "final",
+      {opt::real(
+           &FinalOptions::wall_thickness, "wall_thickness", "Wall thickness", "m", 0.01, 1,
+           "the exported walls (IFC, floor plan) grow outwards from the scanned face by this"),
+       opt::real(
+           &FinalOptions::slab_thickness, "slab_thickness", "Slab thickness", "m", 0.01, 1,
+           "the exported floor slab lies below the floor, the ceiling slab above, this thick")});
+  return t;
+}
+
 }  // namespace
 
 StageDef final_stage() {
-  return Stage<NoOptions, FinalOut>("final", "Final model", no_options(), run_final)
+  return Stage<FinalOptions, FinalOut>("final", "Final model", final_options(), run_final)
       .about("The shell with the objects marked keep: the model that is exported.")
       .shows_inside()
       .reads(kReadsDecisions)

@@ -13,8 +13,16 @@ namespace holo {
 class Pipeline;
 struct StageDef;
 
+// What the exported building model makes of the room (IFC, the floor plan):
+// the scan sees only the inner faces, so the walls' and slabs' depth is chosen.
+struct FinalOptions {
+  double wall_thickness = 0.15;  // m: walls grow outwards from the scanned face by this
+  double slab_thickness = 0.2;   // m: the floor slab below the floor, the ceiling's above
+};
+
 struct FinalOut {
   static constexpr const char* kStage = "final";
+  FinalOptions options;                       // what the run used (the exports read them)
   Mesh model;                                 // aligned frame, one group per segment and object
   std::map<std::string, Decision> decisions;  // object id -> the decision used
 };

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <set>
 
+#include "content_hash.h"
 #include "decisions.h"
 #include "error.h"
 #include "import/import.h"
@@ -30,10 +31,9 @@ std::string file_hash(const std::string& path) {
   } catch (const Error&) {
     return "";
   }
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(Fnv64().bytes(bytes).value()));
   return buf;
 }
 

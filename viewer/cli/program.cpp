@@ -20,8 +20,8 @@ int commands(int argc, char** argv, void (*add_drawing)(CLI::App&)) {
   CLI::App app{
       "holorecon - turns a HoloLens spatial-mapping scan into a clean, watertight room model.\n"
       "Reads " +
-      formats_list(true) + "; writes models as " + formats_list(false) + " and floor plans as " +
-      plan_formats_list() +
+      formats_list(true) + "; writes models as " + formats_list(false) + ", floor plans as " +
+      plan_formats_list() + " and building models as " + building_formats_list() +
       ".\n"
       "`holorecon [SCAN]` opens the editor; these subcommands need no display."};
   app.require_subcommand(1);

@@ -199,8 +199,9 @@ void add_run_command(CLI::App& app) {
       "move_corner, insert_corner, delete_corner, move_wall, delete_wall, "
       "add_opening, remove_opening, draw_wall, edit_opening; points in the scan frame, metres)");
   cmd->add_option("--export", o->export_file,
-                  "also write the final model (" + formats_list(false) + ") or the floor plan (" +
-                      plan_formats_list() + ") here");
+                  "also write the final model (" + formats_list(false) + "), the floor plan (" +
+                      plan_formats_list() + ") or the building model (" + building_formats_list() +
+                      ") here");
   cmd->add_option("--exclude", o->exclude, "segment ids to exclude (floor, ceiling, wall-N)")
       ->delimiter(',');
   cmd->add_option("--outputs", o->outputs,

@@ -1,0 +1,119 @@
+// make_bim_model (pipeline_exports.h): a pipeline run as a building model. The
+// outline, walls and openings come from the floor plan (one frame, one
+// reading of the edges for both exports); heights from the shell; objects
+// from the final stage's decisions and the meshes stage.
+#include <algorithm>
+#include <limits>
+#include <map>
+
+#include "bim_model.h"
+#include "error.h"
+#include "import/import.h"
+#include "pipeline.h"
+#include "pipeline_exports.h"
+#include "stages/final_stage.h"
+#include "stages/import_stage.h"
+#include "stages/meshes_stage.h"
+#include "stages/objects_stage.h"
+#include "stages/shell_stage.h"
+
+namespace holo {
+namespace {
+
+double distance_to_segment(const V2& q, const V2& a, const V2& b) {
+  const V2 d = b - a;
+  const double s = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0;
+  return (a + s * d - q).norm();
+}
+
+// The wall an opening of the plan is in: the nearest of those with its label
+// (one wall seen on both sides of an alcove is two edges), else the nearest.
+size_t wall_of(const std::vector<BimWall>& walls, const PlanOpening& o) {
+  const bool labelled =
+      std::any_of(walls.begin(), walls.end(), [&](const BimWall& w) { return w.label == o.wall; });
+  size_t best = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < walls.size(); ++i) {
+    if (labelled && walls[i].label != o.wall) continue;
+    const double d = distance_to_segment((o.a + o.b) / 2, walls[i].a, walls[i].b);
+    if (d < nearest) nearest = d, best = i;
+  }
+  return best;
+}
+
+void add_walls_and_openings(const FloorPlan& plan, double height, double thickness, BimModel& m) {
+  const PlanRoom& room = plan.rooms.front();
+  m.walls = bim_walls(room.outline, height, thickness);
+  std::map<std::string, int> uses;
+  for (size_t i = 0; i < m.walls.size() && i < room.walls.size(); ++i) {
+    const PlanWall& w = room.walls[i];
+    m.walls[i].label = w.label.empty() ? "edge-" + std::to_string(i + 1) : w.label;
+    const int use = ++uses[m.walls[i].label];
+    m.walls[i].id = m.walls[i].label + (use > 1 ? " (" + std::to_string(use) + ")" : "");
+    m.walls[i].kind = w.kind;
+    m.walls[i].seen = w.seen;
+  }
+  for (const PlanOpening& o : plan.openings) {
+    BimOpening b;
+    b.id = o.id;
+    b.door = o.door;
+    b.wall = wall_of(m.walls, o);
+    const BimWall& w = m.walls[b.wall];
+    const V2 d = (w.b - w.a).normalized();
+    b.offset = std::min((o.a - w.a).dot(d), (o.b - w.a).dot(d));
+    b.width = o.width;
+    b.sill = o.sill;
+    b.head = o.head;
+    m.openings.push_back(b);
+  }
+}
+
+// The kept objects' meshes, from the aligned frame to IFC's.
+void add_objects(const Pipeline& p, const FinalOut& f, double floor_y, BimModel& m) {
+  const auto& objects = p.get<ObjectsOut>().objects;
+  const auto& meshes = p.get<MeshesOut>().meshes;
+  for (size_t k = 0; k < objects.size() && k < meshes.size(); ++k) {
+    const auto it = f.decisions.find(objects[k].id);
+    if (it == f.decisions.end() || it->second != Decision::kKeep || meshes[k].empty()) continue;
+    BimObject o;
+    o.id = objects[k].id;
+    o.pillar = objects[k].kind == ObjectKind::kPillar;
+    for (const Vec3& v : meshes[k].vertices)
+      o.vertices.emplace_back(v.x(), -v.z(), v.y() - floor_y);
+    for (const Tri& t : meshes[k].triangles) o.triangles.push_back({t[0], t[1], t[2]});
+    m.objects.push_back(std::move(o));
+  }
+}
+
+}  // namespace
+
+BimModel make_bim_model(const Pipeline& p, const std::string& file_name) {
+  const FinalOut* f = p.find<FinalOut>();
+  if (!f)
+    throw Error(
+        "building model: the final model is not built (run the pipeline to its final stage)");
+  const FloorPlan plan = make_floor_plan(p);
+  const ShellOut& shell = p.get<ShellOut>();
+  const double h = shell.height, slab = f->options.slab_thickness;
+  BimModel m;
+  m.name = plan.title;
+  m.file_name = file_name;
+  m.timestamp = bim_timestamp(p.inputs().scan_path);
+  const Scan& scan = p.get<ImportOut>().scan();
+  m.seed = scan_seed(scan.mesh, scan.points);
+  m.elevation = shell.floor_y;
+  for (size_t r = 0; r < plan.rooms.size(); ++r) {
+    const PlanRoom& room = plan.rooms[r];
+    // The first room is the shell's: its volume is the closed mesh's.
+    m.spaces.push_back({room.id, room.outline, h, room.area, room.perimeter,
+                        r == 0 ? shell.volume : room.area * h});
+  }
+  add_walls_and_openings(plan, h, f->options.wall_thickness, m);
+  const Ring& outline = plan.rooms.front().outline;
+  m.slabs.push_back({"floor", outline, -slab, slab});
+  if (!shell.ceiling_from_scan_top) m.slabs.push_back({"ceiling", outline, h, slab});
+  add_objects(p, *f, shell.floor_y, m);
+  return m;
+}
+
+}  // namespace holo

@@ -1,0 +1,90 @@
+#include "bim_model.h"
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+
+#include "content_hash.h"
+
+namespace holo {
+
+std::string ifc_global_id(const std::string& seed, const std::string& id) {
+  // 128 bits from two FNV-1a lanes (different bases) over "seed/id", each
+  // finished with splitmix64's mixer so that ids one character apart differ
+  // in every digit. IFC's base 64 (0-9, A-Z, a-z, _, $): 2 bits, then 21 x 6.
+  auto mix = [](uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  const std::string key = seed + "/" + id;
+  const uint64_t hi = mix(Fnv64().bytes(key).value());
+  const uint64_t lo = mix(Fnv64(0x84222325cbf29ce4ull).bytes(key).value());
+  static const char* kDigits = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
+  std::string out(22, '0');
+  // Bit k of the 128 (0 the highest): hi's then lo's.
+  auto bit = [&](int k) { return k < 64 ? (hi >> (63 - k)) & 1 : (lo >> (127 - k)) & 1; };
+  int k = 0;
+  for (int c = 0; c < 22; ++c) {
+    const int width = c == 0 ? 2 : 6;
+    unsigned v = 0;
+    for (int b = 0; b < width; ++b) v = (v << 1) | unsigned(bit(k++));
+    out[size_t(c)] = kDigits[v];
+  }
+  return out;
+}
+
+std::string scan_seed(const Mesh& mesh, const PointCloud& points) {
+  Fnv64 h;
+  h.words(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3));
+  h.words(mesh.triangles.data(), mesh.triangles.size() * sizeof(Tri));
+  h.words(points.positions.data(), points.positions.size() * sizeof(Vec3));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.value()));
+  return buf;
+}
+
+std::string bim_timestamp(const std::string& scan_path) {
+  std::time_t t = 0;
+  struct stat st {};
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"))
+    t = std::time_t(std::strtoll(epoch, nullptr, 10));
+  else if (!scan_path.empty() && ::stat(scan_path.c_str(), &st) == 0)
+    t = st.st_mtime;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  return buf;
+}
+
+std::vector<BimWall> bim_walls(const Ring& outline, double height, double thickness) {
+  // Past this the mitre's point runs more than 4 thicknesses from its corner
+  // (a corner under about 29 deg): the two walls end square there instead.
+  constexpr double kMitreLimit = 4;  // a share of the thickness, not a length
+  const size_t n = outline.size();
+  const Ring outer = offset_ring(outline, thickness);
+  auto normal = [&](size_t i) {  // outward: right of a counter-clockwise edge
+    const V2 d = (outline[(i + 1) % n] - outline[i]).normalized();
+    return V2(d.y(), -d.x());
+  };
+  auto mitred = [&](size_t corner) {
+    return (outer[corner] - outline[corner]).norm() <= kMitreLimit * thickness;
+  };
+  std::vector<BimWall> walls(n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    BimWall& w = walls[i];
+    w.a = outline[i];
+    w.b = outline[j];
+    w.height = height;
+    w.thickness = thickness;
+    const V2 out = thickness * normal(i);
+    w.body = {w.a, w.b, mitred(j) ? outer[j] : w.b + out, mitred(i) ? outer[i] : w.a + out};
+  }
+  return walls;
+}
+
+}  // namespace holo
