@@ -12,6 +12,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libfast-float-dev libtinygltf-dev libstb-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev
   libcairo2-dev libdxflib-dev fonts-dejavu-core  # floor plans: SVG/PDF, DXF, the font drawn
+  libifcplusplus-dev  # the building model: IFC4 entities, STEP writer and reader (tests: its geometry)
   librsvg2-bin poppler-utils  # the plan tests render SVG and PDF to PNG (rsvg-convert, pdftoppm)
   xvfb xauth xdotool  # GUI tests in a real window, driven as a person would
   x11-apps netpbm  # ... and their screenshots (xwd, xwdtopnm, pnmtopng)
