@@ -16,6 +16,7 @@
 #include "pipeline.h"
 #include "stages/layout_stage.h"
 #include "synth/synth_room.h"
+#include "testing/ifc_reading.h"
 #include "testing/test_support.h"
 #include "testing/window_driver.h"
 
@@ -152,7 +153,7 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
       << s.dump(1);
 
   // Reopened in a fresh process, its floor plan; the same edits headless.
-  tmp.write("again.txt", "wait\nexport plan.dxf\nquit\n");
+  tmp.write("again.txt", "wait\nexport plan.dxf\nexport model.ifc\nquit\n");
   const Driven again = drive(tmp,
                              "export SOURCE_DATE_EPOCH=0\n"
                              "start cut.holorecon.json --script again.txt\nfinish\n");
@@ -184,6 +185,17 @@ TEST(GuiPlanWindow, OutlineEditsByMouseAndKeysSurviveSaveAndReopen) {
   ASSERT_EQ(openings.size(), 1u) << openings.dump(1);
   EXPECT_EQ(openings[0]["id"], "door-1");
   EXPECT_NEAR(openings[0]["width_m"].get<double>(), 0.9, 1e-6);
+
+  // The editor's building model is the edited room: six walls, the cut L's
+  // area, the door added by mouse in its wall.
+  const IfcReading ifc = read_ifc(tmp.path("model.ifc"));
+  EXPECT_EQ(ifc.count.at("IfcWall"), expected.size());
+  EXPECT_EQ(ifc.count.at("IfcSpace"), 1u);
+  const std::string room_id = report["layout"]["rooms"][0]["id"];
+  EXPECT_NEAR(ifc.quantities.at(room_id).at("Qto_SpaceBaseQuantities.NetFloorArea"),
+              report["shell"]["floor_area_m2"].get<double>(), 1e-6);
+  EXPECT_EQ(ifc.type_of.at("door-1"), "IfcDoor");
+  EXPECT_EQ(ifc.fills.size(), 1u);
 }
 
 // A wall's length typed: a right click on the wall opens its menu with the
