@@ -46,7 +46,7 @@ TEST(Export, ObjReloadsWithItsGroupsAndMaterials) {
   std::set<std::string> got(back.mesh.group_names.begin(), back.mesh.group_names.end());
   EXPECT_EQ(got, want);
   const std::string mtl = read_file_bytes(tmp.path("model.mtl"));
-  for (const char* mat : {"newmtl floor", "newmtl ceiling", "newmtl wall", "newmtl object"})
+  for (const char* mat : {"newmtl floor", "newmtl ceiling", "newmtl wall", "newmtl object-"})
     EXPECT_NE(mtl.find(mat), std::string::npos) << mat;
   // The shell part is still watertight after the round trip through text.
   const Mesh shell =
@@ -88,6 +88,71 @@ TEST(Export, GlbReloadsThroughTinygltf) {
   }
   EXPECT_EQ(tris, m.triangle_count());
   EXPECT_EQ(names, std::set<std::string>(m.group_names.begin(), m.group_names.end()));
+}
+
+// What the glTF validator checks that a test can: every primitive has unit
+// normals, one per position; the positions' accessor bounds are the data's;
+// indices stay within the vertices; each material index names a material,
+// one per kind (floor, ceiling, wall, each kept object), double-sided.
+TEST(Export, GlbHasUnitNormalsTrueBoundsAndAMaterialPerKind) {
+  TempDir tmp;
+  const Mesh m = final_model();
+  export_mesh(m, tmp.path("model.glb"));
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, tmp.path("model.glb"))) << err;
+  auto floats = [&](int accessor) {
+    const auto& a = model.accessors[size_t(accessor)];
+    const auto& v = model.bufferViews[size_t(a.bufferView)];
+    const auto* p = reinterpret_cast<const float*>(model.buffers[size_t(v.buffer)].data.data() +
+                                                   v.byteOffset + a.byteOffset);
+    return std::vector<float>(p, p + a.count * 3);
+  };
+  std::set<std::string> used;
+  for (const auto& mesh : model.meshes)
+    for (const auto& prim : mesh.primitives) {
+      ASSERT_TRUE(prim.attributes.count("NORMAL")) << mesh.name;
+      const auto& pa = model.accessors[size_t(prim.attributes.at("POSITION"))];
+      const auto& na = model.accessors[size_t(prim.attributes.at("NORMAL"))];
+      EXPECT_EQ(na.count, pa.count) << mesh.name;
+      const std::vector<float> pos = floats(prim.attributes.at("POSITION"));
+      const std::vector<float> nrm = floats(prim.attributes.at("NORMAL"));
+      for (size_t i = 0; i < nrm.size(); i += 3)
+        ASSERT_NEAR(std::sqrt(nrm[i] * nrm[i] + nrm[i + 1] * nrm[i + 1] + nrm[i + 2] * nrm[i + 2]),
+                    1.0, 1e-3)
+            << mesh.name << " vertex " << i / 3;
+      for (int c = 0; c < 3; ++c) {
+        float lo = 1e30f, hi = -1e30f;
+        for (size_t i = size_t(c); i < pos.size(); i += 3)
+          lo = std::min(lo, pos[i]), hi = std::max(hi, pos[i]);
+        EXPECT_FLOAT_EQ(float(pa.minValues[size_t(c)]), lo) << mesh.name;
+        EXPECT_FLOAT_EQ(float(pa.maxValues[size_t(c)]), hi) << mesh.name;
+      }
+      const auto& ia = model.accessors[size_t(prim.indices)];
+      const auto& iv = model.bufferViews[size_t(ia.bufferView)];
+      const auto* idx = reinterpret_cast<const uint32_t*>(
+          model.buffers[size_t(iv.buffer)].data.data() + iv.byteOffset + ia.byteOffset);
+      for (size_t i = 0; i < ia.count; ++i) ASSERT_LT(idx[i], pa.count) << mesh.name;
+      ASSERT_GE(prim.material, 0);
+      ASSERT_LT(size_t(prim.material), model.materials.size());
+      const auto& mat = model.materials[size_t(prim.material)];
+      EXPECT_TRUE(mat.doubleSided) << mat.name;
+      EXPECT_EQ(mat.name, material_of(mesh.name)) << mesh.name;
+      used.insert(mat.name);
+    }
+  EXPECT_EQ(used.size(), model.materials.size()) << "a material no primitive uses";
+  for (const char* kind : {"floor", "ceiling", "wall"}) EXPECT_TRUE(used.count(kind)) << kind;
+  size_t objects = 0;
+  for (const std::string& g : m.group_names) objects += g.rfind("object-", 0) == 0;
+  ASSERT_GT(objects, 0u) << "the premise: the pillars room keeps its pillars";
+  for (const std::string& g : m.group_names)
+    if (g.rfind("object-", 0) == 0) {
+      EXPECT_TRUE(used.count(g)) << g << " has no material of its own";
+    }
+  EXPECT_EQ(material_of("gap-2"), "unseen_wall");
+  EXPECT_EQ(material_of("door-1"), "frame");
+  EXPECT_EQ(material_of("window-3"), "frame");
 }
 
 TEST(Export, UnknownExtensionNamesTheFile) {

@@ -17,21 +17,36 @@ std::string material_of(const std::string& g) {
   switch (id_kind(g)) {
     case IdKind::kFloor:
     case IdKind::kCeiling:
+    case IdKind::kObject:  // each kept object its own: a viewer can hide or recolour one
       return g;
-    case IdKind::kObject:
-      return "object";
+    case IdKind::kGap:
+      return "unseen_wall";
+    case IdKind::kDoor:
+    case IdKind::kWindow:
+      return "frame";
     default:
-      return "wall";  // wall-N, gap-N, edit-N, door-N, window-N, boundary
+      return "wall";  // wall-N, edit-N, boundary
   }
 }
 
 std::array<float, 3> material_colour(const std::string& material) {
-  static const std::map<std::string, std::array<float, 3>> c = {{"floor", {0.55f, 0.45f, 0.35f}},
-                                                                {"ceiling", {0.85f, 0.85f, 0.8f}},
-                                                                {"wall", {0.75f, 0.78f, 0.82f}},
-                                                                {"object", {0.35f, 0.55f, 0.75f}}};
-  auto it = c.find(material);
-  return it == c.end() ? std::array<float, 3>{0.6f, 0.6f, 0.6f} : it->second;
+  static const std::map<std::string, std::array<float, 3>> c = {
+      {"floor", {0.55f, 0.45f, 0.35f}}, {"ceiling", {0.85f, 0.85f, 0.8f}},
+      {"wall", {0.75f, 0.78f, 0.82f}},  {"unseen_wall", {0.9f, 0.72f, 0.6f}},
+      {"frame", {0.45f, 0.32f, 0.22f}},
+  };
+  if (auto it = c.find(material); it != c.end()) return it->second;
+  if (id_kind(material) == IdKind::kObject) {
+    // Objects: blues and greens by number, told apart from each other and the shell.
+    static const std::array<std::array<float, 3>, 6> objects = {{{0.35f, 0.55f, 0.75f},
+                                                                 {0.3f, 0.65f, 0.5f},
+                                                                 {0.5f, 0.45f, 0.75f},
+                                                                 {0.25f, 0.6f, 0.7f},
+                                                                 {0.55f, 0.7f, 0.35f},
+                                                                 {0.4f, 0.4f, 0.6f}}};
+    return objects[size_t(id_number(material)) % objects.size()];
+  }
+  return {0.6f, 0.6f, 0.6f};
 }
 
 std::vector<std::pair<std::string, std::vector<size_t>>> triangles_by_group(const Mesh& m) {

@@ -1,6 +1,6 @@
 // Model export: OBJ (+ MTL), PLY, STL and glTF 2.0 binary, chosen by the file's
-// extension. One group per segment and object; one material per label
-// (floor, ceiling, wall, object). Written atomically. The formats: core/formats.h.
+// extension. One group per segment and object; one material per kind
+// (material_of). Written atomically. The formats: core/formats.h.
 #pragma once
 
 #include <array>
@@ -19,7 +19,8 @@ namespace holo {
 std::vector<std::string> export_mesh(const Mesh& m, const std::string& path,
                                      const Vec3d& offset = Vec3d::Zero());
 
-// The label a group gets a material for: floor, ceiling, wall or object.
+// The material a group gets: floor, ceiling, wall (seen or drawn), unseen_wall
+// (gap-N), frame (door-N, window-N), or the object's own (object-N).
 std::string material_of(const std::string& group);
 // That material's diffuse colour, rgb in [0, 1].
 std::array<float, 3> material_colour(const std::string& material);

@@ -1,10 +1,11 @@
 // glTF 2.0 binary through tinygltf: one node and mesh per group, one material
-// per label, positions and indices in a single buffer.
+// per kind, positions, flat normals and indices in a single buffer.
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -15,28 +16,48 @@ namespace holo {
 
 namespace {
 
-// One group's own vertices (the file stays simple to read back) and indices.
+// One group's own vertices (the file stays simple to read back), their
+// normals and the indices. A vertex is shared only by triangles facing the
+// same way: flat shading, so a box's faces stay faces, while a wall or a
+// floor keeps one vertex per corner.
 struct GroupArrays {
-  std::vector<float> pos;
+  std::vector<float> pos, nrm;
   std::vector<uint32_t> idx;
   float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
 };
 
+Vec3 face_normal(const Mesh& m, size_t t) {
+  const Vec3 n = m.face_cross(t);
+  const float len = n.norm();
+  // A degenerate triangle has no direction: any unit normal is as good (glTF
+  // wants unit normals on every vertex).
+  return len > 1e-12f && std::isfinite(len) ? Vec3(n / len) : Vec3(0, 1, 0);
+}
+
 GroupArrays group_arrays(const Mesh& m, const std::vector<size_t>& tris) {
   GroupArrays a;
-  std::map<uint32_t, uint32_t> remap;
-  for (size_t t : tris)
+  // (vertex, the face normal quantized to a thousandth): the same direction
+  // within about 0.06 deg shares.
+  std::map<std::array<int32_t, 4>, uint32_t> remap;
+  for (size_t t : tris) {
+    const Vec3 n = face_normal(m, t);
+    const std::array<int32_t, 3> q = {int32_t(std::lround(n.x() * 1000)),
+                                      int32_t(std::lround(n.y() * 1000)),
+                                      int32_t(std::lround(n.z() * 1000))};
     for (uint32_t v : m.triangles[t]) {
-      auto [it, fresh] = remap.emplace(v, uint32_t(remap.size()));
+      auto [it, fresh] = remap.emplace(std::array<int32_t, 4>{int32_t(v), q[0], q[1], q[2]},
+                                       uint32_t(remap.size()));
       if (fresh)
         for (int c = 0; c < 3; ++c) {
           const float x = m.vertices[v][c];
           a.pos.push_back(x);
+          a.nrm.push_back(n[c]);
           a.lo[c] = std::min(a.lo[c], x);
           a.hi[c] = std::max(a.hi[c], x);
         }
       a.idx.push_back(it->second);
     }
+  }
   return a;
 }
 
@@ -56,6 +77,12 @@ class GlbBuilder {
     pa.minValues = {a.lo[0], a.lo[1], a.lo[2]};
     pa.maxValues = {a.hi[0], a.hi[1], a.hi[2]};
     model_.accessors.push_back(pa);
+    tinygltf::Accessor na;
+    na.bufferView = add_view(a.nrm.data(), a.nrm.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER);
+    na.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    na.count = a.nrm.size() / 3;
+    na.type = TINYGLTF_TYPE_VEC3;
+    model_.accessors.push_back(na);
     tinygltf::Accessor ia;
     ia.bufferView = add_view(a.idx.data(), a.idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     ia.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
@@ -63,7 +90,8 @@ class GlbBuilder {
     ia.type = TINYGLTF_TYPE_SCALAR;
     model_.accessors.push_back(ia);
     tinygltf::Primitive prim;
-    prim.attributes["POSITION"] = int(model_.accessors.size() - 2);
+    prim.attributes["POSITION"] = int(model_.accessors.size() - 3);
+    prim.attributes["NORMAL"] = int(model_.accessors.size() - 2);
     prim.indices = int(model_.accessors.size() - 1);
     prim.material = material(material_of(name));
     prim.mode = TINYGLTF_MODE_TRIANGLES;
@@ -114,7 +142,8 @@ class GlbBuilder {
     return int(model_.bufferViews.size() - 1);
   }
 
-  // One material per label.
+  // One material per kind (material_of). Double-sided: a room is seen from
+  // inside, its shell's faces point out, and a headset culls back faces.
   int material(const std::string& mat) {
     if (!material_index_.count(mat)) {
       tinygltf::Material mt;
@@ -122,7 +151,8 @@ class GlbBuilder {
       const auto c = material_colour(mat);
       mt.pbrMetallicRoughness.baseColorFactor = {c[0], c[1], c[2], 1.0};
       mt.pbrMetallicRoughness.metallicFactor = 0;
-      mt.doubleSided = false;
+      mt.pbrMetallicRoughness.roughnessFactor = 0.9;  // plaster and wood, not metal
+      mt.doubleSided = true;
       model_.materials.push_back(mt);
       material_index_[mat] = int(model_.materials.size() - 1);
     }
