@@ -302,3 +302,66 @@ TEST(IfcExport, GlobalIdsAreIfcBase64AndDifferForEveryElement) {
 
 }  // namespace
 }  // namespace holo::testing
+
+namespace holo::testing {
+namespace {
+
+// The room's wall x = W seen from outside too (a neighbour's scan of its
+// other face, 0.2 m further out, facing away from the room): a grid of
+// triangles like the rest of the scan, in the scan's frame.
+void add_far_face(SynthRoom& r, double depth) {
+  const GroundTruth& gt = r.truth;
+  const double w = gt.footprint[1].x(), d = gt.footprint[2].y(), h = gt.ceiling_height;
+  const double x = w + depth, step = 0.07;
+  const uint32_t base = uint32_t(r.mesh.vertices.size());
+  const int nz = int((d - 0.6) / step), ny = int((h - 0.1) / step);
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nz; ++i) {
+      const Vec3d room(x, 0.05 + j * step, 0.3 + i * step);
+      r.mesh.vertices.push_back((gt.rotation * (room - gt.head)).cast<float>());
+    }
+  const Vec3 away = (gt.rotation * Vec3d(1, 0, 0)).cast<float>();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nz; ++i) {
+      const uint32_t a = base + uint32_t(j * (nz + 1) + i), b = a + 1, c = a + uint32_t(nz + 1),
+                     e = c + 1;
+      for (Tri t : {Tri{a, b, c}, Tri{b, e, c}}) {
+        const Vec3 n = (r.mesh.vertices[t[1]] - r.mesh.vertices[t[0]])
+                           .cross(r.mesh.vertices[t[2]] - r.mesh.vertices[t[0]]);
+        if (n.dot(away) < 0) std::swap(t[1], t[2]);
+        r.mesh.triangles.push_back(t);
+        if (!r.mesh.triangle_group.empty()) r.mesh.triangle_group.push_back(0);
+      }
+    }
+}
+
+// Where the scan saw a wall's far face, the model's wall is as thick as
+// measured; the others take final.wall_thickness.
+TEST(IfcExport, AWallSeenFromBothSidesIsAsThickAsMeasured) {
+  SynthOptions so;
+  so.layout = "rect";
+  so.seed = 3;
+  so.furniture = false;
+  SynthRoom synth = synth_room(so);
+  add_far_face(synth, 0.2);
+  TempDir tmp;
+  const std::string scan = tmp.write("both.obj", mesh_to_obj(synth.mesh));
+  Pipeline p;
+  p.set_scan_path(scan);
+  p.set_param("final.wall_thickness", 0.35);
+  p.run_until(Pipeline::stage_index("final"));
+  const IfcReading r = exported(p, tmp, "both.ifc");
+  std::vector<double> widths;
+  size_t measured = 0;
+  for (const auto& [name, type] : r.type_of) {
+    if (type != "IfcWall") continue;
+    const double width = r.quantities.at(name).at("Qto_WallBaseQuantities.Width");
+    const bool m = r.properties.at(name).at("Holorecon_Scan.ThicknessMeasured") == "true";
+    measured += m;
+    EXPECT_NEAR(width, m ? 0.2 : 0.35, m ? 0.03 : 1e-9) << name;
+  }
+  EXPECT_EQ(measured, 1u) << "one wall's far face was seen";
+}
+
+}  // namespace
+}  // namespace holo::testing

@@ -3,6 +3,7 @@
 // reading of the edges for both exports); heights from the shell; objects
 // from the final stage's decisions and the meshes stage.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -13,6 +14,7 @@
 #include "pipeline_exports.h"
 #include "stages/final_stage.h"
 #include "stages/import_stage.h"
+#include "stages/layout_stage.h"
 #include "stages/meshes_stage.h"
 #include "stages/objects_stage.h"
 #include "stages/shell_stage.h"
@@ -41,9 +43,49 @@ size_t wall_of(const std::vector<BimWall>& walls, const PlanOpening& o) {
   return best;
 }
 
-void add_walls_and_openings(const FloorPlan& plan, double height, double thickness, BimModel& m) {
+// A wall's thickness where the scan saw its far face: the nearest candidate
+// line beyond the wall's inner face, parallel to it, seen from the other side
+// (its surfaces face away from the room) along a share of the wall; the
+// parameter's thickness elsewhere. In plan coordinates, the lines converted
+// (plan y = -z).
+double wall_thickness(const LayoutOut& lay, const V2& a, const V2& b, const FinalOptions& o,
+                      bool& measured) {
+  measured = false;
+  if (o.measured_wall <= 0) return o.wall_thickness;
+  const V2 d = (b - a).normalized(), out(d.y(), -d.x());
+  const V2 a_al(a.x(), -a.y()), b_al(b.x(), -b.y());  // the ends in the aligned frame
+  const double sin_max = std::sin(o.far_face_angle * M_PI / 180);
+  double best = o.measured_wall;
+  for (const LayoutLine& line : lay.lines) {
+    const V2 dir = to_plan(line.dir), front = to_plan(line.front), at = to_plan(line.point);
+    if (!line.seen_from_one_side()) continue;
+    if (std::abs(dir.x() * d.y() - dir.y() * d.x()) > sin_max) continue;
+    if (front.dot(out) < std::cos(o.far_face_angle * M_PI / 180 + M_PI / 4)) continue;
+    const double depth = (at - a).dot(out);
+    if (depth <= 0 || depth >= best) continue;
+    double ta = line.t_of(a_al), tb = line.t_of(b_al);
+    if (ta > tb) std::swap(ta, tb);
+    if (line.seen_share(ta, tb) < o.far_face_seen) continue;
+    best = depth;
+    measured = true;
+  }
+  return measured ? best : o.wall_thickness;
+}
+
+void add_walls_and_openings(const Pipeline& p, const FloorPlan& plan, double height, BimModel& m) {
   const PlanRoom& room = plan.rooms.front();
+  const FinalOptions& o = p.get<FinalOut>().options;
+  const LayoutOut& lay = p.get<LayoutOut>();
+  const size_t n = room.outline.size();
+  std::vector<double> thickness(n);
+  std::vector<bool> measured(n);
+  for (size_t i = 0; i < n; ++i) {
+    bool seen = false;
+    thickness[i] = wall_thickness(lay, room.outline[i], room.outline[(i + 1) % n], o, seen);
+    measured[i] = seen;
+  }
   m.walls = bim_walls(room.outline, height, thickness);
+  for (size_t i = 0; i < n; ++i) m.walls[i].measured = measured[i];
   std::map<std::string, int> uses;
   for (size_t i = 0; i < m.walls.size() && i < room.walls.size(); ++i) {
     const PlanWall& w = room.walls[i];
@@ -108,7 +150,7 @@ BimModel make_bim_model(const Pipeline& p, const std::string& file_name) {
     m.spaces.push_back({room.id, room.outline, h, room.area, room.perimeter,
                         r == 0 ? shell.volume : room.area * h});
   }
-  add_walls_and_openings(plan, h, f->options.wall_thickness, m);
+  add_walls_and_openings(p, plan, h, m);
   const Ring& outline = plan.rooms.front().outline;
   m.slabs.push_back({"floor", outline, -slab, slab});
   if (!shell.ceiling_from_scan_top) m.slabs.push_back({"ceiling", outline, h, slab});

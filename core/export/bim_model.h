@@ -33,11 +33,12 @@ struct BimWall {
   std::string id;     // unique in the model: the label, "wall-2 (2)" for its second edge
   std::string label;  // the edge's: wall-N, gap-N (not seen) or edit-N
   EdgeKind kind = EdgeKind::kWall;
-  double seen = 0;       // share of its length where the scan saw a wall
-  V2 a, b;               // the inner face's ends (the wall's axis as drawn)
-  Ring body;             // its footprint: a, b, then the outer face's ends
-  double height = 0;     // floor to ceiling
-  double thickness = 0;  // m outwards
+  double seen = 0;        // share of its length where the scan saw a wall
+  V2 a, b;                // the inner face's ends (the wall's axis as drawn)
+  Ring body;              // its footprint: a, b, then the outer face's ends
+  double height = 0;      // floor to ceiling
+  double thickness = 0;   // m outwards
+  bool measured = false;  // thickness measured to its far face, seen from the other side
   double length() const { return (b - a).norm(); }
 };
 
@@ -89,9 +90,11 @@ std::string scan_seed(const Mesh& mesh, const PointCloud& points);
 // bytes), else the epoch. UTC, "YYYY-MM-DDTHH:MM:SS".
 std::string bim_timestamp(const std::string& scan_path);
 
-// The walls of a room outline (counter-clockwise in plan): one per edge,
-// mitred at the corners with their neighbours so that the bodies meet
-// without gaps or overlap (a butt end where a corner is too sharp to mitre).
-std::vector<BimWall> bim_walls(const Ring& outline, double height, double thickness);
+// The walls of a room outline (counter-clockwise in plan): one per edge, edge
+// i `thickness[i]` thick, mitred at the corners with their neighbours so that
+// the bodies meet without gaps or overlap (a butt end where a corner is too
+// sharp to mitre).
+std::vector<BimWall> bim_walls(const Ring& outline, double height,
+                               const std::vector<double>& thickness);
 
 }  // namespace holo

@@ -417,7 +417,8 @@ void IfcBuild::walls() {
                {property("Label", std::make_shared<IfcLabel>(wide(w.label))),
                 property("Seen", std::make_shared<IfcBoolean>(w.kind != EdgeKind::kGap)),
                 property("SeenShare", std::make_shared<IfcNormalisedRatioMeasure>(w.seen)),
-                property("Drawn", std::make_shared<IfcBoolean>(w.kind == EdgeKind::kDrawn))});
+                property("Drawn", std::make_shared<IfcBoolean>(w.kind == EdgeKind::kDrawn)),
+                property("ThicknessMeasured", std::make_shared<IfcBoolean>(w.measured))});
     walls_.push_back(wall);
     contained_.push_back(wall);
   }

@@ -58,15 +58,28 @@ void show_final(const Pipeline& p, const FinalOut&, Display& d) {
   show_object_meshes(p, p.get<MeshesOut>(), d);
 }
 
+OptionField<FinalOptions> advanced(OptionField<FinalOptions> f) {
+  f.decl.advanced = true;
+  return f;
+}
+
 const OptionTable<FinalOptions>& final_options() {
   static const OptionTable<FinalOptions> t(
       "final",
-      {opt::real(
-           &FinalOptions::wall_thickness, "wall_thickness", "Wall thickness", "m", 0.01, 1,
-           "the exported walls (IFC, floor plan) grow outwards from the scanned face by this"),
-       opt::real(
-           &FinalOptions::slab_thickness, "slab_thickness", "Slab thickness", "m", 0.01, 1,
-           "the exported floor slab lies below the floor, the ceiling slab above, this thick")});
+      {opt::real(&FinalOptions::wall_thickness, "wall_thickness", "Wall thickness", "m", 0.01, 1,
+                 "the exported walls (IFC, floor plan) grow outwards from the scanned face by "
+                 "this, where their far face was not seen"),
+       opt::real(&FinalOptions::measured_wall, "measured_wall", "Measured wall up to", "m", 0, 2,
+                 "a wall whose far face (seen from the other side) lies within this is exported "
+                 "as thick as measured (IFC); 0: every wall takes the thickness"),
+       advanced(opt::real(&FinalOptions::far_face_angle, "far_face_angle", "Far face angle", "deg",
+                          0.1, 15,
+                          "a wall's far face is a candidate line this near parallel to it...")),
+       advanced(opt::real(&FinalOptions::far_face_seen, "far_face_seen", "Far face seen", "", 0, 1,
+                          "...seen from the other side along this share of the wall")),
+       opt::real(&FinalOptions::slab_thickness, "slab_thickness", "Slab thickness", "m", 0.01, 1,
+                 "the exported floor slab lies below the floor, the ceiling slab above, this "
+                 "thick")});
   return t;
 }
 
