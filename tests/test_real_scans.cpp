@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "error.h"
+#include "export/pipeline_exports.h"
+#include "testing/ifc_reading.h"
 #include "testing/outline_metrics.h"
 #include "testing/real_scans.h"
 #include "testing/test_support.h"
@@ -103,6 +105,26 @@ TEST_P(RealScan, FindsFloorCeilingAndWalls) {
                               << (found ? "found now: take it off sides_missed"
                                         : "no wall found along it");
   }
+}
+
+// Every real scan's building model reads back with IFC++: a wall per outline
+// edge and a space per room, each wall's solid (openings cut) of positive
+// volume, the room's solid the shell's volume.
+TEST_P(RealScan, ExportsABuildingModelThatReadsBack) {
+  const RealCase& c = GetParam();
+  if (shared_data(c.file).empty()) GTEST_SKIP() << "../shared/data/" << c.file << " absent";
+  const Pipeline& p = run(c);
+  TempDir tmp;
+  export_pipeline(p, tmp.path("room.ifc"));
+  const IfcReading r = read_ifc(tmp.path("room.ifc"), true);
+  const LayoutOut& lay = p.get<LayoutOut>();
+  EXPECT_EQ(r.count.at("IfcWall"), lay.polygon.size());
+  EXPECT_EQ(r.count.at("IfcSpace"), lay.rooms.size());
+  for (const auto& [name, type] : r.type_of) {
+    if (type == "IfcWall") EXPECT_GT(r.volume.at(name), 0) << name;
+  }
+  const double shell = p.get<ShellOut>().volume;
+  EXPECT_NEAR(r.volume.at(lay.rooms[0].id), shell, 0.01 * shell);
 }
 
 TEST_P(RealScan, GivesAWatertightShellAndAnObjectList) {

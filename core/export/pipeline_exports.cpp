@@ -71,6 +71,8 @@ std::vector<std::string> export_pipeline(const Pipeline& p, const std::string& p
     return {path};
   }
   if (is_building_file(path)) {
+    if (!p.find<FinalOut>())
+      throw Error(path + ": the final model is not built (run the pipeline to its final stage)");
     write_ifc(make_bim_model(p, std::filesystem::path(path).filename().string()), path);
     return {path};
   }
