@@ -121,7 +121,9 @@ TEST_P(RealScan, ExportsABuildingModelThatReadsBack) {
   EXPECT_EQ(r.count.at("IfcWall"), lay.polygon.size());
   EXPECT_EQ(r.count.at("IfcSpace"), lay.rooms.size());
   for (const auto& [name, type] : r.type_of) {
-    if (type == "IfcWall") EXPECT_GT(r.volume.at(name), 0) << name;
+    if (type == "IfcWall") {
+      EXPECT_GT(r.volume.at(name), 0) << name;
+    }
   }
   const double shell = p.get<ShellOut>().volume;
   EXPECT_NEAR(r.volume.at(lay.rooms[0].id), shell, 0.01 * shell);
