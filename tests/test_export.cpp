@@ -71,14 +71,19 @@ TEST(Export, StlReloadsThroughVtk) {
   EXPECT_EQ(pm.polygons.size(), m.triangle_count());
 }
 
+::testing::AssertionResult load_glb(const std::string& path, tinygltf::Model& model) {
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  if (loader.LoadBinaryFromFile(&model, &err, &warn, path)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << path << ": " << err;
+}
+
 TEST(Export, GlbReloadsThroughTinygltf) {
   TempDir tmp;
   const Mesh m = final_model();
   export_mesh(m, tmp.path("model.glb"));
   tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, tmp.path("model.glb"))) << err;
+  ASSERT_TRUE(load_glb(tmp.path("model.glb"), model));
   size_t tris = 0;
   std::set<std::string> names;
   for (const auto& mesh : model.meshes) {
@@ -99,9 +104,7 @@ TEST(Export, GlbHasUnitNormalsTrueBoundsAndAMaterialPerKind) {
   const Mesh m = final_model();
   export_mesh(m, tmp.path("model.glb"));
   tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, tmp.path("model.glb"))) << err;
+  ASSERT_TRUE(load_glb(tmp.path("model.glb"), model));
   auto floats = [&](int accessor) {
     const auto& a = model.accessors[size_t(accessor)];
     const auto& v = model.bufferViews[size_t(a.bufferView)];
