@@ -106,6 +106,92 @@ TEST(ObjImport, BadInputNamesFileAndLine) {
   expect_error(t.write("ctrl.obj", "v 0 0 0\n\x01\x02x\n"), {"line 2"});
 }
 
+// The OBJ cut into pieces parsed on several threads gives what one pass
+// gives: the same vertices, triangles, groups and offset, and the same error
+// with the same line number wherever in the file it is (the pieces here a
+// few hundred bytes, so every statement kind crosses a cut).
+std::string mixed_obj(size_t rows, bool crlf) {
+  const std::string nl = crlf ? "\r\n" : "\n";
+  std::string s = "# a test file" + nl + "mtllib x.mtl" + nl;
+  for (size_t r = 0; r < rows; ++r) {
+    if (r % 7 == 3) s += "g part-" + std::to_string(r) + nl;
+    if (r % 11 == 5)
+      s += "o object-" + std::to_string(r) + nl + "g renamed-" + std::to_string(r) + nl;
+    for (int k = 0; k < 4; ++k)
+      s += "v " + std::to_string(1000.25 + r * 0.5 + k) + " " + std::to_string(k * 0.125) + " " +
+           std::to_string(r % 13) + nl;
+    s += "vn 0 1 0" + nl;
+    if (r % 2) {
+      s += "f -4 -3 -2 -1" + nl;  // a quad, negative indices
+    } else {
+      const size_t b = r * 4 + 1;
+      s += "f " + std::to_string(b) + "/1/1 " + std::to_string(b + 1) + "//2 " +
+           std::to_string(b + 2) + nl + "f " + std::to_string(b) + " " + std::to_string(b + 2) +
+           " " + std::to_string(b + 3) + nl;
+    }
+  }
+  return s;
+}
+
+void expect_same_mesh(const Mesh& a, const Mesh& b, const std::string& what) {
+  EXPECT_EQ(a.vertices, b.vertices) << what;
+  EXPECT_EQ(a.triangles, b.triangles) << what;
+  EXPECT_EQ(a.triangle_group, b.triangle_group) << what;
+  EXPECT_EQ(a.group_names, b.group_names) << what;
+}
+
+std::string error_of(const std::string& text, const ObjThreads& how) {
+  try {
+    parse_obj(text, "x.obj", nullptr, how);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ObjImport, PiecesOnThreadsGiveWhatOnePassGives) {
+  for (bool crlf : {false, true}) {
+    const std::string text = "\xEF\xBB\xBF" + mixed_obj(400, crlf);
+    Vec3d one_offset, offset;
+    const Mesh one = parse_obj(text, "x.obj", &one_offset, {.threads = 1});
+    ASSERT_GT(one.group_names.size(), 10u);
+    for (unsigned threads : {2u, 3u, 7u, 64u}) {
+      const Mesh many = parse_obj(text, "x.obj", &offset, {.threads = threads, .piece_bytes = 300});
+      expect_same_mesh(one, many, std::to_string(threads) + " threads");
+      EXPECT_EQ(offset, one_offset);
+    }
+  }
+  // Far coordinates: the offset the first vertex decides, in every piece.
+  std::string far = mixed_obj(200, false);
+  far.replace(far.find("v 1000.25"), 9, "v 5000000.25");
+  Vec3d one_offset, offset;
+  const Mesh one = parse_obj(far, "x.obj", &one_offset, {.threads = 1});
+  const Mesh many = parse_obj(far, "x.obj", &offset, {.threads = 5, .piece_bytes = 200});
+  EXPECT_EQ(one_offset, Vec3d(5000000, 0, 0));
+  EXPECT_EQ(offset, one_offset);
+  expect_same_mesh(one, many, "far");
+  // Errors late in the file, as one pass names them.
+  const std::string good = mixed_obj(300, false);
+  for (const std::string& bad : {std::string("v 1 zz 0\n"), std::string("f 1 2 999999\n"),
+                                 std::string("f -5000 1 2\n"), std::string("\x01\x02x\n")}) {
+    for (double at : {0.3, 0.77, 0.999}) {
+      std::string text = good;
+      const size_t cut = text.find('\n', size_t(double(text.size()) * at)) + 1;
+      text.insert(cut, bad);
+      const std::string want = error_of(text, {.threads = 1});
+      ASSERT_FALSE(want.empty()) << bad;
+      EXPECT_EQ(error_of(text, {.threads = 4, .piece_bytes = 250}), want);
+      // An error in two places: the first is named.
+      text.insert(text.find('\n', text.size() / 10) + 1, "v 0 0\n");
+      EXPECT_EQ(error_of(text, {.threads = 4, .piece_bytes = 250}), error_of(text, {.threads = 1}));
+    }
+  }
+  EXPECT_EQ(error_of("\xEF\xBB\xBF", {.threads = 4, .piece_bytes = 1}),
+            error_of("\xEF\xBB\xBF", {.threads = 1}));
+  EXPECT_EQ(error_of("# only\n# comments\n", {.threads = 2, .piece_bytes = 4}),
+            error_of("# only\n# comments\n", {.threads = 1}));
+}
+
 // A huge file of zeros named .obj is refused from its first bytes: a sparse
 // gigabyte, never read whole (the refusal names line 1).
 TEST(ObjImport, BinaryDataIsRefusedBeforeTheWholeFileIsRead) {

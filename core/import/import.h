@@ -50,7 +50,15 @@ Scan load_scan(const std::string& path);
 
 // Format-specific readers; `text`/`bytes` is the whole file, `path` is used in messages.
 // `offset`, when given, receives the Recentre offset applied.
-Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset = nullptr);
+// How a large OBJ is parsed on several cores: `threads` 0 for every core, 1
+// for one pass; a piece per `piece_bytes` at most (below that a thread costs
+// more than it saves).
+struct ObjThreads {
+  unsigned threads = 0;
+  size_t piece_bytes = size_t(4) << 20;
+};
+Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset = nullptr,
+               const ObjThreads& how = {});
 Mesh parse_room(std::string_view bytes, const std::string& path, Vec3d* offset = nullptr);
 Scan parse_ply(std::string_view bytes, const std::string& path);
 Scan parse_pcd(std::string_view bytes, const std::string& path);

@@ -6,11 +6,21 @@
 // triangle, negative indices and errors that name the line, and (c) it is
 // measurably faster (tests/bench: BM_Import_Ours against BM_Import_PCL and
 // BM_Import_VTK in the same run). Numbers are parsed with fast_float.
+//
+// A large file is parsed on every core: cut into pieces at line starts, a
+// first pass counts each piece's lines and vertices (so every piece knows its
+// first line number and the vertices defined before it), a second parses the
+// pieces at once, and the pieces are joined in order. The result, errors and
+// their line numbers included, is the one a single pass gives.
 #include <fast_float/fast_float.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <exception>
 #include <string_view>
+#include <thread>
 
 #include "byte_cursor.h"
 #include "error.h"
@@ -19,19 +29,38 @@
 namespace holo {
 namespace {
 
+// A group statement ('g' or 'o') and where it stood: before the piece's
+// triangle `at`.
+struct GroupEvent {
+  size_t at = 0;
+  std::string name;
+};
+
+// What a piece of the file holds; joined in order by join_pieces.
+struct ObjPiece {
+  Vec3* vertices = nullptr;  // its place in the mesh's vertex array (counted first)
+  size_t vertex_count = 0;   // the vertex statements in it
+  size_t parsed = 0;         // ...those parsed so far
+  std::vector<Tri> triangles;
+  std::vector<GroupEvent> groups;
+  size_t lines = 0;           // lines in the piece
+  size_t first_line = 0;      // the line number before its first (0 for the file's start)
+  size_t vertex_base = 0;     // vertices defined before it
+  size_t triangle_count = 0;  // its triangles (kept when they are joined into the mesh)
+  std::exception_ptr error;   // its first error (a later piece's error comes after it)
+};
+
+// Parses one piece: the statements of the lines in `text`, with the vertex
+// count and line number the pieces before it end at, and the file's offset
+// (Recentre: decided by the file's first vertex, wherever that is).
 class ObjParser {
  public:
-  ObjParser(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+  ObjParser(std::string_view text, const std::string& path, ObjPiece& out, const Recentre& centre)
+      : text_(text), path_(path), out_(out), recentre_(centre) {}
 
-  Vec3d offset() const { return recentre_.offset; }
-
-  Mesh parse() {
-    if (text_.empty()) fail(0, "empty file");
-    // A UTF-8 byte order mark (some Windows exporters write one) is no statement.
-    size_t pos = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
-    size_t line_no = 0;
-    mesh_.vertices.reserve(text_.size() / 40);
-    mesh_.triangles.reserve(text_.size() / 40);
+  void parse() {
+    size_t pos = 0;
+    size_t line_no = out_.first_line;
     while (pos < text_.size()) {
       size_t end = text_.find('\n', pos);
       if (end == std::string::npos) end = text_.size();
@@ -41,10 +70,6 @@ class ObjParser {
       parse_line(line, line_no);
       pos = end + 1;
     }
-    if (mesh_.vertices.empty()) fail(line_no, "no vertices in file");
-    if (mesh_.triangles.empty())
-      fail(line_no, "no faces in file (a point cloud? save it as PLY or PCD)");
-    return std::move(mesh_);
   }
 
  private:
@@ -125,7 +150,11 @@ class ObjParser {
     }
     const Vec3d p = recentre_(Vec3d(xyz[0], xyz[1], xyz[2]));
     if (!fits_float(p)) fail(line_no, "vertex coordinate beyond float range");
-    mesh_.vertices.emplace_back(p.cast<float>());
+    // The first pass counted this piece's vertex statements as parse_line
+    // tells them, so the place is there; the check guards the array should
+    // the two ever disagree.
+    if (out_.parsed == out_.vertex_count) fail(line_no, "more vertices than counted (internal)");
+    out_.vertices[out_.parsed++] = p.cast<float>();
   }
 
   uint32_t parse_index(std::string_view tok, size_t line_no) const {
@@ -137,7 +166,7 @@ class ObjParser {
       check_text(tok, line_no);
       fail(line_no, "bad face index '" + printable(tok) + "'");
     }
-    const long long n = static_cast<long long>(mesh_.vertices.size());
+    const long long n = static_cast<long long>(out_.vertex_base + out_.parsed);
     if (v == 0) fail(line_no, "face index 0 (OBJ indices start at 1)");
     long long idx = v > 0 ? v - 1 : n + v;
     if (idx < 0 || idx >= n)
@@ -153,39 +182,181 @@ class ObjParser {
     if (corners_.size() < 3)
       fail(line_no, "face has " + std::to_string(corners_.size()) +
                         " vertices, needs 3 or more (truncated file?)");
-    if (mesh_.group_names.empty()) start_group("default");
     // Polygons are fan-triangulated: exact for the convex faces OBJ writers emit.
-    for (size_t i = 1; i + 1 < corners_.size(); ++i) {
-      mesh_.triangles.push_back({corners_[0], corners_[i], corners_[i + 1]});
-      mesh_.triangle_group.push_back(current_group_);
-    }
+    for (size_t i = 1; i + 1 < corners_.size(); ++i)
+      out_.triangles.push_back({corners_[0], corners_[i], corners_[i + 1]});
   }
 
   void start_group(std::string_view name) {
-    // A group with no faces yet is renamed rather than kept empty.
-    if (!mesh_.group_names.empty() &&
-        (mesh_.triangle_group.empty() || mesh_.triangle_group.back() != current_group_)) {
-      mesh_.group_names[current_group_] = std::string(name);
-      return;
-    }
-    current_group_ = static_cast<uint32_t>(mesh_.group_names.size());
-    mesh_.group_names.emplace_back(name);
+    out_.groups.push_back({out_.triangles.size(), std::string(name)});
   }
 
   std::string_view text_;
   const std::string& path_;
-  Mesh mesh_;
+  ObjPiece& out_;
   Recentre recentre_;
   std::vector<uint32_t> corners_;
-  uint32_t current_group_ = 0;
 };
+
+// The groups of the joined triangles, replayed in the file's order: a face
+// before any group is in "default"; a group with no faces yet is renamed
+// rather than kept empty.
+void replay_groups(const std::vector<ObjPiece>& pieces, Mesh& m) {
+  uint32_t current = 0;
+  auto start = [&](const std::string& name) {
+    if (!m.group_names.empty() &&
+        (m.triangle_group.empty() || m.triangle_group.back() != current)) {
+      m.group_names[current] = name;
+      return;
+    }
+    current = static_cast<uint32_t>(m.group_names.size());
+    m.group_names.push_back(name);
+  };
+  auto faces = [&](size_t count) {
+    if (count == 0) return;
+    if (m.group_names.empty()) start("default");
+    m.triangle_group.insert(m.triangle_group.end(), count, current);
+  };
+  m.triangle_group.reserve(m.triangles.size());
+  for (const ObjPiece& p : pieces) {
+    size_t done = 0;
+    for (const GroupEvent& g : p.groups) {
+      faces(g.at - done);
+      done = g.at;
+      start(g.name);
+    }
+    faces(p.triangle_count - done);
+  }
+}
+
+// The offset the file's first vertex decides (Recentre), found before the
+// pieces are parsed; a first vertex that does not parse decides nothing (its
+// piece reports it).
+Recentre file_centre(std::string_view text) {
+  Recentre centre;
+  for (size_t pos = 0; pos < text.size();) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    while (!line.empty() && (line[0] == ' ' || line[0] == '\t')) line.remove_prefix(1);
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    double xyz[3];
+    std::string_view s = line.substr(1);
+    for (double& c : xyz) {
+      while (!s.empty() && (s[0] == ' ' || s[0] == '\t')) s.remove_prefix(1);
+      const auto r = fast_float::from_chars(s.data(), s.data() + s.size(), c);
+      if (r.ec != std::errc()) return centre;
+      s.remove_prefix(size_t(r.ptr - s.data()));
+    }
+    centre(Vec3d(xyz[0], xyz[1], xyz[2]));
+    return centre;
+  }
+  return centre;
+}
+
+// Lines and vertex statements in a piece: what the pieces after it start from.
+void count_piece(std::string_view text, ObjPiece& p) {
+  size_t vertices = 0, lines = 0;
+  for (size_t pos = 0; pos < text.size();) {
+    const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
+    const size_t end = nl ? size_t(static_cast<const char*>(nl) - text.data()) : text.size();
+    size_t i = pos;
+    while (i < end && (text[i] == ' ' || text[i] == '\t')) ++i;
+    // As parse_line tells a vertex: 'v' then a space, a tab or the line's end
+    // (a '\r' there is the line's end).
+    const bool ends = i + 1 == end || (i + 2 == end && text[i + 1] == '\r');
+    vertices += i < end && text[i] == 'v' && (ends || text[i + 1] == ' ' || text[i + 1] == '\t');
+    ++lines;
+    pos = end + 1;
+  }
+  p.lines = lines;
+  p.vertex_count = vertices;
+}
+
+// Cuts the text into `n` pieces of about equal size, each starting at a line.
+std::vector<std::string_view> cut_at_lines(std::string_view text, size_t n) {
+  std::vector<std::string_view> out;
+  size_t begin = 0;
+  for (size_t k = 1; k <= n && begin < text.size(); ++k) {
+    size_t end = k == n ? text.size() : std::max(begin, text.size() * k / n);
+    if (end < text.size()) {
+      const size_t nl = text.find('\n', end);
+      end = nl == std::string::npos ? text.size() : nl + 1;
+    }
+    out.push_back(text.substr(begin, end - begin));
+    begin = end;
+  }
+  return out;
+}
+
+// Runs f(k) for k in [0, n) on n threads (the calling one among them).
+template <class F>
+void on_threads(size_t n, F f) {
+  std::vector<std::thread> threads;
+  for (size_t k = 1; k < n; ++k) threads.emplace_back(f, k);
+  f(0);
+  for (auto& t : threads) t.join();
+}
+
+// The pieces' triangles after one another (their vertices are in place).
+void join_triangles(std::vector<ObjPiece>& pieces, Mesh& m) {
+  size_t nt = 0;
+  for (ObjPiece& p : pieces) {
+    p.triangle_count = p.triangles.size();
+    nt += p.triangle_count;
+  }
+  m.triangles = std::move(pieces.front().triangles);
+  m.triangles.reserve(nt);
+  for (size_t k = 1; k < pieces.size(); ++k) {
+    m.triangles.insert(m.triangles.end(), pieces[k].triangles.begin(), pieces[k].triangles.end());
+    std::vector<Tri>().swap(pieces[k].triangles);
+  }
+}
 
 }  // namespace
 
-Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset) {
-  ObjParser parser(text, path);
-  Mesh m = parser.parse();
-  if (offset) *offset = parser.offset();
+Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
+               const ObjThreads& how) {
+  if (text.empty()) throw InputError(path, "", "empty file");
+  // A UTF-8 byte order mark (some Windows exporters write one) is no statement.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  const unsigned threads =
+      how.threads ? how.threads : std::max(1u, std::thread::hardware_concurrency());
+  const size_t n =
+      std::clamp<size_t>(text.size() / std::max<size_t>(how.piece_bytes, 1), 1, threads);
+  const std::vector<std::string_view> parts = cut_at_lines(text, n);
+  if (parts.empty()) throw InputError(path, "", "no vertices in file");  // a byte order mark only
+  std::vector<ObjPiece> pieces(parts.size());
+  const Recentre centre = file_centre(text);
+  on_threads(parts.size(), [&](size_t k) { count_piece(parts[k], pieces[k]); });
+  size_t lines = 0, vertices = 0;
+  for (ObjPiece& p : pieces) {
+    p.first_line = lines;
+    p.vertex_base = vertices;
+    lines += p.lines;
+    vertices += p.vertex_count;
+  }
+  Mesh m;
+  m.vertices.resize(vertices);  // Eigen's vectors are left unset: no fill
+  for (ObjPiece& p : pieces) p.vertices = m.vertices.data() + p.vertex_base;
+  on_threads(parts.size(), [&](size_t k) {
+    pieces[k].triangles.reserve(parts[k].size() / 40);
+    try {
+      ObjParser(parts[k], path, pieces[k], centre).parse();
+    } catch (...) {
+      pieces[k].error = std::current_exception();
+    }
+  });
+  for (const ObjPiece& p : pieces)
+    if (p.error) std::rethrow_exception(p.error);
+  join_triangles(pieces, m);
+  replay_groups(pieces, m);
+  const std::string last = lines ? "line " + std::to_string(lines) : "";
+  if (m.vertices.empty()) throw InputError(path, last, "no vertices in file");
+  if (m.triangles.empty())
+    throw InputError(path, last, "no faces in file (a point cloud? save it as PLY or PCD)");
+  if (offset) *offset = centre.offset;
   return m;
 }
 

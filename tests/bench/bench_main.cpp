@@ -3,6 +3,7 @@
 
 #include "bench_rooms.h"
 #include "import/import.h"
+#include "io/read_file.h"
 #include "stages/stage.h"
 #include "stages/walls_stage.h"
 
@@ -12,6 +13,20 @@ namespace {
 void BM_Import_Ours(benchmark::State& st) {
   const std::string& f = room_file(size_t(st.range(0)));
   for (auto _ : st) benchmark::DoNotOptimize(load_scan(f));
+}
+// The OBJ parse alone (the file in memory), on one thread and on every core:
+// the ratio is what the pieces buy.
+void obj_parse(benchmark::State& st, unsigned threads) {
+  const std::string bytes = read_file_bytes(room_file(size_t(st.range(0))));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(parse_obj(bytes, "room.obj", nullptr, {.threads = threads}));
+  st.SetBytesProcessed(int64_t(st.iterations()) * int64_t(bytes.size()));
+}
+void BM_ObjParse_OneThread(benchmark::State& st) {
+  obj_parse(st, 1);
+}
+void BM_ObjParse_AllCores(benchmark::State& st) {
+  obj_parse(st, 0);
 }
 void BM_Clean(benchmark::State& st) {
   stage_bench(st, "clean");
@@ -51,6 +66,8 @@ void BM_RunThroughWalls(benchmark::State& st) {
 
 #define SIZES Unit(benchmark::kMillisecond)->Arg(30000)->Arg(300000)->Arg(2000000)->UseRealTime()
 BENCHMARK(BM_Import_Ours)->SIZES;
+BENCHMARK(BM_ObjParse_OneThread)->SIZES;
+BENCHMARK(BM_ObjParse_AllCores)->SIZES;
 BENCHMARK(BM_Clean)->SIZES;
 BENCHMARK(BM_Sample)->SIZES;
 BENCHMARK(BM_Align)->SIZES;
