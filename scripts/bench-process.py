@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Whole-process timings, as users see them: start-up, `holorecon run` up to
 the walls and through the whole pipeline, beside the plain PCL way
-(build/holorecon_pcl_way: read the OBJ, voxel grid, RANSAC the planes), on
-synthetic rooms of about 30 k, 300 k and 3 M triangles.
+(build/holorecon_pcl_way: the OBJ's vertices read in a getline loop, voxel
+grid, RANSAC the planes), on synthetic rooms of about 30 k, 300 k and 3 M
+triangles (a size ladder: add 30000000 to --sizes for a 2 GB OBJ), with each
+stage's time from the last run's report.json, so the growth with size shows.
 
 Runs are interleaved (one of each command in turn, `--repeats` times) so that a
 busy machine slows them alike; medians are reported, with each command's ratio
@@ -38,15 +40,21 @@ def run_once(cmd):
 
 
 def room(work, holorecon, n):
-    """A synthetic room of about n triangles (cached), and its LF copy for PCL's reader."""
+    """A synthetic room of about n triangles (cached)."""
     obj = os.path.join(work, f"room{n}.obj")
-    lf = os.path.join(work, f"room{n}.lf.obj")
-    if not os.path.exists(lf):
+    if not os.path.exists(obj):
         subprocess.run([holorecon, "synth", "--seed", "5", "--triangles", str(n), "--out", obj],
                        check=True, stdout=subprocess.DEVNULL)
-        with open(obj, "rb") as f, open(lf, "wb") as g:
-            g.write(f.read().replace(b"\r\n", b"\n"))
-    return obj, lf
+    return obj
+
+
+def stage_times(report):
+    """Each stage's milliseconds in a run's report.json (its timings)."""
+    import json
+    with open(report) as f:
+        j = json.load(f)
+    t = j.get("timings_ms", j.get("timings", {}))
+    return {k: float(v) for k, v in t.items() if isinstance(v, (int, float))}
 
 
 def triangles(obj):
@@ -81,12 +89,13 @@ def main():
         print(f"| {name} --help | {statistics.median(startup[name]):.1f} | {base_rss[name]:.0f} |")
     print()
 
+    stage_ms = {}
     print("| triangles | command | median ms | x PCL way | peak MB | bytes/triangle beyond --help |")
     print("|---|---|---|---|---|---|")
     for n in [int(s) for s in a.sizes.split(",")]:
-        obj, lf = room(a.work, holo, n)
+        obj = room(a.work, holo, n)
         tri = triangles(obj)
-        cmds = [("PCL way", [pcl_way, lf], None)]
+        cmds = [("PCL way", [pcl_way, obj], None)]
         for name, b in binaries:
             out = os.path.join(a.work, f"out-{name}")
             cmds.append((f"{name} run --until walls", [b, "run", obj, "--out", out, "--until", "walls"], name))
@@ -103,6 +112,13 @@ def main():
             med = statistics.median(times[label])
             beyond = "" if name is None else f"{(peaks[label] - base_rss[name]) * 1048576 / tri:.0f}"
             print(f"| {tri} | {label} | {med:.0f} | {med / pcl_ms:.2f} | {peaks[label]:.0f} | {beyond} |")
+        stage_ms[tri] = stage_times(os.path.join(a.work, "out-holorecon", "report.json"))
+    print()
+    stages = list(next(iter(stage_ms.values())).keys()) if stage_ms else []
+    print("| triangles | " + " | ".join(stages) + " |")
+    print("|---|" + "---|" * len(stages))
+    for tri, ms in stage_ms.items():
+        print(f"| {tri} | " + " | ".join(f"{ms.get(s, 0):.0f}" for s in stages) + " |")
     return 0
 
 

@@ -1,14 +1,16 @@
 // holorecon_pcl_way SCAN.obj: the plain PCL way of finding a room's planes as
-// a whole process (read the OBJ with PCL, voxel grid, RANSAC the horizontal
-// and the vertical planes), the baseline scripts/bench-process.py times
-// `holorecon run --until walls` against. PCL 1.13's OBJReader needs LF line
-// endings (it crashes on CRLF files), so the script hands it an LF copy.
-#include <pcl/PolygonMesh.h>
-#include <pcl/conversions.h>
+// a whole process, the baseline scripts/bench-process.py times `holorecon run
+// --until walls` against: the OBJ's vertices read as such a program reads
+// them (a std::getline loop into a pcl::PointCloud: PCL's OBJReader is several
+// times slower and would flatter the ratio), a voxel grid, RANSAC the
+// horizontal and then the vertical planes.
 #include <pcl/filters/voxel_grid.h>
-#include <pcl/io/obj_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "pcl_plain_loop.h"
 
@@ -17,13 +19,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: holorecon_pcl_way SCAN.obj\n");
     return 2;
   }
-  pcl::PolygonMesh mesh;
-  if (pcl::io::loadOBJFile(argv[1], mesh) != 0) {
+  std::ifstream in(argv[1]);
+  if (!in) {
     std::fprintf(stderr, "holorecon_pcl_way: cannot read %s\n", argv[1]);
     return 2;
   }
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::fromPCLPointCloud2(mesh.cloud, *cloud);
+  std::string line;
+  while (std::getline(in, line)) {
+    pcl::PointXYZ p;
+    if (line.size() > 2 && line[0] == 'v' && line[1] == ' ' &&
+        std::sscanf(line.c_str() + 2, "%f %f %f", &p.x, &p.y, &p.z) == 3)
+      cloud->push_back(p);
+  }
   pcl::PointCloud<pcl::PointXYZ>::Ptr down(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::VoxelGrid<pcl::PointXYZ> vg;  // the leaf of holorecon's downsample stage
   vg.setInputCloud(cloud);
