@@ -40,6 +40,7 @@ Mesh weld(const Mesh& in, float tol, CleanStats& st) {
   out.vertices.reserve(in.vertices.size());
   out.triangles.reserve(in.triangles.size());
   out.triangle_group.reserve(in.triangles.size());
+  out.triangle_source.reserve(in.triangles.size());
   for (size_t t = 0; t < in.triangles.size(); ++t) {
     const Tri c{first[in.triangles[t][0]], first[in.triangles[t][1]], first[in.triangles[t][2]]};
     const Vec3 &a = in.vertices[c[0]], &b = in.vertices[c[1]], &d = in.vertices[c[2]];
@@ -72,6 +73,7 @@ Mesh filter_triangles(const Mesh& in, const std::vector<char>& keep) {
   const size_t kept = size_t(std::count(keep.begin(), keep.end(), char(1)));
   out.triangles.reserve(kept);
   out.triangle_group.reserve(kept);
+  out.triangle_source.reserve(kept);
   out.vertices.reserve(std::min(in.vertices.size(), 3 * kept));
   std::vector<uint32_t> remap(in.vertices.size(), UINT32_MAX);
   for (size_t t = 0; t < in.triangles.size(); ++t) {
@@ -107,10 +109,16 @@ Pieces find_pieces(const Mesh& m) {
   }
   Pieces p;
   p.of_vertex.resize(m.vertices.size());
-  std::unordered_map<uint32_t, uint32_t> id;
-  for (uint32_t v = 0; v < m.vertices.size(); ++v)
-    p.of_vertex[v] = id.emplace(uf.find(v), uint32_t(id.size())).first->second;
-  p.area.assign(id.size(), 0.0);
+  // Pieces numbered in the order their first vertex comes (a root's number
+  // in a dense array: no hashing per vertex).
+  std::vector<uint32_t> id(m.vertices.size(), UINT32_MAX);
+  uint32_t pieces = 0;
+  for (uint32_t v = 0; v < m.vertices.size(); ++v) {
+    uint32_t& n = id[uf.find(v)];
+    if (n == UINT32_MAX) n = pieces++;
+    p.of_vertex[v] = n;
+  }
+  p.area.assign(pieces, 0.0);
   for (size_t t = 0; t < m.triangles.size(); ++t)
     p.area[p.of_vertex[m.triangles[t][0]]] += 0.5 * m.face_cross(t).norm();
   return p;

@@ -70,7 +70,8 @@ void stage_bench(benchmark::State& st, const std::string& stage,
     p.run_until(idx);
   }
   st.counters["triangles"] = double(p.get<ImportOut>().scan().mesh.triangle_count());
-  st.counters["points"] = double(p.get<DownsampleOut>().cloud.size());
+  if (p.done(Pipeline::stage_index("downsample")))
+    st.counters["points"] = double(p.get<DownsampleOut>().cloud.size());
   if (p.done(Pipeline::stage_index("objects")))
     st.counters["objects"] = double(p.get<ObjectsOut>().objects.size());
   for (const auto& [id, v] : saved) p.set_param(id, v);
