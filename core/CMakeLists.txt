@@ -84,6 +84,8 @@ add_library(holorecon_core STATIC
   modules/module_loader.cpp
   decisions.cpp
   id_check.cpp
+  batch/batch_tasks.cpp
+  batch/batch_summary_html.cpp
 )
 if(HOLORECON_SANITIZE)
   # CGAL's Arrangement_2 reaches its DCEL records through its own Halfedge and

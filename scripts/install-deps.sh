@@ -15,6 +15,7 @@ PACKAGES=(
   libifcplusplus-dev  # the building model: IFC4 entities, STEP writer and reader (tests: its geometry)
   librsvg2-bin poppler-utils  # the plan tests render SVG and PDF to PNG (rsvg-convert, pdftoppm)
   xvfb xauth xdotool  # GUI tests in a real window, driven as a person would
+  parallel  # scripts/batch-parallel.sh and its test: batch tasks under GNU parallel
   x11-apps netpbm  # ... and their screenshots (xwd, xwdtopnm, pnmtopng)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer and the sanitizer runtimes
 )

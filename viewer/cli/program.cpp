@@ -11,7 +11,7 @@
 namespace holo::cli {
 
 bool is_subcommand(const char* a) {
-  for (const char* s : {"run", "snapshot", "synth", "align", "params", "--help", "-h"})
+  for (const char* s : {"run", "snapshot", "synth", "align", "batch", "params", "--help", "-h"})
     if (std::strcmp(a, s) == 0) return true;
   return false;
 }
@@ -29,12 +29,14 @@ int commands(int argc, char** argv, void (*add_drawing)(CLI::App&)) {
   add_drawing(app);
   add_synth_command(app);
   add_align_command(app);
+  add_batch_command(app);
   add_params_command(app);
   app.footer(stages_help() +
              "\nExamples:\n  holorecon synth --layout l-shape --seed 3 --out room.obj\n"
              "  holorecon run room.obj --out out/ --set walls.method=cgal\n"
              "  holorecon snapshot room.obj --stage walls --view top --out walls.png\n"
              "  holorecon align session1.obj session2.obj --out T.json\n"
+             "  holorecon batch scans/ --out results/ --jobs 2\n"
              "  holorecon room.obj                      (the editor)\n"
              "  holorecon room.obj --offscreen --script demo.txt\n");
   try {

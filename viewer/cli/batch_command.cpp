@@ -1,0 +1,227 @@
+// holorecon batch DIR --out OUT [--jobs N]: every scan of a folder through
+// `holorecon run`, each in its own process (OUT/NAME/: the run's files, its
+// floor plan, run.log and task.json), at most N at once, with a progress
+// line; a scan whose content and settings are unchanged since a run that did
+// not fail is not run again; then OUT/summary.json and OUT/summary.html.
+// `--list` and `--task K` hand the same tasks to any other engine (GNU
+// parallel, a Slurm array: scripts/batch-*.sh), `--summarize OUT` writes the
+// summary after them. We write no scheduler: processes and waitpid.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+#include "batch/batch_tasks.h"
+#include "commands.h"
+#include "error.h"
+#include "io/atomic_file.h"
+#include "io/output_folder.h"
+#include "io/read_file.h"
+
+extern char** environ;
+
+namespace holo::cli {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct BatchOptions {
+  std::string dir, out, summarize;
+  unsigned jobs = 1;
+  size_t task = 0;
+  bool list = false, force = false;
+  std::vector<std::string> sets;
+  std::string params;
+};
+
+// The arguments every task's run gets beyond its scan and folder.
+std::vector<std::string> run_args(const BatchOptions& o) {
+  std::vector<std::string> a;
+  for (const std::string& s : o.sets) a.insert(a.end(), {"--set", s});
+  if (!o.params.empty()) a.insert(a.end(), {"--params", fs::absolute(o.params).string()});
+  return a;
+}
+
+std::string last_error_line(const std::string& log) {
+  std::string text;
+  try {
+    text = read_file_bytes(log);
+  } catch (const std::exception&) {
+    return "";
+  }
+  std::string last;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(pos, end - pos);
+    if (line.rfind("holorecon: ", 0) == 0) last = line;
+    pos = end + 1;
+  }
+  return last;
+}
+
+// A task started: its process and what its record needs.
+struct Running {
+  BatchTask task;
+  std::string scan_hash;
+  Clock::time_point start;
+};
+
+class Batch {
+ public:
+  explicit Batch(const BatchOptions& o)
+      : o_(o), args_(run_args(o)), settings_(settings_fingerprint(args_)) {}
+
+  // Starts task t unless its record stands; false when it was skipped.
+  bool start(const BatchTask& t, std::map<pid_t, Running>& running) {
+    const std::string dir = (fs::path(o_.out) / t.name).string();
+    const std::string hash = scan_fingerprint(t.scan);
+    const fs::path rec = fs::path(dir) / "task.json";
+    std::error_code ec;
+    if (!o_.force && fs::exists(rec, ec)) {
+      try {
+        if (task_is_current(nlohmann::json::parse(read_file_bytes(rec.string())), hash, settings_))
+          return false;
+      } catch (const std::exception&) {
+      }
+    }
+    create_output_folder(dir);
+    fs::remove(rec, ec);
+    std::vector<std::string> argv = {
+        self(),   "run", t.scan, "--out", dir, "--export", (fs::path(dir) / "plan.svg").string(),
+        "--force"};
+    argv.insert(argv.end(), args_.begin(), args_.end());
+    std::vector<char*> cargv;
+    for (std::string& a : argv) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    const std::string log = (fs::path(dir) / "run.log").string();
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    pid_t pid = 0;
+    const int err = posix_spawn(&pid, cargv[0], &fa, nullptr, cargv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (err != 0) throw Error(t.scan + ": cannot start holorecon run: " + std::strerror(err));
+    running[pid] = {t, hash, Clock::now()};
+    return true;
+  }
+
+  // Waits for one task; writes its record. Returns its status word.
+  std::string finish(std::map<pid_t, Running>& running) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    const auto it = running.find(pid);
+    if (it == running.end()) return "";
+    const Running r = it->second;
+    running.erase(it);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const double s = std::chrono::duration<double>(Clock::now() - r.start).count();
+    const std::string dir = (fs::path(o_.out) / r.task.name).string();
+    const nlohmann::json rec = task_record(r.task, code, s, dir, r.scan_hash, settings_,
+                                           last_error_line((fs::path(dir) / "run.log").string()));
+    write_file_atomic((fs::path(dir) / "task.json").string(), rec.dump(1));
+    return rec["status"].get<std::string>();
+  }
+
+ private:
+  static std::string self() {
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string("holorecon") : p.string();
+  }
+
+  const BatchOptions& o_;
+  std::vector<std::string> args_;
+  std::string settings_;
+};
+
+void write_summary(const std::string& out) {
+  const nlohmann::json s = batch_summary(out);
+  write_file_atomic((fs::path(out) / "summary.json").string(), s.dump(1));
+  write_file_atomic((fs::path(out) / "summary.html").string(), batch_summary_html(s));
+  const auto& c = s["counts"];
+  std::fprintf(stderr, "holorecon batch: %zu scans: %d ok, %d with warnings, %d failed; %s\n",
+               s["tasks"].size(), c["ok"].get<int>(), c["warnings"].get<int>(),
+               c["failed"].get<int>(), (fs::path(out) / "summary.html").c_str());
+}
+
+int run_batch(const BatchOptions& o) {
+  if (!o.summarize.empty()) {
+    write_summary(o.summarize);
+    return kOk;
+  }
+  auto usage = [](const std::string& what) {
+    std::fprintf(stderr, "holorecon batch: %s\n", what.c_str());
+    return int(kUsage);
+  };
+  if (o.dir.empty() || (o.out.empty() && !o.list))
+    return usage("give the scans' folder and --out (or --summarize OUT)");
+  const std::vector<BatchTask> tasks = batch_tasks(o.dir, o.out);
+  if (o.list) {
+    for (const BatchTask& t : tasks) std::printf("%zu\t%s\n", t.index, t.scan.c_str());
+    return kOk;
+  }
+  create_output_folder(o.out);
+  Batch b(o);
+  std::map<pid_t, Running> running;
+  if (o.task) {
+    if (o.task > tasks.size())
+      return usage("--task " + std::to_string(o.task) + " of " + std::to_string(tasks.size()) +
+                   " tasks");
+    if (b.start(tasks[o.task - 1], running)) b.finish(running);
+    return kOk;
+  }
+  size_t next = 0, done = 0, skipped = 0;
+  auto progress = [&](const std::string& last) {
+    std::fprintf(stderr, "\rholorecon batch: %zu of %zu done (%zu unchanged), last %s   ", done,
+                 tasks.size(), skipped, last.c_str());
+  };
+  const unsigned jobs = std::max(1u, o.jobs);
+  while (next < tasks.size() || !running.empty()) {
+    while (next < tasks.size() && running.size() < jobs) {
+      if (!b.start(tasks[next], running)) {
+        ++skipped, ++done;
+        progress("unchanged");
+      }
+      ++next;
+    }
+    if (running.empty()) continue;
+    const std::string status = b.finish(running);
+    ++done;
+    progress(status);
+  }
+  std::fprintf(stderr, "\n");
+  write_summary(o.out);
+  return kOk;
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app) {
+  auto o = std::make_shared<BatchOptions>();
+  auto* cmd = app.add_subcommand(
+      "batch", "Run every scan of a folder (in parallel processes) and summarise them");
+  cmd->add_option("dir", o->dir, "folder of scans (walked; run output folders skipped), or a scan");
+  cmd->add_option("--out", o->out, "output folder: a folder per scan, summary.json, summary.html");
+  cmd->add_option("--jobs,-j", o->jobs, "scans run at once")->default_val(1);
+  cmd->add_option("--set", o->sets, "id=value for every scan's run (as run --set)");
+  cmd->add_option("--params", o->params, "params file for every scan's run");
+  cmd->add_flag("--list", o->list, "print the tasks (number, scan) and stop");
+  cmd->add_option("--task", o->task, "run task K only (see --list): for another engine");
+  cmd->add_option("--summarize", o->summarize, "write OUT's summary from its tasks' records");
+  cmd->add_flag("--force", o->force, "run every scan again, finished or not");
+  cmd->callback([o] {
+    throw CLI::RuntimeError(exit_on_error(
+        kBadInput, [&] { return run_batch(*o); }, "batch"));
+  });
+}
+
+}  // namespace holo::cli
