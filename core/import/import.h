@@ -50,7 +50,7 @@ Scan load_scan(const std::string& path);
 
 // Format-specific readers; `text`/`bytes` is the whole file, `path` is used in messages.
 // `offset`, when given, receives the Recentre offset applied.
-// How a large OBJ is parsed on several cores: `threads` 0 for every core, 1
+// How a large OBJ is parsed on several cores: `threads` 0 for worker_threads(), 1
 // for one pass; a piece per `piece_bytes` at most (below that a thread costs
 // more than it saves).
 struct ObjThreads {

@@ -25,6 +25,7 @@
 #include "byte_cursor.h"
 #include "error.h"
 #include "import.h"
+#include "worker_threads.h"
 
 namespace holo {
 namespace {
@@ -321,8 +322,7 @@ Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
   if (text.empty()) throw InputError(path, "", "empty file");
   // A UTF-8 byte order mark (some Windows exporters write one) is no statement.
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
-  const unsigned threads =
-      how.threads ? how.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = how.threads ? how.threads : worker_threads();
   const size_t n =
       std::clamp<size_t>(text.size() / std::max<size_t>(how.piece_bytes, 1), 1, threads);
   const std::vector<std::string_view> parts = cut_at_lines(text, n);

@@ -23,6 +23,7 @@
 #include "io/atomic_file.h"
 #include "io/output_folder.h"
 #include "io/read_file.h"
+#include "worker_threads.h"
 
 extern char** environ;
 
@@ -77,7 +78,16 @@ struct Running {
 class Batch {
  public:
   explicit Batch(const BatchOptions& o)
-      : o_(o), args_(run_args(o)), settings_(settings_fingerprint(args_)) {}
+      : o_(o), args_(run_args(o)), settings_(settings_fingerprint(args_)) {
+    // The runs share the cores: each takes its share of the threads (the
+    // environment as it is, HOLORECON_THREADS set or replaced).
+    const unsigned share = std::max(1u, worker_threads() / std::max(1u, o.jobs));
+    for (char** e = environ; *e; ++e)
+      if (std::strncmp(*e, "HOLORECON_THREADS=", 18) != 0) env_text_.push_back(*e);
+    env_text_.push_back("HOLORECON_THREADS=" + std::to_string(share));
+    for (std::string& e : env_text_) env_.push_back(e.data());
+    env_.push_back(nullptr);
+  }
 
   // Starts task t unless its record stands; false when it was skipped.
   bool start(const BatchTask& t, std::map<pid_t, Running>& running) {
@@ -107,7 +117,7 @@ class Batch {
     posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     pid_t pid = 0;
-    const int err = posix_spawn(&pid, cargv[0], &fa, nullptr, cargv.data(), environ);
+    const int err = posix_spawn(&pid, cargv[0], &fa, nullptr, cargv.data(), env_.data());
     posix_spawn_file_actions_destroy(&fa);
     if (err != 0) throw Error(t.scan + ": cannot start holorecon run: " + std::strerror(err));
     running[pid] = {t, hash, Clock::now()};
@@ -141,6 +151,8 @@ class Batch {
   const BatchOptions& o_;
   std::vector<std::string> args_;
   std::string settings_;
+  std::vector<std::string> env_text_;
+  std::vector<char*> env_;
 };
 
 void write_summary(const std::string& out) {
