@@ -104,22 +104,25 @@ Ring to_ring(const std::vector<Eigen::Vector2f>& pts) {
 }
 
 Ring offset_ring(const Ring& ring, double d) {
+  return offset_ring(ring, std::vector<double>(ring.size(), d));
+}
+
+Ring offset_ring(const Ring& ring, const std::vector<double>& d) {
   const size_t n = ring.size();
   Ring out(n);
   for (size_t i = 0; i < n; ++i) {
-    const V2& prev = ring[(i + n - 1) % n];
+    const size_t h = (i + n - 1) % n;
     const V2& at = ring[i];
-    const V2& next = ring[(i + 1) % n];
-    const V2 d0 = (at - prev).normalized(), d1 = (next - at).normalized();
+    const V2 d0 = (at - ring[h]).normalized(), d1 = (ring[(i + 1) % n] - at).normalized();
     // Outward normals of a counter-clockwise ring point right of each edge.
     const V2 n0(d0.y(), -d0.x()), n1(d1.y(), -d1.x());
     const double cross = d0.x() * d1.y() - d0.y() * d1.x();
     if (std::abs(cross) < 1e-6) {  // straight on: no corner to meet at
-      out[i] = at + d * n1;
+      out[i] = at + d[i] * n1;
       continue;
     }
-    // prev + d n0 + s d0 = at + d n1 + t d1, solved for the point on the first offset line.
-    const V2 p0 = at + d * n0, p1 = at + d * n1;
+    // prev + d[h] n0 + s d0 = at + d[i] n1 + t d1, solved for the point on the first offset line.
+    const V2 p0 = at + d[h] * n0, p1 = at + d[i] * n1;
     const double s = ((p1 - p0).x() * d1.y() - (p1 - p0).y() * d1.x()) / cross;
     out[i] = p0 + s * d0;
   }

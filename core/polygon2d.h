@@ -27,5 +27,8 @@ Ring to_ring(const std::vector<Eigen::Vector2f>& pts);
 // The ring (counter-clockwise) grown outwards by d metres: each corner where
 // its two edges' offset lines meet (a wall's outer face from its inner one).
 Ring offset_ring(const Ring& ring, double d);
+// The same with edge i (ring[i] -> ring[i + 1]) moved out by d[i]; where two
+// edges go straight on, the corner moves out by the second one's d.
+Ring offset_ring(const Ring& ring, const std::vector<double>& d);
 
 }  // namespace holo

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "content_hash.h"
 #include "error.h"
@@ -71,8 +72,14 @@ std::vector<BatchTask> batch_tasks(const std::string& dir, const std::string& sk
 }
 
 std::string scan_fingerprint(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
-  return hex(Fnv64().words(bytes.data(), bytes.size()).value());
+  // In blocks: a 2 GB scan is not held in memory to be told unchanged.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open");
+  Fnv64 h;
+  std::vector<char> block(size_t(1) << 20);
+  while (in.read(block.data(), std::streamsize(block.size())) || in.gcount() > 0)
+    h.words(block.data(), size_t(in.gcount()));
+  return hex(h.value());
 }
 
 std::string settings_fingerprint(const std::vector<std::string>& run_args) {

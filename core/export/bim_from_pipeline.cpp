@@ -22,12 +22,6 @@
 namespace holo {
 namespace {
 
-double distance_to_segment(const V2& q, const V2& a, const V2& b) {
-  const V2 d = b - a;
-  const double s = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0;
-  return (a + s * d - q).norm();
-}
-
 // The wall an opening of the plan is in: the nearest of those with its label
 // (one wall seen on both sides of an alcove is two edges), else the nearest.
 size_t wall_of(const std::vector<BimWall>& walls, const PlanOpening& o) {
@@ -55,12 +49,13 @@ double wall_thickness(const LayoutOut& lay, const V2& a, const V2& b, const Fina
   const V2 d = (b - a).normalized(), out(d.y(), -d.x());
   const V2 a_al(a.x(), -a.y()), b_al(b.x(), -b.y());  // the ends in the aligned frame
   const double sin_max = std::sin(o.far_face_angle * M_PI / 180);
+  const double cos_facing = std::cos(o.far_face_angle * M_PI / 180 + M_PI / 4);
   double best = o.measured_wall;
   for (const LayoutLine& line : lay.lines) {
     const V2 dir = to_plan(line.dir), front = to_plan(line.front), at = to_plan(line.point);
     if (!line.seen_from_one_side()) continue;
     if (std::abs(dir.x() * d.y() - dir.y() * d.x()) > sin_max) continue;
-    if (front.dot(out) < std::cos(o.far_face_angle * M_PI / 180 + M_PI / 4)) continue;
+    if (front.dot(out) < cos_facing) continue;
     const double depth = (at - a).dot(out);
     if (depth <= 0 || depth >= best) continue;
     double ta = line.t_of(a_al), tb = line.t_of(b_al);

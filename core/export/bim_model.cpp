@@ -68,23 +68,16 @@ std::vector<BimWall> bim_walls(const Ring& outline, double height,
   // (a corner under about 29 deg): the two walls end square there instead.
   constexpr double kMitreLimit = 4;  // a share of the thickness, not a length
   const size_t n = outline.size();
+  const Ring outer = offset_ring(outline, thickness);
   auto dir = [&](size_t i) { return V2((outline[(i + 1) % n] - outline[i]).normalized()); };
-  auto normal = [&](size_t i) {  // outward: right of a counter-clockwise edge
-    const V2 d = dir(i);
-    return V2(d.y(), -d.x());
-  };
-  // Corner i's outer point: where the outer faces of edges i - 1 and i meet,
-  // each at its own thickness; none (a butt end) when they are parallel or
-  // meet too far out.
-  auto mitre = [&](size_t i, V2& at) {
+  // Corner i is mitred where edges i - 1 and i turn and their outer faces
+  // meet near it; where they go straight on, each ends square at its own
+  // thickness.
+  auto mitred = [&](size_t i) {
     const size_t h = (i + n - 1) % n;
     const V2 d0 = dir(h), d1 = dir(i);
-    const double cross = d0.x() * d1.y() - d0.y() * d1.x();
-    if (std::abs(cross) < 1e-6) return false;
-    const V2 p0 = outline[i] + thickness[h] * normal(h), p1 = outline[i] + thickness[i] * normal(i);
-    const double s = ((p1 - p0).x() * d1.y() - (p1 - p0).y() * d1.x()) / cross;
-    at = p0 + s * d0;
-    return (at - outline[i]).norm() <= kMitreLimit * std::max(thickness[h], thickness[i]);
+    return std::abs(d0.x() * d1.y() - d0.y() * d1.x()) >= 1e-6 &&
+           (outer[i] - outline[i]).norm() <= kMitreLimit * std::max(thickness[h], thickness[i]);
   };
   std::vector<BimWall> walls(n);
   for (size_t i = 0; i < n; ++i) {
@@ -94,9 +87,8 @@ std::vector<BimWall> bim_walls(const Ring& outline, double height,
     w.b = outline[j];
     w.height = height;
     w.thickness = thickness[i];
-    const V2 out = w.thickness * normal(i);
-    V2 at_a, at_b;
-    w.body = {w.a, w.b, mitre(j, at_b) ? at_b : w.b + out, mitre(i, at_a) ? at_a : w.a + out};
+    const V2 d = dir(i), out = w.thickness * V2(d.y(), -d.x());  // outward: right of a -> b
+    w.body = {w.a, w.b, mitred(j) ? outer[j] : w.b + out, mitred(i) ? outer[i] : w.a + out};
   }
   return walls;
 }

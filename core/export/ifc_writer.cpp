@@ -34,6 +34,7 @@
 #include <ifcpp/IFC4/include/IfcLengthMeasure.h>
 #include <ifcpp/IFC4/include/IfcLocalPlacement.h>
 #include <ifcpp/IFC4/include/IfcNormalisedRatioMeasure.h>
+#include <ifcpp/IFC4/include/IfcObjectDefinition.h>
 #include <ifcpp/IFC4/include/IfcOpeningElement.h>
 #include <ifcpp/IFC4/include/IfcOpeningElementTypeEnum.h>
 #include <ifcpp/IFC4/include/IfcPhysicalOrVirtualEnum.h>
@@ -162,8 +163,7 @@ class IfcBuild {
   void bounds(const Ptr<IfcElement>& element, const std::string& id);
   void contain();
 
-  template <class T>
-  void quantities(const Ptr<T>& of, const std::string& id, const std::string& set,
+  void quantities(const Ptr<IfcObjectDefinition>& of, const std::string& id, const std::string& set,
                   const std::vector<std::pair<const char*, double>>& lengths,
                   const std::vector<std::pair<const char*, double>>& areas,
                   const std::vector<std::pair<const char*, double>>& volumes);
@@ -312,8 +312,8 @@ void IfcBuild::spatial_tree() {
   aggregate("aggregates/building", building, storey_);
 }
 
-template <class T>
-void IfcBuild::quantities(const Ptr<T>& of, const std::string& id, const std::string& set,
+void IfcBuild::quantities(const Ptr<IfcObjectDefinition>& of, const std::string& id,
+                          const std::string& set,
                           const std::vector<std::pair<const char*, double>>& lengths,
                           const std::vector<std::pair<const char*, double>>& areas,
                           const std::vector<std::pair<const char*, double>>& volumes) {

@@ -59,6 +59,8 @@ class ObjParser {
   ObjParser(std::string_view text, const std::string& path, ObjPiece& out, const Recentre& centre)
       : text_(text), path_(path), out_(out), recentre_(centre) {}
 
+  const Recentre& centre() const { return recentre_; }
+
   void parse() {
     size_t pos = 0;
     size_t line_no = out_.first_line;
@@ -230,30 +232,39 @@ void replay_groups(const std::vector<ObjPiece>& pieces, Mesh& m) {
   }
 }
 
+// Whether a line (its '\n' gone, a '\r' maybe left) is a vertex statement,
+// as parse_line tells one: 'v' after any spaces, then a space, a tab or the end.
+bool is_vertex_line(std::string_view line) {
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  size_t i = 0;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  return i < line.size() && line[i] == 'v' &&
+         (i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t');
+}
+
 // The offset the file's first vertex decides (Recentre), found before the
-// pieces are parsed; a first vertex that does not parse decides nothing (its
-// piece reports it).
-Recentre file_centre(std::string_view text) {
-  Recentre centre;
+// pieces are parsed, by the parser itself on that line; a first vertex that
+// does not parse decides nothing (its piece reports it).
+Recentre file_centre(std::string_view text, const std::string& path) {
   for (size_t pos = 0; pos < text.size();) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
+    const std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
-    while (!line.empty() && (line[0] == ' ' || line[0] == '\t')) line.remove_prefix(1);
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
-    double xyz[3];
-    std::string_view s = line.substr(1);
-    for (double& c : xyz) {
-      while (!s.empty() && (s[0] == ' ' || s[0] == '\t')) s.remove_prefix(1);
-      const auto r = fast_float::from_chars(s.data(), s.data() + s.size(), c);
-      if (r.ec != std::errc()) return centre;
-      s.remove_prefix(size_t(r.ptr - s.data()));
+    if (!is_vertex_line(line)) continue;
+    Vec3 vertex;
+    ObjPiece one;
+    one.vertices = &vertex;
+    one.vertex_count = 1;
+    ObjParser parser(line, path, one, Recentre{});
+    try {
+      parser.parse();
+    } catch (const InputError&) {
+      return Recentre{};
     }
-    centre(Vec3d(xyz[0], xyz[1], xyz[2]));
-    return centre;
+    return parser.centre();
   }
-  return centre;
+  return Recentre{};
 }
 
 // Lines and vertex statements in a piece: what the pieces after it start from.
@@ -262,12 +273,7 @@ void count_piece(std::string_view text, ObjPiece& p) {
   for (size_t pos = 0; pos < text.size();) {
     const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
     const size_t end = nl ? size_t(static_cast<const char*>(nl) - text.data()) : text.size();
-    size_t i = pos;
-    while (i < end && (text[i] == ' ' || text[i] == '\t')) ++i;
-    // As parse_line tells a vertex: 'v' then a space, a tab or the line's end
-    // (a '\r' there is the line's end).
-    const bool ends = i + 1 == end || (i + 2 == end && text[i + 1] == '\r');
-    vertices += i < end && text[i] == 'v' && (ends || text[i + 1] == ' ' || text[i + 1] == '\t');
+    vertices += is_vertex_line(text.substr(pos, end - pos));
     ++lines;
     pos = end + 1;
   }
@@ -328,7 +334,7 @@ Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
   const std::vector<std::string_view> parts = cut_at_lines(text, n);
   if (parts.empty()) throw InputError(path, "", "no vertices in file");  // a byte order mark only
   std::vector<ObjPiece> pieces(parts.size());
-  const Recentre centre = file_centre(text);
+  const Recentre centre = file_centre(text, path);
   on_threads(parts.size(), [&](size_t k) { count_piece(parts[k], pieces[k]); });
   size_t lines = 0, vertices = 0;
   for (ObjPiece& p : pieces) {
