@@ -104,6 +104,19 @@ TEST(Batch, ASecondBatchRunsOnlyWhatChanged) {
   EXPECT_NE(stamp("sub__office.obj"), office);
   EXPECT_EQ(s.summary()["tasks"].size(), 3u);
   EXPECT_EQ(s.batch("scans --out out --task 9"), 1) << "a task that is not there";
+  EXPECT_EQ(s.batch("nowhere --out out2"), 2);
+  EXPECT_NE(s.log().find("nowhere: no such folder or scan"), std::string::npos) << s.log();
+}
+
+// A link planted where a scan's folder goes is not written through.
+TEST(Batch, ALinkInPlaceOfAScansFolderIsRefused) {
+  const Scans s;
+  fs::create_directories(s.tmp.path("out"));
+  fs::create_directories(s.tmp.path("elsewhere"));
+  fs::create_directory_symlink(s.tmp.path("elsewhere"), s.tmp.path("out/rect.obj"));
+  EXPECT_EQ(s.batch("scans --out out"), 5) << s.log();
+  EXPECT_NE(s.log().find("is a link"), std::string::npos) << s.log();
+  EXPECT_TRUE(fs::is_empty(s.tmp.path("elsewhere")));
 }
 
 TEST(Batch, GnuParallelOverTheTasksGivesTheSameSummary) {

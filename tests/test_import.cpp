@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <thread>
 
 #include "error.h"
 #include "import/import.h"
 #include "io/ply_writer.h"
 #include "testing/test_support.h"
+#include "worker_threads.h"
 
 namespace holo::testing {
 namespace {
@@ -190,6 +192,20 @@ TEST(ObjImport, PiecesOnThreadsGiveWhatOnePassGives) {
             error_of("\xEF\xBB\xBF", {.threads = 1}));
   EXPECT_EQ(error_of("# only\n# comments\n", {.threads = 2, .piece_bytes = 4}),
             error_of("# only\n# comments\n", {.threads = 1}));
+}
+
+// HOLORECON_THREADS caps the parallel parts (a batch gives each run its share).
+TEST(ObjImport, TheThreadsEnvironmentVariableCapsTheThreads) {
+  const char* before = std::getenv("HOLORECON_THREADS");
+  const std::string saved = before ? before : "";
+  setenv("HOLORECON_THREADS", "3", 1);
+  EXPECT_EQ(worker_threads(), 3u);
+  setenv("HOLORECON_THREADS", "0", 1);  // not a count: every core
+  EXPECT_EQ(worker_threads(), std::max(1u, std::thread::hardware_concurrency()));
+  if (before)
+    setenv("HOLORECON_THREADS", saved.c_str(), 1);
+  else
+    unsetenv("HOLORECON_THREADS");
 }
 
 // A huge file of zeros named .obj is refused from its first bytes: a sparse

@@ -102,6 +102,9 @@ class Batch {
       } catch (const std::exception&) {
       }
     }
+    // OUT/NAME is the batch's own folder: a link planted there is not followed.
+    if (fs::is_symlink(dir, ec))
+      throw OutputError(dir, "is a link, not a folder this batch made (remove it)");
     create_output_folder(dir);
     fs::remove(rec, ec);
     std::vector<std::string> argv = {
@@ -114,7 +117,8 @@ class Batch {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     const std::string log = (fs::path(dir) / "run.log").string();
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW,
+                                     0644);
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     pid_t pid = 0;
     const int err = posix_spawn(&pid, cargv[0], &fa, nullptr, cargv.data(), env_.data());
