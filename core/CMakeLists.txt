@@ -62,6 +62,7 @@ add_library(holorecon_core STATIC
   layout/min_cut.cpp
   layout/room_cells.cpp
   layout/cell_moves.cpp
+  layout/cell_mouths.cpp
   layout/cell_raster.cpp
   layout/cell_sight.cpp
   layout/room_shape.cpp
@@ -93,7 +94,7 @@ if(HOLORECON_SANITIZE)
   # design, not a bug here); the check is off for the one file that uses it.
   # At this build's -O1, GCC also flags CGAL's Epic_converter pair
   # (-Wmaybe-uninitialized, CGAL's code).
-  set_source_files_properties(layout/room_cells.cpp layout/cell_moves.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(layout/room_cells.cpp layout/cell_moves.cpp layout/cell_mouths.cpp PROPERTIES COMPILE_OPTIONS
                               "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
 endif()
 # GCC's -Wmaybe-uninitialized fires inside PCL's plane-model templates (Eigen's

@@ -36,7 +36,8 @@ TEST(Params, TheLayoutsFinerRulesAreDeclaredAndFoldedAsAdvanced) {
   for (const char* id :
        {"length_cost", "enclosed_cover", "enclosure_span", "enclosure_reach", "enclosure_seen",
         "facing_support", "parallel_angle", "shadow_start", "seen_through_angle", "twice_apart",
-        "twice_angle", "parting_share", "trim_cover", "kink_angle", "kink_offset",
+        "twice_angle", "parting_share", "trim_cover", "kink_angle", "kink_offset", "mouth_walled",
+        "beyond_walled", "mouth_flank", "mouth_flank_seen",
         // the candidate lines, the stage, the openings
         "measure_angle", "front_agreement", "same_distance", "direction_share", "evidence_bin",
         "echo_distance", "footprint_free_edge", "extent_trim", "band_step", "top_share", "low_band",

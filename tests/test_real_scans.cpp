@@ -195,7 +195,9 @@ std::string name(const ::testing::TestParamInfo<RealCase>& i) {
 // per triangle), less 0.02. One draw (sample.seed 1): another seed moves a
 // scan's IoU by up to 0.3 (reality; tests/tools/layout_score --set
 // sample.seed=N), as it did before, when collabxr and mrtk's higher numbers
-// were seed 1's luck (0.71-0.80 for mrtk at seeds 2 and 3).
+// were seed 1's luck (0.71-0.80 for mrtk at seeds 2 and 3). The booth's
+// three files: 0.98 at seeds 1-3 since the hall before the booth is cut off
+// at its mouth (cell_mouths.cpp; 0.16-0.35 before).
 INSTANTIATE_TEST_SUITE_P(
     Shared, RealScan,
     ::testing::Values(
@@ -208,9 +210,9 @@ INSTANTIATE_TEST_SUITE_P(
         RealCase{"hololens2_uwp_thesisroom/1500Original.obj", 0.76, 0.34, 0, {3}},
         RealCase{"hololens2_uwp_thesisroom/2500Original.obj", 0.82, 0.65, 0, {3}},
         RealCase{"hololens2_uwp_thesisroom/4500Original.obj", 0.85, 0.48, 0, {3}},
-        RealCase{"hololens_room_murmurg_booth/ArtFair_SpatialMappingMesh.room", 0.14, 0.48, 0},
-        RealCase{"hololens_room_murmurg_booth/0803_SpatialMappingMesh.room", 0.30, 0.31, 0},
-        RealCase{"hololens_room_murmurg_booth/0803_SpatialUnderstandingMesh.room", 0.33, 0.41, 0}),
+        RealCase{"hololens_room_murmurg_booth/ArtFair_SpatialMappingMesh.room", 0.95, 0.87, 0},
+        RealCase{"hololens_room_murmurg_booth/0803_SpatialMappingMesh.room", 0.95, 0.73, 0},
+        RealCase{"hololens_room_murmurg_booth/0803_SpatialUnderstandingMesh.room", 0.96, 0.98, 0}),
     name);
 
 // A scan that saw one corner of a room and a far wall is annotated as not

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "error.h"
 #include "layout/cell_raster.h"
@@ -325,6 +326,49 @@ TEST(RoomCells, TheUnseenCornerBetweenTwoSidesNeverSeenIsRoom) {
   wall.front = V2(-1, 0);                                      // seen from the wearer's side
   lines.push_back(wall);
   EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(1, 1), extent).rooms[0].area, 10.2, 1e-6);
+}
+
+// A line from a to b, seen (low) where `seen` says, per 5 cm step.
+LayoutLine line_seen(V2 a, V2 b, const std::function<bool(double)>& seen) {
+  LayoutLine l;
+  l.point = a;
+  l.dir = (b - a).normalized();
+  l.t0 = 0;
+  const size_t n = size_t(std::round((b - a).norm() / l.step));
+  for (size_t k = 0; k < n; ++k) l.seen.push_back(seen((double(k) + 0.5) * l.step) ? 1 : 0);
+  l.high.assign(n, 0);
+  return l;
+}
+
+TEST(RoomCells, TheHallBeforeABoothIsNotTheBooth) {
+  // A 4 x 4 booth (x 0..4, y 0..4), its three walls seen, open at y = 0 onto
+  // a hall (x -4..8, y -6..0) whose floor was seen all over but whose only
+  // walls seen are the runs of the booth's front line beside the mouth.
+  std::vector<LayoutLine> lines = {
+      line_seen(V2(0, 0), V2(0, 4), [](double) { return true; }),
+      line_seen(V2(0, 4), V2(4, 4), [](double) { return true; }),
+      line_seen(V2(4, 4), V2(4, 0), [](double) { return true; }),
+      line_seen(V2(-4, 0), V2(8, 0), [](double t) { return t < 4 || t > 8; }),
+      line_seen(V2(-4, -6), V2(-4, 0), [](double) { return false; }),
+      line_seen(V2(-4, -6), V2(8, -6), [](double) { return false; }),
+      line_seen(V2(8, -6), V2(8, 0), [](double) { return false; })};
+  const Ring fp = {V2(-3.95, -5.95), V2(7.95, -5.95), V2(7.95, -0.05), V2(3.95, -0.05),
+                   V2(3.95, 3.95),   V2(0.05, 3.95),  V2(0.05, -0.05), V2(-3.95, -0.05)};
+  const CellRooms booth = choose_rooms(lines, fp, kCells, V2(2, -0.5));
+  ASSERT_EQ(booth.rooms.size(), 1u);
+  EXPECT_NEAR(booth.rooms[0].area, 16.0, 1e-6);
+  EXPECT_EQ(booth.rooms[0].polygon.size(), 4u);
+  // The rule off (layout.beyond_walled 0): the hall is room too.
+  CellOptions off = kCells;
+  off.beyond_walled = 0;
+  EXPECT_NEAR(choose_rooms(lines, fp, off, V2(2, -0.5)).rooms[0].area, 88.0, 1e-6);
+  // A hall walled all round is a room the booth opens onto: both stay.
+  for (size_t i = 4; i < 7; ++i) lines[i].seen.assign(lines[i].seen.size(), 1);
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(2, -0.5)).rooms[0].area, 88.0, 1e-6);
+  // No wall seen beside the gap (no mouth, an open side of one space): both stay.
+  for (size_t i = 4; i < 7; ++i) lines[i].seen.assign(lines[i].seen.size(), 0);
+  lines[3].seen.assign(lines[3].seen.size(), 0);
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(2, -0.5)).rooms[0].area, 88.0, 1e-6);
 }
 
 TEST(RoomCells, NoFootprintIsAnError) {

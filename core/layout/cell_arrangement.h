@@ -68,12 +68,15 @@ class Cells {
   RoomShape shape(const std::vector<int>& cells) const;
 
  private:
+  std::vector<bool> label_once(size_t& flips) const;
   void build_arrangement();
   void measure_cells(const Raster& ras);
   void measure_edges();
   size_t reduce_corners(std::vector<bool>& in) const;
   size_t fill_notches(std::vector<bool>& in) const;
   size_t trim_sides(std::vector<bool>& in) const;
+  bool cut_mouth(const std::vector<bool>& in);
+  bool is_mouth(size_t line, double t0, double t1) const;
   double energy(const std::vector<bool>& in) const;
   int corners(const std::vector<bool>& in) const;
   int corners_at(Arr::Vertex_const_handle v, const std::vector<bool>& in) const;

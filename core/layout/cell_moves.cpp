@@ -10,8 +10,16 @@
 
 namespace holo::cells {
 
-// The minimum cut, then single-cell flips that lower the energy with corners.
+// The labelling, again after each mouth found (cell_mouths.cpp) with the
+// floor beyond it no longer the room's; a few rounds at most.
 std::vector<bool> Cells::label(size_t& flips) {
+  std::vector<bool> in = label_once(flips);
+  for (int round = 0; round < 3 && cut_mouth(in); ++round) in = label_once(flips);
+  return in;
+}
+
+// The minimum cut, then single-cell flips that lower the energy with corners.
+std::vector<bool> Cells::label_once(size_t& flips) const {
   std::vector<double> cin(count()), cout(count());
   for (size_t i = 0; i < count(); ++i) {
     cin[i] = area_[i] * (1 - cover_[i]);

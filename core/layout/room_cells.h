@@ -69,6 +69,16 @@ struct CellOptions {
   // of the straight edge past it, goes (a wall found twice, a degree apart).
   double kink_angle = 4.0;    // deg
   double kink_offset = 0.03;  // m
+  // A room is what its walls enclose. Where the inside runs on through a gap
+  // in a seen wall line (seen over mouth_flank_seen of mouth_flank on both
+  // flanks of the gap) from a part walled along mouth_walled of its outline
+  // into one walled along at most beyond_walled (a hall in front of a booth,
+  // a corridor seen through a door), the poorly walled part is another
+  // space: its floor stops counting as this room's. 1 / 0: off.
+  double mouth_walled = 0.6;      // share of the kept part's outline seen as wall
+  double beyond_walled = 0.4;     // share of the cut part's outline seen as wall
+  double mouth_flank = 0.5;       // m of the wall line either side of the gap
+  double mouth_flank_seen = 0.5;  // share of each flank seen
 };
 
 struct CellRooms {

@@ -648,6 +648,16 @@ std::vector<OptionField<LayoutOptions>> cell_fields() {
       g.real(&C::kink_offset, "kink_offset", "Kink offset", "m", 0, 0.5,
              "...and lies within this of the straight edge past it goes (a wall found twice, "
              "a degree apart)"),
+      g.real(&C::mouth_walled, "mouth_walled", "Mouth: room walled", "", 0, 1.01,
+             "where the room runs on through a gap in a seen wall line, the part walled along "
+             "this share of its outline is the room... (above 1: off)"),
+      g.real(&C::beyond_walled, "beyond_walled", "Mouth: beyond walled", "", 0, 1,
+             "...and the part beyond, walled along at most this share, another space (a hall "
+             "before a booth, a corridor seen through a door; 0: off)"),
+      g.real(&C::mouth_flank, "mouth_flank", "Mouth flank", "m", 0.05, 3,
+             "the wall line must be seen this far on both sides of the gap..."),
+      g.real(&C::mouth_flank_seen, "mouth_flank_seen", "Mouth flank seen", "", 0.05, 1,
+             "...over at least this share of each (and the gap itself less)"),
   };
 }
 

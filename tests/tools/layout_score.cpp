@@ -14,6 +14,7 @@
 // A tool, not a test: it reads ../shared/data (absent: it says so and exits 0)
 // and takes minutes with a grid. One Pipeline per scan, so the stages before
 // the first one a grid parameter belongs to run once.
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -105,6 +106,18 @@ std::string space_of(const std::string& file) {
   return file.substr(0, file.find('/'));
 }
 
+// How many of a combination's values are their parameter's declared default.
+// Where the other spaces cannot tell combinations apart (a rule none of them
+// needs), the held-out scan gets the defaults, the rule as designed, not
+// whichever combination the grid happens to list first.
+int at_default(const Sets& sets) {
+  int n = 0;
+  for (const auto& [id, value] : sets)
+    for (const ParamDecl& d : Pipeline::all_params())
+      if (d.id == id && std::abs(std::stod(value) - d.def) < 1e-9) ++n;
+  return n;
+}
+
 // Each combination's mean over every scan; then, for each scan, the
 // combination best on the scans of other spaces, and its score there.
 void leave_one_out(const std::vector<std::string>& files, const std::vector<Sets>& combos,
@@ -125,7 +138,9 @@ void leave_one_out(const std::vector<std::string>& files, const std::vector<Sets
       double m = 0;
       for (size_t f = 0; f < files.size(); ++f)
         if (space_of(files[f]) != space_of(files[held])) m += table[f][c].merit();
-      if (m > best_merit + 1e-12) best_merit = m, best = c;
+      const bool tie = std::abs(m - best_merit) <= 1e-9;
+      if ((!tie && m > best_merit) || (tie && at_default(combos[c]) > at_default(combos[best])))
+        best_merit = m, best = c;
     }
     const Score& s = table[held][best];
     print_row(files[held], s, "  with " + describe(combos[best]));
