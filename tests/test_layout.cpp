@@ -158,11 +158,13 @@ TEST(HardRoomDoors, TheDoorWidthIsAParameter) {
 
 // A window whose wall was seen round it (beside, under and over it) is found
 // with its width, sill and head, and the shell has a window face; rooms with
-// round unseen patches in their walls and no window get none. (Today 7 of the
-// 20 alcoves' windows at seeds 1-20 are found; the others stand over
-// furniture or between unseen patches: see the note of 2026-12-20.)
+// round unseen patches in their walls and no window get none. (16 of the 20
+// alcoves' windows at seeds 1-20 are found, 27 of 40 at seeds 21-60, none
+// invented; the others have a round unseen patch run into them. Before
+// 2026-12-21 the generator stood cabinets up to 2.3 m in front of windows and
+// put 0.28 m slits on short walls: 7 of 20.)
 TEST(HardRoomWindows, AWindowSeenRoundIsFoundAndNoneIsInvented) {
-  for (uint32_t seed : {3u, 4u, 5u, 8u, 9u}) {
+  for (uint32_t seed : {2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u}) {
     const Scored& s = scored({"alcove", seed});
     const Pipeline& p = *s.run.pipeline;
     const GtOpening& truth = s.run.room.truth.openings.at(0);

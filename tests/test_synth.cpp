@@ -3,8 +3,10 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "import/import.h"
+#include "synth/synth_layout.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -95,6 +97,32 @@ TEST(Synth, EveryLayoutHasItsShape) {
     if (std::abs(a - 90) > 10 && std::abs(a - 180) > 10 && a > 10) oblique = true;
   }
   EXPECT_TRUE(oblique);
+}
+
+// A window the generator places is one a scan could show and a person
+// would draw: at least 0.5 m wide, on a wall with 0.5 m beside it, and no
+// cabinet in front of it reaching its sill.
+TEST(Synth, EveryWindowCanBeSeen) {
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    SynthOptions o;
+    o.layout = "alcove";
+    o.seed = seed;
+    std::mt19937_64 rng(o.seed * 7919ull + 17);  // as synth_room draws it
+    const synth::Layout L = synth::build_layout(o, rng);
+    ASSERT_EQ(L.windows.size(), 1u) << "seed " << seed;
+    const synth::Window& w = L.windows[0];
+    const V2 a = L.footprint[w.wall], b = L.footprint[(w.wall + 1) % L.footprint.size()];
+    EXPECT_GE(w.width, 0.5) << "seed " << seed;
+    EXPECT_GE((b - a).norm(), w.width + 1.0 - 1e-9) << "seed " << seed;
+    const V2 u = (b - a).normalized(), mid = a + u * (w.t + w.width / 2);
+    V2 in(-u.y(), u.x());
+    if (!synth::inside_polygon(L.footprint, mid + 0.05 * in)) in = -in;
+    for (const auto& it : L.items) {
+      if (it.what == "cabinet" && it.bounds.contains(mid + 0.2 * in)) {
+        EXPECT_LT(it.bounds.y1, w.sill) << "seed " << seed;
+      }
+    }
+  }
 }
 
 TEST(Synth, LooksLikeAHoloLensScan) {

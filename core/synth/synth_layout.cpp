@@ -6,6 +6,9 @@
 namespace holo::synth {
 namespace {
 
+// The narrowest window the generator places (m).
+constexpr double kMinWindow = 0.5;
+
 // Each layout's footprint, in the order its random numbers are drawn.
 std::vector<V2> rect_footprint(const Draw& U) {
   const double w = U(4.5, 7.0), d = U(3.5, 5.5);
@@ -232,14 +235,14 @@ class LayoutBuilder {
     const size_t band = size_t(U(0, double(n)));  // seen only above its furniture
     const size_t door = kind_.door ? (band + 2) % n : n;
     if (door < n) place_door(door);
-    if (kind_.window) place_window((band + 2) % n);
+    if (kind_.window) place_window(window_wall(band, door));
     for (size_t e = 0; e < n; ++e) {
       const double len = (fp[(e + 1) % n] - fp[e]).norm();
       if (len < 1.5 || e == door) continue;
       if (e == band)
         place_run(e, 0.05, len - 0.05, U(1.8, 2.0), "wardrobe");
       else if (U(0, 1) < 0.6)
-        place_run(e, U(0.1, 0.4), len * U(0.55, 0.85), U(0.8, 2.3), "cabinet");
+        place_run(e, U(0.1, 0.4), len * U(0.55, 0.85), under_window(e, U(0.8, 2.3)), "cabinet");
     }
     const int desks = kind_.desks > 0 ? kind_.desks : 1 + int(U(0, 2));
     for (int i = 0; i < desks; ++i) place_table(i % 2 ? "desk" : "table");
@@ -291,6 +294,20 @@ class LayoutBuilder {
     layout_->doors.push_back(d);
   }
 
+  // The window's wall: two on from the furniture band, or the next one on
+  // long enough for a window of kMinWindow with 0.5 m of wall either side.
+  size_t window_wall(size_t band, size_t door) const {
+    const auto& fp = layout_->footprint;
+    const size_t n = fp.size();
+    for (size_t k = 0; k < n; ++k) {
+      const size_t e = (band + 2 + k) % n;
+      if (e != band && e != door && (fp[(e + 1) % n] - fp[e]).norm() >= kMinWindow + 1.0) return e;
+    }
+    return (band + 2) % n;
+  }
+
+  // A window 1.0-1.6 m wide (narrower on a short wall, none on a wall too
+  // short for kMinWindow: a slit is no window a person would draw).
   void place_window(size_t e) {
     const auto& fp = layout_->footprint;
     const double len = (fp[(e + 1) % fp.size()] - fp[e]).norm();
@@ -300,7 +317,16 @@ class LayoutBuilder {
     w.t = U(0.5, len - 0.5 - w.width);
     w.sill = U(0.8, 1.0);
     w.head = U(1.9, 2.1);
-    layout_->windows.push_back(w);
+    if (w.width >= kMinWindow) layout_->windows.push_back(w);
+  }
+
+  // Furniture against a window's wall stands under its sill (a sideboard, not
+  // a wardrobe in front of the glass): a window hidden whole is no window a
+  // scan, or a person reading it, could find.
+  double under_window(size_t e, double height) const {
+    for (const Window& w : layout_->windows)
+      if (w.wall == e) height = std::min(height, w.sill - 0.1);
+    return height;
   }
 
   void make_holes() {
