@@ -16,6 +16,7 @@
 // the first one a grid parameter belongs to run once.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -110,11 +111,17 @@ std::string space_of(const std::string& file) {
 // Where the other spaces cannot tell combinations apart (a rule none of them
 // needs), the held-out scan gets the defaults, the rule as designed, not
 // whichever combination the grid happens to list first.
+bool same_number(const std::string& text, double def) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == 0 && std::abs(v - def) < 1e-9;
+}
+
 int at_default(const Sets& sets) {
   int n = 0;
   for (const auto& [id, value] : sets)
     for (const ParamDecl& d : Pipeline::all_params())
-      if (d.id == id && std::abs(std::stod(value) - d.def) < 1e-9) ++n;
+      if (d.id == id && (value == d.format(d.def) || same_number(value, d.def))) ++n;
   return n;
 }
 
