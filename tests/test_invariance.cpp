@@ -167,8 +167,10 @@ TEST(Invariance, RealScansMovedOrTurnedAreTheSameRoom) {
 // With the walls found without random draws (walls.method=histogram), the
 // same real scans moved 5 and 30 m and turned are exactly the same room: the
 // RANSAC loop was what turned float rounding into other walls. (Not yet the
-// default: on the twelve annotated scans its mean IoU is 0.678 against 0.700,
-// seeds 1-3 0.672-0.680 against 0.690-0.723; see the note of 2026-12-20.)
+// default: on the twelve annotated scans, seeds 1-3, its mean IoU is 0.865
+// against 0.880 and corner F1 0.62 against 0.60 (2026-12-21, after the
+// booth's mouth), but it loses what some scans have now: reality 0.53 against
+// 0.67, thesis 1500 0.77 against 0.83.)
 TEST(Invariance, RealScansWithHistogramWallsMovedOrTurnedAreExactlyTheSameRoom) {
   for (const char* file :
        {"hololens_obj_collabxr/SRMesh.obj", "hololens_obj_indelens/SRMesh.obj"}) {
