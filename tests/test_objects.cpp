@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 
 #include "decisions.h"
@@ -11,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "mesh/mesh_check.h"
 #include "report.h"
+#include "stages/object_mesh_methods.h"
 #include "testing/test_support.h"
 
 namespace holo::testing {
@@ -277,6 +279,23 @@ TEST(BadInput, EmptyRoomHasNoObjectsAndAWarning) {
   for (const auto& ob : d.get<ObjectsOut>().objects) EXPECT_NE(ob.kind, ObjectKind::kPillar);
   EXPECT_TRUE(d.get<ShellOut>().watertight);
   EXPECT_EQ(d.get<FinalOut>().model.triangle_count(), d.get<ShellOut>().mesh.triangle_count());
+}
+
+// An object's convex hull is one mesh for one set of points, whatever their
+// order (CGAL lists the hull's vertices and faces in an order that changed
+// from run to run: a kept object made the exported model's bytes differ).
+TEST(ObjectMeshes, TheConvexHullIsTheSameMeshWhateverThePointsOrder) {
+  std::mt19937 rng(3);
+  std::normal_distribution<float> n(0, 1);
+  std::vector<Vec3> pts(2000);
+  for (Vec3& p : pts) p = Vec3(n(rng), 0.5f * n(rng), n(rng));
+  const Mesh a = convex_hull_mesh(pts);
+  std::shuffle(pts.begin(), pts.end(), rng);
+  const Mesh b = convex_hull_mesh(pts);
+  ASSERT_GT(a.triangles.size(), 20u);
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_TRUE(check_mesh(a).watertight()) << check_mesh(a).describe();
 }
 
 }  // namespace

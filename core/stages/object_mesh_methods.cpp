@@ -7,14 +7,44 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <array>
+#include <numeric>
+#include <tuple>
 
 #include "mesh/poisson_module.h"
 
 namespace holo {
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// CGAL's hull comes out in an order that changes from run to run (the same
+// hull, its vertices and faces listed otherwise: the exported model's bytes
+// differed between two runs of one scan). Vertices sorted by position,
+// each triangle from its least vertex on (its orientation kept), triangles
+// sorted: one order for one hull.
+Mesh in_canonical_order(Mesh m) {
+  std::vector<uint32_t> order(m.vertices.size());
+  std::iota(order.begin(), order.end(), 0u);
+  auto less = [&](uint32_t a, uint32_t b) {
+    const Vec3 &p = m.vertices[a], &q = m.vertices[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<uint32_t> rank(order.size());
+  std::vector<Vec3> vertices(order.size());
+  for (uint32_t r = 0; r < order.size(); ++r)
+    rank[order[r]] = r, vertices[r] = m.vertices[order[r]];
+  for (Tri& t : m.triangles) {
+    for (auto& v : t) v = rank[v];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(m.triangles.begin(), m.triangles.end());
+  m.vertices = std::move(vertices);
+  return m;
 }
+
+}  // namespace
 
 Mesh convex_hull_mesh(const std::vector<Vec3>& pts) {
   Mesh m;
@@ -35,7 +65,7 @@ Mesh convex_hull_mesh(const std::vector<Vec3>& pts) {
     for (size_t i = 1; i + 1 < poly.size(); ++i)
       m.triangles.push_back({poly[0], poly[i], poly[i + 1]});
   }
-  return m;
+  return in_canonical_order(std::move(m));
 }
 
 Mesh advancing_front_mesh(const std::vector<Vec3>& pts) {
