@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace holo {
@@ -17,6 +18,15 @@ class UnionFind {
     return x;
   }
   void unite(uint32_t a, uint32_t b) { parent_[find(a)] = find(b); }
+  // The lower root becomes the root of both. For a mesh numbered in the
+  // order its triangles use the vertices, each new vertex hangs straight
+  // under its piece's old root, so finds stay one step deep (unite's
+  // newest-root chains made the mesh's pieces 5x slower at 3 M triangles).
+  void unite_low(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a < b) std::swap(a, b);
+    parent_[a] = b;
+  }
 
  private:
   std::vector<uint32_t> parent_;

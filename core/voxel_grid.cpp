@@ -6,32 +6,60 @@
 namespace holo {
 namespace {
 
-// Sorts (key, index) pairs by key with an LSD radix sort on the 63 used key
-// bits, 16 bits a pass: for 10^5..10^7 points it beats std::sort by 3-5x here.
-void radix_sort(std::vector<std::pair<uint64_t, uint32_t>>& a) {
+// Sorts (key, index) pairs by the key's low `bits` bits (the rest are 0) with
+// a stable LSD radix sort, 11 bits a pass: 2048 counters and as many write
+// streams stay in cache, where 16-bit digits' 65536 did not (1.5 M keys:
+// 45 ms against 73 here); for 10^5..10^7 points it beats std::sort by 4x.
+void radix_sort(std::vector<std::pair<uint64_t, uint32_t>>& a, int bits) {
+  constexpr int kDigit = 11;
+  constexpr uint64_t kMask = (1u << kDigit) - 1;
   std::vector<std::pair<uint64_t, uint32_t>> tmp(a.size());
-  std::vector<uint32_t> count(1 << 16);
-  for (int shift = 0; shift < 64; shift += 16) {
+  std::vector<uint32_t> count(size_t(1) << kDigit);
+  for (int shift = 0; shift < bits; shift += kDigit) {
     std::fill(count.begin(), count.end(), 0);
-    for (const auto& e : a) ++count[(e.first >> shift) & 0xffff];
+    for (const auto& e : a) ++count[(e.first >> shift) & kMask];
     // Skip a pass whose digit is the same for every key.
-    if (count[(a.front().first >> shift) & 0xffff] == a.size()) continue;
+    if (count[(a.front().first >> shift) & kMask] == a.size()) continue;
     uint32_t sum = 0;
     for (auto& c : count) {
       const uint32_t n = c;
       c = sum;
       sum += n;
     }
-    for (const auto& e : a) tmp[count[(e.first >> shift) & 0xffff]++] = e;
+    for (const auto& e : a) tmp[count[(e.first >> shift) & kMask]++] = e;
     a.swap(tmp);
   }
 }
 
+int bits_for(uint64_t span) {
+  int b = 0;
+  while (b < 21 && (span >> b) != 0) ++b;
+  return b;
+}
+
+// The points' voxel keys packed to the box they span (each axis's cells less
+// its least, in the bits its span needs) and sorted: voxel_key's order (x,
+// then y, then z) in about 40 bits for a room, not 63, so fewer passes.
 std::vector<std::pair<uint64_t, uint32_t>> sorted_keys(const std::vector<Vec3>& pts, float leaf) {
   const float inv = 1.0f / leaf;
   std::vector<std::pair<uint64_t, uint32_t>> keys(pts.size());
-  for (uint32_t i = 0; i < pts.size(); ++i) keys[i] = {voxel_key(pts[i], inv), i};
-  if (!keys.empty()) radix_sort(keys);
+  constexpr uint64_t kField = (1u << 21) - 1;
+  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
+  for (uint32_t i = 0; i < pts.size(); ++i) {
+    const uint64_t k = voxel_key(pts[i], inv);
+    keys[i] = {k, i};
+    for (int a = 0; a < 3; ++a) {
+      const uint64_t c = (k >> (42 - 21 * a)) & kField;
+      lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
+    }
+  }
+  if (keys.empty()) return keys;
+  const int by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
+  const int bits = bits_for(hi[0] - lo[0]) + by + bz;
+  for (auto& [k, i] : keys)
+    k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
+        ((k & kField) - lo[2]);
+  radix_sort(keys, bits);
   return keys;
 }
 

@@ -65,33 +65,40 @@ Mesh weld(const Mesh& in, float tol, CleanStats& st) {
   return out;
 }
 
-// Keeps the triangles for which keep[t] is true and drops unused vertices.
-// Sized once up front: at 3 million triangles the growth copies were a third of it.
-Mesh filter_triangles(const Mesh& in, const std::vector<char>& keep) {
-  Mesh out;
-  out.group_names = in.group_names;
-  const size_t kept = size_t(std::count(keep.begin(), keep.end(), char(1)));
-  out.triangles.reserve(kept);
-  out.triangle_group.reserve(kept);
-  out.triangle_source.reserve(kept);
-  out.vertices.reserve(std::min(in.vertices.size(), 3 * kept));
-  std::vector<uint32_t> remap(in.vertices.size(), UINT32_MAX);
-  for (size_t t = 0; t < in.triangles.size(); ++t) {
+// Keeps the triangles for which keep[t] is true, in place, and drops the
+// vertices no kept triangle uses (the rest numbered in the order the kept
+// triangles use them, as weld numbers them). In place: a filtered copy of 3
+// million triangles took 50 ms, most of it faulting in the copy's pages.
+void keep_triangles(Mesh& m, const std::vector<char>& keep) {
+  const size_t n = m.triangles.size();
+  if (m.triangle_source.empty()) {
+    m.triangle_source.resize(n);
+    std::iota(m.triangle_source.begin(), m.triangle_source.end(), 0u);
+  }
+  std::vector<uint32_t> remap(m.vertices.size(), UINT32_MAX);
+  std::vector<Vec3> vertices;
+  vertices.reserve(m.vertices.size());
+  size_t w = 0;
+  for (size_t t = 0; t < n; ++t) {
     if (!keep[t]) continue;
     Tri f;
     for (int k = 0; k < 3; ++k) {
-      uint32_t& r = remap[in.triangles[t][k]];
+      uint32_t& r = remap[m.triangles[t][k]];
       if (r == UINT32_MAX) {
-        r = uint32_t(out.vertices.size());
-        out.vertices.push_back(in.vertices[in.triangles[t][k]]);
+        r = uint32_t(vertices.size());
+        vertices.push_back(m.vertices[m.triangles[t][k]]);
       }
       f[k] = r;
     }
-    out.triangles.push_back(f);
-    out.triangle_group.push_back(in.triangle_group[t]);
-    out.triangle_source.push_back(in.triangle_source.empty() ? uint32_t(t) : in.triangle_source[t]);
+    m.triangles[w] = f;
+    m.triangle_group[w] = m.triangle_group[t];
+    m.triangle_source[w] = m.triangle_source[t];
+    ++w;
   }
-  return out;
+  m.triangles.resize(w);
+  m.triangle_group.resize(w);
+  m.triangle_source.resize(w);
+  m.vertices = std::move(vertices);
 }
 
 // Connected pieces of the mesh: each vertex's piece, and each piece's area.
@@ -104,8 +111,8 @@ struct Pieces {
 Pieces find_pieces(const Mesh& m) {
   UnionFind uf(m.vertices.size());
   for (const Tri& f : m.triangles) {
-    uf.unite(f[0], f[1]);
-    uf.unite(f[1], f[2]);
+    uf.unite_low(f[0], f[1]);
+    uf.unite_low(f[1], f[2]);
   }
   Pieces p;
   p.of_vertex.resize(m.vertices.size());
@@ -214,7 +221,7 @@ void remove_pieces(Mesh& m, const CleanOptions& o, CleanStats& st) {
     keep[t] = d == 0;
   }
   // The welded mesh is numbered in use order already: nothing to do when all stay.
-  if (std::find(keep.begin(), keep.end(), char(0)) != keep.end()) m = filter_triangles(m, keep);
+  if (std::find(keep.begin(), keep.end(), char(0)) != keep.end()) keep_triangles(m, keep);
 }
 
 // PCL's statistical outlier removal on voxel centroids (not on every vertex:
@@ -260,7 +267,7 @@ void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st
       ++st.outlier_triangles;
     }
   }
-  if (st.outlier_triangles) m = filter_triangles(m, keep);
+  if (st.outlier_triangles) keep_triangles(m, keep);
 }
 
 void run_clean(const PipelineData& in, const CleanOptions& o, CleanOut& out,
