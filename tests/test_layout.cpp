@@ -159,8 +159,10 @@ TEST(HardRoomDoors, TheDoorWidthIsAParameter) {
 // A window whose wall was seen round it (beside, under and over it) is found
 // with its width, sill and head, and the shell has a window face; rooms with
 // round unseen patches in their walls and no window get none. (16 of the 20
-// alcoves' windows at seeds 1-20 are found, 27 of 40 at seeds 21-60, none
-// invented; the others have a round unseen patch run into them. Before
+// alcoves' windows at seeds 1-20 are found, none invented; 27 of 40 at seeds
+// 21-60, where seed 39 has a round patch 0.4 m wide taken for a window and
+// seeds 45 and 54 a door where there is none. The windows missed have a
+// round unseen patch run into them. Before
 // 2026-12-21 the generator stood cabinets up to 2.3 m in front of windows and
 // put 0.28 m slits on short walls: 7 of 20.)
 TEST(HardRoomWindows, AWindowSeenRoundIsFoundAndNoneIsInvented) {
