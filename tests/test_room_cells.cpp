@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "error.h"
 #include "layout/cell_raster.h"
@@ -358,6 +359,27 @@ TEST(RoomCells, TheHallBeforeABoothIsNotTheBooth) {
   ASSERT_EQ(booth.rooms.size(), 1u);
   EXPECT_NEAR(booth.rooms[0].area, 16.0, 1e-6);
   EXPECT_EQ(booth.rooms[0].polygon.size(), 4u);
+  // Turned 37 degrees about a point far off (the cells know no axes): the same booth.
+  const double c = std::cos(37 * std::numbers::pi / 180),
+               sn = std::sin(37 * std::numbers::pi / 180);
+  auto turn = [&](const V2& p) {
+    return V2(c * p.x() - sn * p.y() + 40, sn * p.x() + c * p.y() - 25);
+  };
+  std::vector<LayoutLine> turned = lines;
+  for (LayoutLine& l : turned) {
+    l.point = turn(l.point);
+    l.dir = V2(c * l.dir.x() - sn * l.dir.y(), sn * l.dir.x() + c * l.dir.y());
+  }
+  Ring turned_fp;
+  for (const V2& p : fp) turned_fp.push_back(turn(p));
+  const CellRooms again = choose_rooms(turned, turned_fp, kCells, turn(V2(2, -0.5)));
+  ASSERT_EQ(again.rooms.size(), 1u);
+  EXPECT_NEAR(again.rooms[0].area, 16.0, 1e-6);
+  EXPECT_EQ(again.rooms[0].polygon.size(), 4u);
+  for (const V2& p : again.rooms[0].polygon)
+    EXPECT_NEAR(
+        distance_to_ring({turn(V2(0, 0)), turn(V2(4, 0)), turn(V2(4, 4)), turn(V2(0, 4))}, p), 0.0,
+        1e-6);
   // The rule off (layout.beyond_walled 0): the hall is room too.
   CellOptions off = kCells;
   off.beyond_walled = 0;
