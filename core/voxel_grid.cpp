@@ -38,9 +38,11 @@ int bits_for(uint64_t span) {
 }
 
 // The points' voxel keys packed to the box they span (each axis's cells less
-// its least, in the bits its span needs) and sorted: voxel_key's order (x,
-// then y, then z) in about 40 bits for a room, not 63, so fewer passes.
-std::vector<std::pair<uint64_t, uint32_t>> sorted_keys(const std::vector<Vec3>& pts, float leaf) {
+// its least, in the bits its span needs): voxel_key's order (x, then y, then
+// z) in about 40 bits for a room at a weld's half millimetre, not 63, and
+// under 20 at the outlier filter's 10 cm. `bits`: how many the keys use.
+std::vector<std::pair<uint64_t, uint32_t>> packed_keys(const std::vector<Vec3>& pts, float leaf,
+                                                       int& bits) {
   const float inv = 1.0f / leaf;
   std::vector<std::pair<uint64_t, uint32_t>> keys(pts.size());
   constexpr uint64_t kField = (1u << 21) - 1;
@@ -53,22 +55,48 @@ std::vector<std::pair<uint64_t, uint32_t>> sorted_keys(const std::vector<Vec3>& 
       lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
     }
   }
+  bits = 0;
   if (keys.empty()) return keys;
   const int by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
-  const int bits = bits_for(hi[0] - lo[0]) + by + bz;
+  bits = bits_for(hi[0] - lo[0]) + by + bz;
   for (auto& [k, i] : keys)
     k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
         ((k & kField) - lo[2]);
-  radix_sort(keys, bits);
   return keys;
 }
+
+// ...sorted by key (stable: a voxel's points in index order).
+std::vector<std::pair<uint64_t, uint32_t>> sorted_keys(const std::vector<Vec3>& pts, float leaf) {
+  int bits = 0;
+  auto keys = packed_keys(pts, leaf, bits);
+  if (!keys.empty()) radix_sort(keys, bits);
+  return keys;
+}
+
+// Keys of at most this many bits are numbered through a table with a slot per
+// cell of the box (4 bytes each: 16 MB at most) instead of being sorted.
+constexpr int kTableBits = 22;
 
 }  // namespace
 
 std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float leaf,
                                        size_t* voxel_count) {
-  const auto keys = sorted_keys(points, leaf);
+  int bits = 0;
+  auto keys = packed_keys(points, leaf, bits);
   std::vector<uint32_t> out(points.size());
+  if (!keys.empty() && bits <= kTableBits) {
+    // A coarse grid (the outlier filter's 10 cm: some 10^4 voxels for 10^6
+    // points): the occupied cells numbered in key order, as the sort would,
+    // without sorting the points (1.5 M: 40 -> 10 ms).
+    std::vector<uint32_t> number(size_t(1) << bits, 0);
+    for (const auto& [k, i] : keys) number[k] = 1;
+    uint32_t voxels = 0;
+    for (uint32_t& n : number) n = n ? voxels++ : 0;
+    for (const auto& [k, i] : keys) out[i] = number[k];
+    if (voxel_count) *voxel_count = voxels;
+    return out;
+  }
+  if (!keys.empty()) radix_sort(keys, bits);
   uint32_t voxel = 0;
   for (size_t i = 0; i < keys.size(); ++i) {
     if (i > 0 && keys[i].first != keys[i - 1].first) ++voxel;

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
+#include <tuple>
 
 #include "error.h"
 #include "label_layout.h"
@@ -14,6 +17,7 @@
 #include "mesh/triangulate.h"
 #include "polygon2d.h"
 #include "testing/cell_fixtures.h"
+#include "voxel_grid.h"
 
 namespace holo::testing {
 namespace {
@@ -207,6 +211,32 @@ TEST(LayoutLines, ADoorWidthGapIsFilledAWiderOneIsNot) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_NEAR(lines[0].seen_share(1.05, 1.95), 1.0, 1e-9);  // 1 m: a door, filled
   EXPECT_NEAR(lines[0].seen_share(2.55, 3.95), 0.0, 1e-9);  // 1.5 m: an opening, not
+}
+
+// Voxels are numbered in the order of their cells (x, then y, then z), each
+// point its cell's number, whether the grid is coarse (a table of cells) or
+// fine (a sort of the points): downstream stages depend on that order.
+TEST(VoxelGrid, AssignmentNumbersTheCellsInOrderCoarseOrFine) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-4, 6);
+  std::vector<Vec3> pts(20000);
+  for (Vec3& p : pts) p = Vec3(u(rng), 0.3f * u(rng), u(rng));
+  for (float leaf : {0.1f, 0.002f}) {
+    std::map<std::tuple<long, long, long>, uint32_t> cells;
+    const float inv = 1.0f / leaf;  // as voxel_key scales
+    auto cell = [&](const Vec3& p) {
+      return std::tuple<long, long, long>(long(std::floor(p.x() * inv)),
+                                          long(std::floor(p.y() * inv)),
+                                          long(std::floor(p.z() * inv)));
+    };
+    for (const Vec3& p : pts) cells[cell(p)] = 0;
+    uint32_t n = 0;
+    for (auto& [c, id] : cells) id = n++;
+    size_t count = 0;
+    const std::vector<uint32_t> vox = voxel_assignment(pts, leaf, &count);
+    EXPECT_EQ(count, cells.size()) << leaf;
+    for (size_t i = 0; i < pts.size(); ++i) ASSERT_EQ(vox[i], cells[cell(pts[i])]) << leaf;
+  }
 }
 
 }  // namespace
