@@ -50,6 +50,7 @@ bool clip(const LayoutLine& l, const V2& lo, const V2& hi, V2& a, V2& b);
 struct Edge {
   int a = -1, b = -1, line = -1;
   double length = 0, w = 0;  // w: what a boundary along it costs
+  double seen = 0;           // the share of it its line was seen along
   V2 p, q;                   // its ends
 };
 
@@ -99,6 +100,7 @@ class Cells {
   Arr arr_;
   std::vector<Arr::Face_const_handle> face_;  // by cell
   std::vector<double> area_, cover_;
+  std::vector<V2> centre_;  // by cell: its corners' mean
   std::vector<Edge> edges_;
   std::vector<std::vector<int>> cell_edges_;
   std::map<const void*, int> edge_of_;  // halfedge -> edges_ index

@@ -37,8 +37,6 @@ bool Cells::is_mouth(size_t line, double t0, double t1) const {
 // when there is none (the labelling stands).
 bool Cells::cut_mouth(const std::vector<bool>& in) {
   if (o_.mouth_walled > 1 || o_.beyond_walled <= 0) return false;
-  std::vector<V2> centre(count());
-  for (size_t f = 0; f < count(); ++f) centre[f] = vertex_mean(face_ring(face_[f]));
   double best_area = 0;
   std::vector<size_t> best;
   std::vector<int> part(count());
@@ -48,7 +46,7 @@ bool Cells::cut_mouth(const std::vector<bool>& in) {
       // Every cell lies on one side of the line (it is in the arrangement).
       size_t beyond = 0, inner = 0;
       for (size_t f = 0; f < count(); ++f) {
-        part[f] = side * l.offset_of(centre[f]) > 0 ? 1 : 0;
+        part[f] = side * l.offset_of(centre_[f]) > 0 ? 1 : 0;
         if (in[f]) ++(part[f] ? beyond : inner);
       }
       if (!beyond || !inner) continue;
@@ -61,14 +59,8 @@ bool Cells::cut_mouth(const std::vector<bool>& in) {
           m.t1 = std::max({m.t1, l.t_of(e.p), l.t_of(e.q)});
         } else if (ia != ib && e.line != int(li)) {
           const int p = part[size_t(ia ? e.a : e.b)];
-          double seen = 0;
-          if (e.line >= 0) {
-            const LayoutLine& el = lines_[size_t(e.line)];
-            const double ta = el.t_of(e.p), tb = el.t_of(e.q);
-            seen = el.seen_share(std::min(ta, tb), std::max(ta, tb));
-          }
           m.length[p] += e.length;
-          m.wall[p] += e.length * seen;
+          m.wall[p] += e.length * e.seen;
         }
       }
       // One gap (not the line crossing the room in pieces), a mouth in a wall.

@@ -118,19 +118,16 @@ size_t Cells::fill_notches(std::vector<bool>& in) const {
       longest = &e;
   if (!longest) return 0;
   const V2 u = (longest->q - longest->p).normalized(), v(-u.y(), u.x());
-  std::vector<V2> centre(count());
   V2 lo(1e30, 1e30), hi(-1e30, -1e30);
   for (size_t f = 0; f < count(); ++f) {
-    const Ring ring = face_ring(face_[f]);
-    centre[f] = vertex_mean(ring);
     if (!in[f]) continue;
-    for (const V2& p : ring) {
+    for (const V2& p : face_ring(face_[f])) {
       const V2 c(p.dot(u), p.dot(v));
       lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
     }
   }
   auto in_box = [&](size_t f) {
-    const V2 c(centre[f].dot(u), centre[f].dot(v));
+    const V2 c(centre_[f].dot(u), centre_[f].dot(v));
     return (c.array() > lo.array()).all() && (c.array() < hi.array()).all();
   };
   size_t flipped = 0;
@@ -166,8 +163,6 @@ size_t Cells::fill_notches(std::vector<bool>& in) const {
 // covered), kept when the full energy goes down and no corner is added. Each line
 // is tried from both sides, the best cut first, until none helps.
 size_t Cells::trim_sides(std::vector<bool>& in) const {
-  std::vector<V2> centre(count());
-  for (size_t f = 0; f < count(); ++f) centre[f] = vertex_mean(face_ring(face_[f]));
   size_t trimmed = 0;
   double current = energy(in);
   int current_corners = corners(in);
@@ -179,7 +174,7 @@ size_t Cells::trim_sides(std::vector<bool>& in) const {
         std::vector<size_t> cut;
         double area = 0, covered = 0;
         for (size_t f = 0; f < count(); ++f)
-          if (in[f] && side * l.offset_of(centre[f]) > 0) {
+          if (in[f] && side * l.offset_of(centre_[f]) > 0) {
             cut.push_back(f);
             area += area_[f];
             covered += area_[f] * cover_[f];

@@ -110,6 +110,7 @@ void Cells::measure_cells(const Raster& ras) {
     face_.push_back(f);
     const Ring ring = face_ring(f);
     area_.push_back(std::abs(signed_area(ring)));
+    centre_.push_back(vertex_mean(ring));
     cover_.push_back(cover_of(ring, ras));
   }
 }
@@ -124,13 +125,12 @@ void Cells::measure_edges() {
     e.p = to_v2(h->source()->point());
     e.q = to_v2(h->target()->point());
     e.length = (e.q - e.p).norm();
-    double seen = 0;
     if (e.line >= 0) {
       const LayoutLine& l = lines_[size_t(e.line)];
       const double ta = l.t_of(e.p), tb = l.t_of(e.q);
-      seen = l.seen_share(std::min(ta, tb), std::max(ta, tb));
+      e.seen = l.seen_share(std::min(ta, tb), std::max(ta, tb));
     }
-    e.w = e.length * (o_.length_cost + o_.boundary_cost * (1 - seen));
+    e.w = e.length * (o_.length_cost + o_.boundary_cost * (1 - e.seen));
     const int id = int(edges_.size());
     edge_of_[&*h] = id;
     edge_of_[&*h->twin()] = id;
