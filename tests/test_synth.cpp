@@ -107,7 +107,7 @@ TEST(Synth, EveryWindowCanBeSeen) {
     SynthOptions o;
     o.layout = "alcove";
     o.seed = seed;
-    std::mt19937_64 rng(o.seed * 7919ull + 17);  // as synth_room draws it
+    std::mt19937_64 rng = synth::layout_stream(o);
     const synth::Layout L = synth::build_layout(o, rng);
     ASSERT_EQ(L.windows.size(), 1u) << "seed " << seed;
     const synth::Window& w = L.windows[0];

@@ -120,6 +120,12 @@ std::vector<std::string> layout_names(bool hard);
 std::vector<std::string> all_layout_names();  // every layout, in the suites or not
 
 Layout build_layout(const SynthOptions& opt, std::mt19937_64& rng);
+// The random stream a room's layout is drawn from (synth_room's, and a
+// test's that rebuilds the layout alone).
+inline std::mt19937_64 layout_stream(const SynthOptions& opt) {
+  return std::mt19937_64(opt.seed * 7919ull + 17);
+}
+
 // Another session's coverage of the same room: its unseen patches (walls,
 // floor, ceiling; a hard room's large floor patches) and its fragments drawn
 // anew from `rng`; the room itself (footprint, furniture, openings) kept.

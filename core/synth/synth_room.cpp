@@ -104,7 +104,7 @@ double truth_objects(const Layout& L, const HeadPose& hp, GroundTruth& gt) {
 }
 
 SynthRoom build(const SynthOptions& opt, double step) {
-  std::mt19937_64 layout_rng(opt.seed * 7919ull + 17);
+  std::mt19937_64 layout_rng = layout_stream(opt);
   std::mt19937_64 surface_rng(opt.seed * 104729ull + 3);
   Layout L = build_layout(opt, layout_rng);
   // Another session: the same room, drawn on from a stream of its own.

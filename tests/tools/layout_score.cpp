@@ -107,16 +107,17 @@ std::string space_of(const std::string& file) {
   return file.substr(0, file.find('/'));
 }
 
-// How many of a combination's values are their parameter's declared default.
-// Where the other spaces cannot tell combinations apart (a rule none of them
-// needs), the held-out scan gets the defaults, the rule as designed, not
-// whichever combination the grid happens to list first.
+// A grid value that reads as the number `def`.
 bool same_number(const std::string& text, double def) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   return end != text.c_str() && *end == 0 && std::abs(v - def) < 1e-9;
 }
 
+// How many of a combination's values are their parameter's declared default.
+// Where the other spaces cannot tell combinations apart (a rule none of them
+// needs), the held-out scan gets the defaults, the rule as designed, not
+// whichever combination the grid happens to list first.
 int at_default(const Sets& sets) {
   int n = 0;
   for (const auto& [id, value] : sets)
