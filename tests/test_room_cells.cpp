@@ -49,6 +49,26 @@ TEST(CellRaster, CoverIsTheShareOfPixelsInTheGrownFootprint) {
   EXPECT_NEAR(cover_of(rect(-1, 0, 0, 1), marked), 0.6, 1e-9);
 }
 
+// The surfaces near the floor (their outline, holes among its rings) keep the
+// footprint's cover whole; elsewhere on the footprint it counts for
+// overhead_cover, but only behind a low line seen over (Raster::over).
+TEST(CellRaster, FootprintWithoutFeetCountsOnlyWhereItWasSeenOver) {
+  const Ring fp = rect(0, 0, 4, 1);
+  Raster r = rasterize(fp, V2(-1, -1), V2(5, 2), 0.1, 0.0);
+  mark_feet(r, {rect(0, 0, 3, 1), rect(1, 0.2, 1.6, 0.8)}, 0.1, 0.3);  // a hole at x 1..1.6
+  EXPECT_NEAR(cover_of(rect(3.2, 0, 4, 1), r), 1.0, 1e-9);             // not seen over: whole
+  r.over.assign(r.in.size(), 1);
+  EXPECT_NEAR(cover_of(rect(0, 0, 0.9, 1), r), 1.0, 1e-9);
+  EXPECT_NEAR(cover_of(rect(1.2, 0.4, 1.4, 0.6), r), 0.3, 1e-9);  // in the hole
+  EXPECT_NEAR(cover_of(rect(2.9, 0, 3.1, 1), r), 1.0, 1e-9);      // within the margin
+  EXPECT_NEAR(cover_of(rect(3.2, 0, 4, 1), r), 0.3, 1e-9);
+  EXPECT_NEAR(cover_of(rect(4.2, 0, 4.5, 1), r), 0.0, 1e-9);  // off the footprint
+  // overhead_cover 1 (the rule off): nothing marked.
+  Raster off = rasterize(fp, V2(-1, -1), V2(5, 2), 0.1, 0.0);
+  mark_feet(off, {rect(0, 0, 3, 1)}, 0.1, 1.0);
+  EXPECT_TRUE(off.feet.empty());
+}
+
 TEST(CellRaster, AHugeBoxGetsCoarserPixelsNotGigabytes) {
   const Ring fp = rect(0, 0, 10000, 10000);
   const Raster r = rasterize(fp, V2(0, 0), V2(10000, 10000), 0.05, 0.0);
@@ -391,6 +411,47 @@ TEST(RoomCells, TheHallBeforeABoothIsNotTheBooth) {
   for (size_t i = 4; i < 7; ++i) lines[i].seen.assign(lines[i].seen.size(), 0);
   lines[3].seen.assign(lines[3].seen.size(), 0);
   EXPECT_NEAR(choose_rooms(lines, fp, kCells, V2(2, -0.5)).rooms[0].area, 88.0, 1e-6);
+}
+
+TEST(RoomCells, WhatWasSeenOnlyOverAParapetAcrossTheRoomIsNotTheRoom) {
+  // A 4 x 3 room (x 0..4) ending at a parapet 0.9 m high across its whole
+  // width at x = 4, seen from the wearer at (1, 1.5). Its long walls run on
+  // to x = 6 and were seen there above the parapet (the footprint reaches x
+  // 6), but nothing near the floor was seen past the parapet.
+  std::vector<LayoutLine> lines = seen_from_inside(walls_along(rect(0, 0, 6, 3), {1}));
+  lines.push_back(line_seen(V2(6, 0), V2(6, 3), [](double) { return false; }));
+  LayoutLine parapet = line_seen(V2(4, 0), V2(4, 3), [](double) { return true; });
+  parapet.source = LayoutLine::Source::kEvidence;
+  parapet.front = V2(-1, 0);
+  parapet.top = parapet.tall = 0.9;
+  parapet.support = 3.0;
+  lines.push_back(parapet);
+  const Ring fp = shrunk(rect(0, 0, 6, 3), 0.05);
+  const std::vector<Ring> feet = {shrunk(rect(0, 0, 4.05, 3), 0.05)};
+  const V2 eye(1, 1.5);
+  const CellRooms room = choose_rooms(lines, fp, kCells, eye, {}, feet);
+  ASSERT_EQ(room.rooms.size(), 1u);
+  EXPECT_NEAR(room.rooms[0].area, 12.0, 1e-6);
+  // The rule off, or no feet known: the space past the parapet is room.
+  CellOptions off = kCells;
+  off.overhead_cover = 1;
+  EXPECT_NEAR(choose_rooms(lines, fp, off, eye, {}, feet).rooms[0].area, 18.0, 1e-6);
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, eye).rooms[0].area, 18.0, 1e-6);
+  // Floor seen past it (the wearer walked there): room.
+  EXPECT_NEAR(choose_rooms(lines, fp, kCells, eye, {}, {fp}).rooms[0].area, 18.0, 1e-6);
+  // A table 1.5 m long, not across the room: looked over, but not where the room ends.
+  std::vector<LayoutLine> table = lines;
+  table.back() = line_seen(V2(4, 0.75), V2(4, 2.25), [](double) { return true; });
+  table.back().source = LayoutLine::Source::kEvidence;
+  table.back().front = V2(-1, 0);
+  table.back().top = table.back().tall = 0.9;
+  table.back().support = 1.5;
+  EXPECT_NEAR(choose_rooms(table, fp, kCells, eye, {}, feet).rooms[0].area, 18.0, 1e-6);
+  // A wall above the eyes there instead is a wall (the shadow rule's, not this one's).
+  std::vector<LayoutLine> tall = lines;
+  tall.back().source = LayoutLine::Source::kWall;
+  tall.back().tall = tall.back().top = 2.4;
+  EXPECT_NEAR(choose_rooms(tall, fp, off, eye, {}, feet).rooms[0].area, 12.0, 1e-6);
 }
 
 TEST(RoomCells, NoFootprintIsAnError) {

@@ -57,7 +57,8 @@ struct Edge {
 class Cells {
  public:
   Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o,
-        const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent);
+        const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent,
+        const std::vector<Ring>& feet = {});
 
   size_t count() const { return area_.size(); }
 

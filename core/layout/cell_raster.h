@@ -22,6 +22,14 @@ struct Raster {
   double enclosed_cover = 0;
   // Pixels behind a seen wall: uncovered whatever the footprint says.
   std::vector<uint8_t> shadow;
+  // Pixels near a surface low over the floor (the floor, the feet of walls and
+  // furniture): where the footprint holds none, only what was seen higher up
+  // (over something) covers it, and it counts for `overhead_cover`. Empty: off.
+  std::vector<uint8_t> feet;
+  double overhead_cover = 1;
+  // Pixels behind a low line seen from the wearer's side (Sight::mark_seen_over):
+  // only there does missing near-floor evidence lower the cover.
+  std::vector<uint8_t> over;
 
   bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
   bool at(int i, int j) const { return inside(i, j) && in[size_t(j * nx + i)]; }
@@ -36,6 +44,10 @@ constexpr double kMaxRasterPixels = 4e6;
 // The footprint `fp` on pixels of `cell` m over the box [lo, hi] (coarser
 // when the box would need more than kMaxRasterPixels), grown by `margin` m.
 Raster rasterize(const Ring& fp, const V2& lo, const V2& hi, double cell, double margin);
+
+// Marks the pixels inside `feet` (rings, holes among them: a pixel inside an
+// odd number of rings is in), grown by `margin` m (Raster::feet).
+void mark_feet(Raster& ras, const std::vector<Ring>& feet, double margin, double overhead_cover);
 
 // The share of `ring` (a convex cell) the raster covers: its pixels' mean
 // value; a ring thinner than a pixel takes the value at its centre.

@@ -150,6 +150,29 @@ void Sight::mark_shadows(Raster& ras) const {
   }
 }
 
+// A line the wearer looked over, across the room: the window end's parapet
+// with curtains and a deep sill behind it, the railing of a gallery. What was
+// seen past it but nowhere near its floor is not where the wearer walked.
+void Sight::mark_seen_over(Raster& ras) const {
+  if (ras.feet.empty() || o_.shadow_depth <= 0 || !viewpoint_) return;
+  ras.over.assign(ras.in.size(), 0);
+  for (size_t k = 0; k < lines_.size(); ++k) {
+    const LayoutLine& l = lines_[k];
+    const double across = extent_[k].t.second - extent_[k].t.first;
+    if ((l.source != LayoutLine::Source::kWall && l.source != LayoutLine::Source::kEvidence) ||
+        l.excluded || !l.seen_from_one_side() || l.tall >= o_.eye_height ||
+        l.support < o_.over_span * across || l.front.dot(*viewpoint_ - l.point) <= 0)
+      continue;
+    for (int j = 0; j < ras.ny; ++j)
+      for (int i = 0; i < ras.nx; ++i) {
+        const V2 p = ras.centre(i, j);
+        const double behind = -l.front.dot(p - l.point);
+        if (behind < o_.shadow_start || behind > o_.shadow_depth || !l.seen_at(p)) continue;
+        ras.over[size_t(j * ras.nx + i)] = 1;
+      }
+  }
+}
+
 // A wall seen only from the side away from where the scan started, higher
 // than the wearer's eyes: the wearer walked past it, through a door in it,
 // into the space beyond, a room of its own. Where it was seen, and across

@@ -74,6 +74,7 @@ void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions
   const V2 nrm = l.normal();
   const double cos_n = std::cos(o.measure_angle * kDeg);
   double facing = 0, on = 0;
+  std::vector<double> heights;
   for (const WallPoint& w : pts) {
     if (std::abs(l.offset_of(w.p)) > o.near || std::abs(w.n.dot(nrm)) < cos_n) continue;
     const double k = std::floor((l.t_of(w.p) - tmin) / l.step);
@@ -81,8 +82,15 @@ void measure(LayoutLine& l, const std::vector<WallPoint>& pts, const LineOptions
     facing += w.n.dot(nrm) > 0 ? 1 : -1;
     ++on;
     l.top = std::max(l.top, w.h);
+    heights.push_back(w.h);
     l.seen[size_t(k)] = 1;
     if (w.h >= o.high_from) l.high[size_t(k)] = 1;
+  }
+  l.tall = 0;
+  if (!heights.empty()) {
+    const size_t q = std::min(heights.size() - 1, size_t(o.tall_share * double(heights.size())));
+    std::nth_element(heights.begin(), heights.begin() + long(q), heights.end());
+    l.tall = heights[q];
   }
   size_t seen = 0;
   for (uint8_t s : l.seen) seen += s;

@@ -42,6 +42,9 @@ struct LayoutLine {
   // or too little to tell.
   V2 front{0, 0};
   double top = 0;  // m above the floor: the highest point seen on it
+  // m above the floor: the height LineOptions::tall_share of its points lie
+  // under (a parapet with a few strays above it is still low).
+  double tall = 0;
 
   V2 normal() const { return V2(-dir.y(), dir.x()); }
   double offset_of(const V2& q) const { return (q - point).dot(normal()); }
@@ -98,6 +101,7 @@ struct LineOptions {
   double band_angle = 25.84;         // deg: ...along a band its direction is within this of
   double band_step = 0.05;           // m: a band end that moves less gets no side of its own
   double extent_trim = 0.005;        // the room's extent leaves this share out at each end
+  double tall_share = 0.9;           // a line's height (LayoutLine::tall) is this share's
 };
 
 // Dominant directions (unit, angle mod 180 deg) from wall directions weighted by

@@ -35,7 +35,8 @@ bool clip(const LayoutLine& l, const V2& lo, const V2& hi, V2& a, V2& b) {
 }
 
 Cells::Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o,
-             const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent)
+             const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent,
+             const std::vector<Ring>& feet)
     : lines_(lines), o_(o), sight_(lines, o, viewpoint, extent, footprint) {
   V2 lo = footprint[0], hi = footprint[0];
   for (const V2& p : footprint) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -43,7 +44,9 @@ Cells::Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const 
   hi_ = hi + V2(1, 1);
   build_arrangement();
   Raster ras = rasterize(footprint, lo_, hi_, o.cell, o.margin);
+  mark_feet(ras, feet, o.margin, o.overhead_cover);
   sight_.mark_shadows(ras);
+  sight_.mark_seen_over(ras);
   sight_.mark_enclosed(ras);
   measure_cells(ras);
   measure_edges();
@@ -203,9 +206,9 @@ RoomShape Cells::shape(const std::vector<int>& cells) const {
 
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
                        const CellOptions& o, const std::optional<V2>& viewpoint,
-                       const std::vector<ExtentBand>& extent) {
+                       const std::vector<ExtentBand>& extent, const std::vector<Ring>& feet) {
   if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
-  cells::Cells cells(lines, footprint, o, viewpoint, extent);
+  cells::Cells cells(lines, footprint, o, viewpoint, extent, feet);
   CellRooms out;
   out.cells = cells.count();
   const std::vector<bool> in = cells.label(out.flips);

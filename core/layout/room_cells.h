@@ -79,6 +79,14 @@ struct CellOptions {
   double beyond_walled = 0.4;     // share of the cut part's outline seen as wall
   double mouth_flank = 0.5;       // m of the wall line either side of the gap
   double mouth_flank_seen = 0.5;  // share of each flank seen
+  // The room's own evidence is what was seen near its floor (the floor, the
+  // feet of walls and furniture: choose_rooms' `feet`, their outline).
+  // Footprint outside it, behind a line lower than the eyes seen across
+  // over_span of the footprint's extent along it (a parapet, a railing, a
+  // low wall the wearer never went past; Sight::mark_seen_over), was seen
+  // only over that line, and counts as covered overhead_cover. 1: off.
+  double overhead_cover = 0.3;  // share
+  double over_span = 0.8;       // share
 };
 
 struct CellRooms {
@@ -96,6 +104,7 @@ struct CellRooms {
 // Throws holo::Error when no cell is inside.
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
                        const CellOptions& o, const std::optional<V2>& viewpoint = std::nullopt,
-                       const std::vector<ExtentBand>& extent = {});
+                       const std::vector<ExtentBand>& extent = {},
+                       const std::vector<Ring>& feet = {});
 
 }  // namespace holo

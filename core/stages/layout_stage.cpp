@@ -17,6 +17,7 @@
 #include "layout/openings.h"
 #include "layout/room_cells.h"
 #include "layout/short_walls.h"
+#include "mesh/concave_outline.h"
 #include "outline_stage.h"
 #include "scan_frame_json.h"
 #include "stage.h"
@@ -271,6 +272,18 @@ CellOptions cell_options(const LayoutOptions& o) {
   return co;
 }
 
+// Where the scan saw the room: the surfaces from just under the floor to
+// layout.low_band above it (`low`), and those to layout.foot_height above it
+// (`feet`: the floor, the feet of walls and furniture).
+void near_floor(const PointCloud& down, const Heights& h, const LayoutOptions& o,
+                std::vector<V2>& low, std::vector<V2>& feet) {
+  for (const Vec3& q : down.positions) {
+    if (q.y() <= h.floor - o.below_floor) continue;
+    if (q.y() < h.floor + o.low_band) low.emplace_back(q.x(), q.z());
+    if (q.y() < h.floor + o.foot_height) feet.emplace_back(q.x(), q.z());
+  }
+}
+
 void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
                 const StageContext& ctx) {
   const FloorOut& fl = in.get<FloorOut>();
@@ -283,12 +296,8 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   const LineOptions lo = line_options(o, h);
   const Ring footprint = to_ring(ol.footprint[0]);
   const auto& walls = in.get<WallsOut>().walls;
-  // Where the scan saw the room: the surfaces from just under the floor to
-  // 2 m above it, and the room's walls.
-  std::vector<V2> low;
-  for (const Vec3& q : down.positions)
-    if (q.y() > h.floor - o.below_floor && q.y() < h.floor + o.low_band)
-      low.emplace_back(q.x(), q.z());
+  std::vector<V2> low, feet;
+  near_floor(down, h, o, low, feet);
   std::vector<ExtentBand> extent;
   out.lines = candidate_lines(walls, footprint, pts, lo, ctx, out.directions, low, extent);
   // Where the wearer stood: a HoloLens scan's origin (floor stage).
@@ -299,7 +308,16 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   ctx.step(0.3);
   CellRooms cr;
   try {
-    cr = choose_rooms(out.lines, footprint, cell_options(o), viewpoint, extent);
+    // The outline of the surfaces near the floor: the room's own evidence,
+    // its points snapped to cells as the footprint's are (outline.cell is a
+    // fifth of outline.alpha), coarser as the downsample is.
+    constexpr double kAlphaCells = 5;
+    const double k = in.get<DownsampleOut>().coarsening;
+    const std::vector<Ring> feet_rings =
+        o.cells.overhead_cover < 1
+            ? concave_outline(feet, k * o.foot_alpha / kAlphaCells, k * o.foot_alpha)
+            : std::vector<Ring>{};
+    cr = choose_rooms(out.lines, footprint, cell_options(o), viewpoint, extent, feet_rings);
   } catch (const StageError&) {
     throw;
   } catch (const Error& e) {
@@ -377,6 +395,8 @@ void report_layout(const Pipeline& p, const LayoutOut& out, nlohmann::json& j) {
          {"through", at_floor(p, l.point)},
          {"angle_deg", std::atan2(l.dir.y(), l.dir.x()) / kDeg},
          {"seen_m", l.support},
+         {"top_m", l.top},
+         {"tall_m", l.tall},
          {"seen_from_deg", l.seen_from_one_side()
                                ? nlohmann::json(std::atan2(l.front.y(), l.front.x()) / kDeg)
                                : nlohmann::json()}});
@@ -530,6 +550,11 @@ std::vector<OptionField<LayoutOptions>> stage_fields() {
                 "the room's extent comes from its surfaces up to this over the floor..."),
       opt::real(&O::below_floor, "below_floor", "Below the floor", "m", 0, 0.5,
                 "...and from this far under it"),
+      opt::real(&O::foot_height, "foot_height", "Foot height", "m", 0.05, 2,
+                "surfaces up to this over the floor (the floor, the feet of walls and "
+                "furniture) are the room's own evidence (layout.overhead_cover)..."),
+      opt::real(&O::foot_alpha, "foot_alpha", "Foot outline radius", "m", 0.1, 5,
+                "...their outline an alpha shape of this radius (as outline.alpha)"),
       opt::real(&O::edge_seen, "edge_seen", "Wall seen share", "", 0, 1,
                 "an outline edge seen along this share of it is a wall, else gap-N"),
       opt::real(&O::edge_parallel, "edge_parallel", "Edited edge on a wall", "deg", 0, 20,
@@ -648,6 +673,17 @@ std::vector<OptionField<LayoutOptions>> cell_fields() {
       g.real(&C::kink_offset, "kink_offset", "Kink offset", "m", 0, 0.5,
              "...and lies within this of the straight edge past it goes (a wall found twice, "
              "a degree apart)"),
+  };
+}
+
+// The rules of what the room's own evidence is: a mouth in its walls, what
+// was seen over a parapet (core/layout/cell_mouths.cpp, cell_sight.h).
+std::vector<OptionField<LayoutOptions>> evidence_fields() {
+  using C = CellOptions;
+  using L = LineOptions;
+  const auto g = opt::group(&LayoutOptions::cells);
+  const auto gl = opt::group(&LayoutOptions::lines);
+  return {
       g.real(&C::mouth_walled, "mouth_walled", "Mouth: room walled", "", 0, 1.01,
              "where the room runs on through a gap in a seen wall line, the part walled along "
              "this share of its outline is the room... (above 1: off)"),
@@ -658,12 +694,24 @@ std::vector<OptionField<LayoutOptions>> cell_fields() {
              "the wall line must be seen this far on both sides of the gap..."),
       g.real(&C::mouth_flank_seen, "mouth_flank_seen", "Mouth flank seen", "", 0.05, 1,
              "...over at least this share of each (and the gap itself less)"),
+      g.real(&C::overhead_cover, "overhead_cover", "Overhead cover", "", 0, 1,
+             "footprint outside the outline of the surfaces near the floor (layout.foot_height) "
+             "was seen only over something (a parapet, a low wall the wearer never went past) "
+             "and counts as covered this much (1: off)..."),
+      g.real(&C::over_span, "over_span", "Seen-over span", "", 0, 1,
+             "...behind a line lower than the eyes (layout.eye_height, for all but a tenth of "
+             "its points), facing the wearer and seen across this share of the footprint's "
+             "extent along it (a parapet, a railing across the room; not a table)"),
+      gl.real(&L::tall_share, "tall_share", "Line height share", "", 0.5, 1,
+              "a line's height is what this share of its points lie under (a parapet with a few "
+              "strays above it is still low: layout.over_span)"),
   };
 }
 
 // The finer rules, folded away under "Advanced" in the parameter panel.
 void append_advanced(std::vector<OptionField<LayoutOptions>>& fields) {
-  for (auto* more : {&stage_fields, &opening_detail_fields, &cell_fields, &line_fields})
+  for (auto* more :
+       {&stage_fields, &opening_detail_fields, &cell_fields, &evidence_fields, &line_fields})
     for (auto& f : (*more)()) {
       f.decl.advanced = true;
       fields.push_back(std::move(f));

@@ -47,6 +47,10 @@ struct LayoutOptions {
   double high_band = 0.2;     // m under the top: a wall seen there is seen near the ceiling
   double low_band = 2.0;      // m over the floor: the surfaces the room's extent comes from
   double below_floor = 0.1;   // m: ...from this far under the floor
+  // m over the floor: the surfaces the room's own evidence comes from (its
+  // floor, the feet of its walls and furniture; CellOptions::foot_reach).
+  double foot_height = 0.3;
+  double foot_alpha = 0.5;    // m: the alpha-shape radius of their outline
   double edge_seen = 0.3;     // an edge seen along this share of it is a wall, not a gap
   double edge_parallel = 5;   // deg: an edited edge this close to a wall's line is on it
   double corner_reach = 0.4;  // m: a corner is seen where both walls were seen within this...

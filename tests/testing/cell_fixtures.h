@@ -61,6 +61,7 @@ inline std::vector<LayoutLine> seen_from_inside(std::vector<LayoutLine> lines, d
   for (LayoutLine& l : lines) {
     l.front = l.normal();
     l.top = top;
+    l.tall = top;
     l.support = double(std::count(l.seen.begin(), l.seen.end(), 1)) * l.step;
   }
   return lines;
