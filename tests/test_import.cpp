@@ -194,6 +194,45 @@ TEST(ObjImport, PiecesOnThreadsGiveWhatOnePassGives) {
             error_of("# only\n# comments\n", {.threads = 1}));
 }
 
+// A file is read in blocks of whole lines (never held whole): whatever the
+// block, the mesh and the errors are the ones the whole text gives, a line
+// longer than a block included.
+TEST(ObjImport, ReadingTheFileInBlocksGivesWhatTheWholeTextGives) {
+  TempDir dir;
+  const std::string path = dir.path("blocks.obj");
+  auto write = [&](const std::string& text) { std::ofstream(path, std::ios::binary) << text; };
+  std::string text = "\xEF\xBB\xBF" + mixed_obj(300, true);
+  text.insert(text.find("g part-"), "g " + std::string(500, 'n') + "\r\n");  // longer than a block
+  write(text);
+  Vec3d whole_offset, offset;
+  const Mesh whole = parse_obj(text, "x.obj", &whole_offset, {.threads = 1});
+  for (size_t block : {size_t(64), size_t(1000), size_t(1) << 20})
+    for (unsigned threads : {1u, 3u}) {
+      const Mesh m =
+          read_obj(path, &offset, {.threads = threads, .piece_bytes = 100, .block_bytes = block});
+      expect_same_mesh(whole, m, std::to_string(block) + " byte blocks");
+      EXPECT_EQ(offset, whole_offset);
+    }
+  const std::string good = mixed_obj(300, false);
+  for (const std::string& bad : {std::string("f 1 2 999999\n"), std::string("v 1 zz 0\n")}) {
+    std::string t = good;
+    t.insert(t.find('\n', t.size() * 2 / 3) + 1, bad);
+    write(t);
+    std::string want = error_of(t, {.threads = 1});
+    want.replace(0, want.find(':'), path);  // the message names the file read
+    for (size_t block : {size_t(64), size_t(777)}) {
+      try {
+        read_obj(path, nullptr, {.threads = 2, .piece_bytes = 50, .block_bytes = block});
+        ADD_FAILURE() << "no error for " << bad;
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), want);
+      }
+    }
+  }
+  write("");
+  EXPECT_THROW(read_obj(path), InputError);
+}
+
 // HOLORECON_THREADS caps the parallel parts (a batch gives each run its share).
 TEST(ObjImport, TheThreadsEnvironmentVariableCapsTheThreads) {
   const char* before = std::getenv("HOLORECON_THREADS");

@@ -43,16 +43,19 @@ Scan load_scan(const std::string& path) {
   if (!is_scan_file(path))
     throw InputError(path, "",
                      "unknown scan format '." + ext + "' (expected " + formats_list(true) + ")");
-  if (ext == "obj") check_text_start(path);
+  Scan scan;
+  scan.path = path;
+  scan.format = ext;
+  if (ext == "obj") {
+    check_text_start(path);
+    scan.mesh = read_obj(path, &scan.offset);
+    return scan;
+  }
   const FileBuffer file(path);
   const std::string_view bytes = file.bytes();
   if (ext == "ply") return parse_ply(bytes, path);
   if (ext == "pcd") return parse_pcd(bytes, path);
-  Scan scan;
-  scan.path = path;
-  scan.format = ext;
-  scan.mesh =
-      ext == "obj" ? parse_obj(bytes, path, &scan.offset) : parse_room(bytes, path, &scan.offset);
+  scan.mesh = parse_room(bytes, path, &scan.offset);
   return scan;
 }
 

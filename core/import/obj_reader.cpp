@@ -8,10 +8,13 @@
 // BM_Import_VTK in the same run). Numbers are parsed with fast_float.
 //
 // A large file is parsed on every core: cut into pieces at line starts, a
-// first pass counts each piece's lines and vertices (so every piece knows its
-// first line number and the vertices defined before it), a second parses the
-// pieces at once, and the pieces are joined in order. The result, errors and
-// their line numbers included, is the one a single pass gives.
+// first pass counts each piece's lines, vertices and triangles (so every piece
+// knows its first line number, the vertices defined before it and where its
+// triangles go), a second parses the pieces at once straight into the mesh's
+// arrays. The result, errors and their line numbers included, is the one a
+// single pass gives. A file is read in blocks of whole lines, twice (once per
+// pass), never whole: at 3 million triangles the 195 MB of text were two
+// thirds of the peak memory (ObjBlocks).
 #include <fast_float/fast_float.h>
 
 #include <algorithm>
@@ -22,9 +25,12 @@
 #include <string_view>
 #include <thread>
 
+#include <unistd.h>
+
 #include "byte_cursor.h"
 #include "error.h"
 #include "import.h"
+#include "io/read_file.h"
 #include "worker_threads.h"
 
 namespace holo {
@@ -39,16 +45,18 @@ struct GroupEvent {
 
 // What a piece of the file holds; joined in order by join_pieces.
 struct ObjPiece {
-  Vec3* vertices = nullptr;  // its place in the mesh's vertex array (counted first)
-  size_t vertex_count = 0;   // the vertex statements in it
-  size_t parsed = 0;         // ...those parsed so far
-  std::vector<Tri> triangles;
+  size_t bytes = 0;           // its text's length (the second pass cuts alike)
+  Vec3* vertices = nullptr;   // its place in the mesh's vertex array (counted first)
+  size_t vertex_count = 0;    // the vertex statements in it
+  size_t parsed = 0;          // ...those parsed so far
+  Tri* triangles = nullptr;   // its place in the mesh's triangle array (counted first)
+  size_t triangle_count = 0;  // the triangles its faces make
+  size_t made = 0;            // ...those made so far
   std::vector<GroupEvent> groups;
-  size_t lines = 0;           // lines in the piece
-  size_t first_line = 0;      // the line number before its first (0 for the file's start)
-  size_t vertex_base = 0;     // vertices defined before it
-  size_t triangle_count = 0;  // its triangles (kept when they are joined into the mesh)
-  std::exception_ptr error;   // its first error (a later piece's error comes after it)
+  size_t lines = 0;          // lines in the piece
+  size_t first_line = 0;     // the line number before its first (0 for the file's start)
+  size_t vertex_base = 0;    // vertices defined before it
+  std::exception_ptr error;  // its first error (a later piece's error comes after it)
 };
 
 // Parses one piece: the statements of the lines in `text`, with the vertex
@@ -185,14 +193,15 @@ class ObjParser {
     if (corners_.size() < 3)
       fail(line_no, "face has " + std::to_string(corners_.size()) +
                         " vertices, needs 3 or more (truncated file?)");
+    // As for vertices: the first pass counted the triangles the faces make.
+    if (out_.made + corners_.size() - 2 > out_.triangle_count)
+      fail(line_no, "more faces than counted (internal)");
     // Polygons are fan-triangulated: exact for the convex faces OBJ writers emit.
     for (size_t i = 1; i + 1 < corners_.size(); ++i)
-      out_.triangles.push_back({corners_[0], corners_[i], corners_[i + 1]});
+      out_.triangles[out_.made++] = {corners_[0], corners_[i], corners_[i + 1]};
   }
 
-  void start_group(std::string_view name) {
-    out_.groups.push_back({out_.triangles.size(), std::string(name)});
-  }
+  void start_group(std::string_view name) { out_.groups.push_back({out_.made, std::string(name)}); }
 
   std::string_view text_;
   const std::string& path_;
@@ -232,20 +241,42 @@ void replay_groups(const std::vector<ObjPiece>& pieces, Mesh& m) {
   }
 }
 
-// Whether a line (its '\n' gone, a '\r' maybe left) is a vertex statement,
-// as parse_line tells one: 'v' after any spaces, then a space, a tab or the end.
-bool is_vertex_line(std::string_view line) {
+// A line's statement as parse_line tells one ('v' or 'f' after any spaces,
+// then a space, a tab or the end), its '\n' gone, a '\r' maybe left: the
+// letter, or 0 for another statement. `rest`: what follows the letter.
+char statement(std::string_view line, std::string_view& rest) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   size_t i = 0;
   while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-  return i < line.size() && line[i] == 'v' &&
-         (i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t');
+  if (i >= line.size() || (line[i] != 'v' && line[i] != 'f') ||
+      (i + 1 < line.size() && line[i + 1] != ' ' && line[i + 1] != '\t'))
+    return 0;
+  rest = line.substr(i + 1);
+  return line[i];
+}
+
+bool is_vertex_line(std::string_view line) {
+  std::string_view rest;
+  return statement(line, rest) == 'v';
+}
+
+// The triangles a face statement's corners make (its tokens, fanned).
+size_t face_triangles(std::string_view rest) {
+  size_t tokens = 0;
+  for (size_t i = 0; i < rest.size();) {
+    while (i < rest.size() && (rest[i] == ' ' || rest[i] == '\t')) ++i;
+    if (i >= rest.size()) break;
+    ++tokens;
+    while (i < rest.size() && rest[i] != ' ' && rest[i] != '\t') ++i;
+  }
+  return tokens > 2 ? tokens - 2 : 0;
 }
 
 // The offset the file's first vertex decides (Recentre), found before the
 // pieces are parsed, by the parser itself on that line; a first vertex that
-// does not parse decides nothing (its piece reports it).
-Recentre file_centre(std::string_view text, const std::string& path) {
+// does not parse decides nothing (its piece reports it). False when `text`
+// holds no vertex statement (the next block may).
+bool file_centre(std::string_view text, const std::string& path, Recentre& centre) {
   for (size_t pos = 0; pos < text.size();) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
@@ -259,26 +290,33 @@ Recentre file_centre(std::string_view text, const std::string& path) {
     ObjParser parser(line, path, one, Recentre{});
     try {
       parser.parse();
+      centre = parser.centre();
     } catch (const InputError&) {
-      return Recentre{};
+      centre = Recentre{};
     }
-    return parser.centre();
+    return true;
   }
-  return Recentre{};
+  return false;
 }
 
-// Lines and vertex statements in a piece: what the pieces after it start from.
+// Lines, vertex statements and the triangles of the faces in a piece: what
+// the pieces after it start from.
 void count_piece(std::string_view text, ObjPiece& p) {
-  size_t vertices = 0, lines = 0;
+  size_t vertices = 0, triangles = 0, lines = 0;
   for (size_t pos = 0; pos < text.size();) {
     const void* nl = std::memchr(text.data() + pos, '\n', text.size() - pos);
     const size_t end = nl ? size_t(static_cast<const char*>(nl) - text.data()) : text.size();
-    vertices += is_vertex_line(text.substr(pos, end - pos));
+    std::string_view rest;
+    const char kind = statement(text.substr(pos, end - pos), rest);
+    vertices += kind == 'v';
+    if (kind == 'f') triangles += face_triangles(rest);
     ++lines;
     pos = end + 1;
   }
+  p.bytes = text.size();
   p.lines = lines;
   p.vertex_count = vertices;
+  p.triangle_count = triangles;
 }
 
 // Cuts the text into `n` pieces of about equal size, each starting at a line.
@@ -300,63 +338,169 @@ std::vector<std::string_view> cut_at_lines(std::string_view text, size_t n) {
 // Runs f(k) for k in [0, n) on n threads (the calling one among them).
 template <class F>
 void on_threads(size_t n, F f) {
+  if (n == 0) return;
   std::vector<std::thread> threads;
   for (size_t k = 1; k < n; ++k) threads.emplace_back(f, k);
   f(0);
   for (auto& t : threads) t.join();
 }
 
-// The pieces' triangles after one another (their vertices are in place).
-void join_triangles(std::vector<ObjPiece>& pieces, Mesh& m) {
-  size_t nt = 0;
-  for (ObjPiece& p : pieces) {
-    p.triangle_count = p.triangles.size();
-    nt += p.triangle_count;
-  }
-  m.triangles = std::move(pieces.front().triangles);
-  m.triangles.reserve(nt);
-  for (size_t k = 1; k < pieces.size(); ++k) {
-    m.triangles.insert(m.triangles.end(), pieces[k].triangles.begin(), pieces[k].triangles.end());
-    std::vector<Tri>().swap(pieces[k].triangles);
-  }
-}
+// An OBJ's text in blocks of whole lines, from the start again on rewind().
+class ObjText {
+ public:
+  virtual ~ObjText() = default;
+  virtual void rewind() = 0;
+  virtual std::string_view next() = 0;  // empty at the end
+};
 
-}  // namespace
+// All of it at once (a string in memory).
+class WholeText : public ObjText {
+ public:
+  explicit WholeText(std::string_view text) : text_(text) {}
+  void rewind() override { done_ = false; }
+  std::string_view next() override {
+    if (done_) return {};
+    done_ = true;
+    return text_;
+  }
 
-Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
-               const ObjThreads& how) {
-  if (text.empty()) throw InputError(path, "", "empty file");
-  // A UTF-8 byte order mark (some Windows exporters write one) is no statement.
-  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+ private:
+  std::string_view text_;
+  bool done_ = false;
+};
+
+// A file read `block` bytes at a time, each block ending at its last line's
+// end (the rest carried into the next; a line longer than a block grows it).
+// Not a mapping: a file rewritten while it is read raises SIGBUS there.
+class ObjBlocks : public ObjText {
+ public:
+  ObjBlocks(const std::string& path, size_t block)
+      : path_(path), block_(std::max<size_t>(block, 1)), buf_(block_) {
+    size_t size = 0;
+    fd_ = open_regular_file(path, size);
+  }
+  ~ObjBlocks() override { ::close(fd_); }
+  ObjBlocks(const ObjBlocks&) = delete;
+  ObjBlocks& operator=(const ObjBlocks&) = delete;
+
+  void rewind() override {
+    if (::lseek(fd_, 0, SEEK_SET) < 0) throw InputError(path_, "", "cannot read it again");
+    have_ = used_ = 0;
+    eof_ = false;
+    buf_.resize(block_);  // as the first pass cut its blocks: a long line grew it
+  }
+
+  std::string_view next() override {
+    std::memmove(buf_.data(), buf_.data() + used_, have_ - used_);  // the line carried over
+    have_ -= used_;
+    used_ = 0;
+    for (;;) {
+      while (!eof_ && have_ < buf_.size()) fill();
+      const void* nl = nullptr;
+      for (size_t k = have_; k > 0 && !nl; --k)
+        if (buf_[k - 1] == '\n') nl = &buf_[k - 1];
+      if (nl || eof_) {
+        used_ = nl && !eof_ ? size_t(static_cast<const char*>(nl) - buf_.data()) + 1 : have_;
+        return {buf_.data(), used_};
+      }
+      buf_.resize(buf_.size() * 2);  // one line longer than a block
+    }
+  }
+
+ private:
+  void fill() {
+    const ssize_t n = ::read(fd_, buf_.data() + have_, buf_.size() - have_);
+    if (n < 0 && errno == EINTR) return;
+    if (n < 0) throw InputError(path_, "", std::string("read failed: ") + std::strerror(errno));
+    if (n == 0) eof_ = true;
+    have_ += size_t(n);
+  }
+
+  std::string path_;
+  size_t block_;
+  int fd_ = -1;
+  std::vector<char> buf_;
+  size_t have_ = 0, used_ = 0;  // bytes in buf_, and those handed out
+  bool eof_ = false;
+};
+
+// The pieces of one block, as both passes cut them; the file's byte order
+// mark (some Windows exporters write one, no statement) left out.
+std::vector<std::string_view> block_pieces(std::string_view block, bool first,
+                                           const ObjThreads& how) {
+  if (first && block.starts_with("\xEF\xBB\xBF")) block.remove_prefix(3);
   const unsigned threads = how.threads ? how.threads : worker_threads();
   const size_t n =
-      std::clamp<size_t>(text.size() / std::max<size_t>(how.piece_bytes, 1), 1, threads);
-  const std::vector<std::string_view> parts = cut_at_lines(text, n);
-  if (parts.empty()) throw InputError(path, "", "no vertices in file");  // a byte order mark only
-  std::vector<ObjPiece> pieces(parts.size());
-  const Recentre centre = file_centre(text, path);
-  on_threads(parts.size(), [&](size_t k) { count_piece(parts[k], pieces[k]); });
-  size_t lines = 0, vertices = 0;
+      std::clamp<size_t>(block.size() / std::max<size_t>(how.piece_bytes, 1), 1, threads);
+  return cut_at_lines(block, n);
+}
+
+// The first pass: every piece counted, the file's centre found.
+std::vector<ObjPiece> count_pieces(ObjText& text, const std::string& path, const ObjThreads& how,
+                                   Recentre& centre) {
+  std::vector<ObjPiece> pieces;
+  bool centred = false;
+  text.rewind();
+  for (std::string_view block = text.next(); !block.empty(); block = text.next()) {
+    const std::vector<std::string_view> parts = block_pieces(block, pieces.empty(), how);
+    if (!centred && !parts.empty())  // from the first piece's start: no byte order mark
+      centred = file_centre(block.substr(size_t(parts[0].data() - block.data())), path, centre);
+    const size_t at = pieces.size();
+    pieces.resize(at + parts.size());
+    on_threads(parts.size(), [&](size_t k) { count_piece(parts[k], pieces[at + k]); });
+  }
+  return pieces;
+}
+
+// The second pass: each piece parsed into its place; the first error, in the
+// file's order, thrown.
+void parse_pieces(ObjText& text, const std::string& path, const ObjThreads& how,
+                  const Recentre& centre, std::vector<ObjPiece>& pieces) {
+  size_t at = 0;
+  text.rewind();
+  for (std::string_view block = text.next(); !block.empty(); block = text.next()) {
+    const std::vector<std::string_view> parts = block_pieces(block, at == 0, how);
+    for (size_t k = 0; k < parts.size(); ++k)
+      if (at + k >= pieces.size() || parts[k].size() != pieces[at + k].bytes)
+        throw InputError(path, "", "the file changed while it was read");
+    on_threads(parts.size(), [&](size_t k) {
+      try {
+        ObjParser(parts[k], path, pieces[at + k], centre).parse();
+      } catch (...) {
+        pieces[at + k].error = std::current_exception();
+      }
+    });
+    for (size_t k = 0; k < parts.size(); ++k)
+      if (pieces[at + k].error) std::rethrow_exception(pieces[at + k].error);
+    at += parts.size();
+  }
+  if (at != pieces.size()) throw InputError(path, "", "the file changed while it was read");
+}
+
+Mesh parse_obj_text(ObjText& text, const std::string& path, Vec3d* offset, const ObjThreads& how) {
+  Recentre centre;
+  std::vector<ObjPiece> pieces = count_pieces(text, path, how, centre);
+  if (pieces.empty()) throw InputError(path, "", "no vertices in file");  // a byte order mark only
+  size_t lines = 0, vertices = 0, triangles = 0;
   for (ObjPiece& p : pieces) {
     p.first_line = lines;
     p.vertex_base = vertices;
     lines += p.lines;
     vertices += p.vertex_count;
+    triangles += p.triangle_count;
   }
   Mesh m;
   m.vertices.resize(vertices);  // Eigen's vectors are left unset: no fill
-  for (ObjPiece& p : pieces) p.vertices = m.vertices.data() + p.vertex_base;
-  on_threads(parts.size(), [&](size_t k) {
-    pieces[k].triangles.reserve(parts[k].size() / 40);
-    try {
-      ObjParser(parts[k], path, pieces[k], centre).parse();
-    } catch (...) {
-      pieces[k].error = std::current_exception();
-    }
-  });
-  for (const ObjPiece& p : pieces)
-    if (p.error) std::rethrow_exception(p.error);
-  join_triangles(pieces, m);
+  m.triangles.resize(triangles);
+  size_t tri = 0;
+  for (ObjPiece& p : pieces) {
+    p.vertices = m.vertices.data() + p.vertex_base;
+    p.triangles = m.triangles.data() + tri;
+    tri += p.triangle_count;
+  }
+  parse_pieces(text, path, how, centre, pieces);
+  for (const ObjPiece& p : pieces)  // a face the count took for more triangles than it made
+    if (p.made != p.triangle_count) throw InputError(path, "", "faces miscounted (internal)");
   replay_groups(pieces, m);
   const std::string last = lines ? "line " + std::to_string(lines) : "";
   if (m.vertices.empty()) throw InputError(path, last, "no vertices in file");
@@ -364,6 +508,21 @@ Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
     throw InputError(path, last, "no faces in file (a point cloud? save it as PLY or PCD)");
   if (offset) *offset = centre.offset;
   return m;
+}
+
+}  // namespace
+
+Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
+               const ObjThreads& how) {
+  if (text.empty()) throw InputError(path, "", "empty file");
+  WholeText whole(text);
+  return parse_obj_text(whole, path, offset, how);
+}
+
+Mesh read_obj(const std::string& path, Vec3d* offset, const ObjThreads& how) {
+  ObjBlocks blocks(path, how.block_bytes);
+  if (blocks.next().empty()) throw InputError(path, "", "empty file");
+  return parse_obj_text(blocks, path, offset, how);
 }
 
 }  // namespace holo
