@@ -208,8 +208,9 @@ TEST(ObjImport, ReadingTheFileInBlocksGivesWhatTheWholeTextGives) {
   const Mesh whole = parse_obj(text, "x.obj", &whole_offset, {.threads = 1});
   for (size_t block : {size_t(64), size_t(1000), size_t(1) << 20})
     for (unsigned threads : {1u, 3u}) {
-      const Mesh m =
-          read_obj(path, &offset, {.threads = threads, .piece_bytes = 100, .block_bytes = block});
+      const Mesh m = read_obj(
+          path, &offset,
+          {.threads = threads, .piece_bytes = 100, .block_bytes = block, .whole_bytes = 0});
       expect_same_mesh(whole, m, std::to_string(block) + " byte blocks");
       EXPECT_EQ(offset, whole_offset);
     }
@@ -222,7 +223,8 @@ TEST(ObjImport, ReadingTheFileInBlocksGivesWhatTheWholeTextGives) {
     want.replace(0, want.find(':'), path);  // the message names the file read
     for (size_t block : {size_t(64), size_t(777)}) {
       try {
-        read_obj(path, nullptr, {.threads = 2, .piece_bytes = 50, .block_bytes = block});
+        read_obj(path, nullptr,
+                 {.threads = 2, .piece_bytes = 50, .block_bytes = block, .whole_bytes = 0});
         ADD_FAILURE() << "no error for " << bad;
       } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()), want);

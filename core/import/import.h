@@ -56,13 +56,15 @@ Scan load_scan(const std::string& path);
 struct ObjThreads {
   unsigned threads = 0;
   size_t piece_bytes = size_t(4) << 20;
-  // read_obj reads the file this much at a time (twice: it is never held
-  // whole), a piece per thread in each block.
+  // read_obj reads the file this much at a time (twice: it is not held
+  // whole), a piece per thread in each block...
   size_t block_bytes = size_t(16) << 20;
+  // ...when it is larger than this; a smaller one is held whole and read once.
+  size_t whole_bytes = size_t(64) << 20;
 };
 Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset = nullptr,
                const ObjThreads& how = {});
-// The same from the file at `path`, read in blocks (ObjThreads::block_bytes).
+// The same from the file at `path`, a large one read in blocks (ObjThreads).
 Mesh read_obj(const std::string& path, Vec3d* offset = nullptr, const ObjThreads& how = {});
 Mesh parse_room(std::string_view bytes, const std::string& path, Vec3d* offset = nullptr);
 Scan parse_ply(std::string_view bytes, const std::string& path);

@@ -29,6 +29,7 @@
 
 #include "byte_cursor.h"
 #include "error.h"
+#include "file_buffer.h"
 #include "import.h"
 #include "io/read_file.h"
 #include "worker_threads.h"
@@ -520,6 +521,15 @@ Mesh parse_obj(std::string_view text, const std::string& path, Vec3d* offset,
 }
 
 Mesh read_obj(const std::string& path, Vec3d* offset, const ObjThreads& how) {
+  size_t size = 0;
+  ::close(open_regular_file(path, size));
+  // Held whole, a smaller file is read once instead of twice (at 3 million
+  // triangles, 195 MB, the second read cost 95 ms) for memory that a small
+  // file's arrays outweigh anyway.
+  if (size <= how.whole_bytes) {
+    const FileBuffer file(path);
+    return parse_obj(file.bytes(), path, offset, how);
+  }
   ObjBlocks blocks(path, how.block_bytes);
   if (blocks.next().empty()) throw InputError(path, "", "empty file");
   return parse_obj_text(blocks, path, offset, how);
