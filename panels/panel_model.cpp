@@ -101,6 +101,7 @@ void outline_numbers(const Pipeline& p, const LayoutOut& lay, PanelModel& m) {
 
 void plan_model(const Pipeline& p, const LayoutOut& lay, PlanModel& m) {
   m.valid = true;
+  m.step_angle = lay.edits.step_angle;
   const AlignOut& al = p.get<AlignOut>();
   m.to_scan = al.to_aligned.transpose();
   m.scan_anchor = al.anchor;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "editor/pipeline_worker.h"
+#include "layout/apply_layout_edits.h"
 #include "layout/layout_result.h"
 #include "layout/plan_snap.h"
 #include "pipeline.h"
@@ -67,6 +68,7 @@ struct PlanModel {
   std::vector<OtherRoom> other_rooms;
   std::vector<V2> directions;   // the room's dominant directions
   std::vector<SnapLine> walls;  // the detected walls' lines (a dragged corner snaps to them)
+  double step_angle = EditTolerances{}.step_angle;  // deg: layout.edit_step_angle (a drag's steps)
   PlanEvidence evidence;
   double scan_floor_y = 0;  // the floor's height at the scan's origin, scan frame
   // A point of the plan on the floor, in the scan frame (where it is drawn).

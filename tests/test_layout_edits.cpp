@@ -210,6 +210,24 @@ TEST(LayoutEdits, CornersCanBeMovedInsertedAndDeleted) {
   EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area / 2, 0.03 * r.area);
 }
 
+// How near an edit must come is a layout parameter (layout.edit_reach): a
+// corner named 0.4 m off moves at the default half metre, not at 0.3 m.
+TEST(LayoutEdits, HowNearAnEditMustComeIsAParameter) {
+  Room r = rect_room();
+  const Eigen::Vector2d c = r.corners[2];
+  const Eigen::Vector2d out = (c - (r.corners[0] + r.corners[2]) / 2).normalized();
+  LayoutEdit move = make(Op::kMoveCorner, c + out * 0.4);
+  move.to = c + out * 0.7;
+  edit(r, {move});
+  EXPECT_EQ(r.p->get<LayoutOut>().edit_results[0], "");
+  EXPECT_GT(r.p->get<ShellOut>().floor_area, r.area + 0.5);
+  r.p->set_param("layout.edit_reach", "0.3");
+  edit(r, {move});
+  EXPECT_NE(r.p->get<LayoutOut>().edit_results[0].find("no corner within 0.3 m"), std::string::npos)
+      << r.p->get<LayoutOut>().edit_results[0];
+  EXPECT_NEAR(r.p->get<ShellOut>().floor_area, r.area, 1e-6);
+}
+
 TEST(LayoutEdits, AnAddedDoorIsAFaceOfTheShellAndEditsThatDoNotFitAreSkipped) {
   Room r = rect_room();
   LayoutEdit door = make(Op::kAddOpening, mid(r, 2));

@@ -12,9 +12,6 @@
 namespace holo {
 namespace {
 
-constexpr double kReach = 0.5;         // m: how near an edit's point must be to what it names
-constexpr double kOpeningReach = 0.3;  // m: an opening's centre to its wall
-
 size_t nearest_corner(const Ring& r, const V2& p, double& d) {
   size_t best = 0;
   d = 1e18;
@@ -52,11 +49,11 @@ bool segments_cross(const V2& a, const V2& b, const V2& c, const V2& d) {
   return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
 }
 
-bool valid(const Ring& r) {
+bool valid(const Ring& r, double min_area) {
   const size_t n = r.size();
   for (const V2& q : r)
     if (!q.allFinite()) return false;
-  if (n < 3 || !(signed_area(r) >= 0.05)) return false;
+  if (n < 3 || !(signed_area(r) >= min_area)) return false;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // neighbours through the closing corner
@@ -65,9 +62,9 @@ bool valid(const Ring& r) {
   return true;
 }
 
-std::string at_text(const char* what, const V2& p) {
+std::string at_text(const char* what, const V2& p, double reach) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "no %s within %.1f m of (%.2f, %.2f)", what, kReach, p.x(), p.y());
+  std::snprintf(buf, sizeof buf, "no %s within %.2g m of (%.2f, %.2f)", what, reach, p.x(), p.y());
   return buf;
 }
 
@@ -88,10 +85,11 @@ std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::str
   double d = 0;
   if (e.op == Op::kInsertCorner) {
     const size_t i = nearest_edge(r, pe.at, d);
-    if (d > kReach) return at_text("wall", e.at);
+    if (d > o.tol.reach) return at_text("wall", e.at, o.tol.reach);
     const V2 a = r[i], b = r[(i + 1) % n], dir = (b - a).normalized();
     const V2 p = a + dir * std::clamp((pe.at - a).dot(dir), 0.0, (b - a).norm());
-    if ((p - a).norm() < 0.02 || (p - b).norm() < 0.02) return "the new corner is on a corner";
+    if ((p - a).norm() < o.tol.on_corner || (p - b).norm() < o.tol.on_corner)
+      return "the new corner is on a corner";
     r.insert(r.begin() + long(i + 1), p);
     o.edges.insert(o.edges.begin() + long(i + 1), {label, EdgeKind::kDrawn, o.edges[i].seen});
     o.corner_seen.insert(o.corner_seen.begin() + long(i + 1), false);
@@ -99,7 +97,7 @@ std::string corner_edit(EditableOutline& o, const PlacedEdit& pe, const std::str
   }
   if (e.op == Op::kDeleteCorner && n <= 3) return "a room keeps at least three corners";
   const size_t i = nearest_corner(r, pe.at, d);
-  if (d > kReach) return at_text("corner", e.at);
+  if (d > o.tol.reach) return at_text("corner", e.at, o.tol.reach);
   if (e.op == Op::kMoveCorner) {
     r[i] = pe.to;
     o.corner_seen[i] = false;
@@ -121,11 +119,12 @@ std::string wall_edit(EditableOutline& o, const PlacedEdit& pe, size_t& next_lab
   if (remove && n <= 3) return "a room keeps at least three walls";
   double d = 0;
   const size_t i = nearest_edge(r, pe.at, d);
-  if (d > kReach) return at_text("wall", e.at);
+  if (d > o.tol.reach) return at_text("wall", e.at, o.tol.reach);
   const size_t j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
   if (!remove) {
-    const MovedWall m = moved_wall(r, i, e.by);
+    const MovedWall m = moved_wall(r, i, e.by, o.tol.step_angle);
     EditableOutline moved;
+    moved.tol = o.tol;
     moved.openings = std::move(o.openings);
     // Each corner of the moved ring with the edge that starts at it and
     // whether it was seen (with_moved_wall's order): a step is a drawn edge,
@@ -167,7 +166,7 @@ std::string length_edit(EditableOutline& o, const PlacedEdit& pe) {
   const size_t n = r.size();
   double d = 0;
   const size_t i = nearest_edge(r, pe.at, d);
-  if (d > kReach) return at_text("wall", pe.edit.at);
+  if (d > o.tol.reach) return at_text("wall", pe.edit.at, o.tol.reach);
   const size_t j = (i + 1) % n, after = (j + 1) % n, beyond = (after + 1) % n;
   const V2 u = (r[j] - r[i]).normalized(), v = r[after] - r[j];
   // Parallel within about 0.5 deg: the next wall carries the line on, no corner to move.
@@ -209,6 +208,7 @@ EditableOutline piece(const EditableOutline& o, const Crossing& from, const Cros
                       const std::string& label) {
   const size_t n = o.polygon.size();
   EditableOutline out;
+  out.tol = o.tol;
   out.openings = o.openings;
   auto add = [&](const V2& p, size_t edge, bool seen_corner) {
     if (!out.polygon.empty() && (out.polygon.back() - p).norm() < 0.01) {
@@ -242,7 +242,7 @@ EditableOutline piece(const EditableOutline& o, const Crossing& from, const Cros
 std::string draw_wall(EditableOutline& o, const PlacedEdit& pe, const std::string& label) {
   const V2 a = pe.at;
   const double len = (pe.to - a).norm();
-  if (len < 0.05) return "the wall line is shorter than 5 cm";
+  if (len < o.tol.min_wall) return "the wall line is shorter than layout.edit_min_wall";
   const V2 u = (pe.to - a) / len;
   const std::vector<Crossing> xs = crossings(o.polygon, a, u);
   // Along the line, the stretches inside the room are every other one; the
@@ -253,7 +253,7 @@ std::string draw_wall(EditableOutline& o, const PlacedEdit& pe, const std::strin
     const double gap = std::max({0.0, xs[k].t - len, -xs[k + 1].t});
     if (gap < best_gap) best_gap = gap, best = int(k);
   }
-  if (best < 0 || best_gap > kReach) return "the wall line crosses no part of the room";
+  if (best < 0 || best_gap > o.tol.reach) return "the wall line crosses no part of the room";
   const Crossing &p = xs[size_t(best)], &q = xs[size_t(best) + 1];
   if (p.edge == q.edge) return "the wall line runs along a wall";
   EditableOutline one = piece(o, p, q, label), other = piece(o, q, p, label);
@@ -265,7 +265,7 @@ std::string draw_wall(EditableOutline& o, const PlacedEdit& pe, const std::strin
 EditableOutline::Opening* opening_near(EditableOutline& o, const V2& at) {
   EditableOutline::Opening* nearest = nullptr;
   for (auto& op : o.openings)
-    if ((op.centre - at).norm() <= kReach &&
+    if ((op.centre - at).norm() <= o.tol.reach &&
         (!nearest || (op.centre - at).norm() < (nearest->centre - at).norm()))
       nearest = &op;
   return nearest;
@@ -275,10 +275,10 @@ std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
   const LayoutEdit& e = pe.edit;
   if (e.op == LayoutEdit::Op::kEditOpening) {
     EditableOutline::Opening* nearest = opening_near(o, pe.at);
-    if (!nearest) return at_text("opening", e.at);
+    if (!nearest) return at_text("opening", e.at, o.tol.reach);
     size_t edge = 0;
     double offset = 0;
-    if (!place_opening(o.polygon, pe.to, e.width, edge, offset))
+    if (!place_opening(o.polygon, pe.to, e.width, edge, offset, o.tol.opening_reach))
       return "it does not fit a wall there";
     *nearest = {nearest->id, nearest->kind, pe.to, e.width, e.sill, e.head};
     return "";
@@ -288,7 +288,7 @@ std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
     const EditableOutline::Opening* gone = nullptr;
     if (e.id.empty()) {
       gone = opening_near(o, pe.at);
-      if (!gone) return at_text("opening", e.at);
+      if (!gone) return at_text("opening", e.at, o.tol.reach);
     }
     for (size_t k = 0; k < o.openings.size(); ++k)
       if (gone ? &o.openings[k] == gone : o.openings[k].id == e.id) {
@@ -299,7 +299,8 @@ std::string opening_edit(EditableOutline& o, const PlacedEdit& pe) {
   }
   size_t edge = 0;
   double offset = 0;
-  if (!place_opening(o.polygon, pe.at, e.width, edge, offset)) return at_text("wall it fits", e.at);
+  if (!place_opening(o.polygon, pe.at, e.width, edge, offset, o.tol.opening_reach))
+    return at_text("wall it fits", e.at, o.tol.opening_reach);
   // The first free number of its kind.
   const OpeningKind kind = e.door ? OpeningKind::kDoor : OpeningKind::kWindow;
   const IdKind id_kind = e.door ? IdKind::kDoor : IdKind::kWindow;
@@ -338,13 +339,13 @@ std::string apply_one(EditableOutline& o, const PlacedEdit& pe, size_t& next_lab
 
 }  // namespace
 
-MovedWall moved_wall(const Ring& r, size_t i, double by) {
+MovedWall moved_wall(const Ring& r, size_t i, double by, double step_angle) {
   const size_t n = r.size(), j = (i + 1) % n, before = (i + n - 1) % n, after = (j + 1) % n;
   const V2 dir = (r[j] - r[i]).normalized(), out(dir.y(), -dir.x());
   const V2 a = r[i] + by * out, b = r[j] + by * out;
   // A neighbour crossing the wall's line at more than this slides; nearer in
   // line, its end would run off along it (1 / tan 20 deg = 2.7 m per metre).
-  const double in_line = std::cos(20 * std::numbers::pi / 180);
+  const double in_line = std::cos(step_angle * std::numbers::pi / 180);
   auto slide = [&](const V2& p, const V2& q) -> std::optional<V2> {
     const V2 d = q - p;
     if (!(d.norm() > 1e-9) || std::abs(d.normalized().dot(dir)) > in_line) return std::nullopt;
@@ -376,10 +377,11 @@ Ring with_moved_wall(const Ring& r, size_t i, const MovedWall& m) {
   return out;
 }
 
-bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset) {
+bool place_opening(const Ring& polygon, const V2& c, double width, size_t& edge, double& offset,
+                   double reach) {
   double d = 0;
   edge = nearest_edge(polygon, c, d);
-  if (d > kOpeningReach) return false;
+  if (d > reach) return false;
   const V2 a = polygon[edge], b = polygon[(edge + 1) % polygon.size()];
   const double len = (b - a).norm();
   if (len < width) return false;
@@ -393,7 +395,8 @@ std::vector<std::string> apply_layout_edits(EditableOutline& o, const std::vecto
   for (const PlacedEdit& pe : e) {
     EditableOutline copy = o;
     std::string why = apply_one(copy, pe, next_label);
-    if (why.empty() && !valid(copy.polygon)) why = "the outline would cross itself or vanish";
+    if (why.empty() && !valid(copy.polygon, o.tol.min_area))
+      why = "the outline would cross itself or vanish";
     if (why.empty()) o = std::move(copy);
     out.push_back(why);
   }

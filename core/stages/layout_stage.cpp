@@ -214,7 +214,7 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
     const Vec3d a = al.to_aligned_frame(Vec3d(xz.x(), y, xz.y()));
     return V2(a.x(), a.z());
   };
-  EditableOutline eo{out.polygon, out.edges, out.corner_seen, {}};
+  EditableOutline eo{out.polygon, out.edges, out.corner_seen, {}, o.edits};
   for (const Opening& op : out.openings) {
     const V2 a = out.polygon[op.edge], b = out.polygon[(op.edge + 1) % out.polygon.size()];
     eo.openings.push_back({op.id, op.kind, a + (b - a).normalized() * (op.offset + op.width / 2),
@@ -245,7 +245,7 @@ void apply_edits(const PipelineData& in, LayoutOut& out, const StageContext& ctx
   for (const auto& op : eo.openings) {
     size_t edge = 0;
     double offset = 0;
-    if (!place_opening(out.polygon, op.centre, op.width, edge, offset)) {
+    if (!place_opening(out.polygon, op.centre, op.width, edge, offset, o.edits.opening_reach)) {
       ctx.warn(op.id + " no longer fits a wall of the edited outline: left out");
       continue;
     }
@@ -284,6 +284,15 @@ void near_floor(const PointCloud& down, const Heights& h, const LayoutOptions& o
   }
 }
 
+// The outline of the surfaces near the floor: the room's own evidence, its
+// points snapped to cells as the footprint's are (outline.cell is a fifth of
+// outline.alpha), coarser as the downsample (`k`) is. None when the rule is off.
+std::vector<Ring> feet_outline(const std::vector<V2>& feet, double k, const LayoutOptions& o) {
+  constexpr double kAlphaCells = 5;
+  if (o.cells.overhead_cover >= 1) return {};
+  return concave_outline(feet, k * o.foot_alpha / kAlphaCells, k * o.foot_alpha);
+}
+
 void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
                 const StageContext& ctx) {
   const FloorOut& fl = in.get<FloorOut>();
@@ -304,20 +313,13 @@ void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
   const std::optional<V2> viewpoint =
       fl.head_at_origin() ? std::optional<V2>(V2(fl.head.x(), fl.head.z())) : std::nullopt;
   out.eye_height = o.eye_height;
+  out.edits = o.edits;
   extend_to_walls(extent, out.directions, out.lines, viewpoint, o.eye_height, lo);
   ctx.step(0.3);
   CellRooms cr;
   try {
-    // The outline of the surfaces near the floor: the room's own evidence,
-    // its points snapped to cells as the footprint's are (outline.cell is a
-    // fifth of outline.alpha), coarser as the downsample is.
-    constexpr double kAlphaCells = 5;
-    const double k = in.get<DownsampleOut>().coarsening;
-    const std::vector<Ring> feet_rings =
-        o.cells.overhead_cover < 1
-            ? concave_outline(feet, k * o.foot_alpha / kAlphaCells, k * o.foot_alpha)
-            : std::vector<Ring>{};
-    cr = choose_rooms(out.lines, footprint, cell_options(o), viewpoint, extent, feet_rings);
+    cr = choose_rooms(out.lines, footprint, cell_options(o), viewpoint, extent,
+                      feet_outline(feet, in.get<DownsampleOut>().coarsening, o));
   } catch (const StageError&) {
     throw;
   } catch (const Error& e) {
@@ -708,10 +710,31 @@ std::vector<OptionField<LayoutOptions>> evidence_fields() {
   };
 }
 
+// The outline edits' tolerances (core/layout/apply_layout_edits.h).
+std::vector<OptionField<LayoutOptions>> edit_fields() {
+  using E = EditTolerances;
+  const auto g = opt::group(&LayoutOptions::edits);
+  return {
+      g.real(&E::reach, "edit_reach", "Edit reach", "m", 0.05, 5,
+             "an edit names the corner, wall or opening nearest its point within this"),
+      g.real(&E::opening_reach, "edit_opening_reach", "Opening reach", "m", 0.01, 2,
+             "an opening stays on the wall within this of its centre (edited outline)"),
+      g.real(&E::min_area, "edit_min_area", "Edited room's least area", "m2", 0, 10,
+             "an edit leaving the room smaller than this is skipped (the room vanished)"),
+      g.real(&E::on_corner, "edit_on_corner", "On a corner", "m", 0, 0.5,
+             "a corner inserted this close to one is on it (skipped)"),
+      g.real(&E::min_wall, "edit_min_wall", "Drawn wall's least length", "m", 0, 1,
+             "a drawn wall line shorter than this is a slip of the hand (skipped)"),
+      g.real(&E::step_angle, "edit_step_angle", "Step angle", "deg", 0, 60,
+             "a moved wall whose neighbour is within this of its own line gets a step "
+             "instead of sliding its end far along it"),
+  };
+}
+
 // The finer rules, folded away under "Advanced" in the parameter panel.
 void append_advanced(std::vector<OptionField<LayoutOptions>>& fields) {
-  for (auto* more :
-       {&stage_fields, &opening_detail_fields, &cell_fields, &evidence_fields, &line_fields})
+  for (auto* more : {&stage_fields, &opening_detail_fields, &cell_fields, &evidence_fields,
+                     &line_fields, &edit_fields})
     for (auto& f : (*more)()) {
       f.decl.advanced = true;
       fields.push_back(std::move(f));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "layout/apply_layout_edits.h"
 #include "layout/layout_lines.h"
 #include "layout/layout_result.h"
 #include "layout/openings.h"
@@ -58,6 +59,7 @@ struct LayoutOptions {
   OpeningOptions openings;    // what a door and a window are (layout.door_*, window_*)
   CellOptions cells;          // the room cells' finer rules (layout.enclosure_* ... kink_*)
   LineOptions lines;          // the candidate lines' finer rules (layout.measure_angle ...)
+  EditTolerances edits;       // how near an edit must come to what it names (layout.edit_*)
 };
 
 struct LayoutOut {
@@ -74,6 +76,7 @@ struct LayoutOut {
   std::vector<V2> directions;         // the dominant directions
   size_t cells = 0, flips = 0;        // arrangement cells; cells the corner penalty turned
   double eye_height = 1.8;            // m: what "seen above the eyes" meant (layout.eye_height)
+  EditTolerances edits;               // the edits' tolerances (the plan view's drag follows them)
   double edge_length(size_t i) const {
     return (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
   }

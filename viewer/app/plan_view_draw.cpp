@@ -62,7 +62,7 @@ void PlanView::draw_outline(ImDrawList* dl) const {
   if (corner) r[size_t(dragged_.index)] = drag_to_;
   std::optional<MovedWall> moved;
   if (wall) {  // parallel to itself, its neighbours following, as the edit does
-    moved = moved_wall(r, size_t(dragged_.index), wall_by_);
+    moved = moved_wall(r, size_t(dragged_.index), wall_by_, plan_->step_angle);
     r = with_moved_wall(r, size_t(dragged_.index), *moved);
   }
   std::vector<ImVec2> pts;
