@@ -132,6 +132,19 @@ bool Sight::blocked(const V2& p, const V2& foot, size_t wall) const {
 // Marks the pixels behind each detected wall seen from the viewpoint's side
 // and higher than the wearer's eyes, where it was seen (door-width gaps
 // filled), up to the shadow depth.
+// Calls f(p, behind, k) for each raster pixel k (centre p) behind line `l`
+// (away from its front) between the shadow's start and depth, where it was seen.
+template <class F>
+void Sight::behind_line(const Raster& ras, const LayoutLine& l, F f) const {
+  for (int j = 0; j < ras.ny; ++j)
+    for (int i = 0; i < ras.nx; ++i) {
+      const V2 p = ras.centre(i, j);
+      const double behind = -l.front.dot(p - l.point);
+      if (behind < o_.shadow_start || behind > o_.shadow_depth || !l.seen_at(p)) continue;
+      f(p, behind, size_t(j * ras.nx + i));
+    }
+}
+
 void Sight::mark_shadows(Raster& ras) const {
   if (o_.shadow_depth <= 0 || !viewpoint_) return;
   ras.shadow.assign(ras.in.size(), 0);
@@ -140,13 +153,9 @@ void Sight::mark_shadows(Raster& ras) const {
     if (l.source != LayoutLine::Source::kWall || l.excluded || !l.seen_from_one_side() ||
         l.top < o_.eye_height || l.front.dot(*viewpoint_ - l.point) <= 0)
       continue;
-    for (int j = 0; j < ras.ny; ++j)
-      for (int i = 0; i < ras.nx; ++i) {
-        const V2 p = ras.centre(i, j);
-        const double behind = -l.front.dot(p - l.point);
-        if (behind < o_.shadow_start || behind > o_.shadow_depth || !l.seen_at(p)) continue;
-        if (!blocked(p, p + behind * l.front, w)) ras.shadow[size_t(j * ras.nx + i)] = 1;
-      }
+    behind_line(ras, l, [&](const V2& p, double behind, size_t k) {
+      if (!blocked(p, p + behind * l.front, w)) ras.shadow[k] = 1;
+    });
   }
 }
 
@@ -163,13 +172,7 @@ void Sight::mark_seen_over(Raster& ras) const {
         l.excluded || !l.seen_from_one_side() || l.tall >= o_.eye_height ||
         l.support < o_.over_span * across || l.front.dot(*viewpoint_ - l.point) <= 0)
       continue;
-    for (int j = 0; j < ras.ny; ++j)
-      for (int i = 0; i < ras.nx; ++i) {
-        const V2 p = ras.centre(i, j);
-        const double behind = -l.front.dot(p - l.point);
-        if (behind < o_.shadow_start || behind > o_.shadow_depth || !l.seen_at(p)) continue;
-        ras.over[size_t(j * ras.nx + i)] = 1;
-      }
+    behind_line(ras, l, [&](const V2&, double, size_t k) { ras.over[k] = 1; });
   }
 }
 

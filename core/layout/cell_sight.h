@@ -47,6 +47,8 @@ class Sight {
  private:
   bool enclosed(const V2& p, std::vector<std::pair<V2, double>>& sides) const;
   bool blocked(const V2& p, const V2& foot, size_t wall) const;
+  template <class F>
+  void behind_line(const Raster& ras, const LayoutLine& l, F f) const;
   void mark_parting();
 
   const std::vector<LayoutLine>& lines_;
