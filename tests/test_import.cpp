@@ -123,7 +123,9 @@ std::string mixed_obj(size_t rows, bool crlf) {
       s += "v " + std::to_string(1000.25 + r * 0.5 + k) + " " + std::to_string(k * 0.125) + " " +
            std::to_string(r % 13) + nl;
     s += "vn 0 1 0" + nl;
-    if (r % 2) {
+    if (r % 6 == 1) {
+      s += "f\t-4  -3 \t-2   -1 " + nl;  // separators run together, one trailing
+    } else if (r % 2) {
       s += "f -4 -3 -2 -1" + nl;  // a quad, negative indices
     } else {
       const size_t b = r * 4 + 1;
@@ -157,6 +159,8 @@ TEST(ObjImport, PiecesOnThreadsGiveWhatOnePassGives) {
     Vec3d one_offset, offset;
     const Mesh one = parse_obj(text, "x.obj", &one_offset, {.threads = 1});
     ASSERT_GT(one.group_names.size(), 10u);
+    EXPECT_EQ(one.triangles.size(), 800u);  // two a row, however its corners are spaced
+    EXPECT_EQ(one.triangles[2], (Tri{4, 5, 6}));  // row 1's quad, fanned: -4 -3 -2 of 8
     for (unsigned threads : {2u, 3u, 7u, 64u}) {
       const Mesh many = parse_obj(text, "x.obj", &offset, {.threads = threads, .piece_bytes = 300});
       expect_same_mesh(one, many, std::to_string(threads) + " threads");

@@ -261,16 +261,14 @@ bool is_vertex_line(std::string_view line) {
   return statement(line, rest) == 'v';
 }
 
-// The triangles a face statement's corners make (its tokens, fanned).
+// At most the triangles a face statement's corners make: its corners, fanned,
+// each after a separator (a space or a tab; more where they run together, so
+// the count is a bound the parse then meets: parse_obj_text closes the gaps).
+// Counted, not tokenised: this runs on every face line of the first pass.
 size_t face_triangles(std::string_view rest) {
-  size_t tokens = 0;
-  for (size_t i = 0; i < rest.size();) {
-    while (i < rest.size() && (rest[i] == ' ' || rest[i] == '\t')) ++i;
-    if (i >= rest.size()) break;
-    ++tokens;
-    while (i < rest.size() && rest[i] != ' ' && rest[i] != '\t') ++i;
-  }
-  return tokens > 2 ? tokens - 2 : 0;
+  size_t seps = 0;
+  for (const char c : rest) seps += c == ' ' || c == '\t';
+  return seps > 2 ? seps - 2 : 0;
 }
 
 // The offset the file's first vertex decides (Recentre), found before the
@@ -478,6 +476,20 @@ void parse_pieces(ObjText& text, const std::string& path, const ObjThreads& how,
   if (at != pieces.size()) throw InputError(path, "", "the file changed while it was read");
 }
 
+// The pieces' triangles after one another where a piece made fewer than the
+// first pass allowed it (separators run together), and each piece's count
+// what it made.
+void close_gaps(std::vector<ObjPiece>& pieces, Mesh& m) {
+  size_t at = 0;
+  for (ObjPiece& p : pieces) {
+    if (m.triangles.data() + at != p.triangles)
+      std::memmove(m.triangles.data() + at, p.triangles, p.made * sizeof(Tri));
+    at += p.made;
+    p.triangle_count = p.made;
+  }
+  m.triangles.resize(at);
+}
+
 Mesh parse_obj_text(ObjText& text, const std::string& path, Vec3d* offset, const ObjThreads& how) {
   Recentre centre;
   std::vector<ObjPiece> pieces = count_pieces(text, path, how, centre);
@@ -500,8 +512,7 @@ Mesh parse_obj_text(ObjText& text, const std::string& path, Vec3d* offset, const
     tri += p.triangle_count;
   }
   parse_pieces(text, path, how, centre, pieces);
-  for (const ObjPiece& p : pieces)  // a face the count took for more triangles than it made
-    if (p.made != p.triangle_count) throw InputError(path, "", "faces miscounted (internal)");
+  close_gaps(pieces, m);
   replay_groups(pieces, m);
   const std::string last = lines ? "line " + std::to_string(lines) : "";
   if (m.vertices.empty()) throw InputError(path, last, "no vertices in file");
