@@ -159,7 +159,7 @@ TEST(ObjImport, PiecesOnThreadsGiveWhatOnePassGives) {
     Vec3d one_offset, offset;
     const Mesh one = parse_obj(text, "x.obj", &one_offset, {.threads = 1});
     ASSERT_GT(one.group_names.size(), 10u);
-    EXPECT_EQ(one.triangles.size(), 800u);  // two a row, however its corners are spaced
+    EXPECT_EQ(one.triangles.size(), 800u);        // two a row, however its corners are spaced
     EXPECT_EQ(one.triangles[2], (Tri{4, 5, 6}));  // row 1's quad, fanned: -4 -3 -2 of 8
     for (unsigned threads : {2u, 3u, 7u, 64u}) {
       const Mesh many = parse_obj(text, "x.obj", &offset, {.threads = threads, .piece_bytes = 300});
