@@ -429,16 +429,19 @@ TEST(RoomCells, WhatWasSeenOnlyOverAParapetAcrossTheRoomIsNotTheRoom) {
   const Ring fp = shrunk(rect(0, 0, 6, 3), 0.05);
   const std::vector<Ring> feet = {shrunk(rect(0, 0, 4.05, 3), 0.05)};
   const V2 eye(1, 1.5);
-  const CellRooms room = choose_rooms(lines, fp, kCells, eye, {}, feet);
+  const CellRooms room = choose_rooms(lines, fp, kCells, eye, {}, [&] { return feet; });
   ASSERT_EQ(room.rooms.size(), 1u);
   EXPECT_NEAR(room.rooms[0].area, 12.0, 1e-6);
   // The rule off, or no feet known: the space past the parapet is room.
   CellOptions off = kCells;
   off.overhead_cover = 1;
-  EXPECT_NEAR(choose_rooms(lines, fp, off, eye, {}, feet).rooms[0].area, 18.0, 1e-6);
+  EXPECT_NEAR(choose_rooms(lines, fp, off, eye, {}, [&] { return feet; }).rooms[0].area, 18.0,
+              1e-6);
   EXPECT_NEAR(choose_rooms(lines, fp, kCells, eye).rooms[0].area, 18.0, 1e-6);
   // Floor seen past it (the wearer walked there): room.
-  EXPECT_NEAR(choose_rooms(lines, fp, kCells, eye, {}, {fp}).rooms[0].area, 18.0, 1e-6);
+  EXPECT_NEAR(
+      choose_rooms(lines, fp, kCells, eye, {}, [&] { return std::vector<Ring>{fp}; }).rooms[0].area,
+      18.0, 1e-6);
   // A table 1.5 m long, not across the room: looked over, but not where the room ends.
   std::vector<LayoutLine> table = lines;
   table.back() = line_seen(V2(4, 0.75), V2(4, 2.25), [](double) { return true; });
@@ -446,12 +449,13 @@ TEST(RoomCells, WhatWasSeenOnlyOverAParapetAcrossTheRoomIsNotTheRoom) {
   table.back().front = V2(-1, 0);
   table.back().top = table.back().tall = 0.9;
   table.back().support = 1.5;
-  EXPECT_NEAR(choose_rooms(table, fp, kCells, eye, {}, feet).rooms[0].area, 18.0, 1e-6);
+  EXPECT_NEAR(choose_rooms(table, fp, kCells, eye, {}, [&] { return feet; }).rooms[0].area, 18.0,
+              1e-6);
   // A wall above the eyes there instead is a wall (the shadow rule's, not this one's).
   std::vector<LayoutLine> tall = lines;
   tall.back().source = LayoutLine::Source::kWall;
   tall.back().tall = tall.back().top = 2.4;
-  EXPECT_NEAR(choose_rooms(tall, fp, off, eye, {}, feet).rooms[0].area, 12.0, 1e-6);
+  EXPECT_NEAR(choose_rooms(tall, fp, off, eye, {}, [&] { return feet; }).rooms[0].area, 12.0, 1e-6);
 }
 
 TEST(RoomCells, NoFootprintIsAnError) {

@@ -58,7 +58,7 @@ class Cells {
  public:
   Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o,
         const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent,
-        const std::vector<Ring>& feet = {});
+        const FeetOutline& feet = {});
 
   size_t count() const { return area_.size(); }
 

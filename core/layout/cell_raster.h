@@ -22,9 +22,9 @@ struct Raster {
   double enclosed_cover = 0;
   // Pixels behind a seen wall: uncovered whatever the footprint says.
   std::vector<uint8_t> shadow;
-  // Pixels near a surface low over the floor (the floor, the feet of walls and
-  // furniture): where the footprint holds none, only what was seen higher up
-  // (over something) covers it, and it counts for `overhead_cover`. Empty: off.
+  // Pixels inside the outline of the surfaces low over the floor (the floor,
+  // the feet of walls and furniture): footprint outside it and behind a line
+  // seen over (`over`) was seen only higher up, and counts `overhead_cover`.
   std::vector<uint8_t> feet;
   double overhead_cover = 1;
   // Pixels behind a low line seen from the wearer's side (Sight::mark_seen_over):

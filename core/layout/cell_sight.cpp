@@ -162,9 +162,9 @@ void Sight::mark_shadows(Raster& ras) const {
 // A line the wearer looked over, across the room: the window end's parapet
 // with curtains and a deep sill behind it, the railing of a gallery. What was
 // seen past it but nowhere near its floor is not where the wearer walked.
-void Sight::mark_seen_over(Raster& ras) const {
-  if (ras.feet.empty() || o_.shadow_depth <= 0 || !viewpoint_) return;
-  ras.over.assign(ras.in.size(), 0);
+bool Sight::mark_seen_over(Raster& ras) const {
+  if (o_.overhead_cover >= 1 || o_.shadow_depth <= 0 || !viewpoint_) return false;
+  bool any = false;
   for (size_t k = 0; k < lines_.size(); ++k) {
     const LayoutLine& l = lines_[k];
     const double across = extent_[k].t.second - extent_[k].t.first;
@@ -172,8 +172,10 @@ void Sight::mark_seen_over(Raster& ras) const {
         l.excluded || !l.seen_from_one_side() || l.tall >= o_.eye_height ||
         l.support < o_.over_span * across || l.front.dot(*viewpoint_ - l.point) <= 0)
       continue;
-    behind_line(ras, l, [&](const V2&, double, size_t k) { ras.over[k] = 1; });
+    if (ras.over.empty()) ras.over.assign(ras.in.size(), 0);
+    behind_line(ras, l, [&](const V2&, double, size_t px) { ras.over[px] = 1, any = true; });
   }
+  return any;
 }
 
 // A wall seen only from the side away from where the scan started, higher

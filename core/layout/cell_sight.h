@@ -24,13 +24,13 @@ class Sight {
         const Ring& footprint);
 
   void mark_shadows(Raster& ras) const;
-  // Marks Raster::over: the pixels behind a line seen from the wearer's side,
-  // lower than the eyes (LayoutLine::tall) and seen across most of the room
+  // Marks Raster::over (true when any pixel is): the pixels behind a line seen from the wearer's
+  // side, lower than the eyes (LayoutLine::tall) and seen across most of the room
   // (CellOptions::over_span of the footprint's extent along it: a parapet, a
   // railing, a low wall; not a table), up to the shadow depth: what lies
   // there was seen over it. Only where nothing near the floor was seen does
   // that lower the cover (Raster::feet).
-  void mark_seen_over(Raster& ras) const;
+  bool mark_seen_over(Raster& ras) const;
   void mark_enclosed(Raster& ras) const;
   // The share of [ta, tb] along line `k` where it parts rooms though not
   // seen up to the ceiling (a wall the wearer walked past).

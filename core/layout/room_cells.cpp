@@ -36,7 +36,7 @@ bool clip(const LayoutLine& l, const V2& lo, const V2& hi, V2& a, V2& b) {
 
 Cells::Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const CellOptions& o,
              const std::optional<V2>& viewpoint, const std::vector<ExtentBand>& extent,
-             const std::vector<Ring>& feet)
+             const FeetOutline& feet)
     : lines_(lines), o_(o), sight_(lines, o, viewpoint, extent, footprint) {
   V2 lo = footprint[0], hi = footprint[0];
   for (const V2& p : footprint) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -44,9 +44,8 @@ Cells::Cells(const std::vector<LayoutLine>& lines, const Ring& footprint, const 
   hi_ = hi + V2(1, 1);
   build_arrangement();
   Raster ras = rasterize(footprint, lo_, hi_, o.cell, o.margin);
-  mark_feet(ras, feet, o.margin, o.overhead_cover);
   sight_.mark_shadows(ras);
-  sight_.mark_seen_over(ras);
+  if (feet && sight_.mark_seen_over(ras)) mark_feet(ras, feet(), o.margin, o.overhead_cover);
   sight_.mark_enclosed(ras);
   measure_cells(ras);
   measure_edges();
@@ -206,7 +205,7 @@ RoomShape Cells::shape(const std::vector<int>& cells) const {
 
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
                        const CellOptions& o, const std::optional<V2>& viewpoint,
-                       const std::vector<ExtentBand>& extent, const std::vector<Ring>& feet) {
+                       const std::vector<ExtentBand>& extent, const FeetOutline& feet) {
   if (footprint.size() < 3) throw Error("no footprint to choose the room's cells from");
   cells::Cells cells(lines, footprint, o, viewpoint, extent, feet);
   CellRooms out;

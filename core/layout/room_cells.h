@@ -6,6 +6,7 @@
 // cells fall into rooms where walls seen up to the ceiling part them.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -102,9 +103,13 @@ struct CellRooms {
 // seen above the eyes, counts as enclosed (CellOptions::enclosed_cover): the
 // unseen corner between two sides never seen is room, as a person draws it.
 // Throws holo::Error when no cell is inside.
+// The outline of the surfaces seen near the floor (CellOptions::overhead_cover),
+// asked for only where a line was seen over: an alpha shape the many rooms
+// without one never pay for. Empty: the rule is off.
+using FeetOutline = std::function<std::vector<Ring>()>;
+
 CellRooms choose_rooms(const std::vector<LayoutLine>& lines, const Ring& footprint,
                        const CellOptions& o, const std::optional<V2>& viewpoint = std::nullopt,
-                       const std::vector<ExtentBand>& extent = {},
-                       const std::vector<Ring>& feet = {});
+                       const std::vector<ExtentBand>& extent = {}, const FeetOutline& feet = {});
 
 }  // namespace holo

@@ -286,11 +286,12 @@ void near_floor(const PointCloud& down, const Heights& h, const LayoutOptions& o
 
 // The outline of the surfaces near the floor: the room's own evidence, its
 // points snapped to cells as the footprint's are (outline.cell is a fifth of
-// outline.alpha), coarser as the downsample (`k`) is. None when the rule is off.
-std::vector<Ring> feet_outline(const std::vector<V2>& feet, double k, const LayoutOptions& o) {
+// outline.alpha), coarser as the downsample (`k`) is; made only when asked.
+FeetOutline feet_outline(const std::vector<V2>& feet, double k, const LayoutOptions& o) {
   constexpr double kAlphaCells = 5;
-  if (o.cells.overhead_cover >= 1) return {};
-  return concave_outline(feet, k * o.foot_alpha / kAlphaCells, k * o.foot_alpha);
+  return [&feet, k, &o] {
+    return concave_outline(feet, k * o.foot_alpha / kAlphaCells, k * o.foot_alpha);
+  };
 }
 
 void run_layout(const PipelineData& in, const LayoutOptions& o, LayoutOut& out,
@@ -701,7 +702,7 @@ std::vector<OptionField<LayoutOptions>> evidence_fields() {
              "was seen only over something (a parapet, a low wall the wearer never went past) "
              "and counts as covered this much (1: off)..."),
       g.real(&C::over_span, "over_span", "Seen-over span", "", 0, 1,
-             "...behind a line lower than the eyes (layout.eye_height, for all but a tenth of "
+             "...behind a line lower than the eyes (layout.eye_height, for layout.tall_share of "
              "its points), facing the wearer and seen across this share of the footprint's "
              "extent along it (a parapet, a railing across the room; not a table)"),
       gl.real(&L::tall_share, "tall_share", "Line height share", "", 0.5, 1,

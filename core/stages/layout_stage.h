@@ -49,7 +49,7 @@ struct LayoutOptions {
   double low_band = 2.0;      // m over the floor: the surfaces the room's extent comes from
   double below_floor = 0.1;   // m: ...from this far under the floor
   // m over the floor: the surfaces the room's own evidence comes from (its
-  // floor, the feet of its walls and furniture; CellOptions::foot_reach).
+  // floor, the feet of its walls and furniture; CellOptions::overhead_cover).
   double foot_height = 0.3;
   double foot_alpha = 0.5;    // m: the alpha-shape radius of their outline
   double edge_seen = 0.3;     // an edge seen along this share of it is a wall, not a gap
