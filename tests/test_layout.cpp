@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 
+#include "layout/openings.h"
 #include "layout/room_cells.h"
 #include "layout/short_walls.h"
 #include "testing/outline_metrics.h"
@@ -158,15 +159,16 @@ TEST(HardRoomDoors, TheDoorWidthIsAParameter) {
 
 // A window whose wall was seen round it (beside, under and over it) is found
 // with its width, sill and head, and the shell has a window face; rooms with
-// round unseen patches in their walls and no window get none. (16 of the 20
-// alcoves' windows at seeds 1-20 are found, none invented; 27 of 40 at seeds
-// 21-60, where seed 39 has a round patch 0.4 m wide taken for a window and
-// seeds 45 and 54 a door where there is none. The windows missed have a
-// round unseen patch run into them. Before
-// 2026-12-21 the generator stood cabinets up to 2.3 m in front of windows and
-// put 0.28 m slits on short walls: 7 of 20.)
+// round unseen patches in their walls and no window get none. Seed 1's
+// window has a round patch run into its side (found since 2026-12-22). (Of
+// the alcoves' windows: seeds 1-20 19 of 20 found, none invented; 21-60 34
+// of 40, seed 39's round patch 0.4 m wide taken for a window and doors where
+// there are none at 45 and 54; 61-120, never looked at while the rule was
+// made, 49 of 60, two patches taken for windows. Before 2026-12-22 16, 27
+// and 40; before 2026-12-21 the generator stood cabinets in front of windows:
+// 7 of 20.)
 TEST(HardRoomWindows, AWindowSeenRoundIsFoundAndNoneIsInvented) {
-  for (uint32_t seed : {2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u}) {
+  for (uint32_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u}) {
     const Scored& s = scored({"alcove", seed});
     const Pipeline& p = *s.run.pipeline;
     const GtOpening& truth = s.run.room.truth.openings.at(0);
@@ -198,6 +200,57 @@ TEST(HardRoomWindows, AWindowSeenRoundIsFoundAndNoneIsInvented) {
 
 namespace holo::testing {
 namespace {
+
+// One wall, 4 m along x and 2.5 m high, seen from y > 0 on a 5 cm grid of
+// points except where `unseen` says; the room is the square above it.
+std::vector<Opening> openings_in_wall(const std::function<bool(double, double)>& unseen,
+                                      const OpeningOptions& o = {}) {
+  std::vector<WallPoint> pts;
+  for (double t = 0.025; t < 4; t += 0.05)
+    for (double h = 0.025; h < 2.5; h += 0.05)
+      if (!unseen(t, h)) pts.push_back({V2(t, 0), V2(0, 1), h});
+  const Ring square = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  std::vector<OutlineEdge> edges(4, OutlineEdge{"wall-1", EdgeKind::kWall, 1});
+  return find_openings(square, edges, pts, 2.5, 0.1, o);
+}
+
+// A window 1.0 m wide from 0.9 to 1.9 m with a round unseen patch (0.4 m
+// across) run into its right side is found, its rectangle the window's; a
+// hole 0.5 m square with a patch run into it likewise (0.2 m across) is no
+// window (a patch beside a patch), though it would be were every hole larger
+// than a patch; nor is the window when holes may not be larger than a patch
+// (layout.window_patch) or its open side must be framed as the others.
+TEST(Openings, AWindowWithAPatchRunIntoOneSideIsFound) {
+  auto hole_and_patch = [](double x1, double y0, double y1, double r) {
+    return [=](double t, double h) {
+      return (t > 1.0 && t < x1 && h > y0 && h < y1) ||
+             std::hypot(t - x1 - r / 2, h - (y0 + y1) / 2) < r;
+    };
+  };
+  const auto window = hole_and_patch(2.0, 0.9, 1.9, 0.2);
+  const std::vector<Opening> found = openings_in_wall(window);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_FALSE(found[0].door());
+  EXPECT_NEAR(found[0].offset, 1.0, 0.051);
+  EXPECT_NEAR(found[0].width, 1.0, 0.051);
+  EXPECT_NEAR(found[0].sill, 0.9, 0.051);
+  EXPECT_NEAR(found[0].head, 1.9, 0.051);
+  const auto small = hole_and_patch(1.5, 1.2, 1.7, 0.1);
+  EXPECT_TRUE(openings_in_wall(small).empty());
+  OpeningOptions every_hole_large;
+  every_hole_large.window_patch = 0;
+  EXPECT_EQ(openings_in_wall(small, every_hole_large).size(), 1u);
+  OpeningOptions no_patches;
+  no_patches.window_patch = 1.5;
+  EXPECT_TRUE(openings_in_wall(window, no_patches).empty());
+  OpeningOptions framed;
+  framed.window_open_side = framed.window_frame;
+  EXPECT_TRUE(openings_in_wall(window, framed).empty());
+  // Without the patch the window is found under every one of these.
+  const auto clean = [](double t, double h) { return t > 1.0 && t < 2.0 && h > 0.9 && h < 1.9; };
+  EXPECT_EQ(openings_in_wall(clean, no_patches).size(), 1u);
+  EXPECT_EQ(openings_in_wall(clean, framed).size(), 1u);
+}
 
 // A rectangle whose long side has a 2 cm jog (one wall found twice, its
 // parts a step apart): straightened to four corners on the longer part's

@@ -3,6 +3,7 @@
 #include "openings.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -142,17 +143,21 @@ int cell_of(const WallGrid& g, double height) {
 // pi / 4 of a round patch's box is unseen, its corners seen), and the wall
 // seen in the columns beside it and the rows under its sill and over its head
 // (round a patch's middle the patch goes on, narrower). HoloLens leaves round
-// unseen patches in walls, up to 0.8 m across: these tell them apart.
+// unseen patches in walls, up to window_patch across: these tell them apart.
 bool window_shaped(const WallGrid& g, const OpeningOptions& o, int t0, int t1, double sill,
                    double head) {
   const int k0 = cell_of(g, sill), k1 = cell_of(g, head);
   if (1 - seen_share(g, t0, t1, k0, k1) < o.window_glass) return false;
-  const double seen = o.window_frame;
   const int b = std::max(1, int(std::lround(o.window_frame_band / g.step)));  // 2 cells
-  const bool frame = seen_share(g, t0 - b, t0, k0 + b, k1 - b) >= seen &&
-                     seen_share(g, t1, t1 + b, k0 + b, k1 - b) >= seen &&
-                     seen_share(g, t0 + 1, t1 - 1, k0 - b, k0) >= seen &&
-                     seen_share(g, t0 + 1, t1 - 1, k1, k1 + b) >= seen;
+  std::array<double, 4> sides = {
+      seen_share(g, t0 - b, t0, k0 + b, k1 - b), seen_share(g, t1, t1 + b, k0 + b, k1 - b),
+      seen_share(g, t0 + 1, t1 - 1, k0 - b, k0), seen_share(g, t0 + 1, t1 - 1, k1, k1 + b)};
+  std::sort(sides.begin(), sides.end());
+  // A hole larger than any round patch is no patch: one of its sides may
+  // have a patch (or the shadow of furniture under the sill) run into it.
+  const bool large = std::max(t1 - t0, k1 - k0) * g.step > o.window_patch;
+  const bool frame = large ? sides[1] >= o.window_frame && sides[0] >= o.window_open_side
+                           : sides[0] >= o.window_frame;
   const double corners =
       (seen_share(g, t0, t0 + b, k0, k0 + b) + seen_share(g, t1 - b, t1, k0, k0 + b) +
        seen_share(g, t0, t0 + b, k1 - b, k1) + seen_share(g, t1 - b, t1, k1 - b, k1)) /
@@ -170,10 +175,40 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The run [t, e)'s window: sill and head the medians of its columns' holes,
+// or, where that rectangle is not window-shaped (a patch run into the top of
+// a few columns lifts the median head), the tallest pair of the columns' own
+// sills and heads that is, of rectangles larger than a patch (a small one has
+// its own medians or nothing). False when none is.
+bool window_over(const WallGrid& g, const OpeningOptions& o, int t, int e,
+                 const std::vector<Hole>& holes, double& sill, double& head) {
+  std::vector<double> sills, heads;
+  for (int k = t; k < e; ++k)
+    if (holes[size_t(k)].any)
+      sills.push_back(holes[size_t(k)].sill), heads.push_back(holes[size_t(k)].head);
+  sill = median(sills), head = median(heads);
+  if (window_shaped(g, o, t, e, sill, head)) return true;
+  std::vector<std::pair<double, double>> pairs;
+  for (double s : sills)
+    for (double h : heads)
+      if (h - s >= o.window_min_height && std::max(h - s, (e - t) * g.step) > o.window_patch)
+        pairs.push_back({s, h});
+  std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
+    return std::pair(a.second - a.first, a.first) > std::pair(b.second - b.first, b.first);
+  });
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (const auto& [s, h] : pairs)
+    if (window_shaped(g, o, t, e, s, h)) {
+      sill = s, head = h;
+      return true;
+    }
+  return false;
+}
+
 // Windows: from each column with a hole (its sill above the lowest), the run
 // grows while the next column is empty over the first one's hole (less a cell
-// at each end: a hole's ends are ragged on a sparse scan); sill and head are
-// the medians of the run's holes; kept when the run is window-shaped.
+// at each end: a hole's ends are ragged on a sparse scan); kept when a
+// window-shaped rectangle spans it (window_over).
 void find_windows(const WallGrid& g, const OpeningOptions& o, size_t edge, const std::string& wall,
                   std::vector<Opening>& out) {
   std::vector<Hole> holes(size_t(g.nt));
@@ -190,12 +225,8 @@ void find_windows(const WallGrid& g, const OpeningOptions& o, size_t edge, const
               k1 = cell_of(g, holes[size_t(t)].head) - 1;
     int e = t + 1;
     while (e < g.nt && seen_share(g, e, e + 1, k0, k1) <= o.window_column) ++e;
-    std::vector<double> sills, heads;
-    for (int k = t; k < e; ++k)
-      if (holes[size_t(k)].any)
-        sills.push_back(holes[size_t(k)].sill), heads.push_back(holes[size_t(k)].head);
-    const double sill = median(sills), head = median(heads);
-    if ((e - t) * g.step >= o.window_min_width && window_shaped(g, o, t, e, sill, head))
+    double sill = 0, head = 0;
+    if ((e - t) * g.step >= o.window_min_width && window_over(g, o, t, e, holes, sill, head))
       out.push_back(
           {"", OpeningKind::kWindow, wall, edge, t * g.step, (e - t) * g.step, sill, head});
     t = e;

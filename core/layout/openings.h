@@ -1,7 +1,8 @@
 // Doors and windows in the walls of a room outline, from where the scan saw
 // each wall: a door is a gap from the floor to at least 1.8 m between seen
 // wall (with nothing standing in front of it); a window a rectangular hole
-// with the wall seen below, above and beside it.
+// with the wall seen below, above and beside it (on one side only in part
+// where the hole is larger than any round unseen patch, which may run into it).
 #pragma once
 
 #include <cmath>
@@ -25,8 +26,12 @@ struct OpeningOptions {
   double window_min_sill = 0.3;                       // m above the floor
   double window_min_height = 0.4;                     // m, sill to head
   double window_glass = 0.95;                         // share of its rectangle unseen, at least
-  double window_frame = 0.6;    // share of the wall seen beside, under and over it, at least
-  double window_corners = 0.3;  // share of its corners seen, at most
+  double window_frame = 0.6;  // share of the wall seen beside, under and over it, at least
+  // A hole wider or taller than the largest round unseen patch (window_patch)
+  // may have a patch run into one side: that side needs window_open_side only.
+  double window_patch = 0.8;      // m
+  double window_open_side = 0.3;  // share of that side seen, at least
+  double window_corners = 0.3;    // share of its corners seen, at most
   // The finer rules (advanced layout parameters of the same names):
   double opening_normal_angle = 31.79;       // deg: a point facing the wall within this sees it
   double door_floor = 0.1;                   // m: a door's gap is empty from this over the floor

@@ -501,6 +501,13 @@ std::vector<OptionField<LayoutOptions>> opening_fields() {
                 0.5, 1, "share of a window's rectangle the scan did not see, at least"),
       opt::real(&O::openings, &OpeningOptions::window_frame, "window_frame", "Window frame", "", 0,
                 1, "share of the wall beside, under and over a window the scan saw, at least"),
+      opt::real(&O::openings, &OpeningOptions::window_patch, "window_patch", "Window patch", "m", 0,
+                3,
+                "the largest round unseen patch the scan leaves in a wall: a hole wider or taller "
+                "than this is no patch, and one of its sides may have one run into it"),
+      opt::real(&O::openings, &OpeningOptions::window_open_side, "window_open_side",
+                "Window open side", "", 0, 1,
+                "share of the wall the scan saw on such a hole's least seen side, at least"),
       opt::real(&O::openings, &OpeningOptions::window_corners, "window_corners", "Window corners",
                 "", 0, 1,
                 "share of a window's corners the scan saw, at most (a round unseen patch's "
