@@ -4,6 +4,8 @@
 
 #include "error.h"
 #include "import/import.h"
+#include "stages/clean_stage.h"
+#include "stages/import_stage.h"
 #include "stages/stage_list.h"
 
 namespace holo {
@@ -123,7 +125,33 @@ void Pipeline::set_layout_edits(std::vector<LayoutEdit> edits) {
 }
 
 void Pipeline::invalidate_from(int stage) {
+  // The import's mesh was handed on to clean: to run clean again, read it again.
+  static const int clean = stage_index(CleanOut::kStage);
+  const ImportOut* import = data_.find<ImportOut>();
+  if (stage <= clean && import && import->handed_on()) stage = 0;
   if (stage < valid_) valid_ = stage;
+}
+
+// The import's output keeps all but the mesh's arrays (ImportOut), and the
+// content's seed taken now; the scan goes to the caller, its only holder.
+std::shared_ptr<Scan> Pipeline::hand_on_scan() {
+  const ImportOut* import = data_.find<ImportOut>();
+  if (!import || import->handed_on() || import->held.use_count() != 1 ||
+      import->scan().is_point_cloud())
+    return nullptr;
+  // Made non-const by the import stage (fix_frame), held by nothing else.
+  auto scan = std::const_pointer_cast<Scan>(import->held);
+  ImportOut rest;
+  rest.frame = import->frame;
+  rest.vertices = import->vertices, rest.triangles = import->triangles;
+  rest.handed_seed = import->content_seed();
+  auto kept = std::make_shared<Scan>();
+  kept->path = scan->path, kept->format = scan->format, kept->offset = scan->offset;
+  kept->dropped_nonfinite_points = scan->dropped_nonfinite_points;
+  kept->mesh.group_names = scan->mesh.group_names;
+  rest.held = std::move(kept);
+  data_.put(std::move(rest));  // the old output, and its hold on the scan, go
+  return scan;
 }
 
 void Pipeline::run_all(const Progress& progress) {
@@ -143,7 +171,8 @@ void Pipeline::run_until(int last, const Progress& progress, const std::atomic<b
       else
         data_.warnings[s.id] = std::move(warnings);
     };
-    StageContext ctx{inputs_, s.id, nullptr, cancel, &warnings};
+    StageContext ctx{inputs_, s.id, nullptr, cancel, &warnings, nullptr};
+    if (single_pass_) ctx.take_scan = [this] { return hand_on_scan(); };
     if (progress) ctx.progress = [&progress, i](double f) { progress(i, f); };
     const auto t0 = std::chrono::steady_clock::now();
     try {

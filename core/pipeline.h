@@ -33,6 +33,11 @@ class Pipeline {
   // The first stage that reads the input (a Reads bit); the stage count if none.
   static int first_reader(unsigned input);
 
+  // Each stage runs once, as the CLI's run does: clean takes the import's
+  // mesh and cleans it in place rather than a copy (no second copy of the
+  // scan alive at once). A stage made stale up to clean then re-imports.
+  void set_single_pass(bool on) { single_pass_ = on; }
+
   void set_scan_path(const std::string& path);
   void set_scan(Scan scan);  // in memory (tests, generated rooms)
 
@@ -87,6 +92,8 @@ class Pipeline {
 
  private:
   void input_changed(unsigned input) { invalidate_from(first_reader(input)); }
+  std::shared_ptr<Scan> hand_on_scan();
+  bool single_pass_ = false;
   ParamSet params_;
   PipelineInputs inputs_;
   PipelineData data_;

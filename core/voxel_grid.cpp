@@ -31,6 +31,34 @@ void radix_sort(std::vector<std::pair<uint64_t, uint32_t>>& a, int bits) {
   }
 }
 
+// The same, unstable and in place (American flag sort: an MSD radix sort
+// whose buckets are filled by swapping, 8 bits a level, insertion sort for
+// small buckets): no second array, where the stable sort's is as large as
+// the keys (25 MB for the 1.5 M vertices of a 3 M-triangle scan, while the
+// scan itself is held).
+void flag_sort(std::pair<uint64_t, uint32_t>* a, size_t n, int bits) {
+  if (n < 32) {
+    for (size_t i = 1; i < n; ++i)
+      for (size_t j = i; j > 0 && a[j].first < a[j - 1].first; --j) std::swap(a[j], a[j - 1]);
+    return;
+  }
+  const int d = std::min(8, bits), shift = bits - d;
+  const uint64_t mask = (uint64_t(1) << d) - 1;
+  auto digit = [&](const std::pair<uint64_t, uint32_t>& e) { return (e.first >> shift) & mask; };
+  size_t count[256] = {}, head[256], tail[256];
+  for (size_t i = 0; i < n; ++i) ++count[digit(a[i])];
+  for (size_t b = 0, sum = 0; b <= mask; sum += count[b++]) head[b] = sum, tail[b] = sum + count[b];
+  for (size_t b = 0; b <= mask; ++b)
+    while (head[b] < tail[b]) {
+      auto e = a[head[b]];
+      for (uint64_t t = digit(e); t != b; t = digit(e)) std::swap(e, a[head[t]++]);
+      a[head[b]++] = e;
+    }
+  if (shift == 0) return;
+  for (size_t b = 0, start = 0; b <= mask; start += count[b++])
+    if (count[b] > 1) flag_sort(a + start, count[b], shift);
+}
+
 int bits_for(uint64_t span) {
   int b = 0;
   while (b < 21 && (span >> b) != 0) ++b;
@@ -65,6 +93,23 @@ std::vector<std::pair<uint64_t, uint32_t>> packed_keys(const std::vector<Vec3>& 
   return keys;
 }
 
+// The same for keys made elsewhere (voxel_numbers), in place.
+int pack_keys(std::vector<uint64_t>& keys) {
+  constexpr uint64_t kField = (1u << 21) - 1;
+  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
+  for (uint64_t k : keys)
+    for (int a = 0; a < 3; ++a) {
+      const uint64_t c = (k >> (42 - 21 * a)) & kField;
+      lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
+    }
+  if (keys.empty()) return 0;
+  const int by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
+  for (uint64_t& k : keys)
+    k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
+        ((k & kField) - lo[2]);
+  return bits_for(hi[0] - lo[0]) + by + bz;
+}
+
 // ...sorted by key (stable: a voxel's points in index order).
 std::vector<std::pair<uint64_t, uint32_t>> sorted_keys(const std::vector<Vec3>& pts, float leaf) {
   int bits = 0;
@@ -79,40 +124,55 @@ constexpr int kTableBits = 22;
 
 }  // namespace
 
-std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float leaf,
-                                       size_t* voxel_count) {
-  int bits = 0;
-  auto keys = packed_keys(points, leaf, bits);
-  std::vector<uint32_t> out(points.size());
-  if (!keys.empty() && bits <= kTableBits) {
+std::vector<uint32_t> voxel_numbers(std::vector<uint64_t> keys, size_t* voxel_count) {
+  std::vector<uint32_t> out(keys.size());
+  if (voxel_count) *voxel_count = 0;
+  if (keys.empty()) return out;
+  const int bits = pack_keys(keys);
+  if (bits <= kTableBits) {
     // A coarse grid (the outlier filter's 10 cm: some 10^4 voxels for 10^6
     // points): the occupied cells numbered in key order, as the sort would,
     // without sorting the points (1.5 M: 40 -> 10 ms).
     std::vector<uint32_t> number(size_t(1) << bits, 0);
-    for (const auto& [k, i] : keys) number[k] = 1;
+    for (uint64_t k : keys) number[k] = 1;
     uint32_t voxels = 0;
     for (uint32_t& n : number) n = n ? voxels++ : 0;
-    for (const auto& [k, i] : keys) out[i] = number[k];
+    for (size_t i = 0; i < keys.size(); ++i) out[i] = number[keys[i]];
     if (voxel_count) *voxel_count = voxels;
     return out;
   }
-  if (!keys.empty()) radix_sort(keys, bits);
+  std::vector<std::pair<uint64_t, uint32_t>> sorted(keys.size());
+  for (uint32_t i = 0; i < keys.size(); ++i) sorted[i] = {keys[i], i};
+  std::vector<uint64_t>().swap(keys);
+  radix_sort(sorted, bits);
   uint32_t voxel = 0;
-  for (size_t i = 0; i < keys.size(); ++i) {
-    if (i > 0 && keys[i].first != keys[i - 1].first) ++voxel;
-    out[keys[i].second] = voxel;
+  for (size_t i = 0; i < sorted.size(); ++i) {
+    if (i > 0 && sorted[i].first != sorted[i - 1].first) ++voxel;
+    out[sorted[i].second] = voxel;
   }
-  if (voxel_count) *voxel_count = keys.empty() ? 0 : voxel + 1;
+  if (voxel_count) *voxel_count = voxel + 1;
   return out;
 }
 
+std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float leaf,
+                                       size_t* voxel_count) {
+  const float inv = 1.0f / leaf;
+  std::vector<uint64_t> keys(points.size());
+  for (size_t i = 0; i < points.size(); ++i) keys[i] = voxel_key(points[i], inv);
+  return voxel_numbers(std::move(keys), voxel_count);
+}
+
 std::vector<uint32_t> voxel_first_point(const std::vector<Vec3>& points, float leaf) {
-  const auto keys = sorted_keys(points, leaf);  // stable: a voxel's points in index order
+  int bits = 0;
+  auto keys = packed_keys(points, leaf, bits);
+  flag_sort(keys.data(), keys.size(), bits);  // a voxel's points together, in any order
   std::vector<uint32_t> out(points.size());
-  uint32_t first = 0;
-  for (size_t i = 0; i < keys.size(); ++i) {
-    if (i == 0 || keys[i].first != keys[i - 1].first) first = keys[i].second;
-    out[keys[i].second] = first;
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i;
+    uint32_t first = keys[i].second;
+    for (; j < keys.size() && keys[j].first == keys[i].first; ++j)
+      first = std::min(first, keys[j].second);
+    for (; i < j; ++i) out[keys[i].second] = first;
   }
   return out;
 }

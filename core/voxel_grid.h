@@ -36,6 +36,9 @@ PointCloud voxel_downsample(const PointCloud& in, float leaf);
 // voxel_downsample (same ordering).
 std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float leaf,
                                        size_t* voxel_count = nullptr);
+// The same from the points' voxel_keys (made where the points are not kept:
+// turned on the fly).
+std::vector<uint32_t> voxel_numbers(std::vector<uint64_t> keys, size_t* voxel_count = nullptr);
 
 // For each input point, the lowest index of a point in its voxel: merging
 // points by voxel with ids that follow the input's order (a mesh's vertices

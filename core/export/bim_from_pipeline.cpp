@@ -136,8 +136,7 @@ BimModel make_bim_model(const Pipeline& p, const std::string& file_name) {
   m.name = plan.title;
   m.file_name = file_name;
   m.timestamp = bim_timestamp(p.inputs().scan_path);
-  const Scan& scan = p.get<ImportOut>().scan();
-  m.seed = scan_seed(scan.mesh, scan.points);
+  m.seed = scan_seed(p.get<ImportOut>().content_seed());
   m.elevation = shell.floor_y;
   for (size_t r = 0; r < plan.rooms.size(); ++r) {
     const PlanRoom& room = plan.rooms[r];

@@ -38,13 +38,9 @@ std::string ifc_global_id(const std::string& seed, const std::string& id) {
   return out;
 }
 
-std::string scan_seed(const Mesh& mesh, const PointCloud& points) {
-  Fnv64 h;
-  h.words(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3));
-  h.words(mesh.triangles.data(), mesh.triangles.size() * sizeof(Tri));
-  h.words(points.positions.data(), points.positions.size() * sizeof(Vec3));
+std::string scan_seed(uint64_t content_seed) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.value()));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(content_seed));
   return buf;
 }
 

@@ -83,8 +83,8 @@ struct BimModel {
 // model whose seed is `seed`: the same pair gives the same id on every run,
 // so a re-export keeps the ids of what did not change.
 std::string ifc_global_id(const std::string& seed, const std::string& id);
-// The scan's fingerprint (16 hex digits) from its mesh or points.
-std::string scan_seed(const Mesh& mesh, const PointCloud& points);
+// The scan's fingerprint (content_seed, import.h) as 16 hex digits.
+std::string scan_seed(uint64_t content_seed);
 // When the model was made, for the STEP header: SOURCE_DATE_EPOCH's time when
 // set, else the scan file's modification time (the same scan exports the same
 // bytes), else the epoch. UTC, "YYYY-MM-DDTHH:MM:SS".

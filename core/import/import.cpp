@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "byte_cursor.h"
+#include "content_hash.h"
 #include "error.h"
 #include "file_buffer.h"
 #include "formats.h"
@@ -37,6 +38,14 @@ void check_text_start(const std::string& path) {
 }
 
 }  // namespace
+
+uint64_t content_seed(const Mesh& mesh, const PointCloud& points) {
+  Fnv64 h;
+  h.words(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3));
+  h.words(mesh.triangles.data(), mesh.triangles.size() * sizeof(Tri));
+  h.words(points.positions.data(), points.positions.size() * sizeof(Vec3));
+  return h.value();
+}
 
 Scan load_scan(const std::string& path) {
   const std::string ext = extension_of(path);

@@ -44,6 +44,10 @@ inline bool fits_float(const Vec3d& p) {
   return p.allFinite() && p.cwiseAbs().maxCoeff() < 3e38;
 }
 
+// The scan's fingerprint from its mesh's or points' content: the same scan
+// gives the same number on every run and machine (the IFC ids' seed).
+uint64_t content_seed(const Mesh& mesh, const PointCloud& points);
+
 // Reads OBJ, .room, PLY or PCD. Throws InputError naming the file and the
 // line or byte offset of the first problem.
 Scan load_scan(const std::string& path);

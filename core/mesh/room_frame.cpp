@@ -70,15 +70,9 @@ double wall_yaw_deg(const PointCloud& levelled) {
   return std::remainder(theta + best * M_PI / 2, 2 * M_PI) / kDeg;
 }
 
-std::vector<Vec3> PlanFrame::apply(const std::vector<Vec3>& points) const {
+PlanFrame::Turn PlanFrame::turn() const {
   const double a = yaw_deg * kDeg;
-  const float c = float(std::cos(a)), s = float(std::sin(a));
-  std::vector<Vec3> out(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    const Vec3 p = (points[i].cast<double>() - anchor).cast<float>();
-    out[i] = Vec3(p.x() * c + p.z() * s, p.y(), p.z() * c - p.x() * s);
-  }
-  return out;
+  return {anchor, float(std::cos(a)), float(std::sin(a))};
 }
 
 PlanFrame mesh_plan_frame(const Mesh& m) {

@@ -26,7 +26,16 @@ double wall_yaw_deg(const PointCloud& levelled);
 struct PlanFrame {
   Vec3d anchor = Vec3d::Zero();
   double yaw_deg = 0;
-  std::vector<Vec3> apply(const std::vector<Vec3>& points) const;
+  // One point into the frame: the anchor taken off in double, turned in float.
+  struct Turn {
+    Vec3d anchor;
+    float c, s;
+    Vec3 operator()(const Vec3& p) const {
+      const Vec3 q = (p.cast<double>() - anchor).cast<float>();
+      return Vec3(q.x() * c + q.z() * s, q.y(), q.z() * c - q.x() * s);
+    }
+  };
+  Turn turn() const;
 };
 PlanFrame mesh_plan_frame(const Mesh& m);
 

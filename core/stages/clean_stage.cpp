@@ -26,24 +26,25 @@ namespace {
 // vertices are numbered in the order the triangles first use them, unused
 // ones dropped: the order every later filter keeps, so a scan with nothing
 // to remove is not rebuilt again (at 3 million triangles a copy is 0.2 s).
-Mesh weld(const Mesh& in, float tol, CleanStats& st) {
-  Mesh out;
-  out.group_names = in.group_names;
+// In place: a kept triangle moves only down its arrays; the vertices are
+// gathered anew (a triangle may use one that lies before a later-numbered one).
+void weld(Mesh& m, float tol, CleanStats& st) {
   std::vector<uint32_t> first;  // each vertex's cell, as the cell's first vertex
   if (tol > 0) {
-    first = voxel_first_point(in.vertices, tol);
+    first = voxel_first_point(m.vertices, tol);
   } else {
-    first.resize(in.vertices.size());
+    first.resize(m.vertices.size());
     std::iota(first.begin(), first.end(), 0);
   }
-  std::vector<uint32_t> number(in.vertices.size(), UINT32_MAX);  // a cell's vertex in `out`
-  out.vertices.reserve(in.vertices.size());
-  out.triangles.reserve(in.triangles.size());
-  out.triangle_group.reserve(in.triangles.size());
-  out.triangle_source.reserve(in.triangles.size());
-  for (size_t t = 0; t < in.triangles.size(); ++t) {
-    const Tri c{first[in.triangles[t][0]], first[in.triangles[t][1]], first[in.triangles[t][2]]};
-    const Vec3 &a = in.vertices[c[0]], &b = in.vertices[c[1]], &d = in.vertices[c[2]];
+  std::vector<uint32_t> number(m.vertices.size(), UINT32_MAX);  // a cell's welded vertex
+  std::vector<Vec3> vertices;
+  vertices.reserve(m.vertices.size());
+  const bool sourced = !m.triangle_source.empty();
+  if (!sourced) m.triangle_source.resize(m.triangles.size());
+  size_t w = 0;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const Tri c{first[m.triangles[t][0]], first[m.triangles[t][1]], first[m.triangles[t][2]]};
+    const Vec3 &a = m.vertices[c[0]], &b = m.vertices[c[1]], &d = m.vertices[c[2]];
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] ||
         (b - a).cross(d - a).squaredNorm() == 0.0f) {
       ++st.degenerate_triangles;
@@ -53,16 +54,20 @@ Mesh weld(const Mesh& in, float tol, CleanStats& st) {
     for (size_t k = 0; k < 3; ++k) {
       uint32_t& n = number[c[k]];
       if (n == UINT32_MAX) {
-        n = uint32_t(out.vertices.size());
-        out.vertices.push_back(in.vertices[c[k]]);
+        n = uint32_t(vertices.size());
+        vertices.push_back(m.vertices[c[k]]);
       }
       f[k] = n;
     }
-    out.triangles.push_back(f);
-    out.triangle_group.push_back(in.triangle_group[t]);
-    out.triangle_source.push_back(in.triangle_source.empty() ? uint32_t(t) : in.triangle_source[t]);
+    m.triangles[w] = f;
+    m.triangle_group[w] = m.triangle_group[t];
+    m.triangle_source[w] = sourced ? m.triangle_source[t] : uint32_t(t);
+    ++w;
   }
-  return out;
+  m.triangles.resize(w);
+  m.triangle_group.resize(w);
+  m.triangle_source.resize(w);
+  m.vertices = std::move(vertices);
 }
 
 // Keeps the triangles for which keep[t] is true, in place, and drops the
@@ -231,8 +236,12 @@ void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st
   size_t nvox = 0;
   // Voxels of the mesh's own frame, not the file's axes: turned or moved, a
   // scan loses the same outliers.
-  const std::vector<uint32_t> vox =
-      voxel_assignment(mesh_plan_frame(m).apply(m.vertices), voxel, &nvox);
+  // Turned a vertex at a time: a turned copy of the vertices would be the
+  // clean stage's peak (18 MB at 3 M triangles).
+  const PlanFrame::Turn turn = mesh_plan_frame(m).turn();
+  std::vector<uint64_t> keys(m.vertices.size());
+  for (size_t v = 0; v < keys.size(); ++v) keys[v] = voxel_key(turn(m.vertices[v]), 1.0f / voxel);
+  const std::vector<uint32_t> vox = voxel_numbers(std::move(keys), &nvox);
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->resize(nvox);
   std::vector<uint32_t> n(nvox, 0);
@@ -272,12 +281,19 @@ void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st
 
 void run_clean(const PipelineData& in, const CleanOptions& o, CleanOut& out,
                const StageContext& ctx) {
-  const Scan& scan = in.get<ImportOut>().scan();
+  // In a single pass the import's scan is taken and cleaned where it lies;
+  // else a copy is (the import's stays for a re-run with other settings).
+  const std::shared_ptr<Scan> taken = ctx.take_scan ? ctx.take_scan() : nullptr;
+  const Scan& scan = taken ? *taken : in.get<ImportOut>().scan();
   CleanStats& st = out.stats;
   if (scan.is_point_cloud()) return;  // nothing to weld; sample takes the points as they are
   st.triangles_in = scan.mesh.triangle_count();
   st.vertices_in = scan.mesh.vertex_count();
-  out.mesh = weld(scan.mesh, float(o.weld), st);
+  if (taken)
+    out.mesh = std::move(taken->mesh);
+  else
+    out.mesh = scan.mesh;
+  weld(out.mesh, float(o.weld), st);
   st.vertices_out = out.mesh.vertex_count();
   ctx.step(0.3);
   remove_pieces(out.mesh, o, st);

@@ -19,19 +19,26 @@ std::shared_ptr<const Scan> fix_frame(Scan&& read, std::shared_ptr<const Scan> g
   out.frame = guess_scan_frame(given ? *given : read, fo);
   for (const auto& w : out.frame.warnings) ctx.warn(w);
   if (given && !out.frame.changes()) return given;
-  Scan s = given ? *given : std::move(read);
-  apply_scan_frame(s, out.frame);
-  return std::make_shared<const Scan>(std::move(s));
+  // Not made const: a single pass hands its mesh on (Pipeline::hand_on_scan).
+  auto s = given ? std::make_shared<Scan>(*given) : std::make_shared<Scan>(std::move(read));
+  apply_scan_frame(*s, out.frame);
+  return s;
+}
+
+size_t vertex_count(const Scan& s) {
+  return s.is_point_cloud() ? s.points.size() : s.mesh.vertex_count();
 }
 
 void run_import(const PipelineData&, const ImportOptions& o, ImportOut& out,
                 const StageContext& ctx) {
   if (ctx.inputs.scan) {
     out.held = fix_frame(Scan{}, ctx.inputs.scan, o, out, ctx);
+    out.vertices = vertex_count(out.scan()), out.triangles = out.scan().mesh.triangle_count();
     return;
   }
   if (ctx.inputs.scan_path.empty()) ctx.fail("no scan given");
   out.held = fix_frame(load_scan(ctx.inputs.scan_path), nullptr, o, out, ctx);
+  out.vertices = vertex_count(out.scan()), out.triangles = out.scan().mesh.triangle_count();
   if (out.scan().dropped_nonfinite_points > 0)
     ctx.warn(std::to_string(out.scan().dropped_nonfinite_points) +
              " NaN points of an organised cloud were skipped");
@@ -45,15 +52,11 @@ void run_import(const PipelineData&, const ImportOptions& o, ImportOut& out,
   }
 }
 
-size_t vertex_count(const Scan& s) {
-  return s.is_point_cloud() ? s.points.size() : s.mesh.vertex_count();
-}
-
 void report_import(const Pipeline&, const ImportOut& out, nlohmann::json& j) {
   const Scan& s = out.scan();
   j["input"]["format"] = s.format;
-  j["input"]["vertices"] = vertex_count(s);
-  j["input"]["triangles"] = s.mesh.triangle_count();
+  j["input"]["vertices"] = out.vertices;
+  j["input"]["triangles"] = out.triangles;
   j["input"]["groups"] = s.mesh.group_names.size();
   // Every other position in the report is relative to this (zero for HoloLens scans).
   j["input"]["offset"] = {s.offset.x(), s.offset.y(), s.offset.z()};
@@ -66,8 +69,8 @@ void report_import(const Pipeline&, const ImportOut& out, nlohmann::json& j) {
 
 void summarise_import(const Pipeline&, const ImportOut& out, std::vector<SummaryLine>& lines) {
   const Scan& s = out.scan();
-  lines.push_back({"input", std::to_string(vertex_count(s)) + " vertices, " +
-                                std::to_string(s.mesh.triangle_count()) + " triangles, " +
+  lines.push_back({"input", std::to_string(out.vertices) + " vertices, " +
+                                std::to_string(out.triangles) + " triangles, " +
                                 std::to_string(s.mesh.group_names.size()) + " groups"});
 }
 

@@ -28,6 +28,11 @@ struct StageContext {
   std::function<void(double)> progress;  // fraction of this stage done
   const std::atomic<bool>* cancel = nullptr;
   std::vector<std::string>* warnings = nullptr;
+  // Set in a single pass (Pipeline::set_single_pass): the import's scan,
+  // taken from its output to be changed in place (clean welds it where it
+  // lies: no second copy of the scan alive at once); null where it cannot be
+  // taken (shared with the pipeline's input, a point cloud, taken before).
+  std::function<std::shared_ptr<Scan>()> take_scan;
 
   // Call between steps: reports progress and throws Cancelled if asked to stop.
   void step(double fraction) const {

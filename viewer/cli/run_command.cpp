@@ -132,6 +132,7 @@ int run(const RunOptions& o) {
     return rc;
   const std::set<std::string> before = files_before(o);
   p.set_scan_path(o.scan);
+  p.set_single_pass(true);  // each stage once: clean takes the import's mesh
   const int status = run_stages(p, last, o.quiet);
   // A scan that could not be read leaves nothing to write.
   if (status == kBadInput && !p.done(ImportOut::kStage)) return status;
