@@ -236,6 +236,29 @@ TEST(VoxelGrid, AssignmentNumbersTheCellsInOrderCoarseOrFine) {
     const std::vector<uint32_t> vox = voxel_assignment(pts, leaf, &count);
     EXPECT_EQ(count, cells.size()) << leaf;
     for (size_t i = 0; i < pts.size(); ++i) ASSERT_EQ(vox[i], cells[cell(pts[i])]) << leaf;
+    std::vector<uint64_t> keys(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) keys[i] = voxel_key(pts[i], inv);
+    EXPECT_EQ(voxel_numbers(keys), vox) << leaf;  // from keys made elsewhere: the same
+  }
+}
+
+// Every point's voxel's lowest point index (the weld's merge target), on
+// grids coarse and fine and with many points to a cell (the in-place sort's
+// buckets of every size; points repeated exactly, as on a HoloLens seam).
+TEST(VoxelGrid, FirstPointIsTheLowestIndexInEachVoxel) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-3, 5);
+  std::vector<Vec3> pts(30000);
+  for (size_t i = 0; i < pts.size(); ++i)
+    pts[i] = i % 3 == 2 ? pts[i / 2] : Vec3(u(rng), 0.5f * u(rng), u(rng));
+  for (float leaf : {1.0f, 0.05f, 0.0005f}) {
+    const float inv = 1.0f / leaf;
+    std::map<uint64_t, uint32_t> lowest;
+    for (uint32_t i = 0; i < pts.size(); ++i) lowest.emplace(voxel_key(pts[i], inv), i);
+    const std::vector<uint32_t> first = voxel_first_point(pts, leaf);
+    ASSERT_EQ(first.size(), pts.size());
+    for (size_t i = 0; i < pts.size(); ++i)
+      ASSERT_EQ(first[i], lowest.at(voxel_key(pts[i], inv))) << leaf << " point " << i;
   }
 }
 

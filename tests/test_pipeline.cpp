@@ -8,6 +8,7 @@
 
 #include "display.h"
 #include "error.h"
+#include "export/export.h"
 #include "mesh/mesh_ops.h"
 #include "report.h"
 #include "stages/stage.h"
@@ -115,6 +116,58 @@ TEST(Pipeline, ParameterChangeRecomputesThatStageAndLaterOnly) {
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("clean"));
   p.run_until(Pipeline::stage_index("sample"));
   EXPECT_EQ(p.valid_count(), Pipeline::stage_index("sample") + 1);
+}
+
+// In a single pass (holorecon run) clean takes the import's mesh and cleans
+// it where it lies: the same results as a pipeline that keeps the import's
+// output for a re-run; the import keeps what later stages and the report
+// read of it (counts, group names, offset, the content's seed); a change
+// before clean reads the file again. A scan handed over in memory stays.
+TEST(Pipeline, ASinglePassHandsTheImportsMeshToCleanWithTheSameResults) {
+  TempDir dir;
+  const std::string path = dir.write("room.obj", obj_text(synthetic_scan(2, "office").mesh, ""));
+  Pipeline keep, single;
+  keep.set_scan_path(path);
+  single.set_scan_path(path);
+  single.set_single_pass(true);
+  const int walls = Pipeline::stage_index("walls");
+  keep.run_until(walls);
+  single.run_until(walls);
+  const ImportOut &kept = keep.get<ImportOut>(), &handed = single.get<ImportOut>();
+  EXPECT_FALSE(kept.handed_on());
+  ASSERT_TRUE(handed.handed_on());
+  EXPECT_FALSE(kept.scan().mesh.empty());
+  EXPECT_TRUE(handed.scan().mesh.empty());
+  EXPECT_FALSE(handed.scan().is_point_cloud());
+  EXPECT_EQ(handed.triangles, kept.scan().mesh.triangle_count());
+  EXPECT_EQ(handed.vertices, kept.scan().mesh.vertex_count());
+  EXPECT_EQ(handed.scan().mesh.group_names, kept.scan().mesh.group_names);
+  EXPECT_EQ(handed.scan().format, "obj");
+  EXPECT_EQ(handed.content_seed(), kept.content_seed());
+  const Mesh &a = keep.get<CleanOut>().mesh, &b = single.get<CleanOut>().mesh;
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.triangle_source, b.triangle_source);
+  auto results = [](const Pipeline& p) {
+    nlohmann::json j = nlohmann::json::parse(report_json(p));
+    return nlohmann::json{j["input"], j["clean"], j["walls"], j["floor"]};
+  };
+  EXPECT_EQ(results(single), results(keep));
+
+  keep.set_param("clean.weld", 0.002);
+  single.set_param("clean.weld", 0.002);
+  EXPECT_EQ(keep.valid_count(), Pipeline::stage_index("clean"));
+  EXPECT_EQ(single.valid_count(), 0);  // the mesh is clean's now: read it again
+  keep.run_until(walls);
+  single.run_until(walls);
+  EXPECT_EQ(results(single), results(keep));
+
+  Pipeline memory;
+  memory.set_scan(synthetic_scan(2, "office"));
+  memory.set_single_pass(true);
+  memory.run_until(Pipeline::stage_index("clean"));
+  EXPECT_FALSE(memory.get<ImportOut>().handed_on());
+  EXPECT_FALSE(memory.get<ImportOut>().scan().mesh.empty());
 }
 
 TEST(Pipeline, ProgressTimingsAndCancellation) {
