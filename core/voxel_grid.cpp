@@ -1,7 +1,11 @@
 #include "voxel_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
+#include <vector>
+
+#include "worker_threads.h"
 
 namespace holo {
 namespace {
@@ -36,7 +40,9 @@ void radix_sort(std::vector<std::pair<uint64_t, uint32_t>>& a, int bits) {
 // small buckets): no second array, where the stable sort's is as large as
 // the keys (25 MB for the 1.5 M vertices of a 3 M-triangle scan, while the
 // scan itself is held).
-void flag_sort(std::pair<uint64_t, uint32_t>* a, size_t n, int bits) {
+// `threads`: the buckets of the first level are sorted on that many threads,
+// each a run of them of about n / threads keys (the same order as on one).
+void flag_sort(std::pair<uint64_t, uint32_t>* a, size_t n, int bits, size_t threads = 1) {
   if (n < 32) {
     for (size_t i = 1; i < n; ++i)
       for (size_t j = i; j > 0 && a[j].first < a[j - 1].first; --j) std::swap(a[j], a[j - 1]);
@@ -55,8 +61,24 @@ void flag_sort(std::pair<uint64_t, uint32_t>* a, size_t n, int bits) {
       a[head[b]++] = e;
     }
   if (shift == 0) return;
-  for (size_t b = 0, start = 0; b <= mask; start += count[b++])
-    if (count[b] > 1) flag_sort(a + start, count[b], shift);
+  size_t start[257];
+  for (size_t b = 0, sum = 0; b <= mask + 1; sum += b <= mask ? count[b] : 0, ++b) start[b] = sum;
+  auto sort_buckets = [&](size_t b0, size_t b1) {
+    for (size_t b = b0; b < b1; ++b)
+      if (count[b] > 1) flag_sort(a + start[b], count[b], shift);
+  };
+  if (threads <= 1) return sort_buckets(0, mask + 1);
+  std::vector<size_t> cut(threads + 1, mask + 1);
+  cut[0] = 0;
+  for (size_t k = 1; k < threads; ++k)
+    cut[k] = size_t(std::lower_bound(start, start + mask + 1, n * k / threads) - start);
+  on_threads(threads, [&](size_t k) { sort_buckets(cut[k], std::max(cut[k], cut[k + 1])); });
+}
+
+// Threads for a pass over n items: a thread per kMinPart of them at most.
+size_t threads_for(size_t n) {
+  constexpr size_t kMinPart = 1 << 16;
+  return std::max<size_t>(1, std::min<size_t>(worker_threads(), n / kMinPart));
 }
 
 int bits_for(uint64_t span) {
@@ -74,22 +96,36 @@ std::vector<std::pair<uint64_t, uint32_t>> packed_keys(const std::vector<Vec3>& 
   const float inv = 1.0f / leaf;
   std::vector<std::pair<uint64_t, uint32_t>> keys(pts.size());
   constexpr uint64_t kField = (1u << 21) - 1;
-  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
-  for (uint32_t i = 0; i < pts.size(); ++i) {
-    const uint64_t k = voxel_key(pts[i], inv);
-    keys[i] = {k, i};
-    for (int a = 0; a < 3; ++a) {
-      const uint64_t c = (k >> (42 - 21 * a)) & kField;
-      lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
+  const size_t threads = threads_for(pts.size());
+  std::vector<std::array<uint64_t, 6>> box(threads);  // each part's lo and hi per axis
+  on_threads(threads, [&](size_t t) {
+    uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
+    const auto [b, e] = part_of(pts.size(), threads, t);
+    for (size_t i = b; i < e; ++i) {
+      const uint64_t k = voxel_key(pts[i], inv);
+      keys[i] = {k, uint32_t(i)};
+      for (int a = 0; a < 3; ++a) {
+        const uint64_t c = (k >> (42 - 21 * a)) & kField;
+        lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
+      }
     }
-  }
+    box[t] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
+  });
   bits = 0;
   if (keys.empty()) return keys;
+  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
+  for (const auto& x : box)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[3 + a]);
   const int by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
   bits = bits_for(hi[0] - lo[0]) + by + bz;
-  for (auto& [k, i] : keys)
-    k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
-        ((k & kField) - lo[2]);
+  on_threads(threads, [&](size_t t) {
+    const auto [b, e] = part_of(keys.size(), threads, t);
+    for (size_t i = b; i < e; ++i) {
+      uint64_t& k = keys[i].first;
+      k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
+          ((k & kField) - lo[2]);
+    }
+  });
   return keys;
 }
 
@@ -165,7 +201,8 @@ std::vector<uint32_t> voxel_assignment(const std::vector<Vec3>& points, float le
 std::vector<uint32_t> voxel_first_point(const std::vector<Vec3>& points, float leaf) {
   int bits = 0;
   auto keys = packed_keys(points, leaf, bits);
-  flag_sort(keys.data(), keys.size(), bits);  // a voxel's points together, in any order
+  // A voxel's points together, in any order.
+  flag_sort(keys.data(), keys.size(), bits, threads_for(keys.size()));
   std::vector<uint32_t> out(points.size());
   for (size_t i = 0; i < keys.size();) {
     size_t j = i;

@@ -334,16 +334,6 @@ std::vector<std::string_view> cut_at_lines(std::string_view text, size_t n) {
   return out;
 }
 
-// Runs f(k) for k in [0, n) on n threads (the calling one among them).
-template <class F>
-void on_threads(size_t n, F f) {
-  if (n == 0) return;
-  std::vector<std::thread> threads;
-  for (size_t k = 1; k < n; ++k) threads.emplace_back(f, k);
-  f(0);
-  for (auto& t : threads) t.join();
-}
-
 // An OBJ's text in blocks of whole lines, from the start again on rewind().
 class ObjText {
  public:

@@ -144,10 +144,17 @@ std::vector<std::vector<uint32_t>> near_pieces(const Mesh& m, const Pieces& pc,
   const float inv = float(1.0 / isolation);
   std::unordered_map<uint64_t, std::vector<uint32_t>> pieces_in;  // voxel -> pieces
   pieces_in.reserve(m.vertices.size() / 8);
+  // The vertices come in the order the triangles use them: most lie in the
+  // voxel and piece of the one before, which is listed already.
+  uint64_t last_key = UINT64_MAX;
+  uint32_t last_piece = UINT32_MAX;
   for (uint32_t v = 0; v < m.vertices.size(); ++v) {
     const uint32_t c = pc.of_vertex[v];
     if (drop[c]) continue;
-    auto& list = pieces_in[voxel_key(m.vertices[v], inv)];
+    const uint64_t key = voxel_key(m.vertices[v], inv);
+    if (key == last_key && c == last_piece) continue;
+    last_key = key, last_piece = c;
+    auto& list = pieces_in[key];
     if (std::find(list.begin(), list.end(), c) == list.end()) list.push_back(c);
   }
   std::vector<std::vector<uint32_t>> near(pc.count());
