@@ -87,6 +87,8 @@ add_library(holorecon_core STATIC
   id_check.cpp
   batch/batch_tasks.cpp
   batch/batch_summary_html.cpp
+  batch/project_file.cpp
+  batch/project_placement.cpp
 )
 if(HOLORECON_SANITIZE)
   # CGAL's Arrangement_2 reaches its DCEL records through its own Halfedge and

@@ -62,6 +62,7 @@ add_library(holorecon_cli STATIC
   cli/synth_command.cpp
   cli/align_command.cpp
   cli/batch_command.cpp
+  cli/project_command.cpp
 )
 target_include_directories(holorecon_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(holorecon_cli PRIVATE ${HOLORECON_WARNINGS})

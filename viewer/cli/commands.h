@@ -57,6 +57,7 @@ void add_snapshot_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_align_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
+void add_project_command(CLI::App& app);
 void add_params_command(CLI::App& app);
 
 // Text listing every stage and its parameters, for --help.

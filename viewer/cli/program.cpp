@@ -11,7 +11,8 @@
 namespace holo::cli {
 
 bool is_subcommand(const char* a) {
-  for (const char* s : {"run", "snapshot", "synth", "align", "batch", "params", "--help", "-h"})
+  for (const char* s :
+       {"run", "snapshot", "synth", "align", "batch", "project", "params", "--help", "-h"})
     if (std::strcmp(a, s) == 0) return true;
   return false;
 }
@@ -30,6 +31,7 @@ int commands(int argc, char** argv, void (*add_drawing)(CLI::App&)) {
   add_synth_command(app);
   add_align_command(app);
   add_batch_command(app);
+  add_project_command(app);
   add_params_command(app);
   app.footer(stages_help() +
              "\nExamples:\n  holorecon synth --layout l-shape --seed 3 --out room.obj\n"

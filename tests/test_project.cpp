@@ -1,0 +1,151 @@
+// A project of many scans (DIR/.holorecon-project.json): `holorecon project
+// new` lists a folder's scans in their own frames and keeps a project it
+// finds; --place brings sessions of one room into one frame (checked against
+// the generator's truth) and leaves a room that overlaps none where it was;
+// a bad project file is an error naming it and what is wrong.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "batch/batch_tasks.h"
+#include "batch/project_file.h"
+#include "batch/project_placement.h"
+#include "error.h"
+#include "io/read_file.h"
+#include "testing/test_support.h"
+
+namespace holo::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+SynthRoom room(const std::string& layout, uint32_t seed, uint32_t session) {
+  SynthOptions o;
+  o.layout = layout;
+  o.seed = seed;
+  o.session = session;
+  o.max_tilt_deg = 0;  // a placement is a turn about +Y and a shift
+  return synth_room(o);
+}
+
+TEST(Project, NewListsTheFoldersScansInTheirOwnFramesAndKeepsAProjectItFinds) {
+  TempDir tmp;
+  fs::create_directories(tmp.path("survey/sub"));
+  tmp.write("survey/rect.obj", mesh_to_obj(room("rect", 2, 0).mesh));
+  tmp.write("survey/sub/office.obj", mesh_to_obj(room("office", 2, 0).mesh));
+  const std::string dir = tmp.path("survey"), file = project_file(dir);
+  const CommandResult made = run_holorecon("project new '" + dir + "'");
+  ASSERT_EQ(made.status, 0) << made.output;
+  const Project p = parse_project(file);
+  ASSERT_EQ(p.scans.size(), 2u);
+  EXPECT_EQ(p.scans[0].path, "rect.obj");
+  EXPECT_EQ(p.scans[1].path, "sub/office.obj");
+  for (const ProjectScan& s : p.scans) {
+    EXPECT_EQ(s.hash, scan_fingerprint(dir + "/" + s.path));
+    EXPECT_EQ(s.placement.yaw_deg, 0);
+    EXPECT_EQ(s.placement.translation, Vec3d::Zero());
+    EXPECT_EQ(s.placed, "recorded");
+  }
+  EXPECT_EQ(project_json(p), json::parse(read_file_bytes(file)));  // read back as written
+
+  // A project holds a person's placements: a second `new` leaves it.
+  const std::string before = read_file_bytes(file);
+  const CommandResult again = run_holorecon("project new '" + dir + "'");
+  EXPECT_EQ(again.status, 1);
+  EXPECT_NE(again.output.find("exists"), std::string::npos) << again.output;
+  EXPECT_EQ(read_file_bytes(file), before);
+  EXPECT_EQ(run_holorecon("project new --force '" + dir + "'").status, 0);
+
+  fs::create_directories(tmp.path("empty"));
+  const CommandResult none = run_holorecon("project new '" + tmp.path("empty") + "'");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.output.find("holds no scan"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(project_file(tmp.path("empty"))));
+}
+
+// Two sessions of an office (another start pose and yaw, coverage, noise)
+// and a corridor elsewhere: the second session is placed in the first's
+// frame within 5 cm across the room and 0.5 deg of the truth; the corridor,
+// which overlaps neither, keeps its own frame and says so.
+TEST(Project, PlacingBringsSessionsOfOneRoomIntoOneFrame) {
+  TempDir tmp;
+  const SynthRoom one = room("office", 3, 1), two = room("office", 3, 2);
+  fs::create_directories(tmp.path("rooms"));
+  tmp.write("rooms/a-session1.obj", mesh_to_obj(one.mesh));
+  tmp.write("rooms/b-session2.obj", mesh_to_obj(two.mesh));
+  tmp.write("rooms/c-corridor.obj", mesh_to_obj(room("corridor", 5, 0).mesh));
+  Project p = gather_project(tmp.path("rooms"));
+  ASSERT_EQ(p.scans.size(), 3u);
+  place_scans(p, {}, [](Pipeline& pl, const std::string& path) {
+    pl.set_scan_path(path);
+    pl.run_until(Pipeline::stage_index("floor"));
+  });
+  EXPECT_EQ(p.scans[0].placement.translation, Vec3d::Zero());
+  const ProjectScan& s2 = p.scans[1];
+  EXPECT_EQ(s2.placed, "aligned to a-session1.obj");
+  EXPECT_GT(s2.placement_overlap, 0.5);
+  // The truth: session 2's scan frame to session 1's (p_scan = R (p_room - head)).
+  const GroundTruth &a = two.truth, &b = one.truth;
+  const Eigen::Matrix3d r = b.rotation * a.rotation.transpose();
+  const double yaw = std::atan2(r(0, 2), r(0, 0)) * 180 / std::numbers::pi;
+  EXPECT_NEAR(std::remainder(s2.placement.yaw_deg - yaw, 360.0), 0, 0.5);
+  for (const V2& c : one.truth.footprint) {
+    const Vec3d in_two = a.rotation * (Vec3d(c.x(), 0, c.y()) - a.head);
+    const Vec3d truth = r * in_two + b.rotation * (a.head - b.head);
+    EXPECT_LT((s2.placement.apply(in_two) - truth).norm(), 0.05);
+  }
+  const ProjectScan& corridor = p.scans[2];
+  EXPECT_EQ(corridor.placed, "recorded (overlaps no placed scan)");
+  EXPECT_EQ(corridor.placement.translation, Vec3d::Zero());
+  EXPECT_EQ(corridor.placement.yaw_deg, 0);
+}
+
+// Composed moves: first, then: as applying one after the other.
+TEST(Project, PlacementsCompose) {
+  const PlanMove a{30, Vec3d(1, 0.2, -2)}, b{-75, Vec3d(-0.5, 0, 3)};
+  const PlanMove ab = compose(a, b);
+  for (const Vec3d& p : {Vec3d(0, 0, 0), Vec3d(2, 1, -1), Vec3d(-3, 0, 4)})
+    EXPECT_LT((ab.apply(p) - b.apply(a.apply(p))).norm(), 1e-12);
+}
+
+// A scan's path absolute or leaving the folder, a placement that is not a
+// number, no scans list, not JSON: each an error naming the file and where.
+TEST(Project, ABadProjectFileIsAnErrorNamingItAndWhere) {
+  TempDir tmp;
+  auto error_of = [&](const std::string& text) {
+    const std::string file = tmp.write(kProjectFileName, text);
+    try {
+      parse_project(file);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), file);
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto with_scan = [](const json& scan) {
+    return json{{"holorecon_project", 1}, {"scans", {scan}}}.dump();
+  };
+  EXPECT_NE(error_of(with_scan({{"path", "/etc/passwd"}})).find("scans[0].path"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_scan({{"path", "../elsewhere/a.obj"}})).find("leaves the project"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_scan({{"path", "a.obj"}, {"placement", {{"yaw_deg", "north"}}}}))
+                .find("scans[0].placement.yaw_deg"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_scan({{"path", "a.obj"}, {"placement", {{"translation", {1, 2}}}}}))
+                .find("not three numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of(json{{"holorecon_project", 1}}.dump()).find("scans"), std::string::npos);
+  EXPECT_NE(error_of("{\"holorecon_project\": 1, ").find("not JSON"), std::string::npos);
+  EXPECT_NE(error_of("{\"scans\": []}").find("not a holorecon project"), std::string::npos);
+  // A good one reads.
+  EXPECT_EQ(error_of(with_scan({{"path", "sub/a.obj"}})), "no error");
+}
+
+}  // namespace
+}  // namespace holo::testing
