@@ -105,6 +105,39 @@ TEST(Project, PlacingBringsSessionsOfOneRoomIntoOneFrame) {
   EXPECT_EQ(corridor.placement.yaw_deg, 0);
 }
 
+// `holorecon batch` over a project runs each scan with its session (a
+// parameter of it in that run's report only); a second batch skips what is
+// unchanged and runs again the scan whose session changed.
+TEST(Project, ABatchRunsEachScanWithItsSession) {
+  TempDir tmp;
+  fs::create_directories(tmp.path("survey"));
+  tmp.write("survey/a.obj", mesh_to_obj(room("rect", 2, 0).mesh));
+  tmp.write("survey/b.obj", mesh_to_obj(room("office", 2, 0).mesh));
+  const std::string dir = tmp.path("survey"), out = tmp.path("out");
+  Project p = gather_project(dir);
+  p.scans[1].session = {{"params", {{"walls.distance", 0.04}}}};
+  tmp.write("survey/" + std::string(kProjectFileName), project_json(p).dump());
+  auto batch = [&] {
+    const CommandResult r = run_holorecon("batch '" + project_file(dir) + "' --out '" + out + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    return r.output;
+  };
+  auto distance = [&](const std::string& task) {
+    const json report = json::parse(read_file_bytes(out + "/" + task + "/report.json"));
+    return report["params"]["walls.distance"].get<double>();
+  };
+  EXPECT_NE(batch().find("the project"), std::string::npos);
+  EXPECT_EQ(distance("b.obj"), 0.04);
+  EXPECT_NE(distance("a.obj"), 0.04);  // the default
+  EXPECT_NE(batch().find("2 unchanged"), std::string::npos);
+  p.scans[1].session = {{"params", {{"walls.distance", 0.035}}}};
+  tmp.write("survey/" + std::string(kProjectFileName), project_json(p).dump());
+  const std::string third = batch();
+  EXPECT_NE(third.find("(1 unchanged)"), std::string::npos) << third;
+  EXPECT_EQ(third.find("(2 unchanged)"), std::string::npos) << third;
+  EXPECT_EQ(distance("b.obj"), 0.035);
+}
+
 // Composed moves: first, then: as applying one after the other.
 TEST(Project, PlacementsCompose) {
   const PlanMove a{30, Vec3d(1, 0.2, -2)}, b{-75, Vec3d(-0.5, 0, 3)};

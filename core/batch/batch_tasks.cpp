@@ -29,13 +29,13 @@ bool is_run_output(const fs::path& dir) {
   return fs::exists(dir / "report.json", ec);
 }
 
-std::string task_name(const fs::path& relative) {
+}  // namespace
+
+std::string task_name(const std::string& relative) {
   std::string name;
-  for (const auto& part : relative) name += (name.empty() ? "" : "__") + part.string();
+  for (const auto& part : fs::path(relative)) name += (name.empty() ? "" : "__") + part.string();
   return name;
 }
-
-}  // namespace
 
 std::vector<BatchTask> batch_tasks(const std::string& dir, const std::string& skip) {
   std::error_code ec;
@@ -66,7 +66,7 @@ std::vector<BatchTask> batch_tasks(const std::string& dir, const std::string& sk
   std::vector<BatchTask> tasks;
   for (const fs::path& p : scans) {
     const fs::path rel = scans.size() == 1 && p == root ? p.filename() : p.lexically_relative(root);
-    tasks.push_back({tasks.size() + 1, p.string(), task_name(rel)});
+    tasks.push_back({tasks.size() + 1, p.string(), task_name(rel.string()), nullptr});
   }
   return tasks;
 }

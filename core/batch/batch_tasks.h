@@ -16,7 +16,13 @@ struct BatchTask {
   size_t index = 0;  // 1-based, in the listing's order
   std::string scan;  // the scan's path
   std::string name;  // its output folder's name under OUT (unique, from the relative path)
+  // A project's scan: its session (project_file.h), passed to its run as
+  // --params, --decisions and --layout; null for a folder's.
+  nlohmann::json session;
 };
+
+// A task's output folder name from the scan's path relative to the folder.
+std::string task_name(const std::string& relative);
 
 // The scans under `dir` (every file a scan format names, in sorted order,
 // folders walked; `skip`, the output folder, left out), or the one scan

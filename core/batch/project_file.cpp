@@ -88,6 +88,14 @@ Project gather_project(const std::string& dir) {
   return p;
 }
 
+std::vector<BatchTask> project_tasks(const Project& p) {
+  std::vector<BatchTask> tasks;
+  for (const ProjectScan& s : p.scans)
+    tasks.push_back(
+        {tasks.size() + 1, (fs::path(p.dir) / s.path).string(), task_name(s.path), s.session});
+  return tasks;
+}
+
 json project_json(const Project& p) {
   json scans = json::array();
   for (const ProjectScan& s : p.scans)

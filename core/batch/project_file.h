@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch_tasks.h"
 #include "registration/scan_alignment.h"
 
 namespace holo {
@@ -45,6 +46,8 @@ std::string project_file(const std::string& dir);
 // holds none.
 Project gather_project(const std::string& dir);
 nlohmann::json project_json(const Project& p);
+// The batch's tasks for the project's scans, each with its session.
+std::vector<BatchTask> project_tasks(const Project& p);
 // Reads a project file; throws InputError naming it and what is wrong (a
 // scan's path absolute or leaving the folder, a placement not finite...).
 Project parse_project(const std::string& path);

@@ -18,6 +18,7 @@
 #include <map>
 
 #include "batch/batch_tasks.h"
+#include "batch/project_file.h"
 #include "commands.h"
 #include "error.h"
 #include "io/atomic_file.h"
@@ -71,14 +72,13 @@ std::string last_error_line(const std::string& log) {
 // A task started: its process and what its record needs.
 struct Running {
   BatchTask task;
-  std::string scan_hash;
+  std::string scan_hash, settings_hash;
   Clock::time_point start;
 };
 
 class Batch {
  public:
-  explicit Batch(const BatchOptions& o)
-      : o_(o), args_(run_args(o)), settings_(settings_fingerprint(args_)) {
+  explicit Batch(const BatchOptions& o) : o_(o), args_(run_args(o)) {
     // The runs share the cores: each takes its share of the threads (the
     // environment as it is, HOLORECON_THREADS set or replaced).
     const unsigned share = std::max(1u, worker_threads() / std::max(1u, o.jobs));
@@ -93,11 +93,22 @@ class Batch {
   bool start(const BatchTask& t, std::map<pid_t, Running>& running) {
     const std::string dir = (fs::path(o_.out) / t.name).string();
     const std::string hash = scan_fingerprint(t.scan);
+    // A project's scan runs with its session: that is part of its settings.
+    const bool session = t.session.is_object() && !t.session.empty();
+    std::vector<std::string> args = args_;
+    // Beside the run's folder, not in it: a run's folder holds none of its inputs.
+    const std::string session_file = (fs::path(o_.out) / (t.name + ".session.json")).string();
+    if (session)
+      args.insert(args.end(), {"--params", session_file, "--decisions", session_file, "--layout",
+                               session_file});
+    std::vector<std::string> hashed = args_;
+    if (session) hashed.push_back(t.session.dump());
+    const std::string settings = settings_fingerprint(hashed);
     const fs::path rec = fs::path(dir) / "task.json";
     std::error_code ec;
     if (!o_.force && fs::exists(rec, ec)) {
       try {
-        if (task_is_current(nlohmann::json::parse(read_file_bytes(rec.string())), hash, settings_))
+        if (task_is_current(nlohmann::json::parse(read_file_bytes(rec.string())), hash, settings))
           return false;
       } catch (const std::exception&) {
       }
@@ -107,10 +118,11 @@ class Batch {
       throw OutputError(dir, "is a link, not a folder this batch made (remove it)");
     create_output_folder(dir);
     fs::remove(rec, ec);
+    if (session) write_file_atomic(session_file, t.session.dump(1) + "\n");
     std::vector<std::string> argv = {
         self(),   "run", t.scan, "--out", dir, "--export", (fs::path(dir) / "plan.svg").string(),
         "--force"};
-    argv.insert(argv.end(), args_.begin(), args_.end());
+    argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> cargv;
     for (std::string& a : argv) cargv.push_back(a.data());
     cargv.push_back(nullptr);
@@ -124,7 +136,7 @@ class Batch {
     const int err = posix_spawn(&pid, cargv[0], &fa, nullptr, cargv.data(), env_.data());
     posix_spawn_file_actions_destroy(&fa);
     if (err != 0) throw Error(t.scan + ": cannot start holorecon run: " + std::strerror(err));
-    running[pid] = {t, hash, Clock::now()};
+    running[pid] = {t, hash, settings, Clock::now()};
     return true;
   }
 
@@ -139,7 +151,7 @@ class Batch {
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     const double s = std::chrono::duration<double>(Clock::now() - r.start).count();
     const std::string dir = (fs::path(o_.out) / r.task.name).string();
-    const nlohmann::json rec = task_record(r.task, code, s, dir, r.scan_hash, settings_,
+    const nlohmann::json rec = task_record(r.task, code, s, dir, r.scan_hash, r.settings_hash,
                                            last_error_line((fs::path(dir) / "run.log").string()));
     write_file_atomic((fs::path(dir) / "task.json").string(), rec.dump(1));
     return rec["status"].get<std::string>();
@@ -154,10 +166,22 @@ class Batch {
 
   const BatchOptions& o_;
   std::vector<std::string> args_;
-  std::string settings_;
   std::vector<std::string> env_text_;
   std::vector<char*> env_;
 };
+
+// A folder's scans, or a project's (its file named, or a folder holding one)
+// with their sessions.
+std::vector<BatchTask> tasks_of(const std::string& dir, const std::string& out) {
+  std::error_code ec;
+  const fs::path named(dir);
+  const fs::path file = named.filename() == kProjectFileName ? named : named / kProjectFileName;
+  if (!fs::is_regular_file(file, ec)) return batch_tasks(dir, out);
+  const Project p = parse_project(file.string());
+  std::fprintf(stderr, "holorecon batch: the project %s (%zu scans)\n", file.c_str(),
+               p.scans.size());
+  return project_tasks(p);
+}
 
 void write_summary(const std::string& out) {
   const nlohmann::json s = batch_summary(out);
@@ -180,7 +204,7 @@ int run_batch(const BatchOptions& o) {
   };
   if (o.dir.empty() || (o.out.empty() && !o.list))
     return usage("give the scans' folder and --out (or --summarize OUT)");
-  const std::vector<BatchTask> tasks = batch_tasks(o.dir, o.out);
+  const std::vector<BatchTask> tasks = tasks_of(o.dir, o.out);
   if (o.list) {
     for (const BatchTask& t : tasks) std::printf("%zu\t%s\n", t.index, t.scan.c_str());
     return kOk;
@@ -225,7 +249,10 @@ void add_batch_command(CLI::App& app) {
   auto o = std::make_shared<BatchOptions>();
   auto* cmd = app.add_subcommand(
       "batch", "Run every scan of a folder (in parallel processes) and summarise them");
-  cmd->add_option("dir", o->dir, "folder of scans (walked; run output folders skipped), or a scan");
+  cmd->add_option("dir", o->dir,
+                  "folder of scans (walked; run output folders skipped), a scan, or a project "
+                  "(its .holorecon-project.json, or a folder holding one: each scan with its "
+                  "session)");
   cmd->add_option("--out", o->out, "output folder: a folder per scan, summary.json, summary.html");
   cmd->add_option("--jobs,-j", o->jobs, "scans run at once")->default_val(1);
   cmd->add_option("--set", o->sets, "id=value for every scan's run (as run --set)");
