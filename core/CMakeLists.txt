@@ -89,6 +89,7 @@ add_library(holorecon_core STATIC
   batch/batch_summary_html.cpp
   batch/project_file.cpp
   batch/project_placement.cpp
+  batch/storey.cpp
 )
 if(HOLORECON_SANITIZE)
   # CGAL's Arrangement_2 reaches its DCEL records through its own Halfedge and

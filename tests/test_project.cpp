@@ -14,6 +14,7 @@
 #include "batch/batch_tasks.h"
 #include "batch/project_file.h"
 #include "batch/project_placement.h"
+#include "batch/storey.h"
 #include "error.h"
 #include "io/read_file.h"
 #include "testing/test_support.h"
@@ -136,6 +137,84 @@ TEST(Project, ABatchRunsEachScanWithItsSession) {
   EXPECT_NE(third.find("(1 unchanged)"), std::string::npos) << third;
   EXPECT_EQ(third.find("(2 unchanged)"), std::string::npos) << third;
   EXPECT_EQ(distance("b.obj"), 0.035);
+}
+
+// The storey from the runs' reports: a room scanned from two linked scans
+// (one placed on the other) is one room, from the better-seen scan; a room
+// drawn over it from a scan nothing placed against them is a warning; a scan
+// with no run is named; the plan draws every room with its name and area.
+TEST(Storey, RoomsOfLinkedScansOverTheSameSpaceAreOneRoom) {
+  TempDir tmp;
+  auto report = [&](const std::string& name, const Ring& outline, double seen) {
+    json corners = json::array(), walls = json::array();
+    for (const V2& q : outline) corners.push_back({q.x(), -1.5, q.y()});
+    for (size_t i = 0; i < outline.size(); ++i)
+      walls.push_back({{"length_m", (outline[(i + 1) % outline.size()] - outline[i]).norm()},
+                       {"seen_share", seen}});
+    fs::create_directories(tmp.path("out/" + name));
+    tmp.write(
+        "out/" + name + "/report.json",
+        json{{"layout", {{"walls", walls}, {"rooms", {{{"id", "room-1"}, {"outline", corners}}}}}}}
+            .dump());
+  };
+  const Ring square = {{0, 0}, {4, 0}, {4, 5}, {0, 5}};
+  Project p;
+  p.dir = tmp.path("scans");
+  for (const char* s : {"a.obj", "b.obj", "c.obj", "d.obj"}) {
+    ProjectScan scan;
+    scan.path = s;
+    p.scans.push_back(scan);
+  }
+  // b's frame is a's turned 90 deg and shifted: its placement takes it back.
+  p.scans[1].placement = {90, Vec3d(1, 0, 2)};
+  p.scans[1].placed_on = "a.obj";
+  Ring in_b;
+  const PlanMove back = p.scans[1].placement;
+  for (const V2& q : square) {
+    // The point of b's frame that the placement takes to q: solve by the inverse turn.
+    const double c = std::cos(-90 * std::numbers::pi / 180),
+                 s = std::sin(-90 * std::numbers::pi / 180);
+    const V2 d = q - V2(back.translation.x(), back.translation.z());
+    in_b.push_back(V2(d.x() * c + d.y() * s, d.y() * c - d.x() * s));
+  }
+  report("a.obj", square, 0.6);
+  report("b.obj", in_b, 0.9);
+  report("c.obj", {{1, 1}, {5, 1}, {5, 6}, {1, 6}}, 0.8);  // unplaced, over the same floor
+  const Storey s = build_storey(p, tmp.path("out"));
+  ASSERT_EQ(s.rooms.size(), 2u);
+  EXPECT_EQ(s.rooms[0].scan, "b.obj");  // the better seen of the two
+  EXPECT_EQ(s.rooms[0].also, std::vector<std::string>{"a.obj room-1"});
+  EXPECT_NEAR(s.rooms[0].area, 20, 1e-6);
+  for (const V2& q : s.rooms[0].outline) EXPECT_NEAR(distance_to_ring(square, q), 0, 1e-9);
+  EXPECT_EQ(s.rooms[1].scan, "c.obj");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("place one by hand"), std::string::npos);
+  EXPECT_EQ(s.missing, std::vector<std::string>{"d.obj"});
+  const std::string svg = storey_svg(s);
+  EXPECT_NE(svg.find("b.obj room-1"), std::string::npos);
+  EXPECT_NE(svg.find("20.0 m&#178; (2 scans)"), std::string::npos);
+  EXPECT_NEAR(overlap_share({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, square), 1.0, 1e-9);
+  EXPECT_NEAR(overlap_share(square, {{0, 0}, {2, 0}, {2, 5}, {0, 5}}), 0.5, 0.01);
+}
+
+// The thesis room's three sessions (../shared/data; skipped when absent),
+// a project placed and run as a batch: one room in the storey.
+TEST(Storey, TheThesisRoomsThreeSessionsAreOneRoom) {
+  const std::string data = shared_data("hololens2_uwp_thesisroom");
+  if (data.empty()) GTEST_SKIP() << "../shared/data absent";
+  TempDir tmp;
+  fs::create_directories(tmp.path("thesis"));
+  for (const char* f : {"1500Original.obj", "2500Original.obj", "4500Original.obj"})
+    fs::create_symlink(data + "/" + f, tmp.path(std::string("thesis/") + f));
+  ASSERT_EQ(run_holorecon("project new --place -q '" + tmp.path("thesis") + "'").status, 0);
+  const CommandResult b =
+      run_holorecon("batch '" + tmp.path("thesis") + "' --out '" + tmp.path("out") + "' -j 2");
+  ASSERT_EQ(b.status, 0) << b.output;
+  const json storey = json::parse(read_file_bytes(tmp.path("out/storey.json")));
+  ASSERT_EQ(storey["rooms"].size(), 1u) << storey.dump(1);
+  EXPECT_EQ(storey["rooms"][0]["also_scanned_by"].size(), 2u);
+  EXPECT_NEAR(storey["rooms"][0]["area_m2"].get<double>(), 20.2, 20.2 * 0.08);
+  EXPECT_TRUE(storey["warnings"].empty());
 }
 
 // Composed moves: first, then: as applying one after the other.

@@ -20,7 +20,8 @@ json placement_json(const ProjectScan& s) {
   json j = {{"yaw_deg", s.placement.yaw_deg},
             {"translation", {t.x(), t.y(), t.z()}},
             {"placed", s.placed}};
-  if (s.placed.rfind("aligned", 0) == 0) {
+  if (!s.placed_on.empty()) {
+    j["on"] = s.placed_on;
     j["rms_m"] = s.placement_rms;
     j["overlap"] = s.placement_overlap;
   }
@@ -63,6 +64,7 @@ ProjectScan parse_scan(const std::string& file, const json& j, size_t i) {
   for (int k = 0; k < 3; ++k)
     s.placement.translation[k] = finite(file, at + ".placement.translation", t[size_t(k)]);
   s.placed = pl.value("placed", "recorded");
+  s.placed_on = pl.value("on", "");
   s.placement_rms = pl.value("rms_m", 0.0);
   s.placement_overlap = pl.value("overlap", 0.0);
   return s;

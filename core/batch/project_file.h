@@ -29,6 +29,10 @@ struct ProjectScan {
   // How it was placed: "recorded" (its own frame kept: scans of one device's
   // map share it), "aligned to PATH", "by hand".
   std::string placed = "recorded";
+  // The scan whose walls placed this one (or whose recorded frame it was
+  // found to share); empty when none did: then nothing says where it lies
+  // against the others.
+  std::string placed_on;
   double placement_rms = 0, placement_overlap = 0;  // of the fit, when aligned
 };
 

@@ -45,6 +45,7 @@ void place_scans(Project& p, const PlacementOptions& o,
     s.placement = PlanMove{};
     s.placed = i == 0 ? "recorded (the project's frame)" : "recorded (overlaps no placed scan)";
     s.placement_rms = s.placement_overlap = 0;
+    s.placed_on.clear();
     // The fit on the placed scan it overlaps most.
     const Placed* best = nullptr;
     ScanAlignment fit;
@@ -61,6 +62,7 @@ void place_scans(Project& p, const PlacementOptions& o,
     if (best) {
       const ProjectScan& to = p.scans[best->index];
       s.placement_rms = fit.rms, s.placement_overlap = fit.inlier_share;
+      s.placed_on = to.path;
       if (near_identity(fit.move, o)) {  // the frame `to` recorded: the same device's map
         s.placement = to.placement;
         s.placed = "recorded (shares the frame of " + to.path + ")";

@@ -16,9 +16,11 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "batch/batch_tasks.h"
 #include "batch/project_file.h"
+#include "batch/storey.h"
 #include "commands.h"
 #include "error.h"
 #include "io/atomic_file.h"
@@ -171,16 +173,26 @@ class Batch {
 };
 
 // A folder's scans, or a project's (its file named, or a folder holding one)
-// with their sessions.
-std::vector<BatchTask> tasks_of(const std::string& dir, const std::string& out) {
+// with their sessions: then `project` is set.
+std::vector<BatchTask> tasks_of(const std::string& dir, const std::string& out,
+                                std::optional<Project>& project) {
   std::error_code ec;
   const fs::path named(dir);
   const fs::path file = named.filename() == kProjectFileName ? named : named / kProjectFileName;
   if (!fs::is_regular_file(file, ec)) return batch_tasks(dir, out);
-  const Project p = parse_project(file.string());
+  project = parse_project(file.string());
   std::fprintf(stderr, "holorecon batch: the project %s (%zu scans)\n", file.c_str(),
-               p.scans.size());
-  return project_tasks(p);
+               project->scans.size());
+  return project_tasks(*project);
+}
+
+// A project's rooms in one plan: OUT/storey.json and OUT/storey.svg.
+void write_storey(const Project& p, const std::string& out) {
+  const Storey s = build_storey(p, out);
+  write_file_atomic((fs::path(out) / "storey.json").string(), storey_json(s).dump(1) + "\n");
+  write_file_atomic((fs::path(out) / "storey.svg").string(), storey_svg(s));
+  std::fprintf(stderr, "holorecon batch: the storey: %zu rooms from %zu scans; %s\n",
+               s.rooms.size(), p.scans.size(), (fs::path(out) / "storey.svg").c_str());
 }
 
 void write_summary(const std::string& out) {
@@ -204,7 +216,8 @@ int run_batch(const BatchOptions& o) {
   };
   if (o.dir.empty() || (o.out.empty() && !o.list))
     return usage("give the scans' folder and --out (or --summarize OUT)");
-  const std::vector<BatchTask> tasks = tasks_of(o.dir, o.out);
+  std::optional<Project> project;
+  const std::vector<BatchTask> tasks = tasks_of(o.dir, o.out, project);
   if (o.list) {
     for (const BatchTask& t : tasks) std::printf("%zu\t%s\n", t.index, t.scan.c_str());
     return kOk;
@@ -240,6 +253,7 @@ int run_batch(const BatchOptions& o) {
   }
   std::fprintf(stderr, "\n");
   write_summary(o.out);
+  if (project) write_storey(*project, o.out);
   return kOk;
 }
 
