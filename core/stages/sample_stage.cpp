@@ -4,7 +4,9 @@
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,7 @@
 #include "io/ply_writer.h"
 #include "sample_stage.h"
 #include "stage.h"
+#include "worker_threads.h"
 
 namespace holo {
 namespace {
@@ -39,9 +42,10 @@ class TriangleDraws {
   uint64_t s_;
 };
 
-void sample_area(const Mesh& m, double density, uint32_t seed, PointCloud& out) {
-  out.reserve(size_t(m.area() * density * 1.05) + 16);  // within the budget: see run_sample
-  for (size_t t = 0; t < m.triangles.size(); ++t) {
+// Triangles [t0, t1)'s points, appended to `out`.
+void sample_triangles(const Mesh& m, size_t t0, size_t t1, double density, uint32_t seed,
+                      PointCloud& out) {
+  for (size_t t = t0; t < t1; ++t) {
     const Vec3 c = m.face_cross(t);
     const float len = c.norm();
     if (len <= 0) continue;
@@ -57,6 +61,28 @@ void sample_area(const Mesh& m, double density, uint32_t seed, PointCloud& out) 
       const float r1 = std::sqrt(rng.next()), r2 = rng.next();
       out.push_back((1 - r1) * a + r1 * (1 - r2) * b + r1 * r2 * cc, normal);
     }
+  }
+}
+
+// Each triangle draws from its own generator (its index as read), so the
+// triangles split into a range per thread give the points one thread would,
+// in the same order once joined.
+// `area`: the mesh's (run_sample has it already: a pass over 3 M triangles is 10 ms).
+void sample_area(const Mesh& m, double area, double density, uint32_t seed, PointCloud& out) {
+  constexpr size_t kMinPart = 1 << 16;  // triangles: below this a thread costs more than it saves
+  const size_t n = m.triangles.size();
+  const size_t threads = std::max<size_t>(1, std::min<size_t>(worker_threads(), n / kMinPart));
+  const size_t budget = size_t(area * density * 1.05) + 16;  // within it: see run_sample
+  std::vector<PointCloud> parts(threads);
+  on_threads(threads, [&](size_t k) {
+    const auto [t0, t1] = part_of(n, threads, k);
+    PointCloud& part = k == 0 ? out : parts[k];
+    part.reserve(k == 0 ? budget : budget / threads + 16);
+    sample_triangles(m, t0, t1, density, seed, part);
+  });
+  for (size_t k = 1; k < threads; ++k) {
+    out.positions.insert(out.positions.end(), parts[k].positions.begin(), parts[k].positions.end());
+    out.normals.insert(out.normals.end(), parts[k].normals.begin(), parts[k].normals.end());
   }
 }
 
@@ -113,7 +139,7 @@ void run_sample(const PipelineData& in, const SampleOptions& o, SampleOut& out,
                     area, density, o.density);
       ctx.warn(b);
     }
-    sample_area(m, density, o.seed, out.cloud);
+    sample_area(m, area, density, o.seed, out.cloud);
   }
   if (out.cloud.size() < 100)
     ctx.fail("only " + std::to_string(out.cloud.size()) +
