@@ -1,7 +1,6 @@
 #include "voxel_grid.h"
 
 #include <algorithm>
-#include <array>
 #include <numeric>
 #include <vector>
 
@@ -87,63 +86,69 @@ int bits_for(uint64_t span) {
   return b;
 }
 
-// The points' voxel keys packed to the box they span (each axis's cells less
-// its least, in the bits its span needs): voxel_key's order (x, then y, then
-// z) in about 40 bits for a room at a weld's half millimetre, not 63, and
-// under 20 at the outlier filter's 10 cm. `bits`: how many the keys use.
+// The box a set of voxel keys spans (each axis's least and greatest cell),
+// and a key packed to it: each axis's cells less its least, in the bits its
+// span needs, voxel_key's order (x, then y, then z) kept: about 40 bits for a
+// room at a weld's half millimetre, not 63, and under 20 at the outlier
+// filter's 10 cm.
+struct KeyBox {
+  static constexpr uint64_t kField = (1u << 21) - 1;
+  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
+  int by = 0, bz = 0;
+  void add(uint64_t k) {
+    for (int a = 0; a < 3; ++a) {
+      const uint64_t c = (k >> (42 - 21 * a)) & kField;
+      lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
+    }
+  }
+  void add(const KeyBox& o) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], o.lo[a]), hi[a] = std::max(hi[a], o.hi[a]);
+  }
+  int bits() {  // once every key is in: how many bits the packed keys use
+    by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
+    return bits_for(hi[0] - lo[0]) + by + bz;
+  }
+  uint64_t pack(uint64_t k) const {
+    return ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
+           ((k & kField) - lo[2]);
+  }
+};
+
+// The points' voxel keys packed to their box, with the points' indices, in
+// parts on the threads. `bits`: how many the keys use.
 std::vector<std::pair<uint64_t, uint32_t>> packed_keys(const std::vector<Vec3>& pts, float leaf,
                                                        int& bits) {
   const float inv = 1.0f / leaf;
   std::vector<std::pair<uint64_t, uint32_t>> keys(pts.size());
-  constexpr uint64_t kField = (1u << 21) - 1;
   const size_t threads = threads_for(pts.size());
-  std::vector<std::array<uint64_t, 6>> box(threads);  // each part's lo and hi per axis
+  std::vector<KeyBox> boxes(threads);
   on_threads(threads, [&](size_t t) {
-    uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
     const auto [b, e] = part_of(pts.size(), threads, t);
     for (size_t i = b; i < e; ++i) {
-      const uint64_t k = voxel_key(pts[i], inv);
-      keys[i] = {k, uint32_t(i)};
-      for (int a = 0; a < 3; ++a) {
-        const uint64_t c = (k >> (42 - 21 * a)) & kField;
-        lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
-      }
+      keys[i] = {voxel_key(pts[i], inv), uint32_t(i)};
+      boxes[t].add(keys[i].first);
     }
-    box[t] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
   });
   bits = 0;
   if (keys.empty()) return keys;
-  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
-  for (const auto& x : box)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[3 + a]);
-  const int by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
-  bits = bits_for(hi[0] - lo[0]) + by + bz;
+  KeyBox box;
+  for (const KeyBox& b : boxes) box.add(b);
+  bits = box.bits();
   on_threads(threads, [&](size_t t) {
     const auto [b, e] = part_of(keys.size(), threads, t);
-    for (size_t i = b; i < e; ++i) {
-      uint64_t& k = keys[i].first;
-      k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
-          ((k & kField) - lo[2]);
-    }
+    for (size_t i = b; i < e; ++i) keys[i].first = box.pack(keys[i].first);
   });
   return keys;
 }
 
 // The same for keys made elsewhere (voxel_numbers), in place.
 int pack_keys(std::vector<uint64_t>& keys) {
-  constexpr uint64_t kField = (1u << 21) - 1;
-  uint64_t lo[3] = {kField, kField, kField}, hi[3] = {0, 0, 0};
-  for (uint64_t k : keys)
-    for (int a = 0; a < 3; ++a) {
-      const uint64_t c = (k >> (42 - 21 * a)) & kField;
-      lo[a] = std::min(lo[a], c), hi[a] = std::max(hi[a], c);
-    }
   if (keys.empty()) return 0;
-  const int by = bits_for(hi[1] - lo[1]), bz = bits_for(hi[2] - lo[2]);
-  for (uint64_t& k : keys)
-    k = ((((k >> 42) & kField) - lo[0]) << (by + bz)) | ((((k >> 21) & kField) - lo[1]) << bz) |
-        ((k & kField) - lo[2]);
-  return bits_for(hi[0] - lo[0]) + by + bz;
+  KeyBox box;
+  for (uint64_t k : keys) box.add(k);
+  const int bits = box.bits();
+  for (uint64_t& k : keys) k = box.pack(k);
+  return bits;
 }
 
 // ...sorted by key (stable: a voxel's points in index order).
