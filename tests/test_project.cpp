@@ -108,7 +108,8 @@ TEST(Project, PlacingBringsSessionsOfOneRoomIntoOneFrame) {
 
 // `holorecon batch` over a project runs each scan with its session (a
 // parameter of it in that run's report only); a second batch skips what is
-// unchanged and runs again the scan whose session changed.
+// unchanged and runs again the scan whose session changed; the storey is
+// written after the batch, and after `--summarize` of tasks run one by one.
 TEST(Project, ABatchRunsEachScanWithItsSession) {
   TempDir tmp;
   fs::create_directories(tmp.path("survey"));
@@ -137,6 +138,18 @@ TEST(Project, ABatchRunsEachScanWithItsSession) {
   EXPECT_NE(third.find("(1 unchanged)"), std::string::npos) << third;
   EXPECT_EQ(third.find("(2 unchanged)"), std::string::npos) << third;
   EXPECT_EQ(distance("b.obj"), 0.035);
+  const json storey = json::parse(read_file_bytes(out + "/storey.json"));
+  EXPECT_EQ(storey["rooms"].size(), 2u);
+
+  // Task by task (as GNU parallel or Slurm run them), then --summarize: the same storey.
+  const std::string by_task = tmp.path("by-task");
+  for (int k : {1, 2})
+    EXPECT_EQ(run_holorecon("batch '" + dir + "' --task " + std::to_string(k) + " --out '" +
+                            by_task + "'")
+                  .status,
+              0);
+  ASSERT_EQ(run_holorecon("batch --summarize '" + by_task + "'").status, 0);
+  EXPECT_EQ(json::parse(read_file_bytes(by_task + "/storey.json"))["rooms"], storey["rooms"]);
 }
 
 // The storey from the runs' reports: a room scanned from two linked scans

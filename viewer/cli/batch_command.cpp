@@ -186,6 +186,26 @@ std::vector<BatchTask> tasks_of(const std::string& dir, const std::string& out,
   return project_tasks(*project);
 }
 
+// OUT/project.json: the project a batch ran, so that `--summarize OUT` after
+// tasks run one by one elsewhere (GNU parallel, Slurm) writes its storey too.
+constexpr const char* kBatchProject = "project.json";
+
+void note_project(const std::string& out, const std::string& project_file) {
+  const nlohmann::json j = {{"project", fs::absolute(project_file).lexically_normal().string()}};
+  write_file_atomic((fs::path(out) / kBatchProject).string(), j.dump(1) + "\n");
+}
+
+// The project OUT/project.json names, when there is one.
+std::optional<Project> noted_project(const std::string& out) {
+  std::error_code ec;
+  const fs::path note = fs::path(out) / kBatchProject;
+  if (!fs::is_regular_file(note, ec)) return std::nullopt;
+  const auto j = nlohmann::json::parse(read_file_bytes(note.string()), nullptr, false);
+  if (!j.is_object() || !j.contains("project") || !j["project"].is_string())
+    throw InputError(note.string(), "project", "not the path of a project file");
+  return parse_project(j["project"].get<std::string>());
+}
+
 // A project's rooms in one plan: OUT/storey.json and OUT/storey.svg.
 void write_storey(const Project& p, const std::string& out) {
   const Storey s = build_storey(p, out);
@@ -208,6 +228,7 @@ void write_summary(const std::string& out) {
 int run_batch(const BatchOptions& o) {
   if (!o.summarize.empty()) {
     write_summary(o.summarize);
+    if (const std::optional<Project> p = noted_project(o.summarize)) write_storey(*p, o.summarize);
     return kOk;
   }
   auto usage = [](const std::string& what) {
@@ -223,6 +244,7 @@ int run_batch(const BatchOptions& o) {
     return kOk;
   }
   create_output_folder(o.out);
+  if (project) note_project(o.out, project_file(project->dir));
   Batch b(o);
   std::map<pid_t, Running> running;
   if (o.task) {
