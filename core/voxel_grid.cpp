@@ -50,9 +50,10 @@ void flag_sort(std::pair<uint64_t, uint32_t>* a, size_t n, int bits, size_t thre
   const int d = std::min(8, bits), shift = bits - d;
   const uint64_t mask = (uint64_t(1) << d) - 1;
   auto digit = [&](const std::pair<uint64_t, uint32_t>& e) { return (e.first >> shift) & mask; };
-  size_t count[256] = {}, head[256], tail[256];
+  size_t count[256] = {}, start[256], head[256], tail[256];
   for (size_t i = 0; i < n; ++i) ++count[digit(a[i])];
-  for (size_t b = 0, sum = 0; b <= mask; sum += count[b++]) head[b] = sum, tail[b] = sum + count[b];
+  for (size_t b = 0, sum = 0; b <= mask; sum += count[b++])
+    start[b] = head[b] = sum, tail[b] = sum + count[b];
   for (size_t b = 0; b <= mask; ++b)
     while (head[b] < tail[b]) {
       auto e = a[head[b]];
@@ -60,8 +61,6 @@ void flag_sort(std::pair<uint64_t, uint32_t>* a, size_t n, int bits, size_t thre
       a[head[b]++] = e;
     }
   if (shift == 0) return;
-  size_t start[257];
-  for (size_t b = 0, sum = 0; b <= mask + 1; sum += b <= mask ? count[b] : 0, ++b) start[b] = sum;
   auto sort_buckets = [&](size_t b0, size_t b1) {
     for (size_t b = b0; b < b1; ++b)
       if (count[b] > 1) flag_sort(a + start[b], count[b], shift);

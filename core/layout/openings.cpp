@@ -188,6 +188,10 @@ bool window_over(const WallGrid& g, const OpeningOptions& o, int t, int e,
       sills.push_back(holes[size_t(k)].sill), heads.push_back(holes[size_t(k)].head);
   sill = median(sills), head = median(heads);
   if (window_shaped(g, o, t, e, sill, head)) return true;
+  for (auto* v : {&sills, &heads}) {  // each height once
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
   std::vector<std::pair<double, double>> pairs;
   for (double s : sills)
     for (double h : heads)
@@ -196,7 +200,6 @@ bool window_over(const WallGrid& g, const OpeningOptions& o, int t, int e,
   std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) {
     return std::pair(a.second - a.first, a.first) > std::pair(b.second - b.first, b.first);
   });
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   for (const auto& [s, h] : pairs)
     if (window_shaped(g, o, t, e, s, h)) {
       sill = s, head = h;

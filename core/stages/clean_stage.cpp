@@ -246,8 +246,9 @@ void remove_outliers(Mesh& m, int k, double std_mul, float voxel, CleanStats& st
   // Turned a vertex at a time: a turned copy of the vertices would be the
   // clean stage's peak (18 MB at 3 M triangles).
   const PlanFrame::Turn turn = mesh_plan_frame(m).turn();
+  const float inv = 1.0f / voxel;
   std::vector<uint64_t> keys(m.vertices.size());
-  for (size_t v = 0; v < keys.size(); ++v) keys[v] = voxel_key(turn(m.vertices[v]), 1.0f / voxel);
+  for (size_t v = 0; v < keys.size(); ++v) keys[v] = voxel_key(turn(m.vertices[v]), inv);
   const std::vector<uint32_t> vox = voxel_numbers(std::move(keys), &nvox);
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->resize(nvox);

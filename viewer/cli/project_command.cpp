@@ -42,14 +42,14 @@ int new_project(const ProjectArgs& a) {
       st != kOk)
     return st;
   if (a.place) {
+    Pipeline probe;  // the settings checked once, before any scan is read
+    if (const int st = configure(probe, a.settings); st != kOk) return st;
     const int last = Pipeline::stage_index("floor");
-    int failed = kOk;
     const int st = exit_on_error(kStageFailed, [&] {
       place_scans(
           p, a.placement,
           [&](Pipeline& pl, const std::string& path) {
-            if (failed == kOk) failed = configure(pl, a.settings);
-            if (failed != kOk) throw Error("the settings are not valid");
+            configure(pl, a.settings);
             pl.set_single_pass(true);
             pl.set_scan_path(path);
             pl.run_until(last);
@@ -59,7 +59,6 @@ int new_project(const ProjectArgs& a) {
           });
       return kOk;
     });
-    if (failed != kOk) return failed;
     if (st != kOk) return st;
   }
   return exit_on_error(kCannotWrite, [&] {
